@@ -1,0 +1,1 @@
+"""App shell: Prefect flows, deployments, schedules and the ``lucid`` CLI."""

@@ -1,0 +1,1 @@
+"""The ``lucid`` command line: one module per command group, wired in ``main``."""

@@ -1,0 +1,15 @@
+"""Navigation-graph parameters (paper Sec. III-B): mask, clearance, motion bounds. Metres, seconds."""
+
+from pydantic import Field
+
+from lucid_core.config.base import Section
+
+
+class NavConfig(Section):
+    cell_size_m: float = Field(0.5, gt=0, description="MovingAI grid cell size / height-map resolution, m")
+    d_min_m: float = Field(0.5, gt=0, description="minimum robot-robot / robot-obstacle distance, m")
+    v_max_mps: float = Field(1.0, gt=0, description="maximum robot speed, m/s")
+    slot_s: float = Field(1.0, gt=0, description="slot duration dt, s")
+    height_threshold_m: float = Field(0.15, ge=0, description="heights above the floor by more than this block, m")
+    node_spacing_m: float = Field(1.0, gt=0, description="spacing of sampled nodes, m")
+    min_component_nodes: int = Field(10, ge=1)

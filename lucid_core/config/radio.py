@@ -1,0 +1,22 @@
+"""Radio twin parameters: BS layout, carrier, Sionna RT radio-map solver. Metres, Hz, dBm."""
+
+from pydantic import Field
+
+from lucid_core.config.base import Section
+
+
+class RadioConfig(Section):
+    frequency_hz: float = Field(5.8e9, gt=0)
+    bs_positions: list[list[float]] = Field(
+        default_factory=list,
+        description="ceiling access points [[x, y, z], ...] in metres; empty = auto layout (4 APs)",
+    )
+    bs_height_m: float = Field(4.0, gt=0)
+    tx_power_dbm: float = 20.0
+    robot_antenna_height_m: float = Field(0.5, gt=0)
+    cell_size_m: float = Field(0.5, gt=0)
+    samples_per_tx: int = Field(1_000_000, gt=0)
+    max_depth: int = Field(3, ge=0)
+    seed: int = 0
+    gain_floor_db: float = Field(-150.0, description="path gain assigned to cells no ray reached, dB")
+    llvm_path: str = "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1"

@@ -1,0 +1,20 @@
+"""Scene generation, ingestion, tagging and decimation parameters."""
+
+from typing import Literal
+
+from pydantic import Field
+
+from lucid_core.config.base import Section
+
+
+class SceneConfig(Section):
+    size: Literal["small", "medium", "paper"] = "small"
+    seed: int = 0
+    tagger: Literal["embedded", "vlm"] = "embedded"
+    vlm_endpoint: str = Field("http://127.0.0.1:8000/v1", description="OpenAI-compatible base URL")
+    vlm_model: str = "Qwen/Qwen2-VL-7B-Instruct"
+    vlm_timeout_s: float = Field(30.0, gt=0)
+    vlm_api_key: str = ""
+    low_confidence: float = Field(0.5, ge=0, le=1, description="tags below this confidence are flagged")
+    retain: float = Field(0.1, gt=0, le=1, description="decimation face ratio target")
+    normal_bins: int = Field(6, ge=1, description="normal quantisation bins per axis (cube-map faces x bins^2)")

@@ -1,0 +1,1 @@
+"""Prefect tasks: thin wrappers around ``lucid_core`` calls with content-hash cache keys."""

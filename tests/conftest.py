@@ -1,0 +1,51 @@
+"""Test-session environment: telemetry off, offline models, Dr.Jit on LLVM 19, isolated homes.
+
+Set before any test module imports Prefect, MLflow or Dr.Jit. ``prefect_harness`` is a lazy
+session fixture: only tests that ask for it start Prefect's temporary server (once per session).
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import pytest
+
+_SESSION_TMP = Path(tempfile.mkdtemp(prefix="lucid-tests-"))
+
+os.environ.update(
+    {
+        "DO_NOT_TRACK": "true",
+        "PREFECT_SERVER_ANALYTICS_ENABLED": "false",
+        "MLFLOW_DISABLE_TELEMETRY": "true",
+        "HF_HUB_OFFLINE": "1",
+        "TRANSFORMERS_OFFLINE": "1",
+        "TOKENIZERS_PARALLELISM": "false",
+        "PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS": "90",
+        # A temporary PREFECT_HOME: cached task results must not leak between test runs.
+        "PREFECT_HOME": str(_SESSION_TMP / "prefect_home"),
+        "PREFECT_LOCAL_STORAGE_PATH": str(_SESSION_TMP / "prefect_home" / "storage"),
+    }
+)
+os.environ.setdefault("DRJIT_LIBLLVM_PATH", "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1")
+os.environ.setdefault("DRJIT_CACHE_DIR", str(_SESSION_TMP / "drjit_cache"))
+os.environ.pop("PREFECT_API_URL", None)
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+SHARED_BENCHMARKS = REPO_ROOT.parent / "shared" / "benchmarks"
+
+
+@pytest.fixture(scope="session")
+def session_tmp() -> Path:
+    """A temporary folder shared by the whole test session."""
+    return _SESSION_TMP
+
+
+@pytest.fixture(scope="session")
+def prefect_harness():
+    """Prefect's test harness (temporary database and API server), started once per session."""
+    from prefect.testing.utilities import prefect_test_harness
+
+    with prefect_test_harness(server_startup_timeout=90):
+        yield
