@@ -7,6 +7,7 @@ import typer
 from flows.cli import (
     agent_cmd,
     config_cmd,
+    convert_cmd,
     demo_cmd,
     mapf_cmd,
     pipeline_cmd,
@@ -33,6 +34,7 @@ app.add_typer(scene_cmd.app, name="scene")
 app.add_typer(twin_cmd.app, name="twin")
 app.add_typer(surrogate_cmd.app, name="surrogate")
 # Top-level commands (demo, run, serve, server, intent, agent, mlflow) register themselves.
+convert_cmd.register(scene_cmd.app)
 demo_cmd.register(app)
 pipeline_cmd.register(app)
 agent_cmd.register(app)
