@@ -8,8 +8,13 @@ from lucid_core.config.base import Section
 class PipelineConfig(Section):
     data_dir: str = "data"
     lake_root: str = Field("data/lake", description="local path or object-store URI of the Delta Lake")
+    lake_storage_options: dict[str, str] = Field(
+        default_factory=dict, description="delta-rs storage options for an object-store lake (keys, region, ...)"
+    )
     inbox_dir: str = "data/inbox"
     convert_cron: str = "*/30 * * * *"
     retrain_cron: str = "0 2 * * *"
     server_host: str = "127.0.0.1"
     server_port: int = 4200
+    task_retries: int = Field(2, ge=0, description="retries of tasks that can fail transiently")
+    task_retry_delay_s: float = Field(2.0, ge=0)

@@ -1,0 +1,142 @@
+"""Explicit Arrow schemas and keys of LUCID's Delta Lake tables (ARCHITECTURE.md, paper Sec. IV).
+
+Every table carries two bookkeeping columns the writer fills in:
+``row_hash`` (SHA-256 of the row's content columns, so an identical retried write is detected and
+skipped) and ``created_at`` (UTC, microseconds; excluded from ``row_hash``).
+Large arrays (radio-map tensors, per-slot RRM variables, nav graphs) are not columns: they are
+files beside the table (``lucid_core.lake.blobs``), referenced by a ``*_uri`` and ``*_sha256``.
+Structured but small values (cfg(u), parameters) are JSON strings so every Delta client reads them.
+"""
+
+from __future__ import annotations
+
+import pyarrow as pa
+
+_TS = pa.timestamp("us", tz="UTC")
+_BOOKKEEPING = [pa.field("row_hash", pa.string(), nullable=False), pa.field("created_at", _TS)]
+
+
+def _schema(*fields: pa.Field) -> pa.Schema:
+    return pa.schema(list(fields) + _BOOKKEEPING)
+
+
+def _f(name: str, typ: pa.DataType, nullable: bool = True) -> pa.Field:
+    return pa.field(name, typ, nullable=nullable)
+
+
+_S, _F64, _I32, _I64, _B = pa.string(), pa.float64(), pa.int32(), pa.int64(), pa.bool_()
+_VEC = pa.list_(_F64)
+
+SCHEMAS: dict[str, pa.Schema] = {
+    # One ingested USD stage. scene_id = SHA-256 of the USD file bytes.
+    "scenes": _schema(
+        _f("scene_id", _S, False),
+        _f("source_uri", _S),
+        _f("name", _S),
+        _f("n_prims", _I64),
+        _f("n_meshes", _I64),
+        _f("n_vertices", _I64),
+        _f("n_faces", _I64),
+        _f("n_assets", _I64),
+        _f("bbox_min_m", _VEC),
+        _f("bbox_max_m", _VEC),
+        _f("params_json", _S),
+    ),
+    # One asset file of a scene with its material tag (tagger backend, confidence).
+    "assets": _schema(
+        _f("scene_id", _S, False),
+        _f("asset_path", _S, False),
+        _f("n_prims", _I64),
+        _f("material", _S),
+        _f("confidence", _F64),
+        _f("backend", _S),
+        _f("raw_answer", _S),
+        _f("low_confidence", _B),
+    ),
+    # A decimated, exported wireless-ready scene (Mitsuba XML + PLY folder).
+    "twins": _schema(
+        _f("twin_id", _S, False),
+        _f("scene_id", _S),
+        _f("twin_uri", _S),
+        _f("xml_sha256", _S),
+        _f("n_faces_in", _I64),
+        _f("n_faces_out", _I64),
+        _f("materials", pa.list_(_S)),
+        _f("params_json", _S),
+    ),
+    # A radio-map set (one map per BS) for a twin and BS layout, plus the twin's nav graph.
+    "radio_maps": _schema(
+        _f("radio_map_id", _S, False),
+        _f("twin_id", _S),
+        _f("scene_id", _S),
+        _f("bs_positions_m", pa.list_(_VEC)),
+        _f("frequency_hz", _F64),
+        _f("cell_size_m", _F64),
+        _f("shape", pa.list_(_I64)),
+        _f("tensor_uri", _S),
+        _f("tensor_sha256", _S),
+        _f("nav_graph_uri", _S),
+        _f("nav_graph_sha256", _S),
+        _f("n_nodes", _I64),
+        _f("n_edges", _I64),
+        _f("params_json", _S),
+    ),
+    # An operator request, its parsed schema, the guard verdict and the backend that parsed it.
+    "intents": _schema(
+        _f("intent_id", _S, False),
+        _f("request", _S),
+        _f("parsed_json", _S),
+        _f("guard_verdict", _S),
+        _f("guard_reason", _S),
+        _f("backend", _S),
+        _f("model", _S),
+    ),
+    # One solver call P[env, cfg(u)] (paper Sec. IV, "Data Lake").
+    "evaluations": _schema(
+        _f("evaluation_id", _S, False),
+        _f("intent_id", _S),
+        _f("scene_id", _S),
+        _f("twin_id", _S),
+        _f("radio_map_id", _S),
+        _f("env_id", _S),
+        _f("planner", _S),
+        _f("source", _S),
+        _f("cfg_json", _S),
+        _f("n_robots", _I32),
+        _f("rate_mbps", _F64),
+        _f("starts", pa.list_(_I32)),
+        _f("goals", pa.list_(_I32)),
+        _f("feasible", _B),
+        _f("outcome", _S),
+        _f("failure_mode", _S),
+        _f("culprit", _I32),
+        _f("slot", _I32),
+        _f("paths", pa.list_(pa.list_(_I32))),
+        _f("n_slots", _I32),
+        _f("rrm_infeasible_slots", _I32),
+        _f("distance_m", _F64),
+        _f("power_psd_sum", _F64),
+        _f("objective", _F64),
+        _f("runtime_s", _F64),
+        _f("validator_calls", _I64),
+        _f("rrm_uri", _S),
+        _f("rrm_sha256", _S),
+    ),
+}
+
+KEYS: dict[str, tuple[str, ...]] = {
+    "scenes": ("scene_id",),
+    "assets": ("scene_id", "asset_path"),
+    "twins": ("twin_id",),
+    "radio_maps": ("radio_map_id",),
+    "intents": ("intent_id",),
+    "evaluations": ("evaluation_id",),
+}
+
+TABLES: tuple[str, ...] = tuple(SCHEMAS)
+BOOKKEEPING: tuple[str, ...] = ("row_hash", "created_at")
+
+
+def content_columns(table: str) -> list[str]:
+    """The columns whose values define a row's content (everything but bookkeeping)."""
+    return [f.name for f in SCHEMAS[table] if f.name not in BOOKKEEPING]
