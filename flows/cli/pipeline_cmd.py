@@ -1,9 +1,110 @@
-"""Top-level ``lucid`` commands of the pipeline group."""
+"""Top-level ``lucid`` commands of the pipeline group: ``server``, ``serve``, ``run``.
+
+* ``lucid server``: the Prefect API server and UI on ``pipeline.server_host:server_port``.
+* ``lucid serve``: register the deployments (batch conversion on a cron, every flow runnable
+  from the UI) with that server and run them as they are triggered.
+* ``lucid run FLOW --param k=v``: run one flow now, in this process.
+"""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Annotated, Optional
+
 import typer
+
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
+
+
+def set_pipeline_env(cfg) -> None:
+    """Prefect settings of the app shell: results under the data folder, quick startup."""
+    os.environ.setdefault("PREFECT_LOCAL_STORAGE_PATH", str(Path(cfg.pipeline.data_dir, ".prefect", "results").resolve()))
+    os.environ.setdefault("PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS", "60")
+    os.environ.setdefault("PREFECT_SERVER_ANALYTICS_ENABLED", "false")
+    os.environ.setdefault("PREFECT_LOGGING_LEVEL", "WARNING")
+
+
+def api_url(cfg) -> str:
+    return f"http://{cfg.pipeline.server_host}:{cfg.pipeline.server_port}/api"
+
+
+def _parse_params(items: Optional[list[str]]) -> dict:
+    from lucid_core.config.loader import _parse_value
+    from lucid_core.errors import LucidInputError
+
+    out: dict = {}
+    for i, item in enumerate(items or []):
+        if "=" not in item:
+            raise LucidInputError("--param", f"expected key=value, got {item!r}", index=i)
+        k, v = item.split("=", 1)
+        out[k.strip()] = _parse_value(v.strip())
+    return out
 
 
 def register(root: typer.Typer) -> None:
     """Add this module's commands to the root app."""
+
+    @root.command("server")
+    @handle_errors
+    def server(config: ConfigOpt = None, sets: SetOpt = None) -> None:
+        """Start the Prefect server and UI on 127.0.0.1 (pipeline.server_host/server_port)."""
+        cfg = load_cli_config(config, sets)
+        set_pipeline_env(cfg)
+        exe = Path(sys.executable).with_name("prefect")
+        cmd = [str(exe) if exe.exists() else "prefect", "server", "start",
+               "--host", cfg.pipeline.server_host, "--port", str(cfg.pipeline.server_port)]
+        console.print(f"Prefect UI and API on http://{cfg.pipeline.server_host}:{cfg.pipeline.server_port}")
+        try:
+            raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))
+        except KeyboardInterrupt:
+            raise typer.Exit(0) from None
+
+    @root.command("serve")
+    @handle_errors
+    def serve(
+        config: ConfigOpt = None,
+        sets: SetOpt = None,
+        only: Annotated[Optional[list[str]], typer.Option("--only", help="serve only these flows/deployments")] = None,
+    ) -> None:
+        """Register LUCID's deployments (with schedules) and serve them until interrupted."""
+        import httpx
+
+        from lucid_core.errors import LucidInputError
+
+        cfg = load_cli_config(config, sets)
+        set_pipeline_env(cfg)
+        url = os.environ.setdefault("PREFECT_API_URL", api_url(cfg))
+        try:
+            httpx.get(f"{url}/health", timeout=5.0).raise_for_status()
+        except httpx.HTTPError:
+            raise LucidInputError("PREFECT_API_URL", f"no Prefect server at {url}; start one with `lucid server`") from None
+        from flows.deployments import serve as serve_deployments
+
+        serve_deployments(cfg, str(config) if config else None, sets, only)
+
+    @root.command("run")
+    @handle_errors
+    def run(
+        flow_name: Annotated[str, typer.Argument(metavar="FLOW", help="convert_scene, build_twin, evaluate_config, scenario, ...")],
+        params: Annotated[Optional[list[str]], typer.Option("--param", "-p", help="flow parameter key=value (TOML value)")] = None,
+        config: ConfigOpt = None,
+        sets: SetOpt = None,
+        json_out: JsonOpt = False,
+    ) -> None:
+        """Run one flow now (against PREFECT_API_URL if set, else a temporary local server)."""
+        from flows.registry import load_flow
+
+        cfg = load_cli_config(config, sets)
+        set_pipeline_env(cfg)
+        fl = load_flow(flow_name)
+        kwargs = _parse_params(params)
+        kwargs.setdefault("config", str(config) if config else None)
+        kwargs.setdefault("sets", list(sets or []))
+        result = fl(**kwargs)
+        if json_out:
+            print_json(result)
+        else:
+            console.print(result)
