@@ -1,0 +1,121 @@
+"""Datasets for FastConfigNet: from in-memory candidates or from the lake's ``evaluations`` table.
+
+The split is *stratified and stable*: each sample goes to train / val / test by a hash of its id
+(the lake's ``evaluation_id``) and ``split_seed``, drawn separately within each class, so each
+split holds about the same share of failures, and a row never moves between splits when the lake
+grows. That is what lets the retrain flow compare a new model with the champion "on the same
+test split": the champion never trained on any row of the challenger's test split.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from lucid_core.errors import LucidInputError
+from lucid_core.surrogate.features import Candidate, FeatureSample, SurrogateEnv, featurize_many
+
+MIN_SAMPLES = 20
+MIN_PER_CLASS = 4
+
+
+class FeatureDataset(Dataset):
+    """A list of ``FeatureSample``; use ``model.collate`` as the DataLoader's ``collate_fn``."""
+
+    def __init__(self, samples: Sequence[FeatureSample]):
+        self.samples = list(samples)
+
+    def __len__(self) -> int:
+        return len(self.samples)
+
+    def __getitem__(self, k: int) -> FeatureSample:
+        return self.samples[k]
+
+    @property
+    def labels(self) -> np.ndarray:
+        return np.array([s.label for s in self.samples], dtype=np.float64)
+
+
+def _u01(sample_id: str, split_seed: int) -> float:
+    h = hashlib.blake2b(f"{split_seed}:{sample_id}".encode(), digest_size=8).digest()
+    return int.from_bytes(h, "little") / 2.0**64
+
+
+@dataclass
+class Split:
+    train: np.ndarray
+    val: np.ndarray
+    test: np.ndarray
+
+    def sizes(self) -> dict[str, int]:
+        return {"train": len(self.train), "val": len(self.val), "test": len(self.test)}
+
+
+def stratified_split(
+    sample_ids: Sequence[str], labels: np.ndarray, *, val_frac: float = 0.15, test_frac: float = 0.15,
+    split_seed: int = 0,
+) -> Split:
+    """Index arrays of the train/val/test split (see module docstring).
+
+    Within each class, a row whose id hashes to ``u < test_frac`` is a test row, ``u < test_frac +
+    val_frac`` a val row, else a train row: per-class shares match the fractions up to sampling
+    noise, and a row's split depends on its id only. A class too small to get one test and one val
+    row that way (< ~1/test_frac rows) is split by hash rank instead, so each split still sees it.
+    """
+    labels = np.asarray(labels, dtype=np.float64)
+    if len(sample_ids) != len(labels):
+        raise LucidInputError("labels", f"{len(labels)} labels for {len(sample_ids)} samples")
+    if np.any(np.isnan(labels)):
+        raise LucidInputError("labels", "unlabelled samples in a training set", index=int(np.flatnonzero(np.isnan(labels))[0]))
+    u = np.array([_u01(s, split_seed) for s in sample_ids])
+    parts: dict[str, list[np.ndarray]] = {"train": [], "val": [], "test": []}
+    for cls in (0.0, 1.0):
+        idx = np.flatnonzero(labels == cls)
+        uu = u[idx]
+        test = uu < test_frac
+        val = (uu >= test_frac) & (uu < test_frac + val_frac)
+        if (test.sum() == 0 or val.sum() == 0) and len(idx) >= 3:
+            # Rare class: guarantee one of each by rank (deterministic in the hashes).
+            order = np.argsort(uu)
+            test = np.zeros(len(idx), bool)
+            val = np.zeros(len(idx), bool)
+            n_te = max(1, int(round(test_frac * len(idx))))
+            n_va = max(1, int(round(val_frac * len(idx))))
+            test[order[:n_te]] = True
+            val[order[n_te : n_te + n_va]] = True
+        parts["test"].append(idx[test])
+        parts["val"].append(idx[val])
+        parts["train"].append(idx[~test & ~val])
+    return Split(**{k: np.sort(np.concatenate(v)) for k, v in parts.items()})
+
+
+def check_trainable(labels: np.ndarray, *, min_samples: int = MIN_SAMPLES, min_per_class: int = MIN_PER_CLASS) -> None:
+    """Raise ``LucidInputError`` if a data set is too small or (nearly) one class only."""
+    labels = np.asarray(labels)
+    n = len(labels)
+    n_fail = int((labels > 0.5).sum())
+    if n < min_samples:
+        raise LucidInputError("evaluations", f"{n} samples; training needs at least {min_samples}")
+    if min(n_fail, n - n_fail) < min_per_class:
+        raise LucidInputError(
+            "evaluations",
+            f"{n_fail} failures and {n - n_fail} feasible samples; training needs at least "
+            f"{min_per_class} of each class (one class only?)",
+        )
+
+
+def build_dataset(envs: dict[str, SurrogateEnv], cands: Sequence[Candidate]) -> FeatureDataset:
+    """Featurize labelled candidates into a ``FeatureDataset`` (in-memory samples)."""
+    for k, c in enumerate(cands):
+        if c.label is None:
+            raise LucidInputError("label", "candidate has no validator verdict", index=k)
+    return FeatureDataset(featurize_many(envs, cands))
+
+
+def tensors_to_device(batch: dict[str, torch.Tensor], device: torch.device | str) -> dict[str, torch.Tensor]:
+    return {k: v.to(device) for k, v in batch.items()}

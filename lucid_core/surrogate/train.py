@@ -1,0 +1,182 @@
+"""Training FastConfigNet with Lightning (paper Sec. IV, "Model Training and Integration").
+
+Class-weighted binary cross-entropy (each class weighs half of the loss, because congested
+settings produce mostly infeasible samples), the stable stratified split of ``dataset``, early
+stopping on the validation loss with the best epoch's weights restored, and the metrics
+accuracy / F1 / AUROC / test loss on the held-out test split. ``test_loss`` is the *unweighted*
+BCE (the number the paper reports next to accuracy and F1); ``val_loss`` is the weighted one the
+early stopping watches.
+"""
+
+from __future__ import annotations
+
+import copy
+import logging
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+import torch
+
+from lucid_core.errors import LucidInputError
+from lucid_core.surrogate.dataset import FeatureDataset, Split, check_trainable, stratified_split
+from lucid_core.surrogate.features import FeatureSample
+from lucid_core.surrogate.metrics import classification_metrics
+from lucid_core.surrogate.model import FastConfigNet, ModelHParams, collate
+
+
+def hparams_from_config(scfg) -> ModelHParams:
+    """Architecture sizes of a ``SurrogateConfig``."""
+    return ModelHParams(
+        cnn_channels=tuple(scfg.cnn_channels), hidden=scfg.hidden, gnn_layers=scfg.gnn_layers,
+        head_hidden=scfg.head_hidden, dropout=scfg.dropout,
+    )
+
+
+def class_weights(labels: np.ndarray) -> tuple[float, float]:
+    """(w_feasible, w_failure) so that each class carries half of the loss; 1 where a class is absent."""
+    y = np.asarray(labels) > 0.5
+    n, n1 = len(y), int(y.sum())
+    n0 = n - n1
+    if n1 == 0 or n0 == 0:
+        return 1.0, 1.0
+    return n / (2.0 * n0), n / (2.0 * n1)
+
+
+def weighted_bce(logits: torch.Tensor, y: torch.Tensor, w0: float, w1: float) -> torch.Tensor:
+    w = torch.where(y > 0.5, torch.as_tensor(w1, dtype=logits.dtype), torch.as_tensor(w0, dtype=logits.dtype))
+    return torch.nn.functional.binary_cross_entropy_with_logits(logits, y, weight=w)
+
+
+def _lightning_module(net: FastConfigNet, lr: float, weight_decay: float, w0: float, w1: float):
+    import lightning as L
+
+    class LitFastConfigNet(L.LightningModule):
+        """Lightning wrapper: weighted BCE on train and val; keeps the best-val-loss weights."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.net = net
+            self.best_val = math.inf
+            self.best_state = copy.deepcopy(net.state_dict())
+            self.history: list[dict] = []
+            self._val_losses: list[tuple[float, int]] = []
+
+        def training_step(self, batch, _):
+            loss = weighted_bce(self.net(batch), batch["label"], w0, w1)
+            self.log("train_loss", loss, batch_size=len(batch["label"]), prog_bar=True)
+            return loss
+
+        def validation_step(self, batch, _):
+            loss = weighted_bce(self.net(batch), batch["label"], w0, w1)
+            self._val_losses.append((float(loss), len(batch["label"])))
+            self.log("val_loss", loss, batch_size=len(batch["label"]), prog_bar=True)
+
+        def on_validation_epoch_end(self) -> None:
+            if not self._val_losses or self.trainer.sanity_checking:
+                self._val_losses.clear()
+                return
+            tot = sum(n for _, n in self._val_losses)
+            v = sum(l * n for l, n in self._val_losses) / tot
+            self._val_losses.clear()
+            self.history.append({"epoch": int(self.current_epoch), "val_loss": v})
+            if v < self.best_val:
+                self.best_val = v
+                self.best_state = copy.deepcopy(self.net.state_dict())
+
+        def configure_optimizers(self):
+            return torch.optim.AdamW(self.net.parameters(), lr=lr, weight_decay=weight_decay)
+
+    return LitFastConfigNet()
+
+
+@dataclass
+class TrainResult:
+    """A trained model, its metrics per split and the ids of each split."""
+
+    model: FastConfigNet
+    metrics: dict[str, float]  # test_accuracy, test_f1, test_auroc, test_loss, val_*, train_*, sizes
+    split_ids: dict[str, list[str]]
+    history: list[dict] = field(default_factory=list)
+    epochs: int = 0
+
+
+def evaluate_model(model: FastConfigNet, samples: Sequence[FeatureSample], threshold: float = 0.5) -> dict[str, float]:
+    """``classification_metrics`` of ``model`` on labelled ``samples`` (failure = positive)."""
+    if not samples:
+        return {}
+    p = model.predict_failure(samples)
+    return classification_metrics(p, np.array([s.label for s in samples]), threshold)
+
+
+def fit(
+    model: FastConfigNet,
+    train: Sequence[FeatureSample],
+    val: Sequence[FeatureSample],
+    scfg,
+    *,
+    max_epochs: int | None = None,
+    learning_rate: float | None = None,
+    progress: bool = False,
+) -> tuple[FastConfigNet, list[dict], int]:
+    """Lightning fit with early stopping on val loss; returns the model at its best val epoch."""
+    import lightning as L
+    from lightning.pytorch.callbacks import EarlyStopping
+    from torch.utils.data import DataLoader
+
+    torch.set_num_threads(scfg.torch_threads)
+    L.seed_everything(scfg.seed, workers=True, verbose=False)
+    for name in ("lightning.pytorch", "lightning.fabric", "pytorch_lightning"):
+        logging.getLogger(name).setLevel(logging.ERROR)
+    w0, w1 = class_weights(np.array([s.label for s in train]))
+    lit = _lightning_module(model, learning_rate or scfg.learning_rate, scfg.weight_decay, w0, w1)
+    g = torch.Generator().manual_seed(scfg.seed)
+    tl = DataLoader(FeatureDataset(train), batch_size=scfg.batch_size, shuffle=True, collate_fn=collate, generator=g)
+    vl = DataLoader(FeatureDataset(val), batch_size=max(scfg.batch_size, 128), shuffle=False, collate_fn=collate)
+    trainer = L.Trainer(
+        accelerator="cpu", devices=1, max_epochs=max_epochs or scfg.max_epochs, max_steps=scfg.max_steps,
+        callbacks=[EarlyStopping("val_loss", patience=scfg.patience, mode="min")],
+        logger=False, enable_checkpointing=False, enable_model_summary=False,
+        enable_progress_bar=progress, num_sanity_val_steps=0, deterministic=False,
+    )
+    trainer.fit(lit, tl, vl)
+    model.load_state_dict(lit.best_state)
+    model.eval()
+    return model, lit.history, int(trainer.current_epoch)
+
+
+def train_surrogate(
+    data: FeatureDataset | Sequence[FeatureSample],
+    scfg,
+    *,
+    init: FastConfigNet | None = None,
+    progress: bool = False,
+) -> TrainResult:
+    """Split ``data`` (stable, stratified), train (from ``init``'s weights if given), test.
+
+    Raises ``LucidInputError`` for too few samples or one class only (``check_trainable``).
+    """
+    samples = list(data.samples if isinstance(data, FeatureDataset) else data)
+    labels = np.array([s.label for s in samples], dtype=np.float64)
+    check_trainable(labels, min_samples=scfg.min_samples)
+    split = stratified_split([s.sample_id for s in samples], labels, val_frac=scfg.val_frac,
+                             test_frac=scfg.test_frac, split_seed=scfg.split_seed)
+    parts = {k: [samples[i] for i in getattr(split, k)] for k in ("train", "val", "test")}
+    if not parts["val"] or len({s.label for s in parts["train"]}) < 2:
+        raise LucidInputError("evaluations", f"split {split.sizes()} leaves no val set or one class in train")
+    model = copy.deepcopy(init) if init is not None else FastConfigNet(hparams_from_config(scfg))
+    model, history, epochs = fit(model, parts["train"], parts["val"], scfg, progress=progress)
+    metrics: dict[str, float] = {}
+    for k, ss in parts.items():
+        for m, v in evaluate_model(model, ss, scfg.threshold).items():
+            metrics[f"{k}_{m}"] = v
+    return TrainResult(model=model, metrics=metrics,
+                       split_ids={k: [s.sample_id for s in v] for k, v in parts.items()},
+                       history=history, epochs=epochs)
+
+
+def split_of(samples: Sequence[FeatureSample], scfg) -> Split:
+    """The split ``train_surrogate`` uses for these samples (same ids, same seed -> same split)."""
+    return stratified_split([s.sample_id for s in samples], np.array([s.label for s in samples]),
+                            val_frac=scfg.val_frac, test_frac=scfg.test_frac, split_seed=scfg.split_seed)
