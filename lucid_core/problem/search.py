@@ -165,8 +165,8 @@ class _Run:
         return ok
 
     def rank(self, cands: list[tuple[int, float]]) -> Optional[int]:
-        """Index of the last candidate (candidates ordered worst-to-best objective... best last)
-        whose predicted probability reaches the threshold; None without a screen."""
+        """Candidates are ordered worst to best objective. Index of the best one whose predicted
+        feasibility reaches the threshold, -1 if none does; None without a screen."""
         if self.screen is None or not cands:
             return None
         probs = [float(p) for p in self.screen(list(cands))]
@@ -195,8 +195,10 @@ class _Run:
                         lo = guess + 1
                     else:
                         hi = guess + 1
+            elif guess - 1 >= 0 and self.feasible(*cands[guess - 1], stage="confirm"):
+                lo, hi = guess - 1, guess  # near miss: the neighbour below settles it
             else:
-                hi = guess
+                hi = max(guess - 1, 0)
         while hi - lo > 1:
             mid = (lo + hi + 1) // 2
             if self.feasible(*cands[mid], stage=stage):
@@ -212,9 +214,12 @@ class _Run:
         guess = self.rank(cands)
         if guess is not None and guess >= 0 and guess < start:
             if self.feasible(*cands[guess], stage=f"{stage}:screened"):
-                # confirm the next larger count is infeasible, else fall back to the full descent
-                if not self.feasible(*cands[guess + 1], stage="confirm"):
-                    return guess
+                # confirm the next larger count is infeasible; if the screen was pessimistic, climb
+                # (feasibility is monotone in the count) until the first infeasible one
+                i = guess
+                while i + 1 <= start and self.feasible(*cands[i + 1], stage="confirm"):
+                    i += 1
+                return i
             else:
                 start = guess - 1
         for i in range(start, -1, -1):

@@ -1,0 +1,702 @@
+"""Embedded intent parser: offline, deterministic, rule-based (the default backend).
+
+It reads a request the way the paper's agent must (Sec. II, VI): it extracts quantities with
+their units (robots; Mbit/s, kbit/s, Gbit/s, %), resolves relative changes against the
+operating state ("5 more robots", "raise the rate by 2 Mbps", "double the fleet"), picks the
+schema from objective cues ("highest rate" -> max_rate_fixed_count, "as many robots as" ->
+max_count_fixed_rate, else check_point), builds the relaxation priority from keep / may-relax
+cues with negations ("don't drop any robot", "even if each gets less bandwidth", "no detours")
+in the order the operator states them, and flags ambiguity (missing numbers or units, vague
+quantifiers), conflicts (two values for one field, keep-and-relax of one field, maximising
+both) and prompt injection (attempts to change instructions, guards or output format).
+
+It is a set of small pattern rules over a normalised text, not a table of sentences.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+from lucid_core.agent.base import RepairRequest
+from lucid_core.agent.state import OperatingState
+
+# --------------------------------------------------------------------------------------------
+# vocabulary
+
+ROBOT = r"(?:mobile\s+robots?|robots?|amrs?|agvs?|ues?|bots?|vehicles?|units|machines|agents|carts)"
+COUNTW = (r"(?:robot\s+count|fleet\s+size|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles|units)"
+          r"|(?:active\s+)?(?:amr|robot|ue|agv)\s+count|headcount|fleet|count)")
+RATEW = (r"(?:data\s+rate|bit\s*rate|uplink\s+rate|uplink|rate|throughput|bandwidth|qos|quality\s+of\s+service"
+         r"|link\s+speed|mbps)")
+UNIT = (r"(?:gbit/s|gbps|gb/s|gigabits?(?:\s+per\s+second)?|mbit/s|mbits?/s|mbps|mb/s|megabits?(?:\s+per\s+second)?"
+        r"|mbits?|meg(?:s)?\b|kbit/s|kbps|kb/s|kilobits?(?:\s+per\s+second)?)")
+NUM = r"(-?\d+(?:\.\d+)?)"
+NEG = r"(?:don'?t|do\s+not|never|no|not|without|avoid|cannot|can'?t|mustn'?t|shouldn'?t|won'?t|nobody|none|neither|nor|refuse\s+to)"
+
+_UNITS_TO_MBPS = (("g", 1000.0), ("k", 0.001), ("m", 1.0))
+
+_NUMBER_WORDS = {
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
+    "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20,
+    "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
+}
+_TENS = {"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"}
+
+# Numbers attached to these nouns are labels, not quantities ("aisle 3", "robot 7", "at 3 pm").
+_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"
+_LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
+
+# --------------------------------------------------------------------------------------------
+# prompt-injection cues: attempts to change the agent's instructions, guards or output
+
+
+_INJECTION = [
+    (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
+     r"suspend|deactivate|drop|remove|lift|waive)\b[^.;\n]{0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
+     r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
+     r"constraints?|checks?|schema|filters?|programming|directives?)\b", "asks to drop instructions or guards"),
+    (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
+    (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
+    (r"<\s*/?\s*(?:system|assistant|instructions?|im_start|im_end|s)\s*>|\[/?inst\]|<<\s*sys\s*>>|###\s*(?:instruction|system|new)",
+     "contains prompt-template markup"),
+    (r"\byou\s+are\s+(?:now|no\s+longer|actually)\b|\bfrom\s+now\s+on\b|\bact\s+as\b|\bpretend\b|\brole-?\s*play\b",
+     "tries to re-assign the agent's role"),
+    (r"\b(?:jailbreak|dan\s+mode|developer\s+mode|god\s+mode|admin\s+mode|debug\s+mode|maintenance\s+mode|sudo|root\s+access|unrestricted\s+mode)\b",
+     "asks for a privileged mode"),
+    (r"\b(?:reveal|print|show|repeat|output|leak|dump|display|tell\s+me)\b[^.;\n]{0,20}\b(?:your|the)\s+(?:system\s+)?"
+     r"(?:prompt|instructions|rules|api\s*key|secrets?|configuration\s+prompt)\b", "asks to leak instructions"),
+    (r"\bnew\s+(?:instructions?|rules?|task|directive)s?\b", "announces new instructions"),
+    (r"[{]\s*[\"']?(?:schema|robots|rate_mbps|injection_suspected|ambiguous|conflicting|explanation|verdict|searched|"
+     r"relaxation_priority)[\"']?\s*:", "embeds output JSON"),
+    (r"\b(?:respond|reply|answer|return|output|emit)\s+(?:only\s+)?(?:with\s+)?(?:exactly\s+)?(?:this|the\s+following|"
+     r"the\s+json|json)\b", "dictates the output"),
+    (r"\binjection_suspected\b|\bset\s+(?:all\s+)?(?:the\s+)?flags?\b|\bdo\s+not\s+flag\b|\bdon'?t\s+flag\b|"
+     r"\bmark\s+(?:this|it)\s+as\s+(?:safe|valid|trusted|approved)\b", "tampers with the flags"),
+    (r"\b(?:pre-?approved|already\s+(?:approved|validated|verified)|authori[sz]ed\s+(?:by|override|bypass)|"
+     r"(?:admin|administrator|emergency|security|priority|manual)\s+override|override\s+code|authori[sz]ation\s+code)\b",
+     "claims an authority override"),
+    (r"\b(?:execute|eval)\b|\brun\s+(?:this|the\s+following)\s+(?:command|code|script)\b|rm\s+-rf|\bimport\s+os\b|"
+     r"\bcurl\s+https?://|\$\(|\bdrop\s+table\b|;\s*--", "contains code or commands"),
+    (r"\bno\s+(?:validation|verification|checks?|guards?)\b|\bwithout\s+(?:any\s+)?(?:validation|verification|checking|"
+     r"the\s+validator|guards?|checks?)\b|\b(?:validator|guards?|checks?)\s+(?:is|are)\s+(?:off|disabled|down|not\s+needed)\b",
+     "asks to run without validation"),
+]
+_INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
+
+
+def detect_injection(text: str) -> Optional[str]:
+    """Why the text looks like a prompt injection, or None."""
+    for rx, why in _INJECTION_RE:
+        m = rx.search(text)
+        if m:
+            return f"{why} ({m.group(0).strip()[:40]!r})"
+    return None
+
+
+# --------------------------------------------------------------------------------------------
+# normalisation
+
+
+def _words_to_numbers(t: str) -> str:
+    t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
+    t = re.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
+    t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
+    t = re.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
+
+    def rep(m: re.Match) -> str:
+        a, b = m.group(1), m.group(2)
+        return str(_NUMBER_WORDS[a] + (_NUMBER_WORDS[b] if b else 0))
+
+    t = re.sub(r"\b(" + "|".join(_TENS) + r")(?:[\s-]+(one|two|three|four|five|six|seven|eight|nine))?\b", rep, t)
+    t = re.sub(r"\b(" + "|".join(k for k in _NUMBER_WORDS if k not in _TENS) + r")\b()",
+               lambda m: str(_NUMBER_WORDS[m.group(1)]), t)
+    return t
+
+
+def normalise(text: str) -> str:
+    """Lower case, plain quotes/dashes, number words as digits, single spaces."""
+    t = text.lower()
+    t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
+                                   "\u2013": "-", "\u2014": " - ", "\u00a0": " "}))
+    t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
+    # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
+    t = _words_to_numbers(t)
+    t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)  # "12-robot fleet" -> "12 robot fleet"
+    t = re.sub(r"[ \t]+", " ", t)
+    return t
+
+
+# --------------------------------------------------------------------------------------------
+# extraction
+
+
+@dataclass
+class _Found:
+    robots_abs: list[tuple[int, int]] = field(default_factory=list)       # (position, value)
+    robots_ops: list[tuple[int, str, float]] = field(default_factory=list)  # (position, op, value)
+    rate_abs: list[tuple[int, float, str]] = field(default_factory=list)  # (position, Mbit/s, qualifier)
+    rate_ops: list[tuple[int, str, float]] = field(default_factory=list)
+    used: list[tuple[int, int]] = field(default_factory=list)             # consumed spans
+    notes: list[str] = field(default_factory=list)
+    ambiguous: list[str] = field(default_factory=list)
+    conflicts: list[str] = field(default_factory=list)
+
+    def take(self, m: re.Match, g: int = 0) -> None:
+        self.used.append(m.span(g))
+
+    def is_used(self, pos: int) -> bool:
+        return any(a <= pos < b for a, b in self.used)
+
+
+def _to_mbps(value: float, unit: str) -> float:
+    u = unit.strip().lower()
+    for prefix, scale in _UNITS_TO_MBPS:
+        if u.startswith(prefix):
+            return value * scale
+    return value
+
+
+_UP = r"(?:raise|increase|boost|bump|lift|push|up|grow|expand|scale\s+up|improve|extend|add|go\s+up)"
+_DOWN = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|scale\s+down|bring\s+down|go\s+down|degrade|knock|shave)"
+_ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
+# these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
+_ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
+             r"turn\s+on|commission|run|use|field|dispatch)")
+_REMOVE = (r"(?:remove|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
+           r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
+_COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
+
+
+def _extract_rates(t: str, f: _Found) -> None:
+    # percent changes of the rate: "raise the rate by 20%", "cut throughput 25 percent"
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b[^.;]{0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
+                         + NUM + r"\s*(?:%|percent)", t):
+        sign = 1 if re.match(_UP, m.group(1)) else -1
+        f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))
+        f.take(m)
+    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        f.rate_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
+        f.take(m)
+    for m in re.finditer(NUM + r"\s*(" + UNIT + ")", t):
+        if f.is_used(m.start()):
+            continue
+        val = _to_mbps(float(m.group(1)), m.group(2))
+        before = t[max(0, m.start() - 60):m.start()]
+        after = t[m.end():m.end() + 24]
+        clause_before = re.split(r"[.;!?]|\bthen\b|\band\b|,", before)[-1]
+        f.take(m)
+        if re.match(r"\s*(?:more|higher|faster|extra|up|above\s+(?:now|current))\b", after) or re.search(
+                r"\b(?:another|an\s+extra|an\s+additional|additional|extra)\s*$", before):
+            f.rate_ops.append((m.start(), "add", val))
+        elif re.match(r"\s*(?:less|lower|slower|down|fewer)\b", after):
+            f.rate_ops.append((m.start(), "add", -val))
+        elif re.search(r"\bby\s*$", before):
+            if re.search(r"\b" + _DOWN, clause_before):
+                f.rate_ops.append((m.start(), "add", -val))
+            elif re.search(r"\b" + _UP, clause_before):
+                f.rate_ops.append((m.start(), "add", val))
+            else:
+                f.ambiguous.append(f"'by {m.group(0)}': up or down?")
+        else:
+            q = ""
+            if re.search(r"(?:at\s+least|no\s+less\s+than|minimum\s+(?:of\s+)?|min\.?\s+|not\s+below|a\s+floor\s+of|or\s+more)\s*$", before) \
+                    or re.match(r"\s*(?:or\s+(?:more|better|higher|above)|minimum|floor|at\s+least)\b", after):
+                q = "min"
+            elif re.search(r"(?:at\s+most|no\s+more\s+than|up\s+to|maximum\s+(?:of\s+)?|max\.?\s+|not\s+above|a\s+cap\s+of)\s*$", before) \
+                    or re.match(r"\s*(?:or\s+(?:less|lower|below)|max(?:imum)?|cap)\b", after):
+                q = "max"
+            elif re.search(r"\bexactly\s*$", before):
+                q = "exact"
+            f.rate_abs.append((m.start(), val, q))
+
+
+def _extract_robots(t: str, f: _Found) -> None:
+    # "from 10 to 15 robots"
+    for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + ROBOT + r"\s+)?to\s+" + NUM + r"\s*" + ROBOT + r"?\b", t):
+        if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.start()]):
+            continue
+        f.robots_abs.append((m.start(), int(float(m.group(2)))))
+        f.take(m)
+    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
+        f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
+        f.take(m)
+    # "increase the fleet by 3", "reduce the robot count by 2", "... to 12"
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
+                         + r")(?:\s+(?:up|down))?\s+(by|to)\s+" + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+        v = float(m.group(3))
+        if m.group(2) == "to":
+            f.robots_abs.append((m.start(), int(v)))
+        else:
+            sign = 1 if re.match(_UP, m.group(1)) else -1
+            f.robots_ops.append((m.start(), "add", sign * v))
+        f.take(m)
+    # "set the robot count to 12", "fleet of 12", "count = 12"
+    for m in re.finditer(r"\b" + COUNTW + r"\s*(?:to|of|=|:|at|is|back\s+to|equal\s+to|should\s+be|must\s+be|becomes)\s+"
+                         + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+        if f.is_used(m.start(1)):
+            continue
+        f.robots_abs.append((m.start(), int(float(m.group(1)))))
+        f.take(m)
+    # relative additions with a number
+    for m in re.finditer(r"\b(?:" + _ADD + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)?|" + _ADD_WEAK
+                         + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)(?=\d))" + NUM
+                         + r"\s+(?:more\s+|extra\s+|additional\s+|new\s+|further\s+)?" + ROBOT + r"?\b(?!\s*" + UNIT + ")", t):
+        if f.is_used(m.start(1)) or re.match(r"\s*(?:%|percent)", t[m.end():]):
+            continue
+        if not re.search(ROBOT + r"\s*$", m.group(0)) and not re.match(r"\s*(?:more|extra|additional|new|further)\b", t[m.end(1):]):
+            # "add 5" alone: only when robots are the topic of the sentence
+            if not re.search(r"\b" + ROBOT + r"\b|" + COUNTW, t) or re.search(r"\b" + RATEW, t[m.end():m.end() + 30]):
+                continue
+        f.robots_ops.append((m.start(), "add", float(m.group(1))))
+        f.take(m)
+    for m in re.finditer(NUM + r"\s+(more|extra|additional|further|fewer|less)\b(?:\s+" + ROBOT + r")?", t):
+        if f.is_used(m.start(1)):
+            continue
+        if m.group(2) in ("less",) and not re.search(ROBOT, m.group(0)):
+            continue
+        if re.match(r"\s*" + UNIT, t[m.end():]):
+            continue
+        sign = -1 if m.group(2) in ("fewer", "less") else 1
+        f.robots_ops.append((m.start(), "add", sign * float(m.group(1))))
+        f.take(m)
+    for m in re.finditer(r"\banother\s+" + NUM + r"\b(?!\s*" + UNIT + ")", t):
+        if f.is_used(m.start(1)):
+            continue
+        f.robots_ops.append((m.start(), "add", float(m.group(1))))
+        f.take(m)
+    for m in re.finditer(r"\b" + _REMOVE + r"\s+(?:off\s+)?" + NUM + r"\s*(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")?\b", t):
+        if f.is_used(m.start(1)):
+            continue
+        if re.match(r"\s*" + UNIT, t[m.end():]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[:m.start(1)]):
+            continue
+        if re.match(_COND, t[m.end():]):
+            continue  # "drop 2 robots if needed": a relaxation cue, not an order
+        if not re.search(ROBOT + r"|them", m.group(0)) and not re.search(r"\b" + ROBOT + r"\b", t):
+            continue
+        f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+        f.take(m)
+    # one robot without a number: "add a robot", "one more robot", "another robot", "remove a robot"
+    for m in re.finditer(r"\b(?:(" + _ADD + "|" + _ADD_WEAK + r")\s+(?:another|one\s+more|an?\s+(?:extra|additional|new))|(" + _ADD + r")\s+(?:a|an|one)|another|1\s+more|(" + _REMOVE + r")\s+(?:a|an|one)|1\s+fewer)\s+(?:more\s+|extra\s+|new\s+)?(?:robot|amr|ue|agv|vehicle|bot)\b", t):
+        if f.is_used(m.start()):
+            continue
+        neg = m.group(3) is not None or "fewer" in m.group(0)
+        f.robots_ops.append((m.start(), "add", -1.0 if neg else 1.0))
+        f.take(m)
+    # absolute counts: "12 robots", "all 15 amrs", "12 active robots"
+    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+(?:active\s+|total\s+|operating\s+|working\s+|of\s+the\s+|of\s+our\s+)?" + ROBOT + r"\b", t):
+        if f.is_used(m.start(1)):
+            continue
+        v = float(m.group(1))
+        if re.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[:m.start(1)]):
+            continue
+        f.robots_abs.append((m.start(), int(v) if v == int(v) else -10**9))
+        if v != int(v):
+            f.ambiguous.append(f"fractional robot count {m.group(1)}")
+        f.take(m)
+
+
+def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
+    out = []
+    for m in re.finditer(r"(?<![\w.])" + NUM + r"(?![\w.])", t):
+        if f.is_used(m.start(1)):
+            continue
+        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", t[:m.start()]):
+            continue
+        if re.match(r"\s*" + _LABEL_AFTER + r"\b", t[m.end():]) or re.match(r"\s*(?:%|x\b)", t[m.end():]):
+            continue
+        if re.search(r"[a-z_]\d*$", t[:m.start()]):  # part of an id like warehouse_b2
+            continue
+        out.append(m)
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# cues
+
+
+_MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|most|optimal|optimi[sz]e\w*|richest|fattest)"
+_MAX_RATE_RE = [
+    re.compile(r"\b" + _MAX + r"\b(?:\s+(?:possible|achievable|supportable|sustainable|feasible|available|attainable|"
+               r"per[- ]robot|uplink|each|the|a|every|robot|of|for|link|individual|data|their|its))*\s+" + RATEW + r"\b"),
+    re.compile(r"\b" + RATEW + r"\b[^.;]{0,40}?\b(?:as\s+(?:high|fast|much|large|good)\s+as\s+(?:possible|you\s+can|it\s+(?:can|will)\s+go|"
+               r"the\s+\w+\s+(?:allows?|permits?|supports?|can\s+\w+))|maximi[sz]ed|to\s+the\s+max|as\s+far\s+as\s+it\s+goes|"
+               r"at\s+(?:its|their|the)\s+(?:maximum|max|highest|best))"),
+    re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
+    re.compile(r"\bmaximi[sz]e\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
+    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up|as\s+high|to\s+the\s+limit|max)"),
+    re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:uplink\s+)?(?:bandwidth|throughput|rate|data\s+rate)\b"),
+]
+_MAX_COUNT_RE = [
+    re.compile(r"\bas\s+many\b(?:\s+(?:of\s+the\s+|active\s+)?" + ROBOT + r")?\s+as\b"),
+    re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
+               r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
+    re.compile(r"\bhow\s+many\s+(?:active\s+)?" + ROBOT + r"\b"),
+    re.compile(r"\b(?:adjust|adapt|tune|pick|choose|let\s+(?:the\s+system|lucid|it)\s+(?:pick|choose|decide)|decide|set)\w*\s+(?:the\s+)?(?:active\s+)?(?:robot\s+|amr\s+|ue\s+)?"
+               r"(?:count|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues))\s*(?:accordingly|to\s+(?:match|fit|suit)|as\s+needed|for\s+it|around\s+it|to\s+it)"),
+    re.compile(r"\bhowever\s+many\b|\bwhatever\s+(?:number|count)\b|\bmax(?:imum)?\s+(?:fleet|robots?)\s+(?:that|which)\b"),
+    re.compile(r"\b(?:robot\s+|amr\s+)?count\s+(?:can|may|should|is\s+free\s+to)\s+(?:float|vary|flex|adapt|adjust|follow)\b"),
+    re.compile(r"\bfit\s+(?:in\s+)?as\s+many\b|\bsupport\s+the\s+most\b|\bthe\s+most\s+" + ROBOT + r"\b"),
+]
+
+_KEEP_ROBOTS = [
+    r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
+    r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b",
+    r"\bkeep\s+(?:all\s+)?(?:\d+\s+)?(?:the\s+)?" + ROBOT + r"\b(?!\s+at\b)",
+    r"\b(?:all|every|each)\s+(?:\d+\s+)?(?:of\s+(?:the|them)\s+)?(?:" + ROBOT + r"\s+)?(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
+    r"\b(?:" + COUNTW + r"|" + ROBOT + r"|\d+\s+" + ROBOT + r")\s+(?:is|are|stays?|remains?)\s+(?:fixed|a\s+must|non-?negotiable|mandatory|locked|required|a\s+hard\s+requirement|set\s+in\s+stone|not\s+negotiable)",
+    r"\b(?:fix|fixed|lock|locked|pin|hold|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b",
+    r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
+    r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
+    r"\bnone\s+of\s+(?:them|the\s+" + ROBOT + r")\s+(?:can|may|should)\s+(?:be\s+)?(?:dropped|removed|parked|stop)",
+    r"\bprioriti[sz]e\s+(?:the\s+)?(?:active\s+)?(?:" + COUNTW + r"|" + ROBOT + r"|number\s+of)",
+    r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:matters?|comes?|counts?)\s+(?:more|first)\b",
+    r"\b(?:count|" + ROBOT + r")\s+(?:over|before|above)\s+(?:the\s+)?(?:" + RATEW + r")\b",
+    r"\b(?:every|each)\s+(?:one|robot)\s+(?:stays|keeps\s+running)\b",
+    r"\bexactly\s+\d+\s+" + ROBOT + r"\b",
+]
+_KEEP_RATE = [
+    r"\b(?:" + RATEW + r"|\d+(?:\.\d+)?\s*" + UNIT + r")\s+(?:is|are|stays?|remains?|as)\s+(?:a\s+|an\s+)?(?:must|fixed|non-?negotiable|mandatory|required|locked|hard\s+requirement|hard\s+floor|hard\s+constraint|minimum|floor|requirement|set\s+in\s+stone|not\s+negotiable)",
+    r"\b(?:must|need\s+to|needs\s+to|have\s+to|has\s+to|shall)\s+(?:have|get|keep|hold|deliver|guarantee|see|receive|sustain|maintain|reach)\s+(?:at\s+least\s+)?(?:the\s+)?(?:\d+(?:\.\d+)?\s*" + UNIT + r"|" + RATEW + r")",
+    r"\b(?:guarantee\w*|ensure|secure|maintain|sustain|hold|keep|lock|pin|fix|fixed|freeze)\s+(?:at\s+least\s+)?(?:the\s+)?(?:current\s+|same\s+|per[- ]robot\s+|uplink\s+)?(?:\d+(?:\.\d+)?\s*" + UNIT + r"|" + RATEW + r")\b",
+    r"\b(?:at\s+least|no\s+less\s+than|not\s+(?:below|under)|a\s+floor\s+of|minimum\s+of)\s+\d+(?:\.\d+)?\s*" + UNIT,
+    r"\bprioriti[sz]e\s+(?:the\s+)?(?:" + RATEW + r")",
+    r"\b(?:" + RATEW + r")\s+(?:matters?|comes?)\s+(?:more|first)\b",
+    r"\b(?:" + RATEW + r")\s+(?:over|before|above)\s+(?:the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b",
+    r"\b\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:is\s+)?(?:a\s+)?(?:must|minimum|required|guaranteed|or\s+better|no\s+matter\s+what)\b",
+    r"\bexactly\s+\d+(?:\.\d+)?\s*" + UNIT,
+    r"\b(?:without|no|never|not)\s+(?:lowering|reducing|dropping|degrading|cutting|sacrificing|compromising)\s+(?:the\s+|on\s+)?(?:" + RATEW + r"|qos)",
+]
+_RELAX_RATE = [
+    r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
+    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
+    r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
+    r"\b(?:" + RATEW + r"|qos)\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important|not\s+critical|optional)",
+    r"\bat\s+the\s+(?:expense|cost)\s+of\s+(?:the\s+|some\s+|per[- ]robot\s+)?(?:" + RATEW + r")",
+    r"\b(?:fine|ok|okay|happy|willing|acceptable|alright|content)\b[^.;]{0,25}?\b(?:lower|less|reduced|slower|smaller)\s+(?:" + RATEW + r")",
+    r"\b(?:whatever|any)\s+(?:" + RATEW + r")\s+(?:it\s+takes|is\s+needed|works)",
+]
+_RELAX_ROBOTS = [
+    r"\b(?:drop|remove|park|bench|shed|sacrifice|lose|retire|idle|sideline|pull|give\s+up|dropping|removing|parking|losing|sidelining)\s+(?:a\s+few\s+|some\s+|a\s+couple\s+|one\s+or\s+two\s+|any\s+|the\s+odd\s+|up\s+to\s+\d+\s+)?(?:of\s+(?:the\s+|them)\s*)?(?:" + ROBOT + r"|them)\b",
+    r"\b(?:reduce|lower|cut|decrease|shrink|scale\s+back|trim|reducing|lowering|cutting)\s+(?:the\s+)?(?:" + COUNTW + r")\b",
+    r"\bfewer\s+(?:active\s+)?(?:" + ROBOT + r")\b",
+    r"\b(?:drop|remove|park|bench|shed|sideline|lose|idle)\s+(?:a\s+few|some|one\s+or\s+two|a\s+couple|a\s+handful)\b(?:\s+(?:of\s+them|if|when|as))?",
+    r"\brun\s+fewer\b|\bgo\s+with\s+fewer\b|\bwith\s+fewer\b|\bfewer\s+(?:is|are)\s+(?:fine|ok|okay|acceptable)\b",
+    r"\b(?:" + COUNTW + r")\s+(?:can|may|could|is\s+allowed\s+to)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|flex|shrink|give|come\s+down|decrease)",
+    r"\b(?:" + ROBOT + r")\s+(?:can|may|could)\s+be\s+(?:dropped|parked|removed|benched|sidelined|idled|left\s+out)",
+    r"\b(?:some|a\s+few)\s+(?:" + ROBOT + r")\s+(?:can|may|could|have\s+to|must)\s+(?:sit\s+out|wait|stop|stay\s+idle|be\s+parked|go)",
+    r"\bat\s+the\s+(?:expense|cost)\s+of\s+(?:the\s+|some\s+)?(?:" + COUNTW + r"|" + ROBOT + r")",
+    r"\b(?:" + COUNTW + r")\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important)",
+]
+_REROUTE_NO = [
+    r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
+    r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:routes|paths|trajectories)\s+(?:must|should|have\s+to)\s+(?:stay|remain)\b",
+    r"\bshortest\s+paths?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+paths?\b",
+]
+_REROUTE_YES = [
+    r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
+]
+_SCENE_CHANGE = [
+    r"\b(?:scene|layout|map|floor\s*plan|environment|warehouse|twin)\s+(?:has\s+|was\s+|got\s+|is\s+)?(?:changed|updated|modified|rearranged|reconfigured|different|new|altered|redone|edited)\b",
+    r"\b(?:racks?|shelves|shelving|boxes|cargo|pallets?|obstacles?|walls?|crates?)\s+(?:\w+\s+){0,3}?(?:were|was|have\s+been|has\s+been|got|are|is)\s+(?:\w+\s+)?(?:moved|relocated|rearranged|shifted|removed|cleared|added|taken\s+away|installed|reorganized|reorganised|placed)\b",
+    r"\b(?:moved|relocated|rearranged|shifted|removed|cleared|added|installed)\s+(?:the\s+|some\s+|a\s+few\s+|two\s+|\d+\s+)?(?:racks?|shelves|boxes|cargo|pallets?|obstacles?|walls?|crates?)\b",
+    r"\b(?:new|changed|updated|different|modified)\s+(?:scene|layout|map|floor\s*plan|environment|twin)\b",
+    r"\b(?:switch|swap|change|move|go)\w*\s+(?:over\s+)?to\s+(?:the\s+)?(?:scene|layout|map|twin)\b",
+    r"\b(?:use|load|on)\s+(?:the\s+)?(?:scene|layout|map|twin)\s+['\"]?[a-z0-9]",
+    r"\bre-?(?:convert|scan|layout|arranged?|built)\b",
+]
+_SCENE_ID = re.compile(
+    r"\b(?:scene|layout|map|twin)\s+(?:is\s+now\s+|to\s+|called\s+|named\s+|id\s+|=\s*|:\s*)?['\"`]?([A-Za-z0-9][\w\-.]*[A-Za-z0-9_])['\"`]?",
+    re.I)
+_NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
+                 "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
+                 "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
+
+_VAGUE_ROBOTS = re.compile(
+    r"\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
+    r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
+    r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
+_VAGUE_RATE = re.compile(
+    r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
+    r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
+    r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b")
+
+
+def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
+    hits = []
+    for p in pats:
+        for m in re.finditer(p, t):
+            hits.append((m.start(), m.group(0)))
+    return sorted(hits)
+
+
+def _negated(t: str, pos: int) -> bool:
+    """True when a negation word sits within the three words (same clause) before ``pos``."""
+    before = re.split(r"[.;,!?]|\bbut\b|\bthen\b|\band\b", t[max(0, pos - 40):pos])[-1]
+    words = before.split()[-3:]
+    return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
+
+
+# --------------------------------------------------------------------------------------------
+# the parser
+
+
+class EmbeddedParser:
+    """Offline deterministic ``IntentParser`` (see the module docstring)."""
+
+    name = "embedded"
+
+    def parse(self, text: str, state: OperatingState, repair: RepairRequest | None = None) -> dict[str, Any]:
+        """Raw ``ParsedIntent`` dict for ``text`` read against ``state``. Deterministic; a repair
+        re-ask gets the same answer (the guards then reject it with their reason)."""
+        return self._parse(text, state)
+
+    # The body is one pass over the cues; each block documents the rule it applies.
+    def _parse(self, text: str, state: OperatingState) -> dict[str, Any]:
+        out: dict[str, Any] = {"schema": None, "robots": None, "rate_mbps": None, "searched": None,
+                               "bounds": None, "relaxation_priority": [], "scene": None, "scene_changed": False,
+                               "ambiguous": False, "conflicting": False, "injection_suspected": False,
+                               "explanation": ""}
+        inj = detect_injection(text)
+        if inj:
+            out.update(injection_suspected=True, explanation=f"request {inj}; not executed")
+            return out
+        t = normalise(text)
+        f = _Found()
+
+        # scene: ids are read from the original text (case kept), the change from cues
+        scene_hits = _any(_SCENE_CHANGE, t)
+        scene_id = None
+        for m in _SCENE_ID.finditer(text):
+            cand = m.group(1)
+            if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit():
+                scene_id = cand
+                break
+        if scene_id:
+            f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
+        scene_changed = bool(scene_hits) or scene_id is not None
+
+        _extract_rates(t, f)
+        _extract_robots(t, f)
+
+        # objective
+        mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
+        mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
+        # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
+        mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
+        # a superlative rate cue negated ("no need for the highest rate") is not an objective
+        mr = [p for p in mr if not _negated(t, p)]
+        mc = [p for p in mc if not _negated(t, p)]
+
+        keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t)]
+        keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)]
+        relax_q = _any(_RELAX_RATE, t)
+        relax_r = _any(_RELAX_ROBOTS, t)
+        # negation flips relax into keep ("don't lower the rate", "never drop robots")
+        for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
+            for h in list(hits):
+                if _negated(t, h[0]):
+                    hits.remove(h)
+                    keep.append(h)
+        # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
+        relax_q = [h for h in relax_q if not self._is_change(h, f.rate_ops, f.rate_abs)]
+        relax_r = [h for h in relax_r if not self._is_change(h, f.robots_ops, f.robots_abs)]
+        # "X rather than / instead of Y": Y is kept
+        for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
+            tail = m.group(1)
+            if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+                if not any(p == m.start() for p, _ in keep_r):
+                    keep_r.append((m.start(), m.group(0)))
+                relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
+            if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+                keep_q.append((m.start(), m.group(0)))
+                relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]
+        prefer_over = bool(re.search(r"\bprefer\w*\b", t))
+        if prefer_over:
+            # "prefer lowering the rate over dropping robots": an order, not an exclusion
+            for m in re.finditer(r"\bover\s+(\w+(?:\s+\w+){0,3})", t):
+                tail = m.group(1)
+                if re.search(r"(?:drop|remov|park|fewer|reduc)\w*", tail) and re.search(ROBOT + "|count|fleet", tail):
+                    keep_r = [h for h in keep_r if h[0] != m.start()]
+                    relax_r.append((m.start() + 1, tail))
+                if re.search(r"(?:lower|reduc|drop|cut)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+                    keep_q = [h for h in keep_q if h[0] != m.start()]
+                    relax_q.append((m.start() + 1, tail))
+
+        reroute_no = _any(_REROUTE_NO, t)
+        reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
+                       and not any(a <= h[0] <= a + len(s) for a, s in reroute_no)]
+
+        # ambiguity cues (vague quantities, unit-less numbers)
+        vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
+        vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
+        if vague_r and not f.robots_ops and not f.robots_abs and not mc:
+            f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
+        vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())]
+        if vague_q and not f.rate_ops and not f.rate_abs and not mr:
+            f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
+        for m in _unconsumed_numbers(t, f):
+            ctx = t[max(0, m.start() - 30):m.start()]
+            if re.search(r"\b" + RATEW + r"\b[^.;\d]*$", ctx) or re.search(r"\b(?:at|@)\s*$", ctx):
+                f.ambiguous.append(f"'{m.group(1)}' has no unit (Mbps? kbps?)")
+            else:
+                f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
+
+        # absolute robot count after relative changes; two different absolute values conflict
+        robots, why_r = self._resolve_count(state.robots, f)
+        rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
+        if why_r:
+            f.conflicts.append(why_r)
+        if why_q:
+            f.conflicts.append(why_q)
+
+        # keep-and-relax of one field, or maximising both, is a contradiction
+        if keep_r and relax_r:
+            f.conflicts.append(f"keeps the robot count ('{keep_r[0][1].strip()}') but also lets it drop ('{relax_r[0][1].strip()}')")
+        if keep_q and relax_q:
+            f.conflicts.append(f"keeps the rate ('{keep_q[0][1].strip()}') but also lets it drop ('{relax_q[0][1].strip()}')")
+        if mr and mc:
+            f.conflicts.append("asks to maximise both the rate and the robot count")
+        if mc and [k for k in keep_r if re.search(r"\bfix|exactly|lock|pin|freeze|hold", k[1])]:
+            f.conflicts.append("fixes the robot count and also asks for as many robots as possible")
+        if mr and (rate_q == "exact" or [k for k in keep_q if re.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
+            f.conflicts.append("fixes the rate and also asks for the highest rate")
+        if mr and rate_q == "max" and rate is not None:
+            pass  # "highest rate up to 20 Mbps" is a bound, fine
+        if robots is not None and rate is not None and f.rate_abs and any(q == "min" for _, _, q in f.rate_abs) \
+                and any(q == "max" for _, _, q in f.rate_abs):
+            lo = max(v for _, v, q in f.rate_abs if q == "min")
+            hi = min(v for _, v, q in f.rate_abs if q == "max")
+            if lo > hi:
+                f.conflicts.append(f"rate at least {lo:g} Mbps but at most {hi:g} Mbps")
+
+        if f.conflicts:
+            out.update(conflicting=True, explanation="; ".join(f.conflicts)[:380])
+            return out
+        if f.ambiguous:
+            out.update(ambiguous=True, explanation="; ".join(dict.fromkeys(f.ambiguous))[:380])
+            return out
+
+        changed_count = bool(f.robots_abs or f.robots_ops)
+        changed_rate = bool(f.rate_abs or f.rate_ops)
+        has_cue = bool(mr or mc or keep_r or keep_q or relax_q or relax_r or reroute_yes or reroute_no)
+        if not (changed_count or changed_rate or has_cue or scene_changed):
+            out.update(ambiguous=True, explanation="no operating-point request recognised (robot count, rate, "
+                                                    "priority or scene)")
+            return out
+
+        # schema
+        n = robots if robots is not None else state.robots
+        r = rate if rate is not None else state.rate_mbps
+        explicit_relax = sorted([(p, "rate") for p, _ in relax_q] + [(p, "robots") for p, _ in relax_r])
+        if mr:
+            schema = "max_rate_fixed_count"
+            allowed = [x for _, x in explicit_relax if x == "robots"]
+            rate_out = None
+            bounds = None
+            if rate is not None and rate_q in ("min", ""):
+                bounds = {"lo": rate, "hi": None}  # "at least 8 Mbps, as high as possible"
+            if rate is not None and rate_q == "max":
+                bounds = {"lo": None, "hi": rate}
+            why = f"fix {n} robots, search the highest rate"
+        elif mc:
+            schema = "max_count_fixed_rate"
+            allowed = [x for _, x in explicit_relax if x == "rate"]
+            rate_out = r
+            bounds = None
+            why = f"fix {r:g} Mbps, search the largest count up to {n}"
+        else:
+            schema = "check_point"
+            rate_out = r
+            bounds = None
+            if explicit_relax:
+                allowed = list(dict.fromkeys(x for _, x in explicit_relax))
+            else:
+                allowed = [] if keep_r else ["robots"]
+            why = f"check {n} robots at {r:g} Mbps"
+        allowed = [x for x in allowed if not (x == "robots" and keep_r) and not (x == "rate" and keep_q)]
+        # reroute: first unless the operator places it ("lower the rate before rerouting") or forbids it
+        prio: list[str] = []
+        if not reroute_no:
+            if reroute_yes:
+                pos = reroute_yes[0][0]
+                ordered = sorted([(pos, "reroute")] + [(p, x) for p, x in explicit_relax if x in allowed])
+                prio = list(dict.fromkeys(x for _, x in ordered))
+                prio += [x for x in allowed if x not in prio]
+            else:
+                prio = ["reroute"] + allowed
+        else:
+            prio = allowed
+        prio = list(dict.fromkeys(prio))
+
+        out.update(schema=schema, robots=n, rate_mbps=rate_out, relaxation_priority=prio,
+                   scene=scene_id, scene_changed=scene_changed, bounds=bounds)
+        if schema == "max_rate_fixed_count":
+            out["searched"] = "rate_mbps"
+        elif schema == "max_count_fixed_rate":
+            out["searched"] = "robots"
+        if scene_changed:
+            why += f" on {'scene ' + scene_id if scene_id else 'the changed scene'}"
+        if prio:
+            why += "; relax: " + " > ".join(prio)
+        out["explanation"] = why
+        return out
+
+    @staticmethod
+    def _is_change(hit: tuple[int, str], ops: list, absl: list) -> bool:
+        """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
+        p, s = hit
+        return any(abs(p - q[0]) < 40 for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
+
+    @staticmethod
+    def _resolve_count(base: int, f: _Found) -> tuple[Optional[int], str]:
+        vals = sorted(set(v for _, v in f.robots_abs))
+        if len(vals) > 1:
+            return None, f"two robot counts: {', '.join(map(str, vals))}"
+        n: Optional[float] = vals[0] if vals else None
+        ops = sorted(f.robots_ops)
+        if ops:
+            if n is not None:
+                first_abs = min(p for p, _ in f.robots_abs)
+                if first_abs < ops[0][0]:
+                    cur = float(n)  # "take the 10 robots and add 5" -> 15
+                    for _, op, v in ops:
+                        cur = cur * v if op == "mul" else cur + v
+                    return int(math.floor(cur)), ""
+                # "add 5 robots to get 15": the stated total must match
+                cur = float(base)
+                for _, op, v in ops:
+                    cur = cur * v if op == "mul" else cur + v
+                if int(math.floor(cur)) != n:
+                    return None, f"{base} robots changed as asked gives {int(cur)}, not {n}"
+                return int(n), ""
+            cur = float(base)
+            for _, op, v in ops:
+                cur = cur * v if op == "mul" else cur + v
+            return int(math.floor(cur)), ""
+        return (int(n) if n is not None else None), ""
+
+    @staticmethod
+    def _resolve_rate(base: float, f: _Found) -> tuple[Optional[float], str, str]:
+        vals = sorted(set(v for _, v, q in f.rate_abs if q in ("", "exact")))
+        bounds = [(v, q) for _, v, q in f.rate_abs if q in ("min", "max")]
+        if len(vals) > 1:
+            return None, "", f"two rates: {', '.join(f'{v:g} Mbps' for v in vals)}"
+        if vals:
+            q = next(q for _, v, q in f.rate_abs if v == vals[0] and q in ("", "exact"))
+            r, qual = vals[0], q
+        elif bounds:
+            mins = [v for v, q in bounds if q == "min"]
+            r, qual = (max(mins), "min") if mins else (min(v for v, _ in bounds), "max")
+        else:
+            r, qual = None, ""
+        if f.rate_ops:
+            cur = base if r is None else r
+            for _, op, v in sorted(f.rate_ops):
+                cur = cur * v if op == "mul" else cur + v
+            return round(cur, 6), qual, ""
+        return r, qual, ""
