@@ -1,0 +1,184 @@
+"""Mitsuba XML + binary PLY export of a decimated scene, loadable by ``sionna.rt.load_scene``.
+
+One binary little-endian PLY per ITU material (float32 x, y, z, nx, ny, nz; uchar-int triangle
+lists) under ``meshes/``, and ``scene.xml`` with one sionna-rt ``itu-radio-material`` BSDF per
+material. In Mitsuba/Sionna scene XML, shape ids and BSDF ids share one namespace, and Sionna names
+a scene object after its shape id without the ``mesh-`` prefix, so BSDFs are ``itu_<material>`` and
+shapes ``mesh-<material>``. Thicknesses are per material (metres); the slab model uses them for
+transmission through thin walls, racks and pallets.
+
+The twin hash (``twin_id``) is a content hash of the XML and PLY bytes: every downstream key
+(radio maps, nav graph) is derived from it.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+
+from lucid_core.errors import LucidInputError
+from lucid_core.lake.hashing import content_hash, file_hash
+
+# Slab thickness per ITU material, metres: typical warehouse builds (concrete floor/walls, steel
+# racks and cladding, wooden pallets, glazing, plasterboard partitions, chipboard/plywood boxes).
+MATERIAL_THICKNESS_M: dict[str, float] = {
+    "concrete": 0.20,
+    "brick": 0.10,
+    "plasterboard": 0.0125,
+    "wood": 0.05,
+    "glass": 0.006,
+    "ceiling_board": 0.015,
+    "chipboard": 0.018,
+    "plywood": 0.018,
+    "marble": 0.03,
+    "metal": 0.002,
+    "floorboard": 0.02,
+    "vinyl_tile": 0.003,
+    "carpet_tile": 0.008,
+    "asphalt_concrete": 0.05,
+    "very_dry_ground": 1.0,
+    "medium_dry_ground": 1.0,
+    "wet_ground": 1.0,
+}
+DEFAULT_THICKNESS_M = 0.1
+
+@dataclass
+class ExportedTwin:
+    """What ``export_scene`` wrote: paths, per-material counts, total bytes and the twin hash."""
+
+    xml_path: Path
+    ply_paths: dict[str, Path]
+    counts: dict[str, dict[str, int]]
+    bytes: int
+    twin_id: str
+
+    def to_dict(self) -> dict:
+        return {
+            "xml": str(self.xml_path),
+            "meshes": {k: str(v) for k, v in self.ply_paths.items()},
+            "counts": self.counts,
+            "bytes": self.bytes,
+            "twin_id": self.twin_id,
+        }
+
+
+def check_material(material: str, frequency_hz: float, index: int | None = None) -> None:
+    """Raise ``LucidInputError`` unless ``material`` is an ITU id sionna-rt defines at ``frequency_hz``."""
+    from lucid_core.scene.materials import all_itu_materials, itu_catalogue
+
+    if material not in all_itu_materials():
+        raise LucidInputError("material", f"'{material}' is not an ITU material id of sionna-rt "
+                              f"(known: {', '.join(sorted(all_itu_materials()))})", index=index)
+    valid = itu_catalogue(frequency_hz, taggable_only=False)
+    if material not in valid:
+        raise LucidInputError("material", f"ITU material '{material}' is undefined at {frequency_hz / 1e9:g} GHz; "
+                              f"re-tag the asset with one of: {', '.join(sorted(valid))}", index=index)
+
+
+def write_ply(path: Path, vertices: np.ndarray, faces: np.ndarray, normals: np.ndarray | None = None) -> int:
+    """Write a binary little-endian PLY (float32 positions [+ normals], int32 triangles); returns bytes."""
+    v = np.asarray(vertices, dtype="<f4")
+    cols = [v]
+    props = "property float x\nproperty float y\nproperty float z\n"
+    if normals is not None:
+        cols.append(np.asarray(normals, dtype="<f4"))
+        props += "property float nx\nproperty float ny\nproperty float nz\n"
+    vert = np.ascontiguousarray(np.concatenate(cols, axis=1))
+    header = (f"ply\nformat binary_little_endian 1.0\nelement vertex {v.shape[0]}\n{props}"
+              f"element face {faces.shape[0]}\nproperty list uchar int vertex_indices\nend_header\n").encode()
+    fr = np.zeros(faces.shape[0], dtype=[("n", "u1"), ("i", "<i4", (3,))])
+    fr["n"] = 3
+    fr["i"] = faces
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "wb") as fh:
+        fh.write(header)
+        fh.write(vert.tobytes())
+        fh.write(fr.tobytes())
+    return path.stat().st_size
+
+
+def read_ply(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Read a PLY written by ``write_ply``: (vertices float32 [V,3], faces int32 [F,3])."""
+    data = Path(path).read_bytes()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    header = data[:end].decode().splitlines()
+    n_v = n_f = 0
+    n_props = 0
+    for line in header:
+        if line.startswith("element vertex"):
+            n_v = int(line.split()[-1])
+        elif line.startswith("element face"):
+            n_f = int(line.split()[-1])
+        elif line.startswith("property float"):
+            n_props += 1
+    vert = np.frombuffer(data, dtype="<f4", count=n_v * n_props, offset=end).reshape(n_v, n_props)
+    fr = np.frombuffer(data, dtype=[("n", "u1"), ("i", "<i4", (3,))], count=n_f, offset=end + vert.nbytes)
+    return vert[:, :3].copy(), fr["i"].copy()
+
+
+def export_scene(meshes: Mapping[str, "object"], out_dir: Path, *, frequency_hz: float = 5.8e9,
+                 thickness_m: Mapping[str, float] | None = None) -> ExportedTwin:
+    """Write ``out_dir/scene.xml`` and ``out_dir/meshes/<material>.ply`` for ``meshes``
+    (material -> object with ``vertices``, ``faces``, ``normals``; e.g. ``DecimatedMesh``).
+
+    Raises ``LucidInputError`` for an empty material group or a material sionna-rt does not define
+    at ``frequency_hz`` (Hz).
+    """
+    out_dir = Path(out_dir)
+    if not meshes:
+        raise LucidInputError("meshes", "nothing to export: no material group has faces")
+    thick = dict(MATERIAL_THICKNESS_M)
+    thick.update(thickness_m or {})
+    plys: dict[str, Path] = {}
+    counts: dict[str, dict[str, int]] = {}
+    total = 0
+    bsdfs, shapes = [], []
+    for i, material in enumerate(sorted(meshes)):
+        m = meshes[material]
+        check_material(material, frequency_hz, index=i)
+        if m.faces.shape[0] == 0:
+            raise LucidInputError("meshes", f"material group '{material}' is empty", index=i)
+        rel = f"meshes/{material}.ply"
+        normals = m.normals if getattr(m, "normals", None) is not None and len(m.normals) == len(m.vertices) else None
+        total += write_ply(out_dir / rel, m.vertices, m.faces, normals)
+        plys[material] = out_dir / rel
+        counts[material] = {"vertices": int(m.vertices.shape[0]), "faces": int(m.faces.shape[0])}
+        d = float(thick.get(material, DEFAULT_THICKNESS_M))
+        bsdfs.append(f'  <bsdf type="itu-radio-material" id="itu_{material}">\n'
+                     f'    <string name="type" value="{material}"/>\n'
+                     f'    <float name="thickness" value="{d:g}"/>\n  </bsdf>')
+        # face_normals: flat shading for ray-surface interactions (the PLY normals are kept for
+        # consumers that want the area-weighted vertex normals)
+        shapes.append(f'  <shape type="ply" id="mesh-{material}">\n'
+                      f'    <string name="filename" value="{rel}"/>\n'
+                      f'    <boolean name="face_normals" value="true"/>\n'
+                      f'    <ref id="itu_{material}" name="bsdf"/>\n  </shape>')
+    xml = '<scene version="2.1.0">\n' + "\n".join(bsdfs) + "\n" + "\n".join(shapes) + "\n</scene>\n"
+    xml_path = out_dir / "scene.xml"
+    xml_path.write_text(xml)
+    total += xml_path.stat().st_size
+    twin_id = twin_hash(out_dir)
+    return ExportedTwin(xml_path, plys, counts, total, twin_id)
+
+
+def twin_hash(twin_dir: Path) -> str:
+    """Content hash of a twin folder: ``scene.xml`` and every ``meshes/*.ply`` (names and bytes)."""
+    twin_dir = Path(twin_dir)
+    xml = twin_dir / "scene.xml"
+    if not xml.exists():
+        raise LucidInputError("twin", f"{twin_dir} has no scene.xml; run `lucid scene convert` first")
+    parts = {"scene.xml": file_hash(xml)}
+    for p in sorted((twin_dir / "meshes").glob("*.ply")):
+        parts[f"meshes/{p.name}"] = file_hash(p)
+    return content_hash(parts)
+
+
+def write_report(out_dir: Path, report: dict) -> Path:
+    """Write ``out_dir/report.json`` (counts before/after, bytes, twin id)."""
+    p = Path(out_dir) / "report.json"
+    p.write_text(json.dumps(report, indent=2, default=float))
+    return p
