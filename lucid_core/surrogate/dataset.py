@@ -119,3 +119,41 @@ def build_dataset(envs: dict[str, SurrogateEnv], cands: Sequence[Candidate]) -> 
 
 def tensors_to_device(batch: dict[str, torch.Tensor], device: torch.device | str) -> dict[str, torch.Tensor]:
     return {k: v.to(device) for k, v in batch.items()}
+
+
+def load_lake_samples(lake, *, env_loader=None, planners: Sequence[str] | None = None) -> tuple[list[FeatureSample], dict]:
+    """Featurized, labelled samples of the lake's ``evaluations`` (wireless-planner rows).
+
+    ``env_loader(env_id) -> SurrogateEnv`` (default: ``samples.env_from_lake``). Rows whose env
+    cannot be loaded (no radio-map row, no nav graph, maps of another grid) are skipped and
+    reported in ``info["skipped"]`` rather than failing the whole retrain. ``info`` also holds
+    ``lake_version`` (Delta version of ``evaluations`` read), ``n_rows``, ``n_used``, ``envs``.
+    """
+    from lucid_core.surrogate.features import featurize
+    from lucid_core.surrogate.samples import LABEL_PLANNERS, candidates_from_rows, env_from_lake
+
+    version = lake.version("evaluations")
+    cols = ["evaluation_id", "env_id", "planner", "cfg_json", "rate_mbps", "starts", "goals", "feasible", "failure_mode"]
+    rows = lake.read("evaluations", columns=cols).to_pylist()
+    cands = candidates_from_rows(rows, planners or LABEL_PLANNERS)
+    loader = env_loader or (lambda eid: env_from_lake(lake, eid))
+    envs: dict[str, SurrogateEnv | None] = {}
+    skipped: dict[str, str] = {}
+    out: list[FeatureSample] = []
+    for c in cands:
+        if c.env_id not in envs:
+            try:
+                envs[c.env_id] = loader(c.env_id)
+            except LucidInputError as e:
+                envs[c.env_id] = None
+                skipped[c.env_id] = str(e)
+        env = envs[c.env_id]
+        if env is None:
+            continue
+        try:
+            out.append(featurize(env, c))
+        except LucidInputError as e:
+            skipped[c.sample_id] = str(e)
+    info = {"lake_version": version, "n_rows": len(rows), "n_used": len(out),
+            "envs": sorted(k for k, v in envs.items() if v is not None), "skipped": skipped}
+    return out, info

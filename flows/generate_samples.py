@@ -1,0 +1,52 @@
+"""``generate_samples``: seeded candidate points on twins -> wireless CBS + RRM -> ``evaluations``.
+
+Training data for FastConfigNet (paper Sec. IV): counts ``surrogate.gen_robots_*``, rates
+``surrogate.gen_rate_*_mbps``, starts and goals seeded on each twin's nav graph; each point is one
+``evaluate-point`` task run in parallel by the flow's task runner (threads here; the Dask task
+runner of prefect-dask on a cluster); rows are upserted once all evaluations finished.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from typing import Optional
+
+from prefect import flow, get_run_logger
+from prefect.task_runners import ThreadPoolTaskRunner
+
+from flows._config import flow_config
+
+
+@flow(name="generate_samples", log_prints=True, task_runner=ThreadPoolTaskRunner(max_workers=2))
+def generate_samples(
+    radio_map_ids: list[str],
+    n: Optional[int] = None,
+    seed: int = 0,
+    planner: Optional[str] = None,
+    config: Optional[str] = None,
+    sets: Optional[list[str]] = None,
+) -> dict:
+    """Evaluate ``n`` (default ``surrogate.gen_samples``) points per twin; returns the counts, the
+    feasible share and the failure modes written to ``evaluations``."""
+    from tasks.evaluate import evaluate_point
+    from tasks.lake import upsert_rows
+    from tasks.surrogate import draw_sample_points
+
+    cfg = flow_config(config, sets)
+    n = cfg.surrogate.gen_samples if n is None else int(n)
+    planner = planner or cfg.surrogate.gen_planner
+    futures = []
+    for k, rid in enumerate(radio_map_ids):
+        for p in draw_sample_points(cfg, rid, n, seed + 1000 * k):
+            futures.append(evaluate_point.submit(
+                cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner, seed=p["seed"],
+                starts=p["starts"], goals=p["goals"], source="generate_samples"))
+    rows = [f.result()["row"] for f in futures]
+    batch = cfg.surrogate.gen_batch * 20
+    for i in range(0, len(rows), batch):
+        upsert_rows(cfg, "evaluations", rows[i : i + batch])
+    modes = Counter(r["failure_mode"] or ("feasible" if r["feasible"] else r["outcome"]) for r in rows)
+    out = {"samples": len(rows), "feasible": sum(bool(r["feasible"]) for r in rows),
+           "twins": len(radio_map_ids), "outcomes": dict(modes)}
+    get_run_logger().info("generate_samples: %s", out)
+    return out
