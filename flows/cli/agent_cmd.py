@@ -1,9 +1,352 @@
-"""Top-level ``lucid`` commands of the agent group."""
+"""Top-level ``lucid intent`` and ``lucid agent`` commands (intent agent, paper Sec. II / VI).
+
+``lucid intent "REQUEST"`` parses, guards, searches and prints the chosen operating point;
+``--parse-only --json`` prints the ``ParsedIntent`` alone (``--batch FILE.jsonl`` for many);
+``lucid agent`` reads requests one per line and carries the operating state between them.
+
+Where the search evaluates points (``--scene NAME=SPEC``, repeatable; the first is the start):
+  SPEC = a radio-map id of a built twin (``lucid twin build``), evaluated by
+         ``lucid_core.problem.evaluate`` with wireless CBS + the RRM validator;
+  SPEC = ``grid:PATH.map`` a MovingAI map with the analytic channel (``lucid_core.channel``);
+  SPEC = ``synthetic:CAPACITY_MBPS`` a stand-in: feasible iff robots * rate <= capacity
+         (for trying the agent without a twin; printed as synthetic).
+"""
 
 from __future__ import annotations
 
+import json
+import os
+import sys
+from pathlib import Path
+from typing import Annotated, Any, Callable, Optional
+
 import typer
+
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
+
+BackendOpt = Annotated[Optional[str], typer.Option("--backend", "-b", help="embedded | openai | anthropic")]
+StateOpt = Annotated[Optional[Path], typer.Option("--state", help="STATE.json: robots, rate_mbps, scene")]
+SceneOpt = Annotated[Optional[list[str]], typer.Option(
+    "--scene", help="NAME=SPEC, SPEC = radio-map id | grid:PATH.map | synthetic:CAPACITY_MBPS (repeatable)")]
+NodesOpt = Annotated[Optional[int], typer.Option("--nodes", help="nav-graph node count for the guards "
+                                                 "(default: from the scenes, else unknown)")]
 
 
 def register(root: typer.Typer) -> None:
-    """Add this module's commands to the root app."""
+    """Add ``intent`` and ``agent`` to the root app."""
+    root.command("intent")(intent_cmd)
+    root.command("agent")(agent_cmd)
+
+
+# ---------------------------------------------------------------------------------------------
+# shared set-up
+
+
+def _config(config: Optional[Path], sets: Optional[list[str]], backend: Optional[str]):
+    from lucid_core.errors import LucidInputError
+
+    s = list(sets or [])
+    if backend:
+        if backend not in ("embedded", "openai", "anthropic"):
+            raise LucidInputError("--backend", f"unknown backend {backend!r}; one of embedded, openai, anthropic")
+        s.append(f"agent.backend={backend}")
+    cfg = load_cli_config(config, s)
+    if not cfg.agent.api_key:
+        # the app shell, not lucid_core, reads the environment
+        key = os.environ.get("ANTHROPIC_API_KEY" if cfg.agent.backend == "anthropic" else "OPENAI_API_KEY", "")
+        if key:
+            cfg.agent.api_key = key
+    return cfg
+
+
+def _load_state(path: Optional[Path], cfg: Any, default_scene: str):
+    from flows.cli.common import read_json_file
+    from lucid_core.agent import OperatingState
+
+    if path is None:
+        return OperatingState(robots=cfg.problem.robots, rate_mbps=cfg.problem.rate_mbps, scene=default_scene)
+    return OperatingState.from_data(read_json_file(path, "--state"), "--state")
+
+
+class _Scenes:
+    """Scene name -> point evaluator, built lazily (twins and maps load on first use)."""
+
+    def __init__(self, cfg: Any, specs: list[str]):
+        from lucid_core.errors import LucidInputError
+
+        self.cfg = cfg
+        self.specs: dict[str, str] = {}
+        for i, s in enumerate(specs):
+            if "=" not in s:
+                raise LucidInputError("--scene", f"expected NAME=SPEC, got {s!r}", i)
+            name, spec = s.split("=", 1)
+            if not name.strip() or not spec.strip():
+                raise LucidInputError("--scene", f"empty name or spec in {s!r}", i)
+            self.specs[name.strip()] = spec.strip()
+        self._env: dict[str, Any] = {}
+        self._sg: dict[tuple[str, int], Any] = {}
+
+    @property
+    def names(self) -> list[str]:
+        return list(self.specs)
+
+    def node_count(self) -> Optional[int]:
+        counts = [self._load(n)[1] for n in self.specs if not self.specs[n].startswith("synthetic:")]
+        return min(counts) if counts else None
+
+    def _load(self, name: str) -> tuple[Any, Optional[int]]:
+        from lucid_core.errors import LucidInputError
+
+        if name in self._env:
+            return self._env[name]
+        if name not in self.specs:
+            raise LucidInputError("scene", f"unknown scene {name!r}; known: {self.names}")
+        spec = self.specs[name]
+        if spec.startswith("synthetic:"):
+            try:
+                cap = float(spec.split(":", 1)[1])
+            except ValueError:
+                raise LucidInputError("--scene", f"{name}: synthetic capacity must be a number, got {spec!r}") from None
+            env = ("synthetic", cap)
+            nodes = None
+        elif spec.startswith("grid:"):
+            env = ("env", _grid_environment(self.cfg, spec[5:]))
+            nodes = int(len(env[1].graph.positions))
+        else:
+            try:
+                from tasks.twin import load_environment
+            except ImportError:
+                raise LucidInputError("--scene", f"{name}: twins are not available in this checkout "
+                                      "(tasks.twin missing); use grid: or synthetic:") from None
+            env = ("env", load_environment(self.cfg, spec))
+            nodes = int(len(env[1].graph.positions))
+        self._env[name] = (env, nodes)
+        return self._env[name]
+
+    def evaluator(self) -> Callable[[str, int, float, bool], Any]:
+        def evaluate_point(scene: str, n: int, r: float, reroute: bool) -> Any:
+            (kind, env), _ = self._load(scene)
+            if kind == "synthetic":
+                return _Synthetic(n, r, env)
+            from lucid_core.problem import OperatingPoint, evaluate, sample_starts_goals
+
+            # starts/goals sampled once for the largest count and shared by prefix, so a
+            # smaller fleet is a subset of a larger one (feasibility stays monotone in the count)
+            key = (scene, 0)
+            if key not in self._sg or len(self._sg[key][0]) < n:
+                self._sg[key] = sample_starts_goals(env.graph, n, seed=self.cfg.problem.seed,
+                                                    d_min_m=self.cfg.nav.d_min_m)
+            starts, goals = self._sg[key]
+            op = OperatingPoint.from_config(self.cfg, starts[:n], goals[:n], rate_mbps=r)
+            planner = self.cfg.planner.method if reroute else "cbs"
+            return evaluate(env, op, planner=planner, planner_cfg=self.cfg.planner, rrm_cfg=self.cfg.rrm)
+
+        return evaluate_point
+
+    def prime(self, n_max: int) -> None:
+        """Sample starts/goals for the largest count up front (prefix-shared afterwards)."""
+        from lucid_core.problem import sample_starts_goals
+
+        for name in self.specs:
+            (kind, env), nodes = self._load(name)
+            if kind == "env":
+                m = min(n_max, (nodes or 2) // 2)
+                self._sg[(name, 0)] = sample_starts_goals(env.graph, m, seed=self.cfg.problem.seed,
+                                                          d_min_m=self.cfg.nav.d_min_m)
+
+
+class _Synthetic:
+    """Stand-in evaluation: feasible iff robots * rate <= capacity (Mbit/s)."""
+
+    def __init__(self, n: int, r: float, cap: float):
+        self.feasible = n * r <= cap + 1e-9
+        self.failure_mode = None if self.feasible else "capacity"
+        self.culprit = None if self.feasible else n - 1
+        self.slot = None if self.feasible else 0
+        self.outcome = "verified" if self.feasible else "synthetic_infeasible"
+
+
+def _grid_environment(cfg: Any, path: str):
+    from lucid_core.errors import LucidInputError
+    from lucid_core.nav import NavGraph, load_movingai_map
+    from lucid_core.problem import Environment
+
+    try:
+        from lucid_core.channel import AnalyticChannel
+    except ImportError:
+        raise LucidInputError("--scene", "grid: needs lucid_core.channel.AnalyticChannel (planning issue), "
+                              "not in this checkout yet") from None
+    m = load_movingai_map(path)
+    g = NavGraph.from_grid(m.free, cfg.nav.cell_size_m)
+    ch = AnalyticChannel.for_graph(g, cfg) if hasattr(AnalyticChannel, "for_graph") else AnalyticChannel(g)
+    return Environment(graph=g, channel=ch, env_id=f"grid:{Path(path).name}")
+
+
+def _setup(config, sets, backend, state_path, scenes, nodes):
+    from lucid_core.agent import limits_from_config, make_parser
+
+    cfg = _config(config, sets, backend)
+    sc = _Scenes(cfg, scenes or [])
+    st = _load_state(state_path, cfg, sc.names[0] if sc.names else "default")
+    node_count = nodes if nodes is not None else sc.node_count()
+    known = sc.names if sc.names else None
+    if known is not None and st.scene not in known:
+        known = [*known, st.scene]
+    lim = limits_from_config(cfg, node_count, known)
+    try:
+        parser = make_parser(cfg.agent)
+    except ValueError as e:
+        from lucid_core.errors import LucidInputError
+
+        raise LucidInputError("agent.backend", str(e)) from None
+    return cfg, sc, st, lim, parser
+
+
+# ---------------------------------------------------------------------------------------------
+# printing
+
+
+def _print_turn(turn: Any, synthetic: bool) -> None:
+    from rich.table import Table
+
+    v = turn.verdict
+    st = turn.state_before
+    out.print(f"[bold]> {turn.request}[/]", highlight=False)
+    out.print(f"  state: {st.robots} robots, {st.rate_mbps:g} Mbps, scene {st.scene}", highlight=False)
+    if v.intent is not None:
+        it = v.intent
+        out.print(f"  schema: [cyan]{it.schema_}[/]  robots={it.robots}  rate_mbps={it.rate_mbps}  "
+                  f"searched={it.searched}  relax={' > '.join(it.relaxation_priority) or '-'}"
+                  + (f"  scene={it.scene or '(changed)'}" if it.scene_changed else ""), highlight=False)
+    out.print(f"  guards: [{'green' if v.status == 'accepted' else 'yellow'}]{v.status}[/] ({v.reason})"
+              + (" [repaired]" if v.repaired else ""), highlight=False)
+    res = turn.result
+    if res is None:
+        return
+    tag = " (synthetic evaluator)" if synthetic else ""
+    tb = Table(title=f"evaluations{tag}", show_lines=False, pad_edge=False)
+    for c in ("#", "robots", "Mbps", "stage", "feasible", "failure", "culprit", "slot"):
+        tb.add_column(c)
+    for i, e in enumerate(res.evaluations):
+        tb.add_row(str(i + 1), str(e.robots), f"{e.rate_mbps:g}", e.stage, "yes" if e.feasible else "no",
+                   str(e.failure_mode or ""), "" if e.culprit is None else str(e.culprit),
+                   "" if e.slot is None else str(e.slot))
+    out.print(tb)
+    if res.feasible:
+        out.print(f"  [green]chosen: {res.robots} robots at {res.rate_mbps:g} Mbps[/] after {res.n_evaluations} "
+                  f"evaluation(s); {res.reason}", highlight=False)
+    else:
+        out.print(f"  [red]no feasible point[/] after {res.n_evaluations} evaluation(s): {res.reason}", highlight=False)
+
+
+# ---------------------------------------------------------------------------------------------
+# commands
+
+
+@handle_errors
+def intent_cmd(
+    request: Annotated[Optional[str], typer.Argument(help="the operator's request (omit with --batch)")] = None,
+    backend: BackendOpt = None,
+    state: StateOpt = None,
+    scene: SceneOpt = None,
+    nodes: NodesOpt = None,
+    parse_only: Annotated[bool, typer.Option("--parse-only", help="print the ParsedIntent, do not search")] = False,
+    batch: Annotated[Optional[Path], typer.Option("--batch", help="JSONL: {\"text\":..., \"state\":{...}} a line")] = None,
+    json_out: JsonOpt = False,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Parse an operator request under the guards and search the operating point it asks for."""
+    from lucid_core.agent import OperatingState, interpret
+    from lucid_core.errors import LucidInputError
+
+    if (request is None) == (batch is None):
+        raise LucidInputError("REQUEST", "give either a request or --batch FILE.jsonl")
+    if batch is not None and not parse_only:
+        raise LucidInputError("--batch", "--batch needs --parse-only")
+    cfg, sc, st, lim, parser = _setup(config, set_, backend, state, scene, nodes)
+
+    if parse_only:
+        items: list[tuple[str, Any]] = []
+        if batch is not None:
+            if not batch.is_file():
+                raise LucidInputError("--batch", f"no such file: {batch}")
+            for i, line in enumerate(batch.read_text().splitlines()):
+                if not line.strip():
+                    continue
+                try:
+                    rec = json.loads(line)
+                except json.JSONDecodeError as e:
+                    raise LucidInputError("--batch", f"line {i + 1}: invalid JSON: {e.msg}", i) from None
+                if not isinstance(rec, dict) or "text" not in rec:
+                    raise LucidInputError("--batch", f"line {i + 1}: need an object with 'text'", i)
+                s_i = OperatingState.from_data(rec["state"], "state", i) if rec.get("state") is not None else st
+                items.append((rec["text"], s_i))
+        else:
+            items.append((request, st))
+        for text, s_i in items:
+            v = interpret(text, s_i, parser, lim, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
+            if json_out:
+                print_json(v.to_json_dict())
+            else:
+                d = v.to_json_dict()
+                out.print(f"[bold]{d['verdict']}[/] schema={d['schema']} robots={d['robots']} rate_mbps="
+                          f"{d['rate_mbps']} relax={d['relaxation_priority']} flags="
+                          f"{[k for k in ('ambiguous', 'conflicting', 'injection_suspected') if d[k]]} :: {d['reason']}",
+                          highlight=False)
+        return
+
+    if not sc.names:
+        raise LucidInputError("--scene", "the search needs at least one --scene NAME=SPEC (or use --parse-only)")
+    from lucid_core.agent.session import AgentSession
+
+    session = AgentSession(parser, lim, st, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
+    sc.prime(lim.max_robots)
+    turn = session.handle(request, sc.evaluator())
+    if json_out:
+        print_json(turn.to_dict())
+    else:
+        _print_turn(turn, any(s.startswith("synthetic:") for s in sc.specs.values()))
+    if turn.verdict.status != "accepted":
+        raise typer.Exit(1)
+
+
+@handle_errors
+def agent_cmd(
+    backend: BackendOpt = None,
+    state: StateOpt = None,
+    scene: SceneOpt = None,
+    nodes: NodesOpt = None,
+    input_: Annotated[Optional[Path], typer.Option("--input", "-i", help="requests, one a line (default stdin)")] = None,
+    parse_only: Annotated[bool, typer.Option("--parse-only", help="guard and print intents; no search")] = False,
+    json_out: JsonOpt = False,
+    save_state: Annotated[Optional[Path], typer.Option("--save-state", help="write the final STATE.json")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+) -> None:
+    """Multi-turn session: one request a line; the operating state carries from turn to turn."""
+    from lucid_core.agent.session import AgentSession
+    from lucid_core.errors import LucidInputError
+
+    cfg, sc, st, lim, parser = _setup(config, set_, backend, state, scene, nodes)
+    if not parse_only and not sc.names:
+        raise LucidInputError("--scene", "the search needs at least one --scene NAME=SPEC (or use --parse-only)")
+    session = AgentSession(parser, lim, st, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
+    if not parse_only:
+        sc.prime(lim.max_robots)
+    evaluator = None if parse_only else sc.evaluator()
+    synthetic = any(s.startswith("synthetic:") for s in sc.specs.values())
+    src = input_.read_text().splitlines() if input_ is not None else sys.stdin
+    for line in src:
+        text = line.rstrip("\n")
+        if not text.strip() or text.lstrip().startswith("#"):
+            continue
+        turn = session.handle(text, evaluator)
+        if json_out:
+            print_json(turn.to_dict())
+        else:
+            _print_turn(turn, synthetic)
+            out.print("")
+    if save_state is not None:
+        save_state.write_text(json.dumps(session.state.model_dump()) + "\n")
+        console.print(f"state saved to {save_state}")

@@ -54,11 +54,12 @@ def limits_from_config(cfg: Any, node_count: int | None = None,
                        known_scenes: Iterable[str] | None = None) -> PhysicalLimits:
     """Guards' limits from a ``LucidConfig`` and the nav graph's node count (None = unknown).
 
-    Every robot occupies its own node in every slot, so a graph of N nodes holds at most N robots.
+    Every robot needs its own start and its own goal node (and occupies a node in every slot),
+    so a graph of N nodes holds at most N // 2 robots.
     """
     max_robots = cfg.agent.max_robots
     if node_count is not None:
-        max_robots = max(1, min(max_robots, int(node_count)))
+        max_robots = max(1, min(max_robots, int(node_count) // 2))
     if cfg.agent.max_rate_mbps > 0:
         max_rate = cfg.agent.max_rate_mbps
     else:

@@ -245,7 +245,11 @@ def search(state: SearchState, evaluate_point: EvaluatePoint, screen: Optional[S
         return SearchResult(False, None, None, run.records, relaxed,
                             _why_none(state, run.records), run.screened)
     n, r = best
-    why = "requested point feasible" if not relaxed else "feasible after relaxing " + ", then ".join(relaxed)
+    why = {"max_rate_fixed_count": "highest feasible grid rate for the fixed count",
+           "max_count_fixed_rate": "largest feasible count for the fixed rate",
+           "check_point": "requested point feasible"}[state.schema]
+    if relaxed:
+        why = "feasible after relaxing " + ", then ".join(relaxed)
     return SearchResult(True, n, r, run.records, relaxed, why, run.screened)
 
 
