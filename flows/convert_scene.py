@@ -43,3 +43,15 @@ def convert_inbox(config: Optional[str] = None, sets: Optional[list[str]] = None
     files = sorted(p for p in inbox.iterdir() if p.suffix.lower() in USD_SUFFIXES)
     get_run_logger().info("inbox %s: %d USD file(s)", inbox, len(files))
     return [convert_scene(str(p), config, sets) for p in files]
+
+
+@flow(name="generate_scene", log_prints=True)
+def generate_scene(out_dir: str, size: Optional[str] = None, seed: Optional[int] = None,
+                   config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
+    """Generate the procedural warehouse into ``out_dir`` (cached on size and seed)."""
+    from tasks._common import run_cached
+    from tasks.scene import generate_scene as generate_task
+
+    cfg = flow_config(config, sets)
+    return run_cached(generate_task, cfg, size or cfg.scene.size, cfg.scene.seed if seed is None else int(seed),
+                      out_dir, valid=lambda o: Path(o["stage"]).is_file())

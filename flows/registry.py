@@ -10,6 +10,7 @@ import importlib
 import importlib.util
 
 FLOWS: dict[str, str] = {
+    "generate_scene": "flows.convert_scene:generate_scene",
     "convert_scene": "flows.convert_scene:convert_scene",
     "convert_inbox": "flows.convert_scene:convert_inbox",
     "build_twin": "flows.build_twin:build_twin",

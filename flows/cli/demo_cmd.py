@@ -1,9 +1,179 @@
-"""Top-level ``lucid`` commands of the demo group."""
+"""``lucid demo`` (= ``make demo``): the whole pipeline on a small generated warehouse.
+
+generate -> convert (tags, decimation, XML/PLY) -> twin (Sionna RT radio maps for 4 BSs, nav
+graph) -> evaluate 8 robots at 3..15 Mbps with CBS-then-RRM (Separated TP/RRM) and wireless CBS
+-> lake -> table + PNGs under ``data/demo/``. Every stage is a cached Prefect flow: a second run
+reuses them and says so.
+"""
 
 from __future__ import annotations
 
+import time
+from pathlib import Path
+from typing import Annotated, Optional
+
 import typer
+
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
+
+PLANNER_LABEL = {"cbs": "CBS -> RRM (separated)", "ecbs": "ECBS -> RRM (separated)",
+                 "wcbs": "wireless CBS (LUCID)", "wecbs": "wireless ECBS (LUCID)"}
+
+
+def _cache_note(states) -> str:
+    n = sum(states.values())
+    cached = states.get("Cached", 0)
+    if n and cached == n:
+        return f"[green]cached[/] (reused {n}/{n} task results)"
+    return f"ran {n - cached} task(s)" + (f", reused {cached}" if cached else "")
+
+
+def _rrm_sample(json_out: bool) -> None:
+    """Until the twin pipeline is installed: solve the RRM sample instance and print the answer."""
+    import numpy as np
+
+    from flows.cli.common import read_json_file
+    from lucid_core.rrm import solve_slot
+
+    path = Path("data/samples/rrm_instance.json")
+    inst = read_json_file(path, "data/samples/rrm_instance.json")
+    res = solve_slot(np.asarray(inst["gains"], float), np.asarray(inst["rates_bps"], float),
+                     bandwidth_hz=float(inst["bandwidth_hz"]), rho_max=float(inst["rho_max"]),
+                     noise_psd=float(inst["noise_psd"]))
+    if json_out:
+        print_json(res.to_dict())
+    else:
+        console.print("[yellow]twin pipeline not installed yet: solving the RRM sample instance[/]")
+        out.print(res.to_dict())
 
 
 def register(root: typer.Typer) -> None:
     """Add this module's commands to the root app."""
+
+    @root.command("demo")
+    @handle_errors
+    def demo(
+        config: ConfigOpt = None,
+        sets: SetOpt = None,
+        robots: Annotated[int, typer.Option(help="robots per evaluation")] = 8,
+        rates: Annotated[str, typer.Option(help="comma-separated rates, Mbit/s")] = "3,6,9,12,15",
+        planners: Annotated[str, typer.Option(help="comma-separated planners")] = "cbs,wcbs",
+        out_dir: Annotated[Path, typer.Option("--out", help="demo folder")] = Path("data/demo"),
+        json_out: JsonOpt = False,
+    ) -> None:
+        """Run the end-to-end demo (cached: a second run reuses every stage)."""
+        import importlib.util
+
+        from lucid_core.errors import LucidInputError
+
+        cfg = load_cli_config(config, sets)
+        from flows.cli.pipeline_cmd import set_pipeline_env
+
+        set_pipeline_env(cfg)
+        if importlib.util.find_spec("flows.build_twin") is None or importlib.util.find_spec("lucid_core.radio") is None:
+            return _rrm_sample(json_out)
+        try:
+            rate_list = [float(r) for r in rates.split(",") if r.strip()]
+        except ValueError:
+            raise LucidInputError("--rates", f"expected numbers like 3,6,9, got {rates!r}") from None
+        planner_list = [p.strip() for p in planners.split(",") if p.strip()]
+        _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir, json_out)
+
+
+def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path, json_out: bool) -> None:
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+    from rich.table import Table
+
+    from flows._states import run_flow
+    from flows.build_twin import build_twin
+    from flows.convert_scene import convert_scene, generate_scene
+    from flows.evaluate_config import evaluate_config
+
+    t_all = time.perf_counter()
+    cfg_path = str(config) if config else None
+    sets = list(sets or [])
+    notes: list[tuple[str, str, float]] = []
+    cols = [SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()]
+    n_eval = len(planner_list) * len(rate_list)
+    with Progress(*cols, console=console, transient=False) as prog:
+        stages = prog.add_task("demo", total=3 + n_eval)
+
+        def stage(name, fl, **kw):
+            prog.update(stages, description=f"{name}")
+            t = time.perf_counter()
+            res, states, _ = run_flow(fl, config=cfg_path, sets=sets, **kw)
+            notes.append((name, _cache_note(states), time.perf_counter() - t))
+            prog.advance(stages)
+            return res, states
+
+        gen, _ = stage("generate warehouse", generate_scene, out_dir=str(out_dir / "scene"))
+        conv, _ = stage("convert scene (tags, decimation, XML/PLY)", convert_scene, scene=gen["stage"])
+        twin, _ = stage("build twin (Sionna RT radio maps, nav graph)", build_twin, twin_id=conv["twin_id"])
+        results, ev_states = [], None
+        t_ev = time.perf_counter()
+        from collections import Counter
+
+        ev_states = Counter()
+        for r in rate_list:
+            for p in planner_list:
+                prog.update(stages, description=f"evaluate {PLANNER_LABEL.get(p, p)} @ {r:g} Mbit/s")
+                res, states, _ = run_flow(evaluate_config, config=cfg_path, sets=sets,
+                                          radio_map_id=twin["radio_map_id"], robots=robots, rate_mbps=r,
+                                          planner=p, seed=cfg.problem.seed, source="demo")
+                ev_states.update(states)
+                results.append(res)
+                prog.advance(stages)
+        notes.append((f"evaluate {n_eval} operating points", _cache_note(ev_states), time.perf_counter() - t_ev))
+
+    pngs = _figures(cfg, twin, results, out_dir)
+    wall = time.perf_counter() - t_all
+    if json_out:
+        print_json({"radio_map_id": twin["radio_map_id"], "results": results, "pngs": [str(p) for p in pngs],
+                    "wall_s": wall, "stages": [{"stage": a, "cache": b, "s": c} for a, b, c in notes]})
+        return
+    for name, note, s in notes:
+        console.print(f"  {name:<48} {note}  [dim]{s:.1f} s[/]")
+    tab = Table(title=f"{robots} robots, {len(twin.get('bs_positions_m', [])) or 4} BSs, twin {twin['radio_map_id'][:12]}")
+    for c in ("planner", "rate (Mbit/s)", "plan verified", "RRM-infeasible slots", "tx power (dBm)",
+              "distance (m)", "runtime (s)"):
+        tab.add_column(c, justify="right" if c != "planner" else "left")
+    for m in results:
+        share = m["rrm_infeasible_share"]
+        tab.add_row(PLANNER_LABEL.get(m["planner"], m["planner"]), f"{m['rate_mbps']:g}",
+                    "yes" if m["verified"] else f"no ({m['outcome']})",
+                    "-" if share != share else f"{share:.0%} ({m['rrm_infeasible_slots']}/{m['n_slots']})",
+                    "-" if m["mean_power_dbm"] != m["mean_power_dbm"] else f"{m['mean_power_dbm']:.1f}",
+                    "-" if m["distance_m"] != m["distance_m"] or not m["n_slots"] else f"{m['distance_m']:.1f}",
+                    f"{m['runtime_s']:.2f}")
+    out.print(tab)
+    console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
+                  f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
+
+
+def _figures(cfg, twin: dict, results: list[dict], out_dir: Path) -> list[Path]:
+    """One PNG per evaluation: best-server radio map with the robots' trajectories."""
+    import numpy as np
+
+    from lucid_core.eval.figures import plot_radio_map_paths
+    from lucid_core.lake import Lake
+
+    lake = Lake.from_config(cfg)
+    rm = lake.get("radio_maps", radio_map_id=twin["radio_map_id"])
+    arr = lake.read_arrays(rm["tensor_uri"], rm["tensor_sha256"])
+    nav = lake.read_arrays(rm["nav_graph_uri"], rm["nav_graph_sha256"])
+    gain_db = arr["gain_db"]
+    extent = arr["extent_m"].tolist()
+    bs = np.asarray(rm["bs_positions_m"], float)[:, :2] if rm["bs_positions_m"] else None
+    pngs = []
+    for m in results:
+        row = lake.get("evaluations", evaluation_id=m["evaluation_id"])
+        feas = None
+        if row["rrm_uri"]:
+            feas = lake.read_arrays(row["rrm_uri"], row["rrm_sha256"])["slot_feasible"]
+        name = f"{m['planner']}_{m['rate_mbps']:g}mbps.png"
+        verdict = "verified" if m["verified"] else m["outcome"]
+        pngs.append(plot_radio_map_paths(out_dir / name, gain_db, extent, nav["positions"], row["paths"] or [],
+                                         bs_xy=bs, slot_feasible=feas,
+                                         title=f"{PLANNER_LABEL.get(m['planner'], m['planner'])}, "
+                                               f"{m['robots']} robots @ {m['rate_mbps']:g} Mbit/s: {verdict}"))
+    return pngs
