@@ -12,4 +12,9 @@ class NavConfig(Section):
     slot_s: float = Field(1.0, gt=0, description="slot duration dt, s")
     height_threshold_m: float = Field(0.15, ge=0, description="heights above the floor by more than this block, m")
     node_spacing_m: float = Field(1.0, gt=0, description="spacing of sampled nodes, m")
-    min_component_nodes: int = Field(10, ge=1)
+    min_component_nodes: int = Field(10, ge=1, description="components with fewer nodes are removed")
+    heightmap_cell_m: float = Field(0.1, gt=0, description="resolution of the twin's top-down height map, m")
+    scan_height_m: float = Field(
+        2.0, gt=0, description="surfaces higher than this above the floor (roof, beams, lights) are ignored, m"
+    )
+    max_hits: int = Field(16, ge=2, description="surfaces traced per downward ray to find the floor")

@@ -19,4 +19,15 @@ class RadioConfig(Section):
     max_depth: int = Field(3, ge=0)
     seed: int = 0
     gain_floor_db: float = Field(-150.0, description="path gain assigned to cells no ray reached, dB")
-    llvm_path: str = "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1"
+    llvm_path: str = Field(
+        "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1",
+        description="libLLVM that Dr.Jit's LLVM backend loads (set as DRJIT_LIBLLVM_PATH before import)",
+    )
+    drjit_cache_dir: str = Field("data/drjit_cache", description="Dr.Jit kernel cache (DRJIT_CACHE_DIR)")
+    variant: str = Field(
+        "llvm_ad_mono_polarized",
+        description="Mitsuba variant; cuda_ad_mono_polarized on a GPU host, auto = CUDA if present else LLVM",
+    )
+    diffuse_reflection: bool = False
+    refraction: bool = True
+    cache_subdir: str = Field("radio_maps", description="radio-map cache folder under pipeline.data_dir")

@@ -1,0 +1,139 @@
+"""Top-down height map of a twin from a grid of downward rays traced by Mitsuba (paper Sec. III-B).
+
+Each ray starts above the scene and is continued through every surface it meets (up to
+``nav.max_hits``), so roofs and ceilings do not hide the floor. The *floor* is the most common
+height of the lowest upward-facing surface per cell; a cell's *height* is that of the topmost
+surface at most ``nav.scan_height_m`` above the floor (roof, beams and lights above it do not block
+a ground robot). A cell whose topmost surface below the scan height faces down lies inside or
+under a solid and is blocked; a cell with no floor below it (a ray that meets nothing upward
+facing) is blocked too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from lucid_core.errors import LucidInputError
+
+
+@dataclass
+class HeightMap:
+    """``height``: float32 [ny, nx], metres above ``floor_z`` (``+inf`` = blocked: inside/under a
+    solid or no floor). Cell (r, c) is centred at (x0 + (c+0.5) cs, y0 + (r+0.5) cs)."""
+
+    height: np.ndarray
+    floor_z: float
+    x0: float
+    y0: float
+    cell_size: float
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.height.shape  # type: ignore[return-value]
+
+    def extent(self) -> tuple[float, float, float, float]:
+        ny, nx = self.shape
+        return (self.x0, self.x0 + nx * self.cell_size, self.y0, self.y0 + ny * self.cell_size)
+
+    def cell_xy(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """Centres (m) [K, 2] of cells (rows, cols)."""
+        return np.stack([self.x0 + (np.asarray(cols) + 0.5) * self.cell_size,
+                         self.y0 + (np.asarray(rows) + 0.5) * self.cell_size], axis=1)
+
+    def save(self, path: Path) -> Path:
+        np.savez_compressed(path, height=self.height, info=np.array([self.floor_z, self.x0, self.y0, self.cell_size]))
+        return Path(path)
+
+    @classmethod
+    def load(cls, path: Path) -> "HeightMap":
+        with np.load(path) as z:
+            f, x0, y0, cs = (float(v) for v in z["info"])
+            return cls(z["height"], f, x0, y0, cs)
+
+
+def height_map_from_hits(hit_z: np.ndarray, hit_nz: np.ndarray, scan_height_m: float, *,
+                         floor_z: float | None = None) -> tuple[np.ndarray, float]:
+    """Heights [K] (m above the floor; inf = blocked) from per-ray hit lists ordered top-down:
+    ``hit_z`` [K, H] (nan after the last hit) and the hit normals' z component ``hit_nz`` [K, H]."""
+    up = hit_nz > 0.5
+    valid = np.isfinite(hit_z)
+    # lowest upward-facing hit per ray: the floor candidate
+    zu = np.where(up & valid, hit_z, np.inf)
+    lowest_up = zu.min(axis=1)
+    has_floor = np.isfinite(lowest_up)
+    if floor_z is None:
+        if has_floor.mean() < 0.2:
+            raise LucidInputError(
+                "scene", "the scene has no floor: fewer than 20% of the downward rays reach an upward-facing "
+                "surface; add a floor (ground plane) to the USD stage")
+        # mode at 1 cm: the floor is by far the largest horizontal surface at one height
+        cm = np.round(lowest_up[has_floor] * 100.0).astype(np.int64)
+        vals, counts = np.unique(cm, return_counts=True)
+        floor_z = float(vals[np.argmax(counts)]) / 100.0
+        sel = np.abs(lowest_up[has_floor] - floor_z) <= 0.01
+        floor_z = float(np.median(lowest_up[has_floor][sel]))
+    top = floor_z + scan_height_m
+    below = valid & (hit_z <= top + 1e-6)
+    first = np.argmax(below, axis=1)  # hits are ordered top-down
+    rows = np.arange(hit_z.shape[0])
+    any_below = below.any(axis=1)
+    z_first = np.where(any_below, hit_z[rows, first], np.nan)
+    nz_first = np.where(any_below, hit_nz[rows, first], 0.0)
+    h = z_first - floor_z
+    blocked = ~any_below | (nz_first < -0.1) | ~has_floor | (lowest_up > floor_z + 0.05)
+    h = np.where(blocked, np.inf, np.maximum(h, 0.0))
+    return h.astype(np.float32), floor_z
+
+
+def trace_height_map(scene_xml: Path, radio_cfg, nav_cfg, *, bbox: np.ndarray, subsamples: int = 2) -> HeightMap:
+    """Height map of the twin ``scene_xml`` over ``bbox`` [2, 3] (m) at ``nav.heightmap_cell_m``.
+
+    ``subsamples`` x ``subsamples`` rays per cell; a cell takes the highest (most blocking) of them,
+    so obstacles thinner than a cell are not missed.
+    """
+    from lucid_core.radio.solver import import_sionna
+
+    import_sionna(radio_cfg)  # registers the itu-radio-material BSDFs the XML uses
+    import drjit as dr
+    import mitsuba as mi
+
+    bbox = np.asarray(bbox, dtype=np.float64)
+    cs = float(nav_cfg.heightmap_cell_m)
+    nx = max(1, int(np.ceil((bbox[1, 0] - bbox[0, 0]) / cs - 1e-9)))
+    ny = max(1, int(np.ceil((bbox[1, 1] - bbox[0, 1]) / cs - 1e-9)))
+    s = int(subsamples)
+    off = (np.arange(s) + 0.5) / s
+    cx = bbox[0, 0] + (np.arange(nx)[:, None] + off[None, :]).ravel() * cs
+    cy = bbox[0, 1] + (np.arange(ny)[:, None] + off[None, :]).ravel() * cs
+    X, Y = np.meshgrid(cx, cy)  # [ny*s, nx*s]
+    k = X.size
+    z_start = bbox[1, 2] + 1.0
+    scene = mi.load_file(str(scene_xml))
+    ox = mi.Float(X.ravel().astype(np.float32))
+    oy = mi.Float(Y.ravel().astype(np.float32))
+    oz = np.full(k, z_start, dtype=np.float64)
+    H = int(nav_cfg.max_hits)
+    hit_z = np.full((k, H), np.nan)
+    hit_nz = np.zeros((k, H))
+    alive = np.ones(k, dtype=bool)
+    eps = 1e-4
+    for j in range(H):
+        ray = mi.Ray3f(mi.Point3f(ox, oy, mi.Float(oz.astype(np.float32))), mi.Vector3f(0.0, 0.0, -1.0))
+        si = scene.ray_intersect(ray)
+        valid = np.array(si.is_valid(), dtype=bool) & alive
+        t = np.array(si.t, dtype=np.float64)
+        nz = np.array(si.n.z, dtype=np.float64)
+        zh = oz - t
+        hit_z[valid, j] = zh[valid]
+        hit_nz[valid, j] = nz[valid]
+        alive = valid
+        if not alive.any():
+            break
+        oz = np.where(alive, zh - eps, oz)
+    dr.sync_thread()
+    h, floor_z = height_map_from_hits(hit_z, hit_nz, nav_cfg.scan_height_m)
+    h = h.reshape(ny, s, nx, s).max(axis=(1, 3))  # the most blocking sub-ray decides
+    return HeightMap(height=h, floor_z=floor_z, x0=float(bbox[0, 0]), y0=float(bbox[0, 1]), cell_size=cs)
