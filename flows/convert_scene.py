@@ -21,10 +21,11 @@ def convert_scene(scene: str, config: Optional[str] = None, sets: Optional[list[
     is never converted twice. Lake rows are written only after the twin files exist.
     """
     from tasks.lake import upsert_rows
-    from tasks.scene import convert_usd, twin_files_exist
     from tasks._common import run_cached
+    from tasks.scene import convert_usd, scene_content_hash, twin_files_exist
 
     cfg = flow_config(config, sets)
+    scene_content_hash(scene)  # a missing scene fails the run here, with a clear message
     out = run_cached(convert_usd, cfg, scene, valid=twin_files_exist)
     upsert_rows(cfg, "scenes", [out["scene_row"]])
     upsert_rows(cfg, "assets", out["asset_rows"])

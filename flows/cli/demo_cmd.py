@@ -28,18 +28,14 @@ def _cache_note(states) -> str:
     return f"ran {n - cached} task(s)" + (f", reused {cached}" if cached else "")
 
 
-def _rrm_sample(json_out: bool) -> None:
+def _rrm_sample(cfg, json_out: bool) -> None:
     """Until the twin pipeline is installed: solve the RRM sample instance and print the answer."""
-    import numpy as np
-
     from flows.cli.common import read_json_file
-    from lucid_core.rrm import solve_slot
+    from lucid_core.rrm import parse_instance, solve_slot
 
-    path = Path("data/samples/rrm_instance.json")
-    inst = read_json_file(path, "data/samples/rrm_instance.json")
-    res = solve_slot(np.asarray(inst["gains"], float), np.asarray(inst["rates_bps"], float),
-                     bandwidth_hz=float(inst["bandwidth_hz"]), rho_max=float(inst["rho_max"]),
-                     noise_psd=float(inst["noise_psd"]))
+    inst = parse_instance(read_json_file(Path("data/samples/rrm_instance.json"), "data/samples/rrm_instance.json"),
+                          cfg.rrm)
+    res = solve_slot(inst.gains, inst.rates_bps, **inst.solver_kwargs())
     if json_out:
         print_json(res.to_dict())
     else:
@@ -71,7 +67,7 @@ def register(root: typer.Typer) -> None:
 
         set_pipeline_env(cfg)
         if importlib.util.find_spec("flows.build_twin") is None or importlib.util.find_spec("lucid_core.radio") is None:
-            return _rrm_sample(json_out)
+            return _rrm_sample(cfg, json_out)
         try:
             rate_list = [float(r) for r in rates.split(",") if r.strip()]
         except ValueError:

@@ -101,6 +101,15 @@ def register(root: typer.Typer) -> None:
         set_pipeline_env(cfg)
         fl = load_flow(flow_name)
         kwargs = _parse_params(params)
+        import inspect
+
+        from lucid_core.errors import LucidInputError
+
+        known = inspect.signature(fl.fn).parameters
+        for k in kwargs:
+            if k not in known:
+                raise LucidInputError("--param", f"flow {flow_name} has no parameter {k!r}; it takes "
+                                      f"{', '.join(p for p in known if p not in ('config', 'sets'))}")
         kwargs.setdefault("config", str(config) if config else None)
         kwargs.setdefault("sets", list(sets or []))
         result = fl(**kwargs)

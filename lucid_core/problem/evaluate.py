@@ -207,6 +207,9 @@ def _allocate(ev: Evaluation, graph: Any, channel: Any, op: OperatingPoint, rrm:
 
     n_i, n_t = P.shape
     xy = np.asarray(graph.positions, float)[P]  # [I, T, 2]
+    used = np.unique(P)
+    node_gains = np.zeros((graph.n_nodes, channel.n_bs))
+    node_gains[used] = channel.gains(np.asarray(graph.positions, float)[used])  # gains depend on position only
     A = np.full((n_t, n_i), -1, np.int16)
     Bw = np.zeros((n_t, n_i))
     Pw = np.zeros((n_t, n_i))
@@ -217,7 +220,7 @@ def _allocate(ev: Evaluation, graph: Any, channel: Any, op: OperatingPoint, rrm:
         key = P[:, t].tobytes()
         r = cache.get(key)
         if r is None:
-            gains = channel.gains(xy[:, t, :])
+            gains = node_gains[P[:, t]]
             r = solve_slot(gains, op.rates_bps, bandwidth_hz=op.bandwidth_hz, rho_max=op.rho_max,
                            noise_psd=op.noise_psd, k_init=rrm.k_init, l_max=rrm.l_max, seed=rrm.seed,
                            method=rrm.method)
