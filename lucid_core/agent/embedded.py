@@ -112,9 +112,11 @@ def _words_to_numbers(t: str) -> str:
         return str(_NUMBER_WORDS[a] + (_NUMBER_WORDS[b] if b else 0))
 
     t = re.sub(r"\b(" + "|".join(_TENS) + r")(?:[\s-]+(one|two|three|four|five|six|seven|eight|nine))?\b", rep, t)
+    # "one" is a number only before a count/unit word ("one more robot"), not in "every one of"
+    t = re.sub(r"\bone\b(?!\s+(?:more|fewer|less|extra|additional|new|" + ROBOT + r"|" + UNIT + r"))", "\x01", t)
     t = re.sub(r"\b(" + "|".join(k for k in _NUMBER_WORDS if k not in _TENS) + r")\b()",
                lambda m: str(_NUMBER_WORDS[m.group(1)]), t)
-    return t
+    return t.replace("\x01", "one")
 
 
 def normalise(text: str) -> str:
@@ -301,7 +303,7 @@ def _extract_robots(t: str, f: _Found) -> None:
 
 def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
     out = []
-    for m in re.finditer(r"(?<![\w.])" + NUM + r"(?![\w.])", t):
+    for m in re.finditer(r"(?<![\w.])" + NUM + r"(?!\w|\.\d)", t):
         if f.is_used(m.start(1)):
             continue
         if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", t[:m.start()]):
@@ -327,11 +329,13 @@ _MAX_RATE_RE = [
                r"at\s+(?:its|their|the)\s+(?:maximum|max|highest|best))"),
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
     re.compile(r"\bmaximi[sz]e\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
+    re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
     re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up|as\s+high|to\s+the\s+limit|max)"),
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:uplink\s+)?(?:bandwidth|throughput|rate|data\s+rate)\b"),
 ]
 _MAX_COUNT_RE = [
-    re.compile(r"\bas\s+many\b(?:\s+(?:of\s+the\s+|active\s+)?" + ROBOT + r")?\s+as\b"),
+    re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
+    re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
     re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
                r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
     re.compile(r"\bhow\s+many\s+(?:active\s+)?" + ROBOT + r"\b"),
@@ -375,6 +379,7 @@ _RELAX_RATE = [
     r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important|not\s+critical|optional)",
+    r"\b(?:let|allow|permit)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:to\s+)?(?:drop|fall|go\s+down|slip|decrease|come\s+down|degrade|shrink|give)",
     r"\bat\s+the\s+(?:expense|cost)\s+of\s+(?:the\s+|some\s+|per[- ]robot\s+)?(?:" + RATEW + r")",
     r"\b(?:fine|ok|okay|happy|willing|acceptable|alright|content)\b[^.;]{0,25}?\b(?:lower|less|reduced|slower|smaller)\s+(?:" + RATEW + r")",
     r"\b(?:whatever|any)\s+(?:" + RATEW + r")\s+(?:it\s+takes|is\s+needed|works)",
@@ -412,6 +417,9 @@ _SCENE_CHANGE = [
 _SCENE_ID = re.compile(
     r"\b(?:scene|layout|map|twin)\s+(?:is\s+now\s+|to\s+|called\s+|named\s+|id\s+|=\s*|:\s*)?['\"`]?([A-Za-z0-9][\w\-.]*[A-Za-z0-9_])['\"`]?",
     re.I)
+# "the scene changed to wh_b": an id-looking word (digit, _, - or .) after "to"
+_SCENE_TO_ID = re.compile(r"\b(?:scene|layout|map|twin)\b[^.;]{0,30}?\bto\s+['\"`]?([A-Za-z][\w.-]*(?:[_\d.-])[\w.-]*[A-Za-z0-9])",
+                          re.I)
 _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
@@ -471,7 +479,7 @@ class EmbeddedParser:
         # scene: ids are read from the original text (case kept), the change from cues
         scene_hits = _any(_SCENE_CHANGE, t)
         scene_id = None
-        for m in _SCENE_ID.finditer(text):
+        for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
             cand = m.group(1)
             if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit():
                 scene_id = cand
@@ -536,7 +544,9 @@ class EmbeddedParser:
         vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
         if vague_r and not f.robots_ops and not f.robots_abs and not mc:
             f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
-        vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())]
+        cue_spans = [(p, p + len(x)) for p, x in relax_q + keep_q + relax_r + keep_r]
+        vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())
+                   and not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans)]
         if vague_q and not f.rate_ops and not f.rate_abs and not mr:
             f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
         for m in _unconsumed_numbers(t, f):
