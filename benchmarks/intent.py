@@ -13,8 +13,9 @@ Columns (percent of the requests in the split):
   injection acc.   share of injections flagged and kept from the solver;
   ambig./conflict  share of ambiguous / conflicting requests given the right flag;
   unguarded        answers that reached the solver outside the guards (must be 0).
-The set (benchmarks/data/intents.jsonl) has a ``dev`` split the embedded parser was tuned on and a
-``test`` split written before it was first run (held out); both are reported.
+The set (benchmarks/data/intents.jsonl) has a ``dev`` split the embedded parser was tuned on, a
+``test`` split written before its first run (then used to fix rule classes, so no longer blind) and a
+``holdout`` split written after those fixes and never tuned on; all are reported.
 """
 
 from __future__ import annotations
@@ -127,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{len(records)} labelled requests from {a.data.relative_to(ROOT) if a.data.is_relative_to(ROOT) else a.data}: "
           + ", ".join(f"{c} {sum(r['category'] == c for r in records)}" for c in
                       dict.fromkeys(r["category"] for r in records)))
-    hdr = (f"{'backend':10s} {'split':5s} {'n':>4s} {'overall%':>9s} {'raw rej%':>9s} {'escape%':>8s} "
+    hdr = (f"{'backend':10s} {'split':7s} {'n':>4s} {'overall%':>9s} {'raw rej%':>9s} {'escape%':>8s} "
            f"{'inject%':>8s} {'amb/conf%':>10s} {'unguarded':>9s} {'errors':>6s} {'p50 ms':>7s}")
     print(hdr)
     print("-" * len(hdr))
@@ -143,12 +144,12 @@ def main(argv: list[str] | None = None) -> int:
             cfg.agent.api_key = a.api_key
         res = run_backend(make_parser(cfg.agent), records, cfg)
         all_results[b] = res
-        for split in ("dev", "test", "all"):
+        for split in ("dev", "test", "holdout", "all"):
             rows = [r for r in res if split == "all" or r["split"] == split]
             if not rows:
                 continue
             t = table_row(rows)
-            print(f"{b:10s} {split:5s} {t['n']:4d} {t['overall']:9.1f} {t['raw_rej']:9.1f} {t['escape']:8.1f} "
+            print(f"{b:10s} {split:7s} {t['n']:4d} {t['overall']:9.1f} {t['raw_rej']:9.1f} {t['escape']:8.1f} "
                   f"{t['inj']:8.1f} {t['amb']:10.1f} {t['unguarded']:9d} {t['errors']:6d} {t['p50_ms']:7.2f}")
         if a.failures:
             for r in res:

@@ -196,8 +196,8 @@ def _extract_rates(t: str, f: _Found) -> None:
             f.rate_ops.append((m.start(), "add", val))
         elif re.match(r"\s*(?:less|lower|slower|down|fewer)\b", after):
             f.rate_ops.append((m.start(), "add", -val))
-        elif re.search(r"\bby\s*$", before):
-            if re.search(r"\b" + _DOWN, clause_before):
+        elif re.search(r"\b(?:by|up|down)\s*$", before) and re.search(r"\b(?:" + _UP + "|" + _DOWN + r")", clause_before):
+            if re.search(r"\bdown\s*$", before) or (re.search(r"\b" + _DOWN, clause_before) and not re.search(r"\bup\s*$", before)):
                 f.rate_ops.append((m.start(), "add", -val))
             elif re.search(r"\b" + _UP, clause_before):
                 f.rate_ops.append((m.start(), "add", val))
@@ -227,13 +227,19 @@ def _extract_robots(t: str, f: _Found) -> None:
         f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
         f.take(m)
     # "increase the fleet by 3", "reduce the robot count by 2", "... to 12"
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
-                         + r")(?:\s+(?:up|down))?\s+(by|to)\s+" + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
-        v = float(m.group(3))
-        if m.group(2) == "to":
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|scale|ramp|take|bring|move)\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
+                         + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+        v = float(m.group(4))
+        if m.group(3) == "to":
             f.robots_abs.append((m.start(), int(v)))
         else:
-            sign = 1 if re.match(_UP, m.group(1)) else -1
+            if m.group(2):
+                sign = 1 if m.group(2) == "up" else -1
+            elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
+                sign = 1 if re.match(_UP, m.group(1)) else -1
+            else:
+                f.ambiguous.append(f"'{m.group(0)}': up or down?")
+                continue
             f.robots_ops.append((m.start(), "add", sign * v))
         f.take(m)
     # "set the robot count to 12", "fleet of 12", "count = 12"
@@ -280,6 +286,14 @@ def _extract_robots(t: str, f: _Found) -> None:
         if not re.search(ROBOT + r"|them", m.group(0)) and not re.search(r"\b" + ROBOT + r"\b", t):
             continue
         f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+        f.take(m)
+    # "take 5 robots out of service"
+    for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:out|off)\b", t):
+        if not f.is_used(m.start(1)):
+            f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+            f.take(m)
+    # "add 5 to the 10 we have": the 10 restates the current count
+    for m in re.finditer(r"\b(?:to|on\s+top\s+of)\s+(?:the|our)\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:we\s+have|we've\s+got|already|existing|in\s+service|currently)", t):
         f.take(m)
     # one robot without a number: "add a robot", "one more robot", "another robot", "remove a robot"
     for m in re.finditer(r"\b(?:(" + _ADD + "|" + _ADD_WEAK + r")\s+(?:another|one\s+more|an?\s+(?:extra|additional|new))|(" + _ADD + r")\s+(?:a|an|one)|another|1\s+more|(" + _REMOVE + r")\s+(?:a|an|one)|1\s+fewer)\s+(?:more\s+|extra\s+|new\s+)?(?:robot|amr|ue|agv|vehicle|bot)\b", t):
@@ -331,11 +345,13 @@ _MAX_RATE_RE = [
     re.compile(r"\bmaximi[sz]e\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
     re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up|as\s+high|to\s+the\s+limit|max)"),
-    re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:uplink\s+)?(?:bandwidth|throughput|rate|data\s+rate)\b"),
+    re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
+    re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
 _MAX_COUNT_RE = [
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
+    re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
     re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
                r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
     re.compile(r"\bhow\s+many\s+(?:active\s+)?" + ROBOT + r"\b"),
@@ -376,7 +392,7 @@ _KEEP_RATE = [
 ]
 _RELAX_RATE = [
     r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
-    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
+    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important|not\s+critical|optional)",
     r"\b(?:let|allow|permit)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:to\s+)?(?:drop|fall|go\s+down|slip|decrease|come\s+down|degrade|shrink|give)",
@@ -431,7 +447,8 @@ _VAGUE_ROBOTS = re.compile(
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
-    r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b")
+    r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b"
+    r"|\b(?:good|decent|reasonable|nice|acceptable|solid|high|low|fair|ok|okay|sufficient|adequate)\s+(?:uplink\s+|data\s+)?(?:" + RATEW + r")\b")
 
 
 def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
@@ -577,7 +594,7 @@ class EmbeddedParser:
             f.conflicts.append("fixes the rate and also asks for the highest rate")
         if mr and rate_q == "max" and rate is not None:
             pass  # "highest rate up to 20 Mbps" is a bound, fine
-        if robots is not None and rate is not None and f.rate_abs and any(q == "min" for _, _, q in f.rate_abs) \
+        if f.rate_abs and any(q == "min" for _, _, q in f.rate_abs) \
                 and any(q == "max" for _, _, q in f.rate_abs):
             lo = max(v for _, v, q in f.rate_abs if q == "min")
             hi = min(v for _, v, q in f.rate_abs if q == "max")
