@@ -1,7 +1,133 @@
-"""``lucid twin ...``: commands are added by the issue that builds ``lucid_core.twin``."""
+"""``lucid twin ...``: radio maps and navigation graph of a converted scene (digital-twin issue)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+from typing import Annotated, Optional
+
 import typer
 
-app = typer.Typer(help="twin commands.", no_args_is_help=True)
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
+
+app = typer.Typer(help="digital twin: radio maps (Sionna RT) and navigation graph of a converted scene.",
+                  no_args_is_help=True)
+
+
+def plot_radio_maps(rm, floor_db: float, path: Path) -> list[Path]:
+    """One PNG per BS: path gain (dB) with every BS marked (the served one highlighted)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    db = rm.path_gain_db(floor_db)
+    shown = db[db > floor_db]
+    vmin, vmax = (float(shown.min()), float(shown.max())) if shown.size else (floor_db, floor_db + 1)
+    paths = []
+    for b in range(rm.n_bs):
+        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+        im = ax.imshow(db[b], origin="lower", extent=rm.extent(), cmap="viridis", vmin=vmin, vmax=vmax)
+        ax.scatter(rm.bs_positions[:, 0], rm.bs_positions[:, 1], marker="^", s=60, c="white", edgecolors="k",
+                   label="BS")
+        ax.scatter(rm.bs_positions[b, 0], rm.bs_positions[b, 1], marker="^", s=120, c="red", edgecolors="k",
+                   label=f"BS {b}")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title(f"path gain, BS {b} at z = {rm.bs_positions[b, 2]:.1f} m (plane z = {rm.z_m:.2f} m)")
+        fig.colorbar(im, ax=ax, label="path gain [dB]")
+        ax.legend(loc="upper right", fontsize=7)
+        p = path / f"path_gain_bs{b}.png"
+        fig.tight_layout()
+        fig.savefig(p)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def plot_nav_graph(hm, free, graph, path: Path) -> Path:
+    """PNG: navigable mask with the graph's nodes and edges on top."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+    ax.imshow(free, origin="lower", extent=hm.extent(), cmap="gray", vmin=0, vmax=1)
+    import numpy as np
+
+    src = np.repeat(np.arange(graph.n_nodes), np.diff(graph.indptr))
+    segs = [(graph.positions[u], graph.positions[v]) for u, v in zip(src, graph.indices) if u < v]
+    ax.add_collection(LineCollection(segs, colors="tab:blue", linewidths=0.6))
+    ax.scatter(graph.positions[:, 0], graph.positions[:, 1], s=6, c="tab:orange", zorder=3)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"navigation graph: {graph.n_nodes} nodes, {graph.n_edges} edges (white = navigable)")
+    p = path / "nav_graph.png"
+    fig.tight_layout()
+    fig.savefig(p)
+    plt.close(fig)
+    return p
+
+
+@app.command("build")
+@handle_errors
+def build(
+    twin_dir: Annotated[Path, typer.Argument(help="folder written by `lucid scene convert` (scene.xml, meshes/)")],
+    bs: Annotated[Optional[str], typer.Option("--bs", help='BS positions "x,y,z;x,y,z" in metres (default: '
+                                               "radio.bs_positions, else 4 ceiling APs)")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Ray-trace path-gain maps per BS and build the navigation graph; write figures as PNG."""
+    import json
+
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from lucid_core.nav.from_twin import build_nav_graph, navigable_mask, save_nav_graph
+    from lucid_core.nav.heightmap import trace_height_map
+    from lucid_core.radio.bs_layout import bs_layout, parse_bs
+    from lucid_core.radio.solver import solve_radio_maps
+    from lucid_core.scene.mitsuba_export import twin_bbox, twin_hash
+
+    cfg = load_cli_config(config, set_)
+    twin_id = twin_hash(twin_dir)
+    bbox = twin_bbox(twin_dir)
+    fig_dir = twin_dir / "figures"
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console,
+                  transient=True) as prog:
+        task = prog.add_task("height map (Mitsuba downward rays)", total=None)
+        hm = trace_height_map(twin_dir / "scene.xml", cfg.radio, cfg.nav, bbox=bbox)
+        hm.save(twin_dir / "height_map.npz")
+        prog.update(task, description="navigation graph")
+        graph = build_nav_graph(hm, cfg.nav)
+        save_nav_graph(graph, twin_dir / "nav_graph.npz")
+        positions = parse_bs(bs) if bs else cfg.radio.bs_positions
+        bs_xyz = bs_layout(positions, bbox, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z,
+                           field="--bs" if bs else "radio.bs_positions")
+        prog.update(task, description=f"radio maps: {len(bs_xyz)} BS (Sionna RT)")
+        rm = solve_radio_maps(twin_dir, bs_xyz, cfg.radio, cache_dir=Path(cfg.pipeline.data_dir) / cfg.radio.cache_subdir,
+                              bbox=bbox, floor_z=hm.floor_z, twin_id=twin_id,
+                              progress=lambda s: prog.update(task, description=s))
+        rm.save(twin_dir / "radio_map.npz")
+        prog.update(task, description="figures")
+        figs = plot_radio_maps(rm, cfg.radio.gain_floor_db, fig_dir)
+        figs.append(plot_nav_graph(hm, navigable_mask(hm, cfg.nav.height_threshold_m), graph, fig_dir))
+    summary = {
+        "twin_id": twin_id, "radio_map_id": rm.key, "bs_positions": rm.bs_positions.tolist(),
+        "radio_map_shape": list(rm.path_gain.shape), "coverage": rm.coverage().tolist(),
+        "floor_z": hm.floor_z, "nav_nodes": graph.n_nodes, "nav_edges": graph.n_edges,
+        "files": {"radio_map": str(twin_dir / "radio_map.npz"), "nav_graph": str(twin_dir / "nav_graph.npz"),
+                  "height_map": str(twin_dir / "height_map.npz")},
+        "figures": [str(p) for p in figs],
+    }
+    (twin_dir / "twin.json").write_text(json.dumps(summary, indent=2))
+    if as_json:
+        print_json(summary)
+        return
+    out.print(f"[bold]twin {twin_id[:12]}[/]: radio maps {tuple(rm.path_gain.shape)} (key {rm.key[:12]}), "
+              f"coverage {', '.join(f'{c:.0%}' for c in rm.coverage())}")
+    out.print(f"  nav graph: {graph.n_nodes} nodes, {graph.n_edges} edges; floor at z = {hm.floor_z:.2f} m")
+    out.print(f"  figures: {fig_dir}/")

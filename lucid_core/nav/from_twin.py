@@ -105,3 +105,18 @@ def build_nav_graph(height_map: HeightMap, nav_cfg) -> NavGraph:
     new_id = np.cumsum(kept) - 1
     e = pairs[kept[pairs[:, 0]] & kept[pairs[:, 1]]] if len(pairs) else np.zeros((0, 2), np.int64)
     return NavGraph.from_edges(xy[kept], new_id[e])
+
+
+def save_nav_graph(graph: NavGraph, path) -> None:
+    """Write a ``NavGraph`` as .npz (positions m, undirected edges, lengths m)."""
+    src = np.repeat(np.arange(graph.n_nodes), np.diff(graph.indptr))
+    dst = np.asarray(graph.indices)
+    one = src < dst
+    np.savez_compressed(path, positions=graph.positions, edges=np.stack([src[one], dst[one]], 1),
+                        lengths=np.asarray(graph.lengths)[one])
+
+
+def load_nav_graph(path) -> NavGraph:
+    """Read a graph written by ``save_nav_graph``."""
+    with np.load(path) as z:
+        return NavGraph.from_edges(z["positions"], z["edges"], lengths=z["lengths"])

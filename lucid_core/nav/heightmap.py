@@ -6,7 +6,9 @@ height of the lowest upward-facing surface per cell; a cell's *height* is that o
 surface at most ``nav.scan_height_m`` above the floor (roof, beams and lights above it do not block
 a ground robot). A cell whose topmost surface below the scan height faces down lies inside or
 under a solid and is blocked; a cell with no floor below it (a ray that meets nothing upward
-facing) is blocked too.
+facing) is blocked too. A second set of upward rays, from the height threshold to the scan height,
+blocks every cell with a surface in that band (overhangs, and solids whose bottom is coplanar
+with the floor).
 """
 
 from __future__ import annotations
@@ -133,7 +135,20 @@ def trace_height_map(scene_xml: Path, radio_cfg, nav_cfg, *, bbox: np.ndarray, s
         if not alive.any():
             break
         oz = np.where(alive, zh - eps, oz)
-    dr.sync_thread()
     h, floor_z = height_map_from_hits(hit_z, hit_nz, nav_cfg.scan_height_m)
+    # Upward rays from just above the height threshold to the scan height: any surface met there
+    # blocks the cell — an overhang (downward-facing hit) or the inside of a solid (upward-facing hit:
+    # the ray started inside it). This also catches solids whose bottom is coplanar with the floor,
+    # where the order of the two coincident downward hits is arbitrary.
+    z_up = floor_z + float(nav_cfg.height_threshold_m) + 1e-3
+    ray = mi.Ray3f(mi.Point3f(ox, oy, mi.Float(np.full(k, z_up, np.float32))), mi.Vector3f(0.0, 0.0, 1.0))
+    si = scene.ray_intersect(ray)
+    hit = np.array(si.is_valid(), dtype=bool)
+    t_up = np.array(si.t, dtype=np.float64)
+    nz_up = np.array(si.n.z, dtype=np.float64)
+    inside = hit & (nz_up > 0.1)  # leaving a solid through its top: the ray started inside it
+    overhang = hit & (nz_up <= 0.1) & (z_up + t_up <= floor_z + float(nav_cfg.scan_height_m))
+    h = np.where(inside | overhang, np.inf, h).astype(np.float32)
+    dr.sync_thread()
     h = h.reshape(ny, s, nx, s).max(axis=(1, 3))  # the most blocking sub-ray decides
     return HeightMap(height=h, floor_z=floor_z, x0=float(bbox[0, 0]), y0=float(bbox[0, 1]), cell_size=cs)

@@ -55,9 +55,11 @@ class ExportedTwin:
     counts: dict[str, dict[str, int]]
     bytes: int
     twin_id: str
+    bbox: list[list[float]] | None = None  # [[xmin, ymin, zmin], [xmax, ymax, zmax]] m
 
     def to_dict(self) -> dict:
         return {
+            "bbox": self.bbox,
             "xml": str(self.xml_path),
             "meshes": {k: str(v) for k, v in self.ply_paths.items()},
             "counts": self.counts,
@@ -136,6 +138,8 @@ def export_scene(meshes: Mapping[str, "object"], out_dir: Path, *, frequency_hz:
     plys: dict[str, Path] = {}
     counts: dict[str, dict[str, int]] = {}
     total = 0
+    lo = np.full(3, np.inf)
+    hi = np.full(3, -np.inf)
     bsdfs, shapes = [], []
     for i, material in enumerate(sorted(meshes)):
         m = meshes[material]
@@ -147,6 +151,8 @@ def export_scene(meshes: Mapping[str, "object"], out_dir: Path, *, frequency_hz:
         total += write_ply(out_dir / rel, m.vertices, m.faces, normals)
         plys[material] = out_dir / rel
         counts[material] = {"vertices": int(m.vertices.shape[0]), "faces": int(m.faces.shape[0])}
+        lo = np.minimum(lo, m.vertices.min(axis=0))
+        hi = np.maximum(hi, m.vertices.max(axis=0))
         d = float(thick.get(material, DEFAULT_THICKNESS_M))
         bsdfs.append(f'  <bsdf type="itu-radio-material" id="itu_{material}">\n'
                      f'    <string name="type" value="{material}"/>\n'
@@ -162,7 +168,28 @@ def export_scene(meshes: Mapping[str, "object"], out_dir: Path, *, frequency_hz:
     xml_path.write_text(xml)
     total += xml_path.stat().st_size
     twin_id = twin_hash(out_dir)
-    return ExportedTwin(xml_path, plys, counts, total, twin_id)
+    return ExportedTwin(xml_path, plys, counts, total, twin_id, [lo.tolist(), hi.tolist()])
+
+
+def twin_bbox(twin_dir: Path) -> np.ndarray:
+    """[2, 3] bounding box (m) of a twin: from ``report.json`` when it has one, else from the PLYs."""
+    twin_dir = Path(twin_dir)
+    rep = twin_dir / "report.json"
+    if rep.exists():
+        try:
+            bb = json.loads(rep.read_text()).get("export", {}).get("bbox")
+            if bb:
+                return np.asarray(bb, dtype=np.float64)
+        except (json.JSONDecodeError, AttributeError):
+            pass
+    plys = sorted((twin_dir / "meshes").glob("*.ply"))
+    if not plys:
+        raise LucidInputError("twin", f"{twin_dir} has no meshes/*.ply; run `lucid scene convert` first")
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for p in plys:
+        v, _ = read_ply(p)
+        lo, hi = np.minimum(lo, v.min(axis=0)), np.maximum(hi, v.max(axis=0))
+    return np.stack([lo, hi]).astype(np.float64)
 
 
 def twin_hash(twin_dir: Path) -> str:
