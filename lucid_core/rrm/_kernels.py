@@ -357,7 +357,7 @@ def infeasibility(G, R, assoc, beta, rho, rho_max, st):
     """Scalar rank of an infeasible allocation (lower is closer to feasible): max_i rho*_i /
     rho_max (>= 1) for a power-cap violation, 1e12 * (1 + rho(TS)) for an interference burst."""
     if st == BURST:
-        return 1e12 * (1.0 + radius_estimate(G, R, assoc, beta, 30))
+        return 1e12 * (1.0 + radius_estimate(G, R, assoc, beta, 12))
     return _measure(st, rho, rho_max)
 
 

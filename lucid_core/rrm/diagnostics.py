@@ -12,7 +12,7 @@ from typing import Literal
 
 import numpy as np
 
-from lucid_core.rrm.power import coupling, dominant_eigenvector
+from lucid_core.rrm.power import coupling
 
 Mode = Literal["interference_burst", "power_cap"]
 
@@ -52,9 +52,12 @@ def diagnose(
         culprit = int(np.argmax(np.where(np.isfinite(t), -np.inf, rates_bps / bandwidth_hz)))
         return Diagnosis("power_cap", culprit), power, None
     ts = t[:, None] * s
-    radius = float(np.max(np.abs(np.linalg.eigvals(ts)))) if n else 0.0
+    # One eigen-decomposition serves both the radius and the Perron vector.
+    w, v = np.linalg.eig(ts)
+    radius = float(np.max(np.abs(w))) if n else 0.0
     if radius >= 1.0:
-        culprit = int(np.argmax(dominant_eigenvector(ts)))
+        vec = np.abs(v[:, int(np.argmax(w.real))].real)
+        culprit = int(np.argmax(vec))
         return Diagnosis("interference_burst", culprit), np.full(n, float(rho_max)), radius
     power = np.linalg.solve(np.eye(n) - ts, t * noise_psd)
     ratio = power / rho_max
