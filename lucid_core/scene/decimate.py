@@ -306,12 +306,13 @@ def _vertex_keys(vertices, normals, used, lo, inv_voxel, by, bz, nb_bits, bins):
 
 
 @numba.njit(cache=True, nogil=True)
-def _sums_counts(inv, vertices, n_c):
+def _sums_counts(inv, vertices, n_c, count):
+    """Per-cluster position sums and member counts over the vertices with ``count[i]``."""
     sums = np.zeros((n_c, 3))
     counts = np.zeros(n_c, dtype=np.int64)
     for i in range(inv.shape[0]):
         c = inv[i]
-        if c >= 0:
+        if c >= 0 and count[i]:
             sums[c, 0] += vertices[i, 0]
             sums[c, 1] += vertices[i, 1]
             sums[c, 2] += vertices[i, 2]
@@ -422,17 +423,24 @@ class _Clusters:
     faces: np.ndarray  # int64 [F', 3]
 
 
-def _cluster_chunk(vertices, faces, normals, grid: _Grid, bins: int) -> _Clusters:
+def _cluster_chunk(vertices, faces, normals, grid: _Grid, bins: int, counted=None) -> _Clusters:
+    """Clusters of one chunk. ``counted`` (bool [V], shared by the chunks of one mesh) marks the
+    vertices already summed by an earlier chunk, so each vertex enters its cluster mean once."""
     if normals is None:
         normals = area_weighted_vertex_normals(vertices, faces)
     # only vertices some face uses take part (unused ones would make stray clusters)
     used = np.zeros(vertices.shape[0], dtype=np.bool_)
     used[faces.ravel()] = True
+    if counted is None:
+        count = used
+    else:
+        count = used & ~counted
+        counted |= used
     key = _vertex_keys(np.ascontiguousarray(vertices, dtype=np.float64),
                        np.ascontiguousarray(normals, dtype=np.float32), used, grid.lo, 1.0 / grid.voxel,
                        grid.bits[1], grid.bits[2], grid.nbin_bits, bins)
     inv, ukeys = _group_keys(key)
-    sums, counts = _sums_counts(inv, vertices, ukeys.shape[0])
+    sums, counts = _sums_counts(inv, vertices, ukeys.shape[0], count)
     f = _remap_faces(np.ascontiguousarray(faces, dtype=np.int64), inv)
     return _Clusters(ukeys, sums, counts, f)
 
@@ -530,14 +538,17 @@ def _finalize(material: str, cl: _Clusters, in_v: int, in_f: int, with_normals: 
 def _split(vertices, faces, normals, chunk_faces: int) -> Iterator[tuple]:
     """Cut a big mesh into face chunks (keys are global, so the later merge is exact)."""
     if faces.shape[0] <= chunk_faces:
-        yield vertices, faces, normals
+        yield vertices, faces, normals, None
         return
+    if normals is None:  # normals need the whole mesh's faces around each vertex
+        normals = area_weighted_vertex_normals(vertices, faces)
+    counted = np.zeros(vertices.shape[0], dtype=np.bool_)
     for s in range(0, faces.shape[0], chunk_faces):
         f = faces[s : s + chunk_faces]
         # faces of real meshes are index-coherent: slicing the vertex range they use is O(1)
         # and exact (vertices in the slice that no face uses are ignored by _cluster_chunk)
         a, b = int(f.min()), int(f.max()) + 1
-        yield vertices[a:b], f - a, (None if normals is None else normals[a:b])
+        yield vertices[a:b], f - a, normals[a:b], counted[a:b]
 
 
 class _Group:
@@ -565,9 +576,9 @@ def _run_pass(chunks: Iterable[MeshChunk], grid: _Grid, bins: int, chunk_faces: 
         g = groups.setdefault(material, _Group())
         g.in_v += v.shape[0]
         g.in_f += f.shape[0]
-        for cv, cf, cn in _split(v, f, n, chunk_faces):
+        for cv, cf, cn, cc in _split(v, f, n, chunk_faces):
             # merge the running parts once they hold as many keys as a chunk: bounded list length
-            g.add(_cluster_chunk(cv, cf, cn, grid, bins), compact_at=2 * chunk_faces)
+            g.add(_cluster_chunk(cv, cf, cn, grid, bins, cc), compact_at=2 * chunk_faces)
     out = {}
     for material, g in groups.items():
         out[material] = _finalize(material, _merge_clusters(g.parts), g.in_v, g.in_f, with_normals)
@@ -637,7 +648,7 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     if normal_bins_per_axis < 1:
         raise LucidInputError("scene.normal_bins", f"must be >= 1, got {normal_bins_per_axis}")
     say = progress or (lambda s: None)
-    piece = 1 << 14
+    piece = int(min(1 << 14, max(256, sample_faces // 32)))  # >= ~32 pieces: a representative mix
 
     # pass 1: counts, bbox, the search sample (every stride-th face piece), the chunks if they fit
     sample: list[MeshChunk] = []

@@ -1,0 +1,27 @@
+"""Radio-material tagging of scene assets (paper Sec. V): backends, cache, propagation."""
+
+from lucid_core.scene.tagging.base import AssetQuery, MaterialTagger, TagResult, path_sentence, path_tokens
+from lucid_core.scene.tagging.scene_tags import asset_content_hash, tag_scene, write_tag_layer
+
+
+def make_tagger(cfg, backend: str | None = None):
+    """The tagger ``cfg.scene.tagger`` (or ``backend``) names, at ``cfg.radio.frequency_hz``."""
+    from lucid_core.errors import LucidInputError
+    from lucid_core.scene.tagging.embedded import EmbeddedTagger
+
+    b = backend or cfg.scene.tagger
+    f = cfg.radio.frequency_hz
+    emb = EmbeddedTagger(frequency_hz=f, low_confidence=cfg.scene.low_confidence)
+    if b == "embedded":
+        return emb
+    if b == "vlm":
+        from lucid_core.scene.tagging.vlm import VlmTagger
+
+        return VlmTagger(cfg.scene.vlm_endpoint, cfg.scene.vlm_model, timeout_s=cfg.scene.vlm_timeout_s,
+                         api_key=cfg.scene.vlm_api_key, frequency_hz=f, low_confidence=cfg.scene.low_confidence,
+                         fallback=emb)
+    raise LucidInputError("scene.tagger", f"unknown backend {b!r}; use embedded or vlm")
+
+
+__all__ = ["AssetQuery", "MaterialTagger", "TagResult", "asset_content_hash", "make_tagger", "path_sentence",
+           "path_tokens", "tag_scene", "write_tag_layer"]
