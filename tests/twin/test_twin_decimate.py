@@ -1,0 +1,113 @@
+"""Decimation invariants (paper Sec. V): materials never merge, the face ratio is hit, unit normals,
+no degenerate/duplicate/non-manifold faces, bounding boxes move by at most one voxel diagonal."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from twin_meshgen import grid_box, warehouse_chunks
+
+from lucid_core.errors import LucidInputError
+from lucid_core.scene.decimate import cluster_at_voxel, decimate
+
+
+@pytest.fixture(scope="module")
+def chunks():
+    return warehouse_chunks(n_x=4, n_y=3, n=24)
+
+
+def _bbox_by_material(chunks):
+    out = {}
+    for m, v, f, n in chunks:
+        lo, hi = v.min(0), v.max(0)
+        if m in out:
+            lo, hi = np.minimum(lo, out[m][0]), np.maximum(hi, out[m][1])
+        out[m] = (lo, hi)
+    return out
+
+
+@pytest.mark.parametrize("retain", [0.1, 0.3, 0.6])
+def test_invariants(chunks, retain):
+    res = decimate(lambda: chunks, retain=retain, normal_bins_per_axis=6)
+    assert abs(res.ratio / retain - 1) <= 0.05, (res.ratio, retain)
+    assert res.input_faces == sum(c[2].shape[0] for c in chunks)
+    assert set(res.meshes) == {"concrete", "metal", "wood"}
+    diag = res.voxel_m * np.sqrt(3)
+    in_bb = _bbox_by_material(chunks)
+    for mat, m in res.meshes.items():
+        v, f, n = m.vertices, m.faces, m.normals
+        # unit normals, one per vertex
+        assert n.shape == v.shape
+        np.testing.assert_allclose(np.linalg.norm(n, axis=1), 1.0, atol=1e-5)
+        # no degenerate faces: distinct corners and positive area
+        assert np.all((f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2]))
+        area = 0.5 * np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1)
+        assert area.min() > 0
+        # no duplicate faces (either orientation)
+        s = np.sort(f, axis=1)
+        assert np.unique(s, axis=0).shape[0] == f.shape[0]
+        # manifold edges: at most two faces per undirected edge
+        e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+        _, cnt = np.unique(e, axis=0, return_counts=True)
+        assert cnt.max() <= 2
+        # materials never merge, and the bbox moves by at most one voxel diagonal: every output
+        # vertex of a material lies inside that material's own input bbox (clusters are means of
+        # member vertices), and the bbox corners move by at most one voxel diagonal
+        lo, hi = in_bb[mat]
+        assert np.all(v.min(0) >= lo - 1e-9) and np.all(v.max(0) <= hi + 1e-9)
+        assert np.linalg.norm(v.min(0) - lo) <= diag + 1e-9
+        assert np.linalg.norm(v.max(0) - hi) <= diag + 1e-9
+
+
+def test_no_face_mixes_materials():
+    # two touching boxes of different materials share a face plane and corner positions: a
+    # material-blind clustering would weld them; ours keeps every vertex in its own group
+    a = ("metal", *grid_box((0, 0, 0), (1, 1, 1), 6))
+    b = ("wood", *grid_box((1, 0, 0), (2, 1, 1), 6))
+    res = decimate(lambda: [a, b], retain=0.3)
+    assert np.all(res.meshes["metal"].vertices[:, 0] <= 1.0 + 1e-12)
+    assert np.all(res.meshes["wood"].vertices[:, 0] >= 1.0 - 1e-12)
+
+
+def test_chunked_merge_equals_whole(chunks):
+    bbox = np.array([[0, 0, -0.2], [20, 12, 3]])
+    whole = cluster_at_voxel(chunks, 0.15, bbox=bbox, chunk_faces=10_000_000)
+    cut = cluster_at_voxel(chunks, 0.15, bbox=bbox, chunk_faces=997)
+    for m in whole:
+        assert whole[m].n_faces == cut[m].n_faces
+        np.testing.assert_allclose(np.sort(whole[m].vertices, axis=0), np.sort(cut[m].vertices, axis=0))
+
+
+def test_streamed_passes_hit_ratio(chunks):
+    calls = []
+
+    def src():
+        calls.append(1)
+        return iter(chunks)
+
+    res = decimate(src, retain=0.2, sample_faces=20_000, in_memory_faces=10_000)
+    assert abs(res.ratio / 0.2 - 1) <= 0.05
+    assert len(calls) == 1 + res.passes  # pass 1 (counts + sample) then full streamed passes
+
+
+def test_retain_one_is_a_weld():
+    ch = [("metal", *grid_box((0, 0, 0), (1, 2, 3), 5))]
+    res = decimate(lambda: ch, retain=1.0)
+    assert res.output_faces == ch[0][2].shape[0]
+
+
+def test_normals_none_are_computed():
+    v, f, _ = grid_box((0, 0, 0), (2, 2, 2), 10)
+    res = decimate(lambda: [("concrete", v, f, None)], retain=0.5)
+    assert abs(res.ratio / 0.5 - 1) <= 0.05
+
+
+@pytest.mark.parametrize("retain", [0.0, -0.1, 1.5, float("nan")])
+def test_bad_ratio(chunks, retain):
+    with pytest.raises(LucidInputError, match="scene.retain"):
+        decimate(lambda: chunks, retain=retain)
+
+
+def test_empty_material_group():
+    with pytest.raises(LucidInputError, match="empty mesh in material group 'wood'"):
+        decimate(lambda: [("wood", np.zeros((0, 3)), np.zeros((0, 3), np.int64), None)], retain=0.5)
