@@ -1,7 +1,157 @@
-"""``lucid scene ...``: commands are added by the issue that builds ``lucid_core.scene``."""
+"""``lucid scene generate|edit|tag|info``: procedural USD warehouses, Phase III edits, material
+tagging (paper Sec. V) and stage statistics."""
 
 from __future__ import annotations
 
+from pathlib import Path
+from typing import Annotated, Optional
+
 import typer
 
-app = typer.Typer(help="scene commands.", no_args_is_help=True)
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
+
+app = typer.Typer(help="scene commands: generate, edit, tag, info.", no_args_is_help=True)
+
+
+def _progress():
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                    console=console, transient=True)
+
+
+@app.command()
+@handle_errors
+def generate(
+    out: Annotated[Path, typer.Option("--out", "-o", help="output folder")],
+    size: Annotated[Optional[str], typer.Option("--size", help="small | medium | paper (default scene.size)")] = None,
+    seed: Annotated[Optional[int], typer.Option("--seed", help="random seed (default scene.seed)")] = None,
+    layout: Annotated[Optional[str], typer.Option("--layout", help="'rows', inline JSON or a JSON file of Layout overrides")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+    json_out: JsonOpt = False,
+):
+    """Write DIR/warehouse.usda, its asset library (one file per asset) and DIR/ground_truth.json."""
+    from lucid_core.errors import LucidInputError
+    from lucid_core.scene.generator import generate_warehouse
+
+    cfg = load_cli_config(config, set_)
+    size = size or cfg.scene.size
+    if size not in ("small", "medium", "paper"):
+        raise LucidInputError("size", f"must be small, medium or paper, got {size!r}")
+    seed = cfg.scene.seed if seed is None else seed
+    with _progress() as prog:
+        task = prog.add_task(f"writing {size} warehouse assets", total=None)
+        gt = generate_warehouse(out, size=size, seed=seed, layout=layout if layout is not None else cfg.scene.layout,
+                                progress=lambda d, t: prog.update(task, completed=d, total=t))
+    summary = {"stage": str(Path(out) / gt["stage"]), "ground_truth": str(Path(out) / "ground_truth.json"),
+               "size": size, "seed": seed, "assets": len(gt["assets"]), "placements": gt["placements"]}
+    if json_out:
+        print_json(summary)
+    else:
+        console.print(f"wrote {summary['stage']}: {summary['assets']} asset files, {summary['placements']} placements")
+
+
+@app.command()
+@handle_errors
+def edit(
+    src: Annotated[Path, typer.Argument(help="scene folder or its warehouse.usda")],
+    out: Annotated[Path, typer.Option("--out", "-o", help="output scene folder (DST)")],
+    remove_boxes: Annotated[Optional[str], typer.Option("--remove-boxes", help="REGION xmin,ymin,xmax,ymax (m)")] = None,
+    move_rack: Annotated[Optional[tuple[int, float, float]], typer.Option("--move-rack", help="ROW DX DY (m)")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+    json_out: JsonOpt = False,
+):
+    """Phase III scene change: remove the boxes in a region, or move a rack row."""
+    from lucid_core.errors import LucidInputError
+    from lucid_core.scene.generator import edits
+
+    load_cli_config(config, set_)
+    if (remove_boxes is None) == (move_rack is None):
+        raise LucidInputError("edit", "give exactly one of --remove-boxes REGION or --move-rack ROW DX DY")
+    if remove_boxes is not None:
+        res = edits.remove_boxes(src, edits.parse_region(remove_boxes), out)
+        res.pop("prims")
+    else:
+        row, dx, dy = move_rack
+        res = edits.move_rack_row(src, row, dx, dy, out)
+    if json_out:
+        print_json(res)
+    else:
+        console.print(f"wrote {res['stage']}: {res}")
+
+
+@app.command()
+@handle_errors
+def tag(
+    src: Annotated[Path, typer.Argument(help="USD stage (or a scene folder)")],
+    backend: Annotated[Optional[str], typer.Option("--backend", help="embedded | vlm (default scene.tagger)")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", help="tags JSON (default: <stage>.tags.json beside it)")] = None,
+    cache: Annotated[Optional[Path], typer.Option("--cache", help="tag cache folder (default scene.tag_cache_dir)")] = None,
+    thumbnails: Annotated[Optional[Path], typer.Option("--thumbnails", help="also write the thumbnails here")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+    json_out: JsonOpt = False,
+):
+    """Tag every asset with an ITU material and propagate it to all prims that reference it."""
+    import json
+
+    from lucid_core.scene.tagging import make_tagger, tag_scene, write_tag_layer
+    from lucid_core.scene.usd_io import ingest_stage
+
+    cfg = load_cli_config(config, set_)
+    tagger = make_tagger(cfg, backend)
+    scene = ingest_stage(src)
+    stats: dict = {}
+    with _progress() as prog:
+        task = prog.add_task("rendering thumbnails", total=len(scene.assets))
+        tags = tag_scene(scene, tagger, cache if cache is not None else Path(cfg.scene.tag_cache_dir),
+                         low_confidence=cfg.scene.low_confidence, stats=stats, thumbnails_dir=thumbnails,
+                         progress=lambda d, t: prog.update(task, completed=d, total=t))
+    stage = scene.path
+    out = out or stage.with_name(stage.stem + ".tags.json")
+    payload = {"stage": str(stage), "frequency_hz": cfg.radio.frequency_hz, "summary": stats,
+               "assets": [t.to_dict() for t in tags.values()]}
+    out.write_text(json.dumps(payload, indent=1))
+    n_layer = write_tag_layer(scene, tags, out.with_suffix(".usda"))
+    if json_out:
+        print_json({"assets": [{"asset": t.asset, "material": t.material, "confidence": round(t.confidence, 4),
+                                "backend": t.backend, "prims": t.prims} for t in tags.values()],
+                    "summary": stats})
+        return
+    from rich.table import Table
+
+    tab = Table(title=f"{len(tags)} assets, {stats['prims_covered']} prims covered, {stats['cache_hits']} cached")
+    for c in ("asset", "material", "confidence", "backend", "prims"):
+        tab.add_column(c)
+    for t in tags.values():
+        name = t.asset if len(t.asset) < 70 else "..." + t.asset[-67:]
+        tab.add_row(name, t.material, f"{t.confidence:.2f}{' (low)' if t.low_confidence else ''}", t.backend, str(t.prims))
+    console.print(tab)
+    console.print(f"tags: {out}; USD overlay with lucid:radioMaterial on {n_layer} prims: {out.with_suffix('.usda')}")
+
+
+@app.command()
+@handle_errors
+def info(
+    src: Annotated[Path, typer.Argument(help="USD stage (usda/usdc/usdz) or a scene folder")],
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+    json_out: JsonOpt = False,
+):
+    """Counts (prims, meshes, vertices, faces, assets) and the bbox in metres, Z up."""
+    from lucid_core.scene.usd_io import ingest_stage
+
+    load_cli_config(config, set_)
+    scene = ingest_stage(src)
+    d = scene.info()
+    if json_out:
+        print_json(d)
+        return
+    for k, v in d.items():
+        console.print(f"{k:>9}: {v}")
+    console.print(f"units: metersPerUnit={scene.meters_per_unit} upAxis={scene.up_axis}; "
+                  f"{len(scene.skipped)} prims skipped, {len(scene.issues)} issues")
+    for s in scene.skipped[:10]:
+        console.print(f"  skipped {s.prim_path}: {s.reason}")

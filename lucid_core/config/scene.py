@@ -8,7 +8,7 @@ from lucid_core.config.base import Section
 
 
 class SceneConfig(Section):
-    size: Literal["small", "medium", "paper"] = "small"
+    size: Literal["small", "medium", "paper"] = Field("small", description="generated warehouse size")
     seed: int = 0
     tagger: Literal["embedded", "vlm"] = "embedded"
     vlm_endpoint: str = Field("http://127.0.0.1:8000/v1", description="OpenAI-compatible base URL")
@@ -16,5 +16,8 @@ class SceneConfig(Section):
     vlm_timeout_s: float = Field(30.0, gt=0)
     vlm_api_key: str = ""
     low_confidence: float = Field(0.5, ge=0, le=1, description="tags below this confidence are flagged")
+    layout: str = Field("rows", description="generator layout: 'rows', inline JSON or a JSON file of Layout overrides")
+    tag_cache_dir: str = Field("data/cache/tags", description="material-tag cache, keyed by asset content hash")
+    vlm_max_transport_failures: int = Field(2, ge=1, description="consecutive timeouts/errors before the VLM endpoint counts as down")
     retain: float = Field(0.1, gt=0, le=1, description="decimation face ratio target")
     normal_bins: int = Field(6, ge=1, description="normal quantisation bins per axis (cube-map faces x bins^2)")

@@ -19,7 +19,7 @@ def make_tagger(cfg, backend: str | None = None):
 
         return VlmTagger(cfg.scene.vlm_endpoint, cfg.scene.vlm_model, timeout_s=cfg.scene.vlm_timeout_s,
                          api_key=cfg.scene.vlm_api_key, frequency_hz=f, low_confidence=cfg.scene.low_confidence,
-                         fallback=emb)
+                         fallback=emb, max_transport_failures=cfg.scene.vlm_max_transport_failures)
     raise LucidInputError("scene.tagger", f"unknown backend {b!r}; use embedded or vlm")
 
 
