@@ -25,15 +25,15 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 TWINS = {  # env_id: grid_twin kwargs (several twins: sizes, BS counts, rack spacing)
-    "A": dict(shape=(14, 20), n_bs=2, rack_every=4),
-    "B": dict(shape=(16, 24), n_bs=4, rack_every=4),
-    "C": dict(shape=(12, 26), n_bs=3, rack_every=3),
-    "D": dict(shape=(18, 18), n_bs=4, rack_every=5),
+    "A": dict(shape=(18, 26), n_bs=2, rack_every=5, loss_db=4.0, exponent=2.8),
+    "B": dict(shape=(20, 30), n_bs=4, rack_every=5, loss_db=5.0, exponent=3.0),
+    "C": dict(shape=(16, 32), n_bs=3, rack_every=4, loss_db=5.0, exponent=2.9),
+    "D": dict(shape=(22, 22), n_bs=4, rack_every=5, loss_db=6.0, exponent=3.0),
 }
 EDITS = {  # scene edits on twin B: (row0, col0, rows, cols) of a blocked rectangle, small -> large
-    "I": (5, 8, 2, 3),
-    "II": (4, 6, 5, 8),
-    "III": (2, 4, 10, 14),
+    "I": (6, 10, 3, 4),
+    "II": (4, 8, 8, 10),
+    "III": (2, 4, 14, 20),
 }
 
 
@@ -42,7 +42,7 @@ def _cfg(extra=()):
 
     return load_config(None, [
         "surrogate.gen_robots_min=4", "surrogate.gen_robots_max=20", "surrogate.gen_rate_min_mbps=3.0",
-        "surrogate.gen_rate_max_mbps=15.0", "surrogate.gen_time_limit_s=3.0", "surrogate.max_epochs=25",
+        "surrogate.gen_rate_max_mbps=15.0", "surrogate.gen_time_limit_s=1.0", "surrogate.max_epochs=25",
         "surrogate.patience=4", "surrogate.torch_threads=2", *extra])
 
 
@@ -83,6 +83,7 @@ def main() -> None:
     ap.add_argument("--test-frac", type=float, default=0.4)
     ap.add_argument("--searches", type=int, default=16)
     ap.add_argument("--fewshot-test", type=int, default=300)
+    ap.add_argument("--fewshot-sizes", default="0,50,200,500")
     ap.add_argument("--cache", default=str(ROOT / "data" / "bench_surrogate"))
     args = ap.parse_args()
 
@@ -200,7 +201,7 @@ def fewshot(cfg, model, args, cache):
     from lucid_core.surrogate.synthetic import grid_twin
     from lucid_core.surrogate.train import evaluate_model, fit
 
-    sizes = [0, 50, 200, 500]
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
     results: dict[str, dict[int, dict]] = {}
     for name, rect in EDITS.items():
         env, senv = grid_twin(f"B-{name}", edit=rect, **TWINS["B"])

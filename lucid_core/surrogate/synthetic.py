@@ -1,9 +1,7 @@
 """Small analytic twins for tests and benchmarks: a rack-grid warehouse, a radio map, a nav graph.
 
-Used where a Sionna twin would take minutes to build: the channel is ``lucid_core.channel.
-AnalyticChannel`` when that module is present, else ``LogDistanceChannel`` below (log-distance
-path loss plus a fixed loss per rack row the ray crosses, the same model family). Either way the
-radio map is *rendered* from the channel on the map grid (``render_gain_db``), so the surrogate
+Used where a Sionna twin would take minutes to build: the channel is ``LogDistanceChannel``
+below (log-distance path loss plus a fixed loss per blocked cell the ray crosses). The radio map is *rendered* from the channel on the map grid (``render_gain_db``), so the surrogate
 sees exactly the gains the solver sees at every node. ``edit`` blocks a rectangle of the floor
 (an obstacle added by a scene edit): its cells leave the nav graph and attenuate rays through it.
 """
@@ -89,7 +87,7 @@ def default_bs(shape: tuple[int, int], cell_m: float, n_bs: int = 4) -> np.ndarr
 def grid_twin(env_id: str, *, shape: tuple[int, int] = (16, 24), cell_m: float = 1.0,
               bs_xy: Sequence[Sequence[float]] | None = None, n_bs: int = 4, rack_every: int = 4,
               edit: tuple[int, int, int, int] | None = None, loss_db: float = 3.0,
-              edit_loss_db: float = 12.0):
+              edit_loss_db: float = 12.0, exponent: float = 2.2):
     """(``lucid_core.problem.Environment``, ``SurrogateEnv``) of an analytic rack warehouse.
 
     ``edit`` = (row0, col0, rows, cols) blocks that rectangle (racks/walls added by a scene edit);
@@ -106,7 +104,8 @@ def grid_twin(env_id: str, *, shape: tuple[int, int] = (16, 24), cell_m: float =
         loss[r0 : r0 + h, c0 : c0 + w] = edit_loss_db
     bs = np.asarray(bs_xy, float) if bs_xy is not None else default_bs(shape, cell_m, n_bs)
     # Per-cell loss folded into the mask model: blocked = loss > 0 with the mean loss as weight.
-    ch = LogDistanceChannel(bs_xy=bs, blocked=loss / max(loss_db, 1e-9), cell_m=cell_m, loss_db=loss_db)
+    ch = LogDistanceChannel(bs_xy=bs, blocked=loss / max(loss_db, 1e-9), cell_m=cell_m, loss_db=loss_db,
+                            exponent=exponent)
     graph = NavGraph.from_grid(free, cell_m)
     # Keep only the largest component so every start can reach every goal.
     from lucid_core.problem import largest_component
