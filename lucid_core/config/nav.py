@@ -17,4 +17,7 @@ class NavConfig(Section):
     scan_height_m: float = Field(
         2.0, gt=0, description="surfaces higher than this above the floor (roof, beams, lights) are ignored, m"
     )
+    solid_probe_m: float = Field(
+        4.0, gt=0, description="floor-standing solids up to this height are detected from inside, m"
+    )
     max_hits: int = Field(16, ge=2, description="surfaces traced per downward ray to find the floor")

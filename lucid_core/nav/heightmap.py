@@ -136,19 +136,21 @@ def trace_height_map(scene_xml: Path, radio_cfg, nav_cfg, *, bbox: np.ndarray, s
             break
         oz = np.where(alive, zh - eps, oz)
     h, floor_z = height_map_from_hits(hit_z, hit_nz, nav_cfg.scan_height_m)
-    # Upward rays from just above the height threshold to the scan height: any surface met there
-    # blocks the cell — an overhang (downward-facing hit) or the inside of a solid (upward-facing hit:
-    # the ray started inside it). This also catches solids whose bottom is coplanar with the floor,
-    # where the order of the two coincident downward hits is arbitrary.
+    top = floor_z + float(nav_cfg.scan_height_m)
+    # Upward rays from just above the height threshold: a surface met below the scan height blocks
+    # the cell (an overhang, or the top of a solid the ray started in). A solid taller than the scan
+    # height whose bottom is coplanar with the floor (walls, tall boxes) is caught when both tests
+    # agree the cell is inside it: the first surface above faces up (we leave through its top) and
+    # the downward surfaces above the scan height entered more solids than they left.
     z_up = floor_z + float(nav_cfg.height_threshold_m) + 1e-3
     ray = mi.Ray3f(mi.Point3f(ox, oy, mi.Float(np.full(k, z_up, np.float32))), mi.Vector3f(0.0, 0.0, 1.0))
     si = scene.ray_intersect(ray)
     hit = np.array(si.is_valid(), dtype=bool)
-    t_up = np.array(si.t, dtype=np.float64)
+    z_hit = z_up + np.array(si.t, dtype=np.float64)
     nz_up = np.array(si.n.z, dtype=np.float64)
-    inside = hit & (nz_up > 0.1)  # leaving a solid through its top: the ray started inside it
-    overhang = hit & (nz_up <= 0.1) & (z_up + t_up <= floor_z + float(nav_cfg.scan_height_m))
-    h = np.where(inside | overhang, np.inf, h).astype(np.float32)
+    band = hit & (z_hit <= top)
+    inside = hit & (nz_up > 0.1) & (z_hit <= floor_z + float(nav_cfg.solid_probe_m))
+    h = np.where(band | inside, np.inf, h).astype(np.float32)
     dr.sync_thread()
     h = h.reshape(ny, s, nx, s).max(axis=(1, 3))  # the most blocking sub-ray decides
     return HeightMap(height=h, floor_z=floor_z, x0=float(bbox[0, 0]), y0=float(bbox[0, 1]), cell_size=cs)
