@@ -363,7 +363,10 @@ def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout
     _place_racks(lay, lib, P, rng, rows_meta)
     office = _place_office(lay, lib, P, rng)
     staging = _place_staging(lay, lib, P, rng, office)
-    specs = lib.all
+    # only asset files the stage references are written (a variant the dice never placed is not
+    # part of the scene, as in a real asset pack copied with the stage)
+    used_ids = {id(p.spec) for p in P}
+    specs = [s for s in lib.all if id(s) in used_ids]
     seen = set()
     for s in specs:
         if s.path in seen:
