@@ -144,8 +144,13 @@ class CBS:
         if t <= 0:
             return []  # the start configuration itself is infeasible: no constraint can help
         robots = [fail.culprit]
-        if self.branching == "culprit_pair" and fail.second is not None and fail.second != fail.culprit:
-            robots.append(fail.second)
+        if self.branching == "culprit_pair":
+            second = fail.second
+            explain = getattr(self.validator, "explain_second", None)
+            if second is None and explain is not None:
+                second = explain(node.P.tolist(), fail)
+            if second is not None and second != fail.culprit:
+                robots.append(second)
         return [Constraint(a, t, int(node.P[a, min(t, node.P.shape[1] - 1)]), -1, "wireless") for a in robots]
 
     # ---------------------------------------------------------------- search
@@ -172,7 +177,6 @@ class CBS:
         nodes = {root.id: root}
         bound = w * root.lb
         best_lb = root.lb
-        last_fail_reason = "no_solution"
         while nodes:
             if time.perf_counter() - t0 > self.time_limit_s:
                 return PlanResult(False, "time_limit", lower_bound=best_lb)
@@ -209,9 +213,13 @@ class CBS:
                 if fail is None:
                     return self._result(node, lb_min)
                 self.rejections += 1
-                constraints = self.wireless_split(node, fail)
+                # Slot 0 (the starts) and a slot where every robot already rests at its goal
+                # recur in every plan: no constraint can remove them, so stop with the reason.
                 if fail.slot <= 0:
-                    last_fail_reason = "wireless_infeasible_start"
+                    return PlanResult(False, "wireless_infeasible_start", lower_bound=best_lb)
+                if fail.slot >= max(len(p) for p in node.paths) - 1:
+                    return PlanResult(False, "wireless_infeasible_goals", lower_bound=best_lb)
+                constraints = self.wireless_split(node, fail)
             for c in constraints:
                 ch = self.child(node, c)
                 if ch is None:
@@ -222,7 +230,7 @@ class CBS:
                     heappush(focal, (len(ch.conflicts), ch.cost, ch.id))
                 else:
                     heappush(pending, (ch.cost, ch.id))
-        return PlanResult(False, last_fail_reason, lower_bound=best_lb)
+        return PlanResult(False, "no_solution", lower_bound=best_lb)
 
     def _result(self, node: CTNode, lb_min: int) -> PlanResult:
         P = pad_paths(node.paths)

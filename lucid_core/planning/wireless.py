@@ -1,0 +1,166 @@
+"""``RrmSlotValidator``: the Type-II conflict test of wireless CBS/ECBS (paper Sec. III-B).
+
+For each slot t of a collision-free candidate X, the robots' positions x_i^(t) give gains
+h_{i,b}^(t) from a ``ChannelModel``; ``lucid_core.rrm.solve_slot`` (Alg. 1) decides whether a
+feasible (A, B, P) exists. The earliest infeasible slot t*, its culprit i* and failure mode go back
+to the planner. CT nodes share most slots, so verdicts are cached per slot by the tuple of
+robot node ids.
+
+Gains depend only on a robot's own position, so they are computed once per graph node.
+A slot is first tried with a vectorised certificate over all new slots at once: the
+strongest-link association with the equal per-BS bandwidth split (the first seed of Alg. 1) and
+its least power vector rho* = (I - TS)^{-1} T n. If rho* > 0 componentwise and rho* <= rho_max
+this is a feasible allocation, hence the slot is feasible (for a nonnegative TS, a positive
+solution of (I - TS) rho = Tn with Tn > 0 implies spectral radius < 1). Only slots without a
+certificate go to ``solve_slot``, which gives the verdict and the diagnosis.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lucid_core.planning.types import WirelessFailure
+
+
+class RrmSlotValidator:
+    """WirelessValidator backed by ``lucid_core.rrm.solve_slot``.
+
+    graph: ``NavGraph``; channel: ``ChannelModel``; rates_bps: R_i (bit/s), scalar or one per
+    robot; rrm: ``RrmConfig`` (bandwidth_hz, rho_max, noise_psd, k_init, l_max, seed, method).
+    """
+
+    def __init__(self, graph, channel, rates_bps, rrm, *, certificate: bool = True):
+        self.graph = graph
+        self.channel = channel
+        self.rates = np.atleast_1d(np.asarray(rates_bps, dtype=np.float64))
+        self.rrm = rrm
+        self.certificate = certificate
+        self.node_gains = np.ascontiguousarray(channel.gains(graph.positions), dtype=np.float64)  # [N, B]
+        self.cache: dict[tuple[int, ...], tuple[bool, str | None, int | None]] = {}
+        self.slot_solves = 0      # solve_slot calls
+        self.certified = 0        # slots settled by the certificate
+        self.validate_calls = 0
+
+    # ------------------------------------------------------------------ helpers
+    def _rates_for(self, n_robots: int) -> np.ndarray:
+        if self.rates.size == 1:
+            return np.full(n_robots, float(self.rates[0]))
+        if self.rates.size != n_robots:
+            from lucid_core.errors import LucidInputError
+
+            raise LucidInputError("rates_bps", f"{self.rates.size} rates for {n_robots} robots")
+        return self.rates
+
+    def _solve(self, nodes: np.ndarray, rates: np.ndarray):
+        from lucid_core.rrm import solve_slot
+
+        c = self.rrm
+        self.slot_solves += 1
+        return solve_slot(self.node_gains[nodes], rates, bandwidth_hz=c.bandwidth_hz, rho_max=c.rho_max,
+                          noise_psd=c.noise_psd, k_init=c.k_init, l_max=c.l_max, seed=c.seed,
+                          method=c.method, validate=False)
+
+    def certify(self, slots: np.ndarray, rates: np.ndarray) -> np.ndarray:
+        """bool [S]: True where the strongest-link equal-split allocation is feasible.
+
+        slots: node ids [S, I]. Vectorised over slots (batched linear solves).
+        """
+        c = self.rrm
+        G = self.node_gains[slots]                            # [S, I, B]
+        S_, I, B = G.shape
+        a = G.argmax(axis=2)                                  # [S, I] serving BS
+        onehot = a[..., None] == np.arange(B)[None, None, :]  # [S, I, B]
+        load = onehot.sum(axis=1)                             # [S, B] robots per BS
+        beta = c.bandwidth_hz / np.take_along_axis(load, a, axis=1)  # [S, I] Hz
+        with np.errstate(over="ignore"):
+            tau = np.exp2(rates[None, :] / beta) - 1.0        # [S, I]
+        g_serv = np.take_along_axis(G, a[..., None], axis=2)[..., 0]
+        # sigma_ij = |h_{j, b_i}|^2 if j is served by another BS than i, else 0
+        sig = np.take_along_axis(G.transpose(0, 2, 1), a[:, :, None].repeat(I, 2), axis=1)  # [S, i, j] = G[j, b_i]
+        same = a[:, :, None] == a[:, None, :]
+        sig = np.where(same, 0.0, sig)
+        t_i = tau / g_serv                                    # [S, I] (Hz/W scale: 1/|h|^2)
+        M = t_i[:, :, None] * sig
+        rhs = t_i * c.noise_psd
+        ok = np.isfinite(rhs).all(axis=1) & np.isfinite(M).all(axis=(1, 2))
+        out = np.zeros(S_, dtype=bool)
+        if not ok.any():
+            return out
+        A = np.eye(I)[None] - M[ok]
+        try:
+            rho = np.linalg.solve(A, rhs[ok][..., None])[..., 0]
+        except np.linalg.LinAlgError:
+            return out  # singular somewhere: leave every slot to the full validator
+        good = (rho > 0).all(axis=1) & (rho <= c.rho_max * (1 - 1e-9)).all(axis=1)
+        out[np.flatnonzero(ok)[good]] = True
+        return out
+
+    def check_slot(self, nodes: np.ndarray, rates: np.ndarray) -> tuple[bool, str | None, int | None]:
+        """(feasible, failure mode, culprit) of one slot, cached by node ids."""
+        key = tuple(int(v) for v in nodes)
+        hit = self.cache.get(key)
+        if hit is None:
+            r = self._solve(np.asarray(nodes), rates)
+            hit = (True, None, None) if r.feasible else (False, r.diagnosis.mode, r.diagnosis.culprit)
+            self.cache[key] = hit
+        return hit
+
+    def second_culprit(self, nodes: np.ndarray, rates: np.ndarray, culprit: int) -> int | None:
+        """The next most involved robot: the culprit of the slot with i* left out, if still
+        infeasible; else the robot most strongly coupled to i* (interference to/from it)."""
+        keep = np.array([k for k in range(len(nodes)) if k != culprit])
+        if keep.size == 0:
+            return None
+        r = self._solve(nodes[keep], rates[keep])
+        if not r.feasible and r.diagnosis.culprit is not None:
+            return int(keep[r.diagnosis.culprit])
+        G = self.node_gains[nodes]
+        a = G.argmax(axis=1)
+        coup = G[:, a[culprit]] / G[culprit, a[culprit]] + G[culprit, a] / G[np.arange(len(nodes)), a]
+        coup[culprit] = -np.inf
+        return int(np.argmax(coup))
+
+    # ------------------------------------------------------------------ protocol
+    def validate(self, paths: list[list[int]]) -> WirelessFailure | None:
+        """Earliest radio-infeasible slot of equal-length ``paths`` (node ids per slot), or None."""
+        self.validate_calls += 1
+        P = np.asarray(paths, dtype=np.int64)                 # [I, T]
+        I, T = P.shape
+        rates = self._rates_for(I)
+        slots = P.T                                           # [T, I]
+        keys = [tuple(row) for row in slots.tolist()]
+        todo = [t for t, k in enumerate(keys) if k not in self.cache]
+        if todo and self.certificate:
+            # several slots often repeat inside one plan (robots parked at their goals)
+            uniq: dict[tuple, int] = {}
+            for t in todo:
+                uniq.setdefault(keys[t], t)
+            ts = list(uniq.values())
+            cert = self.certify(slots[ts], rates)
+            for t, ok in zip(ts, cert.tolist()):
+                if ok:
+                    self.cache[keys[t]] = (True, None, None)
+                    self.certified += 1
+        for t in range(T):
+            feasible, mode, culprit = self.check_slot(slots[t], rates)
+            if not feasible:
+                return WirelessFailure(slot=t, culprit=int(culprit if culprit is not None else 0), mode=mode)
+        return None
+
+    def explain_second(self, paths: list[list[int]], fail: WirelessFailure) -> int | None:
+        """``second_culprit`` of a failure returned by ``validate`` (used by culprit-pair branching)."""
+        P = np.asarray(paths, dtype=np.int64)
+        return self.second_culprit(P[:, fail.slot], self._rates_for(P.shape[0]), fail.culprit)
+
+    def allocate(self, paths: list[list[int]]) -> list:
+        """Full Alg. 1 allocation ``RrmResult`` for every slot of an accepted plan (A, B, P)."""
+        P = np.asarray(paths, dtype=np.int64)
+        rates = self._rates_for(P.shape[0])
+        memo: dict[tuple, object] = {}
+        out = []
+        for row in P.T:
+            k = tuple(row.tolist())
+            if k not in memo:
+                memo[k] = self._solve(row, rates)
+            out.append(memo[k])
+        return out
