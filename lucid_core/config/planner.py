@@ -1,4 +1,10 @@
-"""Multi-robot planner parameters (CBS, ECBS, wireless CBS/ECBS)."""
+"""Multi-robot planner parameters (CBS, ECBS, wireless CBS/ECBS) and the analytic channel.
+
+The ``analytic_*`` fields parameterise ``lucid_core.channel.AnalyticChannel``, the channel the
+wireless planners use on MovingAI grids and in benchmarks when no ray-traced radio map exists.
+Defaults were tuned on warehouse-10-20-10-2-1 (0.5 m cells, 4 BSs) with the [rrm] defaults so that
+CBS plans meet Type-II conflicts from ~12 robots at >= 6 Mbps (see docs/planning.md).
+"""
 
 from typing import Literal
 
@@ -11,7 +17,12 @@ class PlannerConfig(Section):
     method: Literal["cbs", "ecbs", "wcbs", "wecbs"] = "wcbs"
     w: float = Field(1.5, ge=1.0, description="ECBS suboptimality bound")
     time_limit_s: float = Field(60.0, gt=0)
-    node_limit: int = Field(200_000, gt=0, description="high-level CT node limit")
+    node_limit: int = Field(200_000, gt=0, description="high-level CT node limit (expanded nodes)")
     branching: Literal["paper", "culprit_pair"] = Field(
         "paper", description="wireless conflict branching: paper = culprit constraint only"
     )
+    analytic_exponent: float = Field(3.0, gt=0, description="path-loss exponent n of the analytic channel")
+    analytic_ref_loss_db: float = Field(47.7, description="path loss at 1 m, dB (free space at 5.8 GHz)")
+    analytic_wall_loss_db: float = Field(2.0, ge=0, description="penetration loss per wall (obstacle run), dB")
+    analytic_dz_m: float = Field(3.5, ge=0, description="BS-robot antenna height difference, m")
+    analytic_n_bs: int = Field(4, ge=1, description="BSs laid out automatically when none are given")
