@@ -166,20 +166,37 @@ class _Synthetic:
         self.outcome = "verified" if self.feasible else "synthetic_infeasible"
 
 
-def _grid_environment(cfg: Any, path: str):
+def _grid_environment(cfg: Any, spec: str):
+    """MovingAI map (optionally cropped: ``PATH@r0:r1,c0:c1``) + the analytic channel with four
+    ceiling APs at the quarter points; obstacles of the map are the walls."""
+    import numpy as np
+
+    from lucid_core.channel import AnalyticChannel
     from lucid_core.errors import LucidInputError
     from lucid_core.nav import NavGraph, load_movingai_map
     from lucid_core.problem import Environment
 
-    try:
-        from lucid_core.channel import AnalyticChannel
-    except ImportError:
-        raise LucidInputError("--scene", "grid: needs lucid_core.channel.AnalyticChannel (planning issue), "
-                              "not in this checkout yet") from None
-    m = load_movingai_map(path)
-    g = NavGraph.from_grid(m.free, cfg.nav.cell_size_m)
-    ch = AnalyticChannel.for_graph(g, cfg) if hasattr(AnalyticChannel, "for_graph") else AnalyticChannel(g)
-    return Environment(graph=g, channel=ch, env_id=f"grid:{Path(path).name}")
+    path, _, crop = spec.partition("@")
+    if not Path(path).is_file():
+        raise LucidInputError("--scene", f"grid map not found: {path}")
+    free = load_movingai_map(path).free
+    if crop:
+        try:
+            rr, cc = crop.split(",")
+            r0, r1 = (int(x) for x in rr.split(":"))
+            c0, c1 = (int(x) for x in cc.split(":"))
+        except ValueError:
+            raise LucidInputError("--scene", f"crop must be r0:r1,c0:c1, got {crop!r}") from None
+        free = free[r0:r1, c0:c1]
+    if free.size == 0 or not free.any():
+        raise LucidInputError("--scene", f"{spec}: no free cells")
+    cell = cfg.nav.cell_size_m
+    g = NavGraph.from_grid(free, cell)
+    h, w = free.shape
+    bs = np.array([[w * fx * cell, h * fy * cell] for fy in (0.25, 0.75) for fx in (0.25, 0.75)])
+    ch = AnalyticChannel(bs, frequency_hz=cfg.radio.frequency_hz, blocked=~free, cell_size=cell,
+                         dz_m=cfg.radio.bs_height_m - cfg.radio.robot_antenna_height_m)
+    return Environment(graph=g, channel=ch, env_id=f"grid:{Path(path).name}@{crop}")
 
 
 def _setup(config, sets, backend, state_path, scenes, nodes):
