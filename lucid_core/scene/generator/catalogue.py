@@ -19,7 +19,7 @@ from lucid_core.scene.generator import geometry as g
 VARIANTS = {
     "small": dict(box=3, tote=1, plycrate=1, pallet_wood=1, pallet_plastic=1, drum=1, deck=1),
     "medium": dict(box=40, tote=8, plycrate=6, pallet_wood=8, pallet_plastic=4, drum=4, deck=2),
-    "paper": dict(box=450, tote=70, plycrate=40, pallet_wood=60, pallet_plastic=30, drum=24, deck=6),
+    "paper": dict(box=480, tote=70, plycrate=45, pallet_wood=64, pallet_plastic=32, drum=24, deck=6),
 }
 LOD = {"small": 0, "medium": 1, "paper": 2}
 

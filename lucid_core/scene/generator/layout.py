@@ -76,7 +76,7 @@ PRESETS = {
     "medium": Layout(width=60, depth=40, height=10, rows=5, bays=14, levels=4, office=(12.0, 8.0, 3.0),
                      fill=0.5, boxes_per_pallet=(3, 6), staging_blocks=4),
     "paper": Layout(width=96, depth=60, height=12, rows=8, bays=27, levels=5, office=(14.0, 10.0, 3.0),
-                    fill=0.55, boxes_per_pallet=(2, 5), staging_blocks=8, aisle=3.4),
+                    fill=0.4, boxes_per_pallet=(2, 5), staging_blocks=8, aisle=3.4),
 }
 
 
