@@ -43,6 +43,7 @@ def _cfg(extra=()):
     return load_config(None, [
         "surrogate.gen_robots_min=4", "surrogate.gen_robots_max=20", "surrogate.gen_rate_min_mbps=3.0",
         "surrogate.gen_rate_max_mbps=15.0", "surrogate.gen_time_limit_s=1.0", "surrogate.max_epochs=25",
+        "surrogate.batch_size=16", "surrogate.learning_rate=3e-3",
         "surrogate.patience=4", "surrogate.torch_threads=2", *extra])
 
 
