@@ -1,0 +1,86 @@
+"""Wireless CBS / ECBS: plans the RRM validator accepts at every slot where CBS's plan is rejected."""
+
+import numpy as np
+import pytest
+from plan_check import check_plan
+
+from lucid_core.channel import AnalyticChannel, ChannelModel, free_space_loss_db, grid_bs_layout
+from lucid_core.config.rrm import RrmConfig
+from lucid_core.nav import NavGraph, load_movingai_map, load_movingai_scen, scenario_nodes
+from lucid_core.planning import RrmSlotValidator, WirelessFailure, plan
+from lucid_core.rrm import solve_slot
+
+
+@pytest.fixture(scope="module")
+def world(assets):
+    m = load_movingai_map(assets / "warehouse_small.map")
+    g = NavGraph.from_grid(m.free, 1.0)
+    ch = AnalyticChannel(np.array([[6.0, 6.5], [18.0, 6.5]]), blocked=~m.free, cell_size=1.0, wall_loss_db=3.0)
+    starts, goals = scenario_nodes(g, load_movingai_scen(assets / "warehouse_small.scen", 5))
+    return g, ch, starts, goals
+
+
+def every_slot_feasible(g, ch, paths, rate, cfg) -> bool:
+    """Independent of the validator's cache and certificate: solve_slot on every slot."""
+    P = np.asarray(paths)
+    for t in range(P.shape[1]):
+        r = solve_slot(ch.gains(g.positions[P[:, t]]), np.full(P.shape[0], rate), bandwidth_hz=cfg.bandwidth_hz,
+                       rho_max=cfg.rho_max, noise_psd=cfg.noise_psd, k_init=cfg.k_init, l_max=cfg.l_max,
+                       seed=cfg.seed, method=cfg.method)
+        if not r.feasible:
+            return False
+    return True
+
+
+def test_analytic_channel():
+    assert free_space_loss_db(5.8e9) == pytest.approx(47.71, abs=0.01)
+    blocked = np.zeros((1, 10), bool)
+    blocked[0, 3] = blocked[0, 6:8] = True
+    ch = AnalyticChannel([[9.5, 0.5]], blocked=blocked, cell_size=1.0, wall_loss_db=5.0, dz_m=0.0, exponent=2.0)
+    assert isinstance(ch, ChannelModel) and ch.n_bs == 1
+    assert ch.walls(np.array([[0.5, 0.5], [4.5, 0.5], [8.5, 0.5]]))[:, 0].tolist() == [2, 1, 0]
+    pl = ch.path_loss_db(np.array([[8.5, 0.5], [4.5, 0.5]]))[:, 0]
+    assert pl[0] == pytest.approx(47.71, abs=0.01)                       # 1 m, no wall
+    assert pl[1] == pytest.approx(47.71 + 20 * np.log10(5.0) + 5.0, abs=0.01)
+    g = ch.gains(np.array([[8.5, 0.5]]))
+    assert g.shape == (1, 1) and g[0, 0] == pytest.approx(10 ** (-pl[0] / 10))
+    assert grid_bs_layout(80, 30, 4).shape == (4, 2)
+
+
+@pytest.mark.parametrize("method", ["wcbs", "wecbs"])
+@pytest.mark.parametrize("branching", ["paper", "culprit_pair"])
+def test_wireless_plans_accepted_where_cbs_rejected(world, method, branching):
+    g, ch, starts, goals = world
+    cfg = RrmConfig()
+    rate = 50e6
+    base = plan(g, starts, goals, "cbs")
+    fail = RrmSlotValidator(g, ch, rate, cfg).validate(base.paths)
+    assert isinstance(fail, WirelessFailure) and 0 < fail.slot < base.makespan
+    assert not every_slot_feasible(g, ch, base.paths, rate, cfg)
+    v = RrmSlotValidator(g, ch, rate, cfg)
+    r = plan(g, starts, goals, method, validator=v, w=1.5, branching=branching, time_limit_s=60)
+    assert r.solved, r.reason
+    assert r.validator_calls >= 2 and r.wireless_rejections >= 1
+    assert check_plan(g, starts, goals, r.paths) == r.sum_of_costs >= base.sum_of_costs
+    assert every_slot_feasible(g, ch, r.paths, rate, cfg)
+    allocs = v.allocate(r.paths)
+    assert len(allocs) == r.makespan + 1 and all(a.feasible for a in allocs)
+    if method == "wecbs":
+        assert r.sum_of_costs <= 1.5 * r.lower_bound
+
+
+def test_validator_caches_slots(world):
+    g, ch, starts, goals = world
+    v = RrmSlotValidator(g, ch, 20e6, RrmConfig())
+    base = plan(g, starts, goals, "cbs")
+    assert v.validate(base.paths) is None
+    solves, cached = v.slot_solves, len(v.cache)
+    assert cached >= 1 and v.certified + solves >= cached
+    assert v.validate(base.paths) is None and v.slot_solves == solves  # all slots from the cache
+
+
+def test_infeasible_start_is_reported_at_once(world):
+    g, ch, starts, goals = world
+    v = RrmSlotValidator(g, ch, 400e6, RrmConfig())
+    r = plan(g, starts, goals, "wcbs", validator=v)
+    assert not r.solved and r.reason == "wireless_infeasible_start" and r.expanded == 1
