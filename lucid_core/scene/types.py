@@ -98,11 +98,15 @@ class IngestedScene:
     bbox: np.ndarray
     assets: dict[str, SceneAsset]
     skipped: list[SkippedPrim] = field(default_factory=list)
+    # partial repairs that kept the prim (degenerate faces removed, non-planar polygons fanned,
+    # unit/up-axis fallbacks), same shape as ``skipped``
+    issues: list[SkippedPrim] = field(default_factory=list)
     meters_per_unit: float = 1.0
     up_axis: str = "Z"
     _mesh_source: Optional[Callable[[Optional[Iterable[str]]], Iterator[WorldMesh]]] = field(
         default=None, repr=False
     )
+    _stage: object = field(default=None, repr=False)  # the open Usd.Stage behind _mesh_source
 
     def iter_world_meshes(self, assets: Optional[Iterable[str]] = None) -> Iterator[WorldMesh]:
         """Yield every ingested mesh in world space (metres, Z up), optionally only of ``assets``."""

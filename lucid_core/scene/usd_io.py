@@ -333,9 +333,9 @@ def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] 
     )
     scene = IngestedScene(path=p, counts=counts, bbox=np.stack([lo, hi]), assets=assets, skipped=skipped,
                           meters_per_unit=mpu, up_axis=up)
-    scene.issues = _summarise(issues)  # type: ignore[attr-defined]
+    scene.issues = _summarise(issues)
     scene._mesh_source = _make_source(stage, records, C)
-    scene._stage = stage  # type: ignore[attr-defined]
+    scene._stage = stage
     return scene
 
 

@@ -50,8 +50,9 @@ for words, mat, w in [
     for word in words.split():
         OBJECT_WORDS.setdefault(word.replace("_", " "), (mat, w))
 
-# one-word material synonyms (from the canonicaliser) are strong evidence
-MATERIAL_WORDS: dict[str, str] = {k: v for k, v in SYNONYMS.items() if " " not in k}
+# material synonyms of the canonicaliser (one word, or two-word phrases such as "particle board"
+# matched as bigrams) are strong evidence
+MATERIAL_WORDS: dict[str, str] = {k: v for k, v in SYNONYMS.items() if k.count(" ") <= 1}
 MATERIAL_WORDS.update({
     "steel": "metal", "metal": "metal", "iron": "metal", "aluminium": "metal", "aluminum": "metal",
     "galvanized": "metal", "chrome": "metal", "wooden": "wood", "wood": "wood", "timber": "wood",
