@@ -23,9 +23,23 @@ async def _task_states(flow_run_id: Any) -> list[tuple[str, str]]:
         return [(t.name, t.state.name if t.state else "?") for t in trs]
 
 
-def task_states(flow_run_id: Any) -> list[tuple[str, str]]:
-    """(task-run name, state name) of a flow run and its direct subflows ("Cached", "Completed", ...)."""
-    return asyncio.run(_task_states(flow_run_id))
+_FINAL = {"Completed", "Cached", "Failed", "Crashed", "Cancelled", "TimedOut", "NotReady", "Paused"}
+
+
+def task_states(flow_run_id: Any, settle_s: float = 15.0) -> list[tuple[str, str]]:
+    """(task-run name, state name) of a flow run and its subflows ("Cached", "Completed", ...).
+
+    Prefect 3 reports task states to the API asynchronously (events), so right after a flow
+    returns some task runs can still read "Running": poll until every state is final.
+    """
+    import time
+
+    end = time.monotonic() + settle_s
+    while True:
+        states = asyncio.run(_task_states(flow_run_id))
+        if all(s in _FINAL for _, s in states) or time.monotonic() > end:
+            return states
+        time.sleep(0.25)
 
 
 def run_flow(fl: Callable, **params: Any) -> tuple[Any, Counter, Any]:

@@ -65,7 +65,8 @@ def convert_usd(cfg: Any, scene: str) -> dict:
 
     scene_id = scene_content_hash(scene)
     sc = ingest_stage(scene)
-    tags = tag_scene(sc, make_tagger(cfg.scene), cache_dir=data_path(cfg, "cache", "tags"))
+    tags = tag_scene(sc, make_tagger(cfg), cache_dir=data_path(cfg, "cache", "tags"),
+                     low_confidence=cfg.scene.low_confidence)
     dec = decimate(world_mesh_source(sc, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins)
     key = content_hash(scene_id, cfg.scene, cfg.radio.frequency_hz, length=24)
     final = data_path(cfg, "twins") / key
