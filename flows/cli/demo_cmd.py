@@ -16,7 +16,7 @@ import typer
 
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
 
-PLANNER_LABEL = {"cbs": "CBS -> RRM (separated)", "ecbs": "ECBS -> RRM (separated)",
+PLANNER_LABEL = {"cbs": "CBS+RRM (separated)", "ecbs": "ECBS+RRM (separated)",
                  "wcbs": "wireless CBS (LUCID)", "wecbs": "wireless ECBS (LUCID)"}
 
 
@@ -24,7 +24,7 @@ def _cache_note(states) -> str:
     n = sum(states.values())
     cached = states.get("Cached", 0)
     if n and cached == n:
-        return f"[green]cached[/] (reused {n}/{n} task results)"
+        return f"[green]cached[/] ({n}/{n} tasks reused)"
     return f"ran {n - cached} task(s)" + (f", reused {cached}" if cached else "")
 
 
@@ -128,11 +128,10 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
                     "wall_s": wall, "stages": [{"stage": a, "cache": b, "s": c} for a, b, c in notes]})
         return
     for name, note, s in notes:
-        console.print(f"  {name:<48} {note}  [dim]{s:.1f} s[/]")
+        console.print(f" {name:<44} {note} [dim]{s:.1f}s[/]")
     tab = Table(title=f"{robots} robots, {len(twin.get('bs_positions_m', [])) or 4} BSs, twin {twin['radio_map_id'][:12]}")
-    for c in ("planner", "rate (Mbit/s)", "plan verified", "RRM-infeasible slots", "tx power (dBm)",
-              "distance (m)", "runtime (s)"):
-        tab.add_column(c, justify="right" if c != "planner" else "left")
+    for c in ("planner", "Mbit/s", "verified", "RRM-infeasible slots", "tx dBm", "distance m", "runtime s"):
+        tab.add_column(c, justify="right" if c != "planner" else "left", no_wrap=True)
     for m in results:
         share = m["rrm_infeasible_share"]
         tab.add_row(PLANNER_LABEL.get(m["planner"], m["planner"]), f"{m['rate_mbps']:g}",
@@ -141,7 +140,9 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
                     "-" if m["mean_power_dbm"] != m["mean_power_dbm"] else f"{m['mean_power_dbm']:.1f}",
                     "-" if m["distance_m"] != m["distance_m"] or not m["n_slots"] else f"{m['distance_m']:.1f}",
                     f"{m['runtime_s']:.2f}")
-    out.print(tab)
+    from rich.console import Console
+
+    Console(width=max(out.width, 110)).print(tab)  # the table is wider than a piped 80 columns
     console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
                   f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
 
