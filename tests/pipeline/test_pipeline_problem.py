@@ -68,3 +68,58 @@ def test_operating_point_validation():
         OperatingPoint.from_config(cfg, [0], [5], bs=[7]).validate(n_bs=4)
     with pytest.raises(LucidInputError, match="unknown field"):
         OperatingPoint.from_dict({**op.to_dict(), "colour": 1})
+
+
+def _hard_env():
+    from lucid_core.surrogate.synthetic import grid_twin
+
+    env, _ = grid_twin("hard", shape=(10, 14), n_bs=2)
+    return env
+
+
+def test_separated_baseline_fails_where_wireless_cbs_reroutes():
+    from lucid_core.eval import metrics, separated_tp_rrm
+    from lucid_core.problem import evaluate
+
+    cfg = LucidConfig()
+    env = _hard_env()
+    s, g = sample_starts_goals(env.graph, 8, seed=0, d_min_m=cfg.nav.d_min_m)
+    op = OperatingPoint.from_config(cfg, s, g, rate_mbps=38.0)
+    pc = cfg.planner.model_copy(update={"time_limit_s": 20.0})
+    sep = separated_tp_rrm(env, op, planner_cfg=pc, rrm_cfg=cfg.rrm)
+    assert sep.planner == "cbs" and not sep.feasible and sep.outcome == "rrm_infeasible"
+    assert sep.failure_mode in ("interference_burst", "power_cap")
+    assert 0 <= sep.culprit < 8 and not sep.slot_feasible[sep.slot] and sep.slot_feasible[: sep.slot].all()
+    # Failed slots are charged a best-effort power, never zero.
+    assert (sep.power_psd[~sep.slot_feasible] > 0).all()
+    assert (sep.power_psd <= op.rho_max * (1 + 1e-9)).all()
+    m = metrics(sep, op)
+    assert m.rrm_infeasible_share == sep.rrm_infeasible_slots / sep.n_slots > 0
+
+    w = evaluate(env, op, "wcbs", planner_cfg=pc, rrm_cfg=cfg.rrm)
+    assert w.feasible and w.outcome == "verified" and w.slot_feasible.all()
+    n_t = len(w.paths[0])
+    assert w.association.shape == w.power_psd.shape == w.bandwidth_hz.shape == (n_t, 8)
+    assert ((w.association >= 0) & (w.association < 2)).all()
+    for t in range(n_t):  # per-BS bandwidth budget B holds in every slot
+        for b in range(2):
+            assert w.bandwidth_hz[t, w.association[t] == b].sum() <= op.bandwidth_hz * (1 + 1e-6)
+    xy = env.graph.positions[np.asarray(w.paths)]
+    dist = np.linalg.norm(np.diff(xy, axis=1), axis=2).sum()
+    assert w.distance_m == pytest.approx(dist)
+    assert w.objective == pytest.approx(dist + op.lambda_power * w.power_psd.sum())
+    assert [p[0] for p in w.paths] == s and [p[-1] for p in w.paths] == g
+
+
+def test_wireless_failure_is_diagnosed():
+    from lucid_core.problem import evaluate
+
+    cfg = LucidConfig()
+    env = _hard_env()
+    s, g = sample_starts_goals(env.graph, 6, seed=0, d_min_m=cfg.nav.d_min_m)
+    op = OperatingPoint.from_config(cfg, s, g, rate_mbps=60.0)
+    ev = evaluate(env, op, "wcbs", planner_cfg=cfg.planner.model_copy(update={"time_limit_s": 5.0}), rrm_cfg=cfg.rrm)
+    assert not ev.feasible and ev.outcome == "planner_failed" and ev.planner_reason
+    assert ev.failure_mode is not None and ev.paths == []
+    with pytest.raises(LucidInputError, match="planner"):
+        evaluate(env, op, "astar")
