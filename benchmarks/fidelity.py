@@ -204,13 +204,15 @@ def throughput(args) -> list[tuple]:
         fn = getattr(mo, "simplify_sloppy", None)
         if fn is None:
             raise AttributeError("meshoptimizer has no simplify_sloppy")
-        t, s = timeit(lambda: fn(idx, Vf, target_index_count=target, target_error=1.0), args.repeats)
-        n_out = (s.size if hasattr(s, "size") else len(s)) // 3
+        dest = np.empty_like(idx)
+        # API: fn(destination, indices, vertex_positions, ...) -> number of indices written
+        t, s = timeit(lambda: fn(dest, idx, Vf, target_index_count=target, target_error=1.0), args.repeats)
+        n_out = int(s) // 3
         results.append(("meshoptimizer simplify_sloppy (10%, target_error=1.0; blind)", F / t, n_out / F))
         fn2 = getattr(mo, "simplify", None)
         if fn2 is not None:
-            t, s = timeit(lambda: fn2(idx, Vf, target_index_count=target, target_error=1.0), 1)
-            n_out = (s.size if hasattr(s, "size") else len(s)) // 3
+            t, s = timeit(lambda: fn2(dest, idx, Vf, target_index_count=target, target_error=1.0), 1)
+            n_out = int(s) // 3
             results.append(("meshoptimizer simplify (edge collapse, 10%, target_error=1.0)", F / t, n_out / F))
     except Exception as e:
         results.append((f"meshoptimizer: unavailable ({type(e).__name__}: {e})", float("nan"), float("nan")))
