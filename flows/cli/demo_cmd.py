@@ -105,6 +105,10 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
         gen, _ = stage("generate warehouse", generate_scene, out_dir=str(out_dir / "scene"))
         conv, _ = stage("convert scene (tags, decimation, XML/PLY)", convert_scene, scene=gen["stage"])
         twin, _ = stage("build twin (Sionna RT radio maps, nav graph)", build_twin, twin_id=conv["twin_id"])
+        prog.update(stages, description="compile RRM kernels (numba; cached on disk after the first run)")
+        t = time.perf_counter()
+        _warm_rrm()  # so the runtime column measures the solvers, not the JIT compiler
+        notes.append(("compile RRM kernels", "done", time.perf_counter() - t))
         results, ev_states = [], None
         t_ev = time.perf_counter()
         from collections import Counter
@@ -145,6 +149,16 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
     Console(width=max(out.width, 110)).print(tab)  # the table is wider than a piped 80 columns
     console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
                   f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
+
+
+def _warm_rrm() -> None:
+    import numpy as np
+
+    from lucid_core.rrm import solve_slot
+
+    g = np.random.default_rng(0).uniform(1e-10, 1e-8, (4, 2))
+    for method in ("alternating", "paper"):
+        solve_slot(g, np.full(4, 1e6), bandwidth_hz=20e6, rho_max=1e-8, noise_psd=2e-20, method=method)
 
 
 def _figures(cfg, twin: dict, results: list[dict], out_dir: Path) -> list[Path]:
