@@ -81,6 +81,7 @@ def wireless_table(quick: bool, time_limit: float):
     bs = grid_bs_layout(m.width * cs, m.height * cs, pc.analytic_n_bs)
     ch = AnalyticChannel(bs, exponent=pc.analytic_exponent, ref_loss_db=pc.analytic_ref_loss_db,
                          wall_loss_db=pc.analytic_wall_loss_db, blocked=~m.free, cell_size=cs, dz_m=pc.analytic_dz_m)
+    G = ch.gains(g.positions)  # per-node gains, shared by every validator below
     robots = [4, 8, 12, 16, 20]
     rates = [3, 9, 15] if quick else [3, 6, 9, 12, 15]
     scens = [1, 2, 3] if quick else [1, 2, 3, 4, 5]
@@ -99,21 +100,20 @@ def wireless_table(quick: bool, time_limit: float):
             cnt = {x: 0 for x in ("ends", "cbs", "ecbs", "rc", "re", "wcbs", "wpair", "wecbs")}
             rts = {x: [] for x in ("cbs", "ecbs", "wcbs", "wpair", "wecbs")}
             for st, go in inst:
-                v0 = RrmSlotValidator(g, ch, rate, cfg.rrm)
+                v0 = RrmSlotValidator(g, ch, rate, cfg.rrm, node_gains=G)
                 import numpy as np
                 rr = np.full(k, rate)
                 ends = v0.check_slot(np.asarray(st), rr)[0] and v0.check_slot(np.asarray(go), rr)[0]
                 cnt["ends"] += ends
                 for key, meth, w in (("cbs", "cbs", 1.0), ("ecbs", "ecbs", 1.5)):
-                    t0 = time.perf_counter()
                     r = plan(g, st, go, meth, w=w, time_limit_s=time_limit)
-                    rej = r.solved and RrmSlotValidator(g, ch, rate, cfg.rrm).validate(r.paths) is not None
-                    rts[key].append(time.perf_counter() - t0)
+                    rej = r.solved and RrmSlotValidator(g, ch, rate, cfg.rrm, node_gains=G).validate(r.paths) is not None
+                    rts[key].append(r.runtime_s)  # planning only; the check is not part of CBS/ECBS
                     cnt[key] += r.solved and not rej
                     cnt["rc" if key == "cbs" else "re"] += rej
                 for key, meth, br in (("wcbs", "wcbs", "paper"), ("wpair", "wcbs", "culprit_pair"),
                                       ("wecbs", "wecbs", "paper")):
-                    v = RrmSlotValidator(g, ch, rate, cfg.rrm)
+                    v = RrmSlotValidator(g, ch, rate, cfg.rrm, node_gains=G)
                     r = plan(g, st, go, meth, w=1.5, validator=v, time_limit_s=time_limit, branching=br)
                     rts[key].append(r.runtime_s)
                     cnt[key] += r.solved

@@ -29,13 +29,16 @@ class RrmSlotValidator:
     robot; rrm: ``RrmConfig`` (bandwidth_hz, rho_max, noise_psd, k_init, l_max, seed, method).
     """
 
-    def __init__(self, graph, channel, rates_bps, rrm, *, certificate: bool = True):
+    def __init__(self, graph, channel, rates_bps, rrm, *, certificate: bool = True,
+                 node_gains: np.ndarray | None = None):
         self.graph = graph
         self.channel = channel
         self.rates = np.atleast_1d(np.asarray(rates_bps, dtype=np.float64))
         self.rrm = rrm
         self.certificate = certificate
-        self.node_gains = np.ascontiguousarray(channel.gains(graph.positions), dtype=np.float64)  # [N, B]
+        # [N, B]; pass node_gains (= channel.gains(graph.positions)) to share it between validators
+        G = channel.gains(graph.positions) if node_gains is None else node_gains
+        self.node_gains = np.ascontiguousarray(G, dtype=np.float64)
         self.cache: dict[tuple[int, ...], tuple[bool, str | None, int | None]] = {}
         self.slot_solves = 0      # solve_slot calls
         self.certified = 0        # slots settled by the certificate
