@@ -4,6 +4,8 @@ import json
 import subprocess
 import sys
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -19,8 +21,9 @@ from lucid_core.rrm import (
 from lucid_core.rrm.bandwidth import multiplier
 from lucid_core.rrm.synthetic import random_instance
 
-from conftest import REPO_ROOT
 from rrm_independent_check import assert_feasible_allocation, rates_eq2
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
 
 W, RHO_MAX, N0 = 20e6, 1e-8, 2e-20
 KW = dict(bandwidth_hz=W, rho_max=RHO_MAX, noise_psd=N0)
