@@ -15,7 +15,7 @@ export DRJIT_LIBLLVM_PATH ?= /usr/lib/x86_64-linux-gnu/libLLVM.so.19.1
 export DRJIT_CACHE_DIR ?= $(CURDIR)/data/.drjit_cache
 export PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS := 60
 
-.PHONY: install demo test bench clean
+.PHONY: install demo test clean
 
 $(STAMP): pyproject.toml constraints.txt scripts/install_system.sh
 	bash scripts/install_system.sh
@@ -33,9 +33,6 @@ demo: install
 test: install
 	mkdir -p data/.drjit_cache
 	$(VENV)/bin/python -m pytest -q
-
-bench: install
-	for b in benchmarks/*.py; do $(PY) $$b; done
 
 clean:
 	rm -rf $(VENV) data/demo data/lake data/.drjit_cache
