@@ -48,7 +48,7 @@ def solve(
     d_min: Annotated[Optional[float], typer.Option("--d-min", help="safe distance, m (default nav.d_min_m)")] = None,
     bs: Annotated[Optional[str], typer.Option("--bs", help="BS cells 'x,y;x,y' (wcbs/wecbs)")] = None,
     rate_mbps: Annotated[Optional[float], typer.Option("--rate-mbps", help="uplink rate per robot, Mbit/s")] = None,
-    branching: Annotated[Optional[str], typer.Option("--branching", help="paper | culprit_pair")] = None,
+    branching: Annotated[Optional[str], typer.Option("--branching", help="paper | culprit_pair | window | window_pair | run | penalty")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
@@ -91,7 +91,8 @@ def solve(
         res = plan(graph, starts, goals, method, w=w if w is not None else pc.w, validator=validator,
                    d_min_m=d_min if d_min is not None else cfg.nav.d_min_m,
                    time_limit_s=time_limit if time_limit is not None else pc.time_limit_s,
-                   node_limit=pc.node_limit, branching=branching or pc.branching)
+                   node_limit=pc.node_limit, branching=branching or pc.branching,
+                   wireless_window=pc.wireless_window)
     cells = graph.grid.cells
     paths = [[[int(cells[v, 1]), int(cells[v, 0])] for v in p] for p in res.paths]
     out = res.to_dict()

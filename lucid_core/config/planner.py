@@ -18,8 +18,11 @@ class PlannerConfig(Section):
     w: float = Field(1.5, ge=1.0, description="ECBS suboptimality bound")
     time_limit_s: float = Field(60.0, gt=0)
     node_limit: int = Field(200_000, gt=0, description="high-level CT node limit (expanded nodes)")
-    branching: Literal["paper", "culprit_pair"] = Field(
-        "paper", description="wireless conflict branching: paper = culprit constraint only"
+    branching: Literal["paper", "culprit_pair", "window", "window_pair", "run", "penalty"] = Field(
+        "paper", description="wireless conflict branching: paper = culprit constraint only (docs/planning.md)"
+    )
+    wireless_window: int = Field(
+        2, ge=0, description="slots k either side of a Type-II failure for window/run/penalty branching"
     )
     analytic_exponent: float = Field(3.0, gt=0, description="path-loss exponent n of the analytic channel")
     analytic_ref_loss_db: float = Field(47.7, description="path loss at 1 m, dB (free space at 5.8 GHz)")

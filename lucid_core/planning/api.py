@@ -11,6 +11,7 @@ from lucid_core.planning.ecbs import ECBS
 from lucid_core.planning.types import PlanResult, WirelessValidator
 
 METHODS = ("cbs", "ecbs", "wcbs", "wecbs")
+BRANCHINGS = ("paper", "culprit_pair", "window", "window_pair", "run", "penalty")
 
 
 def check_instance(graph, starts, goals, d_min_m: float | None = None) -> list[list[int]]:
@@ -57,13 +58,16 @@ def check_instance(graph, starts, goals, d_min_m: float | None = None) -> list[l
 
 def plan(graph, starts: list[int], goals: list[int], method: str = "cbs", *, w: float = 1.5,
          validator: WirelessValidator | None = None, d_min_m: float | None = None,
-         time_limit_s: float = 60.0, node_limit: int = 200_000, branching: str = "paper") -> PlanResult:
+         time_limit_s: float = 60.0, node_limit: int = 200_000, branching: str = "paper",
+         wireless_window: int = 2) -> PlanResult:
     """Plan collision-free (and, for wcbs/wecbs, radio-feasible) paths.
 
     graph: ``NavGraph``; starts/goals: node ids; method: cbs | ecbs | wcbs | wecbs; w: ECBS
     suboptimality (>= 1); validator: required by wcbs/wecbs; d_min_m: safe distance in metres
     (None: vertex and swap conflicts only); time_limit_s: wall clock; node_limit: expanded CT
-    nodes; branching: "paper" (culprit constraint) or "culprit_pair". See ``PlanResult``.
+    nodes; branching: wireless conflict branching, "paper" (culprit point constraint, default),
+    "culprit_pair", "window", "window_pair", "run" or "penalty" (docs/planning.md);
+    wireless_window: k slots either side of t* for window / run / penalty. See ``PlanResult``.
     """
     if method not in METHODS:
         raise LucidInputError("method", f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
@@ -71,8 +75,10 @@ def plan(graph, starts: list[int], goals: list[int], method: str = "cbs", *, w: 
         raise LucidInputError("w", f"suboptimality bound must be >= 1, got {w}")
     if method in ("wcbs", "wecbs") and validator is None:
         raise LucidInputError("validator", f"method {method} needs a WirelessValidator")
-    if branching not in ("paper", "culprit_pair"):
-        raise LucidInputError("branching", f"unknown branching {branching!r}")
+    if branching not in BRANCHINGS:
+        raise LucidInputError("branching", f"unknown branching {branching!r}; choose one of {', '.join(BRANCHINGS)}")
+    if not (isinstance(wireless_window, (int, np.integer)) and wireless_window >= 0):
+        raise LucidInputError("wireless_window", f"must be an integer >= 0 slots, got {wireless_window!r}")
     if not time_limit_s > 0:
         raise LucidInputError("time_limit_s", "must be > 0 s")
     starts = [int(s) for s in starts] if all(isinstance(s, (int, np.integer)) for s in starts) else starts
@@ -81,7 +87,8 @@ def plan(graph, starts: list[int], goals: list[int], method: str = "cbs", *, w: 
     near = graph.nodes_within(d_min_m) if d_min_m else None
     cm = ConflictModel(graph.positions, near, d_min_m)
     kw = dict(validator=validator if method in ("wcbs", "wecbs") else None,
-              time_limit_s=time_limit_s, node_limit=node_limit, branching=branching)
+              time_limit_s=time_limit_s, node_limit=node_limit, branching=branching,
+              window=wireless_window)
     if method in ("cbs", "wcbs"):
         solver = CBS(graph, starts, goals, hs, cm, **kw)
     else:

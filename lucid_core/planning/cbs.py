@@ -5,8 +5,16 @@ per robot consistent with them, and the first Type-I conflict of every conflicti
 A node without Type-I conflicts is a collision-free candidate X; wireless CBS hands it to the
 ``WirelessValidator``. If some slot is radio-infeasible, the culprit robot i* at the earliest
 failed slot t* gets the robot-specific vertex constraint (x_{i*}^{(t*)}, t*), the same interface
-as a Type-I constraint, so the core search is unchanged. ``branching="culprit_pair"`` also adds a
-sibling that constrains the second most involved robot instead.
+as a Type-I constraint, so the core search is unchanged (``branching="paper"``, the default).
+Variants (docs/planning.md, "Wireless branching"): ``culprit_pair`` adds a sibling that constrains
+the second most involved robot instead; ``window`` forbids the culprit's t* node over the slots
+[t* - k, t* + k] in one child (k = ``window``), so the robot cannot just wait one slot and re-enter
+the same interference; ``window_pair`` = window on the culprit and on the second robot as
+siblings; ``run`` forbids the node over [t* - k, t_end + k] with t_end the end of the run of
+consecutive failed slots; ``penalty`` (ECBS only; in CBS it equals ``paper``) keeps the paper's
+child and adds the failed (node, slot) window to a per-robot penalty in the low-level focal
+heuristic. Every candidate still goes through the validator, so each returned plan is
+radio-feasible at every slot whatever the branching.
 
 ``ECBS`` (ecbs.py) reuses this class with focal search at both levels.
 """
@@ -59,7 +67,7 @@ class CBS:
 
     def __init__(self, graph, starts, goals, heuristics, conflict_model: ConflictModel, *,
                  validator: WirelessValidator | None = None, time_limit_s: float = 60.0,
-                 node_limit: int = 200_000, branching: str = "paper"):
+                 node_limit: int = 200_000, branching: str = "paper", window: int = 2):
         self.graph = graph
         self.adj = graph.adjacency()
         self.n = graph.n_nodes
@@ -71,6 +79,7 @@ class CBS:
         self.time_limit_s = time_limit_s
         self.node_limit = node_limit
         self.branching = branching
+        self.window = int(window)
         self.ids = count()
         self.expanded = self.generated = self.validator_calls = self.rejections = 0
 
@@ -102,10 +111,12 @@ class CBS:
         r = self.low_level(a, cons, None)
         return None if r is None else (trim(r[0]), r[1])
 
-    def child(self, node: CTNode, c: Constraint) -> CTNode | None:
-        a = c.agent
+    def child(self, node: CTNode, c: Constraint | tuple[Constraint, ...]) -> CTNode | None:
+        """The CT child that adds ``c`` (one constraint, or several on the same robot)."""
+        cs = c if isinstance(c, tuple) else (c,)
+        a = cs[0].agent
         cons = list(node.cons)
-        cons[a] = node.cons[a].with_constraint(c)
+        cons[a] = node.cons[a].with_constraints(cs)
         r = self.low_level(a, cons[a], node)
         if r is None:
             return None
@@ -138,8 +149,9 @@ class CBS:
                     Constraint(cf.j, cf.t, cf.vj, cf.uj, "swap")]
         return [Constraint(cf.i, cf.t, cf.vi, -1, cf.kind), Constraint(cf.j, cf.t, cf.vj, -1, cf.kind)]
 
-    def wireless_split(self, node: CTNode, fail) -> list[Constraint]:
-        """Type-II conflict -> constraint on the culprit at its position in the failed slot."""
+    def wireless_split(self, node: CTNode, fail) -> list:
+        """Type-II conflict -> CT children: one ``Constraint`` or a tuple of constraints on one
+        robot each (see the module docstring for the branchings)."""
         t = fail.slot
         if t <= 0:
             return []  # the start configuration itself is infeasible: no constraint can help
@@ -151,7 +163,29 @@ class CBS:
                 second = explain(node.P.tolist(), fail)
             if second is not None and second != fail.culprit:
                 robots.append(second)
+        if self.branching == "run":
+            a = fail.culprit
+            v = int(node.P[a, min(t, node.P.shape[1] - 1)])
+            end = self.validator.failed_run(node.P.tolist(), fail)
+            return [tuple(Constraint(a, s, v, -1, "wireless") for s in range(max(1, t - self.window), end + self.window + 1))]
+        if self.branching in ("window", "window_pair"):
+            second = fail.second
+            if self.branching == "window_pair":
+                explain = getattr(self.validator, "explain_second", None)
+                if second is None and explain is not None:
+                    second = explain(node.P.tolist(), fail)
+                if second is not None and second != fail.culprit:
+                    robots.append(second)
+            k = self.window
+            out = []
+            for a in robots:
+                v = int(node.P[a, min(t, node.P.shape[1] - 1)])
+                out.append(tuple(Constraint(a, s, v, -1, "wireless") for s in range(max(1, t - k), t + k + 1)))
+            return out
         return [Constraint(a, t, int(node.P[a, min(t, node.P.shape[1] - 1)]), -1, "wireless") for a in robots]
+
+    def learn_failure(self, node: CTNode, fail) -> None:
+        """Hook for ``branching="penalty"`` (ECBS): remember a Type-II failure. CBS: nothing."""
 
     # ---------------------------------------------------------------- search
     def solve(self) -> PlanResult:
@@ -219,6 +253,7 @@ class CBS:
                     return PlanResult(False, "wireless_infeasible_start", lower_bound=best_lb)
                 if fail.slot >= max(len(p) for p in node.paths) - 1:
                     return PlanResult(False, "wireless_infeasible_goals", lower_bound=best_lb)
+                self.learn_failure(node, fail)
                 constraints = self.wireless_split(node, fail)
             for c in constraints:
                 ch = self.child(node, c)

@@ -39,6 +39,9 @@ class AgentConstraints:
     def with_constraint(self, c: Constraint) -> "AgentConstraints":
         return AgentConstraints(self.n, self.items + (c,))
 
+    def with_constraints(self, cs: tuple[Constraint, ...]) -> "AgentConstraints":
+        return AgentConstraints(self.n, self.items + tuple(cs))
+
     def last_time_at(self, v: int) -> int:
         """Latest slot with a vertex constraint on node ``v`` (-1 if none): a goal is final only after it."""
         return max((c.time for c in self.items if c.prev < 0 and c.vertex == v), default=-1)

@@ -22,10 +22,32 @@ class ECBS(CBS):
         self.w = float(w)
         self.adjw = [nb + [v] for v, nb in enumerate(self.adj)]
         self.occ = Occupancy(self.n, len(self.starts), conflict_model.near)
+        # branching="penalty": space-time keys (t * N + v) -> weight, per robot, learned from the
+        # Type-II failures seen so far anywhere in the CT (a heuristic: it only reorders FOCAL)
+        self.wpen: list[dict[int, int]] = [{} for _ in self.starts]
+
+    def learn_failure(self, node: CTNode, fail) -> None:
+        if self.branching != "penalty":
+            return
+        a, t = fail.culprit, fail.slot
+        v = int(node.P[a, min(t, node.P.shape[1] - 1)])
+        end = self.validator.failed_run(node.P.tolist(), fail) if hasattr(self.validator, "failed_run") else t
+        pen, n = self.wpen[a], self.n
+        for s in range(max(1, t - self.window), end + self.window + 1):
+            pen[s * n + v] = pen.get(s * n + v, 0) + self.penalty_weight
+
+    penalty_weight = 1
 
     def _focal(self, a: int, cons: AgentConstraints):
+        fn = self.occ.conflicts
+        pen = self.wpen[a]
+        if pen:
+            n, occ = self.n, self.occ.conflicts
+
+            def fn(v: int, u: int, t: int) -> int:
+                return occ(v, u, t) + pen.get(t * n + u, 0)
         return focal_astar(self.adjw, self.h[a], self.starts[a], self.goals[a], cons,
-                           self.horizon(a, cons), self.w, self.occ.conflicts)
+                           self.horizon(a, cons), self.w, fn)
 
     def root_path(self, a, cons, planned):
         # robots are planned in order; each avoids the ones already planned where it can

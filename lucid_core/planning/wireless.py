@@ -155,6 +155,20 @@ class RrmSlotValidator:
         P = np.asarray(paths, dtype=np.int64)
         return self.second_culprit(P[:, fail.slot], self._rates_for(P.shape[0]), fail.culprit)
 
+    def failed_run(self, paths: list[list[int]], fail: WirelessFailure, max_len: int = 64) -> int:
+        """Last slot t_end >= t* such that every slot in [t*, t_end] is radio-infeasible with the
+        culprit at its t* node (the run the ``run`` branching forbids); at most ``max_len`` slots."""
+        P = np.asarray(paths, dtype=np.int64)
+        rates = self._rates_for(P.shape[0])
+        t, a = fail.slot, fail.culprit
+        v = P[a, t]
+        end = t
+        for s in range(t + 1, min(P.shape[1], t + max_len)):
+            if P[a, s] != v or self.check_slot(P[:, s], rates)[0]:
+                break
+            end = s
+        return end
+
     def allocate(self, paths: list[list[int]]) -> list:
         """Full Alg. 1 allocation ``RrmResult`` for every slot of an accepted plan (A, B, P)."""
         P = np.asarray(paths, dtype=np.int64)

@@ -48,7 +48,7 @@ def test_analytic_channel():
 
 
 @pytest.mark.parametrize("method", ["wcbs", "wecbs"])
-@pytest.mark.parametrize("branching", ["paper", "culprit_pair"])
+@pytest.mark.parametrize("branching", ["paper", "culprit_pair", "window", "window_pair", "run", "penalty"])
 def test_wireless_plans_accepted_where_cbs_rejected(world, method, branching):
     g, ch, starts, goals = world
     cfg = RrmConfig()
@@ -84,3 +84,51 @@ def test_infeasible_start_is_reported_at_once(world):
     v = RrmSlotValidator(g, ch, 400e6, RrmConfig())
     r = plan(g, starts, goals, "wcbs", validator=v)
     assert not r.solved and r.reason == "wireless_infeasible_start" and r.expanded == 1
+
+
+VARIANTS = [("wcbs", "paper"), ("wcbs", "culprit_pair"), ("wcbs", "window"), ("wcbs", "window_pair"),
+            ("wcbs", "run"), ("wecbs", "paper"), ("wecbs", "window"), ("wecbs", "penalty")]
+
+
+@pytest.mark.parametrize("method,branching", VARIANTS)
+def test_every_variant_accepted_where_cbs_rejected(world, assets, method, branching):
+    """6 robots at 40 Mbit/s: CBS's plan fails the validator; each variant's plan passes the
+    independent checker and solve_slot at every slot (node-limited, deterministic)."""
+    g, ch, _, _ = world
+    starts, goals = scenario_nodes(g, load_movingai_scen(assets / "warehouse_small.scen", 6))
+    cfg, rate = RrmConfig(), 40e6
+    base = plan(g, starts, goals, "cbs")
+    assert RrmSlotValidator(g, ch, rate, cfg).validate(base.paths) is not None
+    r = plan(g, starts, goals, method, validator=RrmSlotValidator(g, ch, rate, cfg), w=1.5,
+             branching=branching, node_limit=400, time_limit_s=120)
+    if method == "wcbs" and branching in ("paper", "run"):
+        # one-slot (paper) or failed-run-only (run) constraints do not escape within this node
+        # limit: the robot waits and meets the interference again (see the next test)
+        assert not r.solved and r.reason == "node_limit"
+        return
+    assert r.solved, r.reason
+    assert check_plan(g, starts, goals, r.paths) == r.sum_of_costs >= base.sum_of_costs
+    assert every_slot_feasible(g, ch, r.paths, rate, cfg)
+
+
+def test_window_branching_solves_what_paper_rule_does_not(world, assets):
+    """Same instance and node limit: the paper rule runs out of nodes, the window rule solves it."""
+    g, ch, _, _ = world
+    starts, goals = scenario_nodes(g, load_movingai_scen(assets / "warehouse_small.scen", 6))
+    cfg, rate, limit = RrmConfig(), 40e6, 300
+    paper = plan(g, starts, goals, "wcbs", validator=RrmSlotValidator(g, ch, rate, cfg), node_limit=limit,
+                 time_limit_s=120)
+    win = plan(g, starts, goals, "wcbs", validator=RrmSlotValidator(g, ch, rate, cfg), node_limit=limit,
+               time_limit_s=120, branching="window", wireless_window=2)
+    assert not paper.solved and paper.reason == "node_limit" and paper.expanded == limit
+    assert win.solved and win.expanded < limit
+    assert check_plan(g, starts, goals, win.paths) == win.sum_of_costs
+    assert every_slot_feasible(g, ch, win.paths, rate, cfg)
+
+
+def test_unknown_branching_is_rejected(world):
+    g, ch, starts, goals = world
+    from lucid_core.errors import LucidInputError
+
+    with pytest.raises(LucidInputError, match="branching"):
+        plan(g, starts, goals, "wcbs", validator=RrmSlotValidator(g, ch, 20e6, RrmConfig()), branching="nope")
