@@ -7,7 +7,9 @@ and decimation throughput beside open3d and meshoptimizer.
 Part 1 (fidelity): a generated warehouse is ingested and tagged once, then decimated to each
 retained ratio 10% ... 100%, exported (XML+PLY, plus the decimated meshes as USD for the size
 panel) and ray traced by Sionna RT for several ray seeds. Path-gain RMSE (dB) is against the 100%
-mesh at the same seed, over cells with signal in both maps; time = scene load + solve until the
+mesh averaged over --seeds extra seeds (seeds 1000..), over cells with signal in both maps, for each
+seed and for the seed-averaged map; the noise floor is an independent 100% average against it;
+time = scene load + solve until the
 path-gain tensor is in numpy (after one warm-up trace that compiles the kernels). Writes
 ``fidelity.csv`` and the two-panel ``fidelity.png``.
 
@@ -88,29 +90,40 @@ def fidelity(args, cfg) -> list[dict]:
         twins[r] = (d, dec, ex, write_usd(dec.meshes, out / f"decimated_{int(r * 100):03d}.usdc"))
     trace_radio_map(twins[1.0][0] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=999,
                     samples_per_tx=args.samples)  # warm-up: JIT kernels compiled and cached
-    for r in sorted(ratios, reverse=True):  # 100% first: it is the reference
+    def rmse_db(a, b) -> float:
+        both = (a > 0) & (b > 0)
+        return float(np.sqrt(np.mean((10 * np.log10(a[both]) - 10 * np.log10(b[both])) ** 2)))
+
+    # Reference: the 100% mesh averaged (linear path gain) over seeds 1000.. that no test map uses, so
+    # ray-sampling noise of the reference does not dominate; the noise floor is the RMSE of an
+    # independent average of as many 100% seeds (0..) against it: no ratio can score below it.
+    ref_maps = [trace_radio_map(twins[1.0][0] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=1000 + s,
+                                samples_per_tx=args.samples)[0].path_gain for s in range(args.seeds)]
+    ref = np.mean(ref_maps, axis=0)
+    for r in sorted(ratios, reverse=True):
         d, dec, ex, usd_b = twins[r]
-        times, rmses = [], []
+        times, rmses, pgs = [], [], []
         for s in range(args.seeds):
             rm, t = trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=s,
                                     samples_per_tx=args.samples)
             times.append(t["load_s"] + t["solve_s"])
-            maps[(r, s)] = rm.path_gain
-            ref = maps[(1.0, s)]
-            both = (ref > 0) & (rm.path_gain > 0)
-            diff = 10 * np.log10(rm.path_gain[both]) - 10 * np.log10(ref[both])
-            rmses.append(float(np.sqrt(np.mean(diff**2))))
+            pgs.append(rm.path_gain)
+            rmses.append(rmse_db(rm.path_gain, ref))  # one seed against the averaged reference
+        rmse_avg = rmse_db(np.mean(pgs, axis=0), ref)  # seed-averaged map against the reference
+        if r == 1.0:
+            noise_floor = rmse_avg
         rows.append({
             "retain_target": r, "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
             "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
             "xml_ply_bytes": ex.bytes, "usd_bytes_decimated": usd_b, "usd_bytes_source": src_bytes,
+            "rmse_db_avg_map": round(rmse_avg, 3), "noise_floor_db": round(noise_floor, 3),
             "rmse_db_mean": round(statistics.mean(rmses), 3), "rmse_db_std": round(statistics.pstdev(rmses), 3),
             "load_solve_s_median": round(statistics.median(times), 3),
             "load_solve_s_std": round(statistics.pstdev(times), 3), "seeds": args.seeds,
             "samples_per_tx": args.samples, "input_faces": dec.input_faces,
         })
         print(f"  retain {r:.1f}: faces {dec.output_faces:>8,}  RMSE {rows[-1]['rmse_db_mean']:.2f} "
-              f"+- {rows[-1]['rmse_db_std']:.2f} dB  load+solve {rows[-1]['load_solve_s_median']:.3f} s", flush=True)
+              f"+- {rows[-1]['rmse_db_std']:.2f} dB (seed-avg map {rmse_avg:.2f}, floor {noise_floor:.2f})  load+solve {rows[-1]['load_solve_s_median']:.3f} s", flush=True)
     rows.sort(key=lambda x: x["retain_target"])
     with open(out / "fidelity.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -134,8 +147,11 @@ def plot(rows, path: Path) -> None:
     a.set_ylabel("size [MB]")
     a.legend()
     a.grid(alpha=0.3)
-    b.errorbar(x, [r["rmse_db_mean"] for r in rows], yerr=[r["rmse_db_std"] for r in rows], fmt="o-",
-               color="tab:red", capsize=3, label="path-gain RMSE")
+    b.errorbar(x, [r["rmse_db_mean"] for r in rows], yerr=[r["rmse_db_std"] for r in rows], fmt="o:",
+               color="tab:orange", capsize=3, label="one seed")
+    b.plot(x, [r["rmse_db_avg_map"] for r in rows], "o-", color="tab:red", label=f"{rows[0]['seeds']}-seed average")
+    b.axhline(rows[-1]["noise_floor_db"], color="grey", ls="--", lw=1, label="noise floor (100% vs 100%)")
+    b.legend(loc="upper center", fontsize=7)
     b.set_xlabel("retained mesh ratio [%]")
     b.set_ylabel("RMSE vs 100% mesh [dB]", color="tab:red")
     b2 = b.twinx()
@@ -242,13 +258,15 @@ def main() -> None:
         rows = fidelity(args, cfg)
         r10 = next(r for r in rows if r["retain_target"] == 0.1)
         r100 = next(r for r in rows if r["retain_target"] == 1.0)
-        print(f"| ratio | faces | XML+PLY MB | USD MB | RMSE dB (mean +- sd) | load+solve s |")
-        print("|---|---|---|---|---|---|")
+        print(f"| ratio | faces | voxel m | XML+PLY MB | USD MB | RMSE dB one seed (mean +- sd) | RMSE dB {args.seeds}-seed avg | load+solve s |")
+        print("|---|---|---|---|---|---|---|---|")
         for r in rows:
-            print(f"| {r['retain_target']:.1f} ({r['retained_ratio']:.3f}) | {r['faces']:,} | "
+            print(f"| {r['retain_target']:.1f} ({r['retained_ratio']:.3f}) | {r['faces']:,} | {r['voxel_m']:.3f} | "
                   f"{r['xml_ply_bytes'] / 1e6:.2f} | {r['usd_bytes_decimated'] / 1e6:.2f} | "
-                  f"{r['rmse_db_mean']:.2f} +- {r['rmse_db_std']:.2f} | {r['load_solve_s_median']:.3f} |")
-        print(f"10%: RMSE {r10['rmse_db_mean']:.2f} dB (target <= 1.1); load+solve speed-up vs 100%: "
+                  f"{r['rmse_db_mean']:.2f} +- {r['rmse_db_std']:.2f} | {r['rmse_db_avg_map']:.2f} | "
+                  f"{r['load_solve_s_median']:.3f} |")
+        print(f"noise floor (independent {args.seeds}-seed 100% averages): {r100['noise_floor_db']:.2f} dB")
+        print(f"10%: RMSE {r10['rmse_db_avg_map']:.2f} dB seed-averaged (target <= 1.1); load+solve speed-up vs 100%: "
               f"{r100['load_solve_s_median'] / r10['load_solve_s_median']:.2f}x (target >= 1.5x)")
         print(f"CSV: {Path(args.out) / 'fidelity.csv'}  figure: {Path(args.out) / 'fidelity.png'}")
     if not args.skip_throughput:

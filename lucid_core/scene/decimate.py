@@ -569,20 +569,45 @@ class _Group:
             self.n_keys = merged.keys.shape[0]
 
 
-def _run_pass(chunks: Iterable[MeshChunk], grid: _Grid, bins: int, chunk_faces: int,
+def _run_pass(chunks: Iterable, grid, bins: int, chunk_faces: int,
               with_normals: bool = True) -> dict[str, DecimatedMesh]:
-    groups: dict[str, _Group] = {}
-    for material, v, f, n in chunks:
-        g = groups.setdefault(material, _Group())
+    """One clustering pass. ``grid`` is a ``_Grid`` or a callable ``(material, extent_m) -> _Grid``:
+    per-material and per-instance voxel sizes (keys never meet across groups, so every (material,
+    voxel) group has its own grid; the groups of one material are concatenated at the end). A chunk
+    is a ``MeshChunk``, optionally with a fifth item: the smallest bbox extent (m) of the instance
+    it was cut from (sample pieces carry their instance's; otherwise the chunk's own is used)."""
+    grid_for = grid if callable(grid) else (lambda _m, _e: grid)
+    groups: dict[tuple[str, float], _Group] = {}
+    for ch in chunks:
+        material, v, f, n = ch[:4]
+        ext = float(ch[4]) if len(ch) > 4 else _min_extent(v)
+        gr = grid_for(material, ext)
+        g = groups.setdefault((material, gr.voxel), _Group())
         g.in_v += v.shape[0]
         g.in_f += f.shape[0]
         for cv, cf, cn, cc in _split(v, f, n, chunk_faces):
             # merge the running parts once they hold as many keys as a chunk: bounded list length
-            g.add(_cluster_chunk(cv, cf, cn, grid, bins, cc), compact_at=2 * chunk_faces)
-    out = {}
-    for material, g in groups.items():
-        out[material] = _finalize(material, _merge_clusters(g.parts), g.in_v, g.in_f, with_normals)
-    return out
+            g.add(_cluster_chunk(cv, cf, cn, gr, bins, cc), compact_at=2 * chunk_faces)
+    per_mat: dict[str, list[DecimatedMesh]] = {}
+    for (material, _v), g in groups.items():
+        per_mat.setdefault(material, []).append(
+            _finalize(material, _merge_clusters(g.parts), g.in_v, g.in_f, with_normals))
+    return {m: _concat(m, parts) for m, parts in per_mat.items()}
+
+
+def _min_extent(v: np.ndarray) -> float:
+    """Smallest axis-aligned extent (m) of a vertex set: the thickness that sets the thin-part cap."""
+    return float(np.min(v.max(axis=0) - v.min(axis=0))) if v.shape[0] else 0.0
+
+
+def _concat(material: str, parts: list[DecimatedMesh]) -> DecimatedMesh:
+    if len(parts) == 1:
+        return parts[0]
+    offs = np.cumsum([0] + [p.n_vertices for p in parts[:-1]])
+    return DecimatedMesh(material, np.concatenate([p.vertices for p in parts]),
+                         np.concatenate([p.faces + o for p, o in zip(parts, offs)]),
+                         np.concatenate([p.normals for p in parts]),
+                         sum(p.input_vertices for p in parts), sum(p.input_faces for p in parts))
 
 
 def _count_faces(meshes: dict[str, DecimatedMesh]) -> int:
@@ -630,7 +655,9 @@ def _piece(v, f, n, start: int, piece: int) -> tuple:
 
 def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 6, tolerance: float = 0.05,
              sample_faces: int = 400_000, in_memory_faces: int = 4_000_000, chunk_faces: int = 1_000_000,
-             max_passes: int = 4, progress: Optional[Callable[[str], None]] = None) -> DecimationResult:
+             max_passes: int = 4, voxel_scale: Optional[dict[str, float]] = None,
+             thin_fraction: float = 0.5, thin_materials: tuple[str, ...] = ("metal",),
+             progress: Optional[Callable[[str], None]] = None) -> DecimationResult:
     """Simplify every material group so that output faces / input faces is within ``tolerance``
     (relative) of ``retain``, with one global voxel size (m) found by search.
 
@@ -665,14 +692,15 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
         materials[material] = materials.get(material, 0) + f.shape[0]
         lo = np.minimum(lo, v.min(axis=0))
         hi = np.maximum(hi, v.max(axis=0))
+        ext = _min_extent(v)
         if held is not None:
-            held.append((material, v, f, n))
+            held.append((material, v, f, n, ext))
             if in_f > in_memory_faces:
                 held = None  # too big to hold: later passes stream from source()
         for start in range(0, f.shape[0], piece):
             if n_piece % stride == 0:
                 pv, pf, pn = _piece(v, f, n, start, piece)
-                sample.append((material, pv, pf, pn))
+                sample.append((material, pv, pf, pn, ext))
                 sample_f += pf.shape[0]
                 while sample_f > sample_faces and len(sample) > 1:
                     stride *= 2  # keep every other sampled piece: deterministic and bounded
@@ -686,10 +714,27 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     vmin = min_voxel(bbox, normal_bins_per_axis)
     vmax = float(np.max(hi - lo)) * 2.0 + 1e-3
     exact_sample = stride == 1 and held is not None  # the sample is the whole scene
+    scale = dict(voxel_scale or {})
+    grid_cache: dict[float, _Grid] = {}
+
+    def grids(voxel: float):
+        def grid_for(material: str, extent: float) -> _Grid:
+            v = voxel * scale.get(material, 1.0)
+            if thin_fraction > 0 and extent > 0 and v > thin_fraction * extent and material in thin_materials:
+                # a thin instance (rack beam, upright, mullion): the voxel halves until it is at most
+                # thin_fraction x the instance's thickness, so its faces do not collapse into holes.
+                # Power-of-two levels keep the number of groups (and grids) small.
+                v = v / 2.0 ** math.ceil(math.log2(v / (thin_fraction * extent)))
+            v = max(v, vmin)
+            g = grid_cache.get(v)
+            if g is None:
+                g = grid_cache[v] = _Grid.make(bbox, v, n_bins_total)
+            return g
+        return grid_for
 
     def run(chunks, voxel) -> dict[str, DecimatedMesh]:
         # normals are computed once, for the chosen result only
-        return _run_pass(chunks, _Grid.make(bbox, voxel, n_bins_total), normal_bins_per_axis, chunk_faces,
+        return _run_pass(chunks, grids(voxel), normal_bins_per_axis, chunk_faces,
                          with_normals=False)
 
     history: list[tuple[float, float]] = []
