@@ -12,6 +12,27 @@ from flows.cli.main import app
 runner = CliRunner()
 
 
+def explain(res) -> str:
+    """Everything a failed CLI call printed (stdout + stderr), its exit code and any traceback, so an
+    assertion message shows why (a bare one-line error is not enough to diagnose a flaky run)."""
+    import traceback
+
+    parts = [f"exit code {res.exit_code}", f"output:\n{res.output}"]
+    try:
+        parts.append(f"stderr:\n{res.stderr}")
+    except (ValueError, AttributeError):  # stderr mixed into output (click < 8.2)
+        pass
+    if res.exc_info and not isinstance(res.exception, SystemExit):
+        parts.append("".join(traceback.format_exception(*res.exc_info)))
+    return "\n".join(parts)
+
+
+def flat(text: str) -> str:
+    """Rich wraps long messages at the console width (which depends on the terminal running the
+    tests): compare with whitespace collapsed, or a phrase split over two lines fails by chance."""
+    return " ".join(text.split())
+
+
 @pytest.fixture(scope="module")
 def converted(session_tmp, twin_cfg):
     from lucid_core.scene.generator import generate_warehouse
@@ -22,7 +43,7 @@ def converted(session_tmp, twin_cfg):
     sets = ["--set", f"pipeline.data_dir={session_tmp / 'twin_data'}"]
     res = runner.invoke(app, ["scene", "convert", str(src / "warehouse.usda"), "--out", str(out), "--retain", "0.3",
                               *sets])
-    assert res.exit_code == 0, res.output
+    assert res.exit_code == 0, explain(res)
     return out, res.output, sets
 
 
@@ -37,7 +58,7 @@ def test_convert_writes_twin_and_report(converted):
 
 def test_convert_bad_ratio(session_tmp):
     res = runner.invoke(app, ["scene", "convert", "nowhere.usda", "--out", str(session_tmp / "x"), "--retain", "1.5"])
-    assert res.exit_code == 2 and "(0, 1]" in res.output
+    assert res.exit_code == 2 and "(0, 1]" in flat(res.output), explain(res)
 
 
 def test_twin_build(converted, session_tmp):
@@ -45,11 +66,11 @@ def test_twin_build(converted, session_tmp):
     args = ["twin", "build", str(out), "--bs", "10,10,4;30,18,4", "--json", *sets,
             "--set", "radio.samples_per_tx=30000", "--set", f"radio.drjit_cache_dir={session_tmp / 'drjit_cache'}"]
     res = runner.invoke(app, args)
-    assert res.exit_code == 0, res.output
-    summary = json.loads(res.output.strip().splitlines()[-1])
+    assert res.exit_code == 0, explain(res)
+    summary = json.loads(res.stdout.strip().splitlines()[-1])
     assert summary["radio_map_shape"][0] == 2 and summary["nav_nodes"] > 20
     for f in summary["figures"]:
         assert f.endswith(".png")
     assert (out / "figures" / "path_gain_bs1.png").is_file() and (out / "figures" / "nav_graph.png").is_file()
     bad = runner.invoke(app, ["twin", "build", str(out), "--bs", "500,1,4", *sets])
-    assert bad.exit_code == 2 and "outside the scene" in bad.output
+    assert bad.exit_code == 2 and "outside the scene" in flat(bad.output), explain(bad)
