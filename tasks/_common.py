@@ -9,6 +9,8 @@ persisted (Prefect's local result storage, under ``data/`` when run through the 
 
 from __future__ import annotations
 
+import functools
+import importlib.util
 import inspect
 from pathlib import Path
 from typing import Any, Callable
@@ -25,19 +27,41 @@ def _source_hash(fn: Callable) -> str:
         return fn.__qualname__
 
 
+@functools.lru_cache(maxsize=None)
+def code_hash(packages: tuple[str, ...]) -> str:
+    """SHA-256 over the Python sources of ``packages`` (e.g. ``("lucid_core.scene",)``).
+
+    Part of every cache key, so upgrading the code behind a stage recomputes it instead of
+    serving a result the new code would not produce.
+    """
+    parts = []
+    for pkg in sorted(packages):
+        spec = importlib.util.find_spec(pkg)
+        if spec is None or not spec.origin:
+            parts.append(pkg)
+            continue
+        root = Path(spec.origin).parent if spec.submodule_search_locations else Path(spec.origin)
+        files = sorted(root.rglob("*.py")) if root.is_dir() else [root]
+        parts.extend((str(f.relative_to(root)), f.read_bytes().hex()) for f in files)
+    return content_hash(*parts, length=16)
+
+
 def lucid_task(*, name: str, key: Callable[[dict], Any] | None = None, retries: int = 0,
-               retry_delay_s: float = 2.0, cache: bool = True, **task_kw: Any):
+               retry_delay_s: float = 2.0, cache: bool = True,
+               code: tuple[str, ...] = ("lucid_core",), **task_kw: Any):
     """Decorator: a Prefect task with a content-hash cache key (``key(params)`` picks the inputs).
 
     ``key`` returns the JSON-like value whose hash identifies the work (e.g. a file hash and a
-    config section); by default every parameter is hashed. ``cache=False``: never cached.
+    config section); by default every parameter is hashed. ``code``: the packages whose source
+    joins the key (narrow it for expensive stages). ``cache=False``: never cached.
     """
 
     def deco(fn: Callable) -> Any:
         src = _source_hash(fn)
 
         def cache_key(_ctx: Any, params: dict) -> str:
-            return f"{name}-" + content_hash(name, src, key(params) if key else params, length=40)
+            return f"{name}-" + content_hash(name, src, code_hash(tuple(code)),
+                                             key(params) if key else params, length=40)
 
         opts: dict[str, Any] = dict(name=name, retries=retries, retry_delay_seconds=retry_delay_s,
                                     persist_result=True, **task_kw)

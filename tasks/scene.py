@@ -21,7 +21,7 @@ def _gen_key(p: dict) -> Any:
     return [p["size"], p["seed"], str(Path(p["out_dir"]).resolve())]
 
 
-@lucid_task(name="generate-warehouse", key=_gen_key)
+@lucid_task(name="generate-warehouse", key=_gen_key, code=("lucid_core.scene.generator",))
 def generate_scene(cfg: Any, size: str, seed: int, out_dir: str) -> dict:
     """Generate the procedural warehouse (``lucid_core.scene.generator``); returns the stage path."""
     from lucid_core.scene.generator import STAGE_NAME, generate_warehouse
@@ -52,7 +52,7 @@ def twin_files_exist(out: dict) -> bool:
     return (Path(out["twin_row"]["twin_uri"]) / "scene.xml").is_file()
 
 
-@lucid_task(name="convert-usd", key=_convert_key)
+@lucid_task(name="convert-usd", key=_convert_key, code=("lucid_core.scene",))
 def convert_usd(cfg: Any, scene: str) -> dict:
     """USD -> ingest -> material tags -> material-preserving decimation -> Mitsuba XML/PLY.
 

@@ -24,7 +24,8 @@ def _twin_key(p: dict) -> Any:
     return [p["twin_id"], p["twin_uri"], p["bbox"], cfg.radio, cfg.nav]
 
 
-@lucid_task(name="build-radio-maps-nav", key=_twin_key, retries=1, retry_delay_s=1.0)
+@lucid_task(name="build-radio-maps-nav", key=_twin_key, retries=1, retry_delay_s=1.0,
+            code=("lucid_core.radio", "lucid_core.nav"))
 def build_radio_maps(cfg: Any, twin_id: str, twin_uri: str, bbox: list[list[float]], scene_id: str | None = None) -> dict:
     """Height map -> nav graph, then one Sionna RT path-gain map per BS; both as lake files.
 

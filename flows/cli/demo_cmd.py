@@ -28,21 +28,6 @@ def _cache_note(states) -> str:
     return f"ran {n - cached} task(s)" + (f", reused {cached}" if cached else "")
 
 
-def _rrm_sample(cfg, json_out: bool) -> None:
-    """Until the twin pipeline is installed: solve the RRM sample instance and print the answer."""
-    from flows.cli.common import read_json_file
-    from lucid_core.rrm import parse_instance, solve_slot
-
-    inst = parse_instance(read_json_file(Path("data/samples/rrm_instance.json"), "data/samples/rrm_instance.json"),
-                          cfg.rrm)
-    res = solve_slot(inst.gains, inst.rates_bps, **inst.solver_kwargs())
-    if json_out:
-        print_json(res.to_dict())
-    else:
-        console.print("[yellow]twin pipeline not installed yet: solving the RRM sample instance[/]")
-        out.print(res.to_dict())
-
-
 def register(root: typer.Typer) -> None:
     """Add this module's commands to the root app."""
 
@@ -54,20 +39,19 @@ def register(root: typer.Typer) -> None:
         robots: Annotated[int, typer.Option(help="robots per evaluation")] = 8,
         rates: Annotated[str, typer.Option(help="comma-separated rates, Mbit/s")] = "3,6,9,12,15",
         planners: Annotated[str, typer.Option(help="comma-separated planners")] = "cbs,wcbs",
+        bandwidth_mhz: Annotated[float, typer.Option(
+            help="uplink slice per access point, MHz (ignored when --set rrm.bandwidth_hz=... is given)")] = 5.0,
         out_dir: Annotated[Path, typer.Option("--out", help="demo folder")] = Path("data/demo"),
         json_out: JsonOpt = False,
     ) -> None:
         """Run the end-to-end demo (cached: a second run reuses every stage)."""
-        import importlib.util
-
         from lucid_core.errors import LucidInputError
 
+        sets = _demo_sets(list(sets or []), bandwidth_mhz)
         cfg = load_cli_config(config, sets)
         from flows.cli.pipeline_cmd import set_pipeline_env
 
         set_pipeline_env(cfg)
-        if importlib.util.find_spec("flows.build_twin") is None or importlib.util.find_spec("lucid_core.radio") is None:
-            return _rrm_sample(cfg, json_out)
         try:
             rate_list = [float(r) for r in rates.split(",") if r.strip()]
         except ValueError:
@@ -133,22 +117,45 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
         return
     for name, note, s in notes:
         console.print(f" {name:<44} {note} [dim]{s:.1f}s[/]")
-    tab = Table(title=f"{robots} robots, {len(twin.get('bs_positions_m', [])) or 4} BSs, twin {twin['radio_map_id'][:12]}")
+    tab = Table(title=f"{robots} robots, {len(twin.get('bs_positions_m', [])) or 4} BSs, "
+                      f"{cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS, {cfg.planner.branching} branching, twin {twin['radio_map_id'][:12]}")
     for c in ("planner", "Mbit/s", "verified", "RRM-infeasible slots", "tx dBm", "distance m", "runtime s"):
         tab.add_column(c, justify="right" if c != "planner" else "left", no_wrap=True)
     for m in results:
         share = m["rrm_infeasible_share"]
         tab.add_row(PLANNER_LABEL.get(m["planner"], m["planner"]), f"{m['rate_mbps']:g}",
-                    "yes" if m["verified"] else f"no ({m['outcome']})",
+                    "yes" if m["verified"] else f"no ({_why(m)})",
                     "-" if share != share else f"{share:.0%} ({m['rrm_infeasible_slots']}/{m['n_slots']})",
                     "-" if m["mean_power_dbm"] != m["mean_power_dbm"] else f"{m['mean_power_dbm']:.1f}",
                     "-" if m["distance_m"] != m["distance_m"] or not m["n_slots"] else f"{m['distance_m']:.1f}",
                     f"{m['runtime_s']:.2f}")
     from rich.console import Console
 
-    Console(width=max(out.width, 110)).print(tab)  # the table is wider than a piped 80 columns
+    Console(width=max(out.width, 132)).print(tab)  # the table is wider than a piped 80 columns
     console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
                   f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
+
+
+def _demo_sets(sets: list[str], bandwidth_mhz: float) -> list[str]:
+    """The demo's own settings, each applied unless the user ``--set`` that key.
+
+    - ``rrm.bandwidth_hz``: the paper's 8-robot study is radio-limited; with a full 20 MHz channel
+      per AP the small demo warehouse never congests, so the robots' uplink gets a 5 MHz slice.
+    - ``planner.branching = "window"``: the paper's single-slot culprit constraint lets the robot
+      wait one slot and meet the same interference again (docs/planning.md); forbidding the
+      culprit's position over t* +- k slots finds the same kind of plan in seconds, not minutes.
+    """
+    given = {x.split("=", 1)[0].strip() for x in sets}
+    demo = {"rrm.bandwidth_hz": f"{bandwidth_mhz * 1e6:g}", "planner.branching": '"window"'}
+    return sets + [f"{k}={v}" for k, v in demo.items() if k not in given]
+
+
+def _why(m: dict) -> str:
+    """Short reason an evaluation was not verified: the failure mode or the planner's reason."""
+    mode, reason = m.get("failure_mode"), m.get("planner_reason")
+    where = {"wireless_infeasible_start": " at start", "wireless_infeasible_goals": " at goals",
+             "time_limit": ", time limit", "node_limit": ", node limit"}.get(reason or "", "")
+    return f"{mode or reason or m['outcome']}{where}"
 
 
 def _warm_rrm() -> None:

@@ -31,6 +31,7 @@ class EvalMetrics:
     objective: float | None
     runtime_s: float
     validator_calls: int
+    planner_reason: str | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -65,4 +66,5 @@ def metrics(ev, op) -> EvalMetrics:
         objective=ev.objective,
         runtime_s=ev.runtime_s,
         validator_calls=ev.validator_calls,
+        planner_reason=ev.planner_reason,
     )

@@ -170,7 +170,8 @@ def evaluate(env: Environment, op: OperatingPoint, planner: str = "wcbs", *,
     if planner in WIRELESS:
         validator = _Recording(RrmSlotValidator(graph, channel, op.rates_bps, rrm))
     res = plan(graph, op.starts, op.goals, planner, w=pc.w, validator=validator, d_min_m=op.d_min_m,
-               time_limit_s=pc.time_limit_s, node_limit=pc.node_limit, branching=pc.branching)
+               time_limit_s=pc.time_limit_s, node_limit=pc.node_limit, branching=pc.branching,
+               wireless_window=pc.wireless_window)
     ev = Evaluation(planner=planner, feasible=False, outcome="planner_failed",
                     validator_calls=int(res.validator_calls), plan_runtime_s=float(res.runtime_s),
                     expanded=int(res.expanded))
