@@ -19,8 +19,7 @@ from pydantic import ValidationError
 from lucid_core.agent.base import BackendError, IntentParser, RepairRequest
 from lucid_core.agent.schema import ParsedIntent, SearchBounds
 from lucid_core.agent.state import OperatingState
-
-SPEED_OF_LIGHT = 299_792_458.0  # m/s
+from lucid_core.channel import free_space_loss_db
 
 
 @dataclass(frozen=True)
@@ -45,8 +44,7 @@ def max_link_rate_mbps(bandwidth_hz: float, rho_max: float, noise_psd: float,
     R = B log2(1 + rho_max g / N0). Walls and other robots only lower it, so any request above
     it is physically impossible.
     """
-    lam = SPEED_OF_LIGHT / frequency_hz
-    g = (lam / (4.0 * math.pi * max(distance_m, 0.1))) ** 2
+    g = 10.0 ** (-free_space_loss_db(frequency_hz, max(distance_m, 0.1)) / 10.0)
     return bandwidth_hz * math.log2(1.0 + rho_max * g / noise_psd) / 1e6
 
 

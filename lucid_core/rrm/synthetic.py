@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-C_MPS = 299_792_458.0
+from lucid_core.channel import free_space_loss_db, grid_bs_layout
 
 
 @dataclass(frozen=True)
@@ -34,14 +34,7 @@ class IndoorSpec:
 
 def bs_grid(n_bs: int, hall_m: tuple[float, float]) -> np.ndarray:
     """BS positions (metres, [B, 2]) on a near-square grid covering the hall."""
-    cols = int(np.ceil(np.sqrt(n_bs * hall_m[0] / hall_m[1])))
-    rows = int(np.ceil(n_bs / cols))
-    pts = [
-        ((c + 0.5) * hall_m[0] / cols, (r + 0.5) * hall_m[1] / rows)
-        for r in range(rows)
-        for c in range(cols)
-    ]
-    return np.asarray(pts[:n_bs], dtype=float)
+    return grid_bs_layout(hall_m[0], hall_m[1], n_bs)
 
 
 def indoor_gains(
@@ -50,7 +43,7 @@ def indoor_gains(
     """Linear |h|^2 [I, B] for robots at ``robots_xy`` (m) and BSs at ``bs_xy`` (m)."""
     d2 = np.linalg.norm(robots_xy[:, None, :] - bs_xy[None, :, :], axis=-1)
     d = np.sqrt(d2**2 + (spec.bs_height_m - spec.robot_height_m) ** 2)
-    fspl_1m = 20 * np.log10(4 * np.pi * spec.freq_hz / C_MPS)  # 47.7 dB at 5.8 GHz
+    fspl_1m = free_space_loss_db(spec.freq_hz)  # 47.7 dB at 5.8 GHz
     n = rng.uniform(*spec.exponent)
     walls = rng.poisson(spec.walls_per_m * d2)
     pl_db = fspl_1m + 10 * n * np.log10(d) + spec.wall_loss_db * walls
