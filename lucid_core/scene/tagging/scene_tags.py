@@ -15,6 +15,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from lucid_core.lake.hashing import file_hash
 from lucid_core.scene.tagging.base import AssetQuery, MaterialTagger
 from lucid_core.scene.thumbnails import thumbnail_for_asset, to_png
 from lucid_core.scene.types import IngestedScene, MaterialTag
@@ -31,10 +32,7 @@ def asset_content_hash(scene: IngestedScene, key: str) -> str:
         st = p.stat()
         ck = (str(p.resolve()), st.st_mtime, st.st_size)
         if ck not in _FILE_HASH:
-            with open(p, "rb") as fh:
-                for chunk in iter(lambda: fh.read(1 << 20), b""):
-                    h.update(chunk)
-            _FILE_HASH[ck] = h.hexdigest()
+            _FILE_HASH[ck] = file_hash(p)
         return _FILE_HASH[ck]
     for wm in scene.iter_world_meshes([key]):
         h.update(np.ascontiguousarray(wm.vertices - wm.vertices.min(0)).round(6).tobytes())
