@@ -28,11 +28,16 @@ def generate_samples(
 ) -> dict:
     """Evaluate ``n`` (default ``surrogate.gen_samples``) points per twin; returns the counts, the
     feasible share and the failure modes written to ``evaluations``."""
+    from lucid_core.surrogate.samples import TIMEOUT
     from tasks.evaluate import evaluate_point
     from tasks.lake import upsert_rows
     from tasks.surrogate import draw_sample_points
 
     cfg = flow_config(config, sets)
+    # Labelling runs under the short gen_time_limit_s: a point the planner cannot settle quickly
+    # is recorded as a time-out (no training label), not waited on for minutes.
+    tl = min(cfg.planner.time_limit_s, cfg.surrogate.gen_time_limit_s)
+    cfg = cfg.model_copy(update={"planner": cfg.planner.model_copy(update={"time_limit_s": tl})})
     n = cfg.surrogate.gen_samples if n is None else int(n)
     planner = planner or cfg.surrogate.gen_planner
     futures = []
@@ -42,6 +47,9 @@ def generate_samples(
                 cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner, seed=p["seed"],
                 starts=p["starts"], goals=p["goals"], source="generate_samples"))
     rows = [f.result()["row"] for f in futures]
+    for r in rows:  # the row has no planner reason: a failed plan that used the whole limit timed out
+        if not r["feasible"] and r["outcome"] == "planner_failed" and (r.get("runtime_s") or 0.0) >= tl:
+            r["failure_mode"] = TIMEOUT
     batch = cfg.surrogate.gen_batch * 20
     for i in range(0, len(rows), batch):
         upsert_rows(cfg, "evaluations", rows[i : i + batch])

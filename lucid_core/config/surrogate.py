@@ -35,10 +35,10 @@ class SurrogateConfig(Section):
     torch_threads: int = Field(2, ge=1, description="torch intra-op threads (the CI machine has 2 cores)")
     seed: int = 0
     # --- architecture -------------------------------------------------------------------------
-    hidden: int = Field(32, ge=2)
-    cnn_channels: list[int] = Field(default_factory=lambda: [8, 16, 32])
+    hidden: int = Field(16, ge=2, description="encoder width (16 keeps inference <= 5 ms/candidate)")
+    cnn_channels: list[int] = Field(default_factory=lambda: [8, 16])
     gnn_layers: int = Field(2, ge=1)
-    head_hidden: int = Field(64, ge=2)
+    head_hidden: int = Field(32, ge=2)
     dropout: float = Field(0.1, ge=0, lt=1)
     # --- generate_samples (training data) -----------------------------------------------------
     gen_samples: int = Field(200, ge=1, description="candidate points per generate_samples run")
@@ -46,6 +46,8 @@ class SurrogateConfig(Section):
     gen_robots_max: int = Field(20, ge=1)
     gen_rate_min_mbps: float = Field(3.0, gt=0)
     gen_rate_max_mbps: float = Field(15.0, gt=0)
-    gen_planner: Literal["cbs", "ecbs", "wcbs", "wecbs"] = Field("wcbs", description="planner that labels samples")
-    gen_time_limit_s: float = Field(10.0, gt=0, description="planner time limit per labelling run")
+    gen_planner: Literal["cbs", "ecbs", "wcbs", "wecbs"] = Field(
+        "wecbs", description="planner that labels samples (wireless ECBS: same validator, ~10x fewer time-outs than wcbs)")
+    gen_time_limit_s: float = Field(
+        1.0, gt=0, description="planner time limit per labelling run; a time-out is recorded, never a training label")
     gen_batch: int = Field(25, ge=1, description="candidates per parallel Prefect task")

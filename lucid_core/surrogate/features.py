@@ -38,10 +38,11 @@ from lucid_core.errors import LucidInputError
 MAP_SIZE = 32  # S: every radio map is resampled to S x S cells, so twins of any size share a model
 C_MAP = 3
 NODE_FEATURES = 10
-GLOBAL_FEATURES = 12
+GLOBAL_FEATURES = 12 + 11 + 2  # scene/config scalars, analytic slot-load proxies, fixed-slot RRM verdicts
 # SNR range that matters for a 20 MHz uplink: below -10 dB a link carries nothing, above 50 dB
 # more SNR adds little. Features are mapped to about [0, 1] over it.
 _SNR_LO_DB, _SNR_HI_DB = -10.0, 50.0
+_ALL_PAIRS_MAX = 3000  # graphs up to this many nodes keep all-pairs predecessors (<= 72 MB)
 
 
 def _snr01(snr_db: np.ndarray) -> np.ndarray:
@@ -158,6 +159,11 @@ class SurrogateEnv:
         return self.gain_db[:, self._rows, self._cols].T.copy()
 
     @cached_property
+    def node_gain_lin(self) -> np.ndarray:
+        """``[N, B]`` linear |h|^2 of each BS at each node's map cell."""
+        return (10.0 ** (self.node_gain_db.astype(np.float64) / 10.0))
+
+    @cached_property
     def pooled_gain_db(self) -> np.ndarray:
         """``[B, S, S]`` path gain (dB) block-averaged onto the model's S x S grid."""
         import torch
@@ -181,26 +187,57 @@ class SurrogateEnv:
         ext = np.array([nx, ny], dtype=np.float64) * self.cell_size_m
         return ((self.positions - np.asarray(self.origin_m)) / ext).astype(np.float32)
 
+    def radio_at_cap(self, budget_db: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Candidate-independent radio features under a power budget ``rho_max / N0`` (dB):
+        per node best and second-best SNR (dB) and spectral efficiency at the cap (bit/s/Hz), and
+        the ``[B, S, S]`` SNR maps scaled to [0, 1]. Cached per budget (one per twin and config)."""
+        key = ("radio", round(float(budget_db), 6))
+        hit = self._sp_cache.get(key)
+        if hit is None:
+            snr_nodes = self.node_gain_db + budget_db  # [N, B] dB
+            srt = np.sort(snr_nodes, axis=1)
+            best = srt[:, -1]
+            second = srt[:, -2] if self.n_bs > 1 else np.full(self.n_nodes, _SNR_LO_DB)
+            se_best = np.log2(1.0 + 10.0 ** (np.clip(best, -50, 80) / 10.0))
+            maps0 = _snr01(self.pooled_gain_db + budget_db).astype(np.float32)
+            hit = self._sp_cache[key] = (best, second, se_best, maps0)
+        return hit
+
+    def _pred_rows(self, src: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(dist [len(src), N], pred [len(src), N]) of hop-count shortest paths from ``src``.
+
+        Candidate independent: rows are computed once per source node and kept on the env (all
+        sources at once for graphs up to ``_ALL_PAIRS_MAX`` nodes), so featurizing a batch of
+        candidates on one twin costs no Dijkstra run after the first."""
+        if self.n_nodes <= _ALL_PAIRS_MAX:
+            if "all" not in self._sp_cache:
+                d, p = dijkstra(self.csr, directed=True, unweighted=True, return_predecessors=True)
+                self._sp_cache["all"] = (d.astype(np.float32), p.astype(np.int32))
+            d, p = self._sp_cache["all"]
+            return d[src], p[src]
+        rows = self._sp_cache.setdefault("rows", {})
+        miss = np.array([s for s in np.unique(src) if int(s) not in rows], dtype=np.int64)
+        if len(miss):
+            if len(rows) + len(miss) > 4096:  # bounded memory on very large graphs
+                rows.clear()
+            d, p = dijkstra(self.csr, directed=True, unweighted=True, indices=miss, return_predecessors=True)
+            for k, s in enumerate(miss):
+                rows[int(s)] = (d[k].astype(np.float32), p[k].astype(np.int32))
+        return (np.stack([rows[int(s)][0] for s in src]), np.stack([rows[int(s)][1] for s in src]))
+
     def shortest_paths(self, starts: np.ndarray, goals: np.ndarray) -> list[np.ndarray]:
         """Node sequence of each robot's shortest start->goal path (independent of the others)."""
-        key = (starts.tobytes(), goals.tobytes())
-        hit = self._sp_cache.get(key)
-        if hit is not None:
-            return hit
-        src, inv = np.unique(starts, return_inverse=True)
-        dist, pred = dijkstra(self.csr, directed=True, indices=src, return_predecessors=True)
+        dist, pred = self._pred_rows(np.asarray(starts, dtype=np.int64))
         paths = []
-        for i, (s_row, g) in enumerate(zip(inv, goals)):
-            if not np.isfinite(dist[s_row, g]):
+        for i, g in enumerate(goals):
+            if not np.isfinite(dist[i, g]):
                 raise LucidInputError("goals", f"goal node {int(g)} unreachable from start {int(starts[i])}", index=i)
             seq = [int(g)]
-            p = pred[s_row]
-            while seq[-1] != starts[i]:
+            p = pred[i]
+            s = int(starts[i])
+            while seq[-1] != s:
                 seq.append(int(p[seq[-1]]))
             paths.append(np.asarray(seq[::-1], dtype=np.int64))
-        if len(self._sp_cache) > 256:  # bounded: the search asks about few (starts, goals) sets
-            self._sp_cache.clear()
-        self._sp_cache[key] = paths
         return paths
 
 
@@ -279,6 +316,105 @@ class FeatureSample:
     env_id: str = ""
 
 
+def slot_load_features(env: SurrogateEnv, cand: Candidate, occ: np.ndarray, budget_db: float) -> np.ndarray:
+    """8 analytic load proxies of the candidate's slots (no solver call), float32.
+
+    ``occ`` ``[I, T]``: node of each robot in each slot of its independent shortest path (robots
+    wait at their goals). Each robot takes its strongest BS; at the PSD cap rho_max a robot needs
+    bandwidth ``w_i = r_i / log2(1 + SINR_i)`` Hz, and BS ``b`` is overloaded when
+    ``sum_{i in b} w_i > B``. SINR counts the other cells' robots as interferers at the cap,
+    weighted by the share ``w_j / B`` of the band they occupy (two fixed-point passes): an upper
+    bound on interference, the noise-limited load is the lower bound. Returned (log2 of loads,
+    i.e. 0 = exactly full): noise-limited max BS load at slot 0 (the starts, fixed in every plan),
+    at the last slot (the goals, fixed too) and over all slots; the same three with interference;
+    the share of slots whose interference-aware load exceeds 1; and the pooled load
+    ``sum_i w_i / (n_bs B)`` over the worst slot (a bound no association can beat).
+    Why: the validator's verdict is mostly decided by whether the start/goal configurations and
+    the congested middle slots can be served; these are what the RRM would find, computed in
+    microseconds instead of a solver call (paper: the surrogate reads maps + configuration).
+    """
+    I, T = occ.shape
+    B = env.n_bs
+    g = 10.0 ** (env.node_gain_db[occ] / 10.0)  # [I, T, B] linear |h|^2
+    snr_cap = g * (cand.rho_max / cand.noise_psd)  # noise-limited SNR at the cap
+    a = np.argmax(g, axis=2)  # [I, T] best BS
+    r = cand.rates_bps[:, None]  # [I, 1] bit/s
+    W = cand.bandwidth_hz
+    own = np.take_along_axis(snr_cap, a[..., None], 2)[..., 0]  # [I, T]
+    w = r / np.log2(1.0 + own)  # Hz, noise-limited
+    onehot = np.eye(B, dtype=np.float64)[a]  # [I, T, B]
+
+    def bs_load(w_):
+        return np.einsum("it,itb->tb", w_, onehot) / W  # [T, B]
+
+    load_n = bs_load(w)
+    w_i = w.copy()
+    for _ in range(2):
+        # interference at BS b from robots of other cells: sum_j g_jb * rho_max * share_j
+        share = np.minimum(w_i / W, 1.0)  # [I, T]
+        inter_b = np.einsum("itb,it->tb", g, share) - np.einsum("itb,it,itb->tb", g, share, onehot)
+        inter_own = np.take_along_axis(inter_b[None].repeat(I, 0), a[..., None], 2)[..., 0]  # [I, T]
+        sinr = np.take_along_axis(g, a[..., None], 2)[..., 0] * cand.rho_max / (
+            cand.noise_psd + inter_own * cand.rho_max)
+        w_i = r / np.log2(1.0 + sinr)
+    load_i = bs_load(w_i)
+    mx_n, mx_i = load_n.max(1), load_i.max(1)  # [T]
+    pooled = (w_i.sum(0) / (B * W)).max()
+    lg = lambda x: float(np.clip(np.log2(max(x, 1e-6)), -8.0, 8.0)) / 4.0
+    pw = _least_power_ratio(g, a, w, onehot, cand)  # [T]
+    return np.array([lg(mx_n[0]), lg(mx_n[-1]), lg(mx_n.max()), lg(mx_i[0]), lg(mx_i[-1]), lg(mx_i.max()),
+                     float((mx_i > 1.0).mean()), lg(pooled), lg(pw[0]), lg(pw[-1]), lg(pw.max())], dtype=np.float32)
+
+
+def fixed_slot_verdicts(env: SurrogateEnv, cand: Candidate) -> np.ndarray:
+    """[2] float32: 1.0 where the per-slot RRM (``lucid_core.rrm.solve_slot``, Alg. 1) serves the
+    robots at their *starts* (slot 0) and at their *goals* (the last slot), else 0.0.
+
+    Why this is an input and not solving: the start and goal configurations are fixed by cfg(u)
+    and appear in every plan the planner could return, so their verdicts are a necessary
+    condition known before any planning (wireless CBS itself stops on them:
+    ``wireless_infeasible_start/goals``). Two slot checks cost ~1 ms; the planner's search over
+    the middle slots, which the network must still judge, is what the surrogate saves.
+    """
+    from lucid_core.rrm import solve_slot
+
+    lin = env.node_gain_lin
+    out = np.empty(2, dtype=np.float32)
+    for k, nodes in enumerate((cand.starts, cand.goals)):
+        r = solve_slot(lin[nodes], cand.rates_bps, bandwidth_hz=cand.bandwidth_hz, rho_max=cand.rho_max,
+                       noise_psd=cand.noise_psd)
+        out[k] = float(bool(r.feasible))
+    return out
+
+
+def _least_power_ratio(g: np.ndarray, a: np.ndarray, w: np.ndarray, onehot: np.ndarray, cand: Candidate) -> np.ndarray:
+    """Per slot: max_i rho*_i / rho_max of the validator's power control (eq. 6, ``rrm.power``)
+    for the best-BS association and each BS's band split in proportion to the noise-limited
+    needs ``w`` ``[I, T]``; ``inf`` where no finite nonnegative PSD exists (rho(TS) >= 1, an
+    interference burst). Batched over the slots; one I x I solve each."""
+    I, T, B = g.shape
+    W = cand.bandwidth_hz
+    per_bs = np.einsum("it,itb->tb", w, onehot)  # [T, B]
+    share = w / np.take_along_axis(per_bs.T[None].repeat(I, 0).transpose(0, 2, 1), a[..., None], 2)[..., 0]
+    beta = np.maximum(W * share, 1.0)  # Hz, [I, T]
+    with np.errstate(over="ignore"):
+        tau = np.expm1(np.minimum(cand.rates_bps[:, None] / beta * np.log(2.0), 700.0))
+    gT = g.transpose(1, 0, 2)  # [T, I, B]
+    aT = a.T  # [T, I]
+    own = np.take_along_axis(gT, aT[..., None], 2)[..., 0]  # [T, I]
+    tt = tau.T / own  # [T, I]
+    # S[t, i, j] = |h_{j, b_i}|^2 for robots j of another BS than i
+    Smat = gT[np.arange(T)[:, None, None], np.arange(I)[None, None, :], aT[:, :, None]]
+    Smat = np.where(aT[:, :, None] == aT[:, None, :], 0.0, Smat)
+    M = tt[:, :, None] * Smat
+    try:
+        rho = np.linalg.solve(np.eye(I)[None] - M, (tt * cand.noise_psd)[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        return np.full(T, np.inf)
+    ok = np.all(np.isfinite(rho) & (rho >= 0), axis=1)
+    return np.where(ok, rho.max(1) / cand.rho_max, np.inf)
+
+
 def featurize(env: SurrogateEnv, cand: Candidate) -> FeatureSample:
     """Features of ``cand`` on ``env``; raises ``LucidInputError`` on ids outside the graph."""
     if cand.env_id != env.env_id:
@@ -309,11 +445,7 @@ def featurize(env: SurrogateEnv, cand: Candidate) -> FeatureSample:
     n_start = np.bincount(cand.starts, minlength=n).astype(np.float64)
     n_goal = np.bincount(cand.goals, minlength=n).astype(np.float64)
 
-    snr_nodes = env.node_gain_db + budget_db  # [N, B] dB
-    srt = np.sort(snr_nodes, axis=1)
-    best = srt[:, -1]
-    second = srt[:, -2] if B > 1 else np.full(n, _SNR_LO_DB)
-    se_best = np.log2(1.0 + 10.0 ** (np.clip(best, -50, 80) / 10.0))  # bit/s/Hz at the cap
+    best, second, se_best, maps0 = env.radio_at_cap(budget_db)  # dB, dB, bit/s/Hz at the cap, [B,S,S]
     r_mean = float(cand.rates_bps.mean())
     # Load a robot at this node puts on its BS if the BS shares B equally among I/B robots:
     # required bit/s/Hz over achievable bit/s/Hz (> 1 means that node cannot carry the rate).
@@ -346,7 +478,7 @@ def featurize(env: SurrogateEnv, cand: Candidate) -> FeatureSample:
     dens = np.minimum(dens * 16.0, 1.0).reshape(S, S)
     sg = np.minimum(sg * 16.0, 1.0).reshape(S, S)
     maps = np.empty((B, C_MAP, S, S), dtype=np.float32)
-    maps[:, 0] = _snr01(env.pooled_gain_db + budget_db)
+    maps[:, 0] = maps0
     maps[:, 1] = dens
     maps[:, 2] = sg
 
@@ -368,6 +500,7 @@ def featurize(env: SurrogateEnv, cand: Candidate) -> FeatureSample:
         ],
         dtype=np.float32,
     )
+    glob = np.concatenate([glob, slot_load_features(env, cand, occ, budget_db), fixed_slot_verdicts(env, cand)])
     return FeatureSample(
         maps=maps,
         node_x=node_x,

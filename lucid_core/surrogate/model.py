@@ -30,10 +30,12 @@ class ModelHParams:
     map_channels: int = C_MAP
     node_features: int = NODE_FEATURES
     global_features: int = GLOBAL_FEATURES
-    cnn_channels: tuple[int, ...] = (8, 16, 32)
-    hidden: int = 32
+    # Small on purpose: <= 5 ms per candidate on one CPU thread (benchmarks/surrogate.py); the
+    # informative inputs (SNR maps, slot-load proxies) carry the signal, not the width.
+    cnn_channels: tuple[int, ...] = (8, 16)
+    hidden: int = 16
     gnn_layers: int = 2
-    head_hidden: int = 64
+    head_hidden: int = 32
     dropout: float = 0.1
 
     def to_dict(self) -> dict:
@@ -98,7 +100,7 @@ class FastConfigNet(nn.Module):
         z = torch.cat([r, g, self.glob(b["glob"])], dim=1)
         return self.head(z).squeeze(1)
 
-    @torch.no_grad()
+    @torch.inference_mode()
     def predict_failure(self, samples: Sequence[FeatureSample], batch_size: int = 256) -> np.ndarray:
         """P(validator rejects) for each sample, float64 ``[len(samples)]`` (eval mode, no grad)."""
         was = self.training

@@ -84,15 +84,26 @@ def label_points(env: Any, points: Sequence[Point], cfg: Any, *, planner: str | 
     return out
 
 
+TIMEOUT_REASONS = ("time_limit", "node_limit")
+TIMEOUT = "timeout"
+
+
 def label_of(feasible: bool) -> float:
     return 0.0 if feasible else 1.0
 
 
+def is_timeout(ev: Any) -> bool:
+    """True when the planner stopped on its time/node limit (no verdict on the point)."""
+    return (not ev.feasible) and getattr(ev, "planner_reason", None) in TIMEOUT_REASONS
+
+
 def candidate_from_evaluation(env_id: str, op: Any, ev: Any, sample_id: str | None = None) -> Candidate:
-    """A labelled ``Candidate`` from an ``OperatingPoint`` and its ``Evaluation``."""
+    """A ``Candidate`` from an ``OperatingPoint`` and its ``Evaluation``; a planner time-out gives
+    ``label=None`` and ``failure_mode="timeout"`` (not a training label)."""
+    to = is_timeout(ev)
     return Candidate(env_id, np.asarray(op.starts), np.asarray(op.goals), np.asarray(op.rates_bps),
-                     op.bandwidth_hz, op.rho_max, op.noise_psd, label=label_of(ev.feasible),
-                     sample_id=sample_id, failure_mode=ev.failure_mode)
+                     op.bandwidth_hz, op.rho_max, op.noise_psd, label=None if to else label_of(ev.feasible),
+                     sample_id=sample_id, failure_mode=TIMEOUT if to else ev.failure_mode)
 
 
 def candidate_from_row(row: dict) -> Candidate:
@@ -111,9 +122,12 @@ def candidate_from_row(row: dict) -> Candidate:
 
 
 def candidates_from_rows(rows: Iterable[dict], planners: Sequence[str] = LABEL_PLANNERS) -> list[Candidate]:
-    """Usable training candidates of lake rows (wireless-planner rows with an env id)."""
+    """Usable training candidates of lake rows (wireless-planner rows with an env id that are not
+    planner time-outs: ``failure_mode`` time_limit/node_limit/timeout)."""
     out = []
     for r in rows:
+        if r.get("outcome") == "planner_failed" and r.get("failure_mode") in (*TIMEOUT_REASONS, TIMEOUT):
+            continue
         if r.get("planner") in planners and r.get("env_id"):
             out.append(candidate_from_row(r))
     return out

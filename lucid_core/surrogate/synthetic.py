@@ -41,6 +41,9 @@ class LogDistanceChannel:
     loss_db: float = 3.0
     bs_height_m: float = 3.5
     samples: int = 24
+    # Obstacle loss saturates (diffraction around an obstacle bounds its shadow); without a cap a
+    # large edit yields ~1e-25 gains whose SNR underflows log2(1 + SNR) to 0 in the RRM kernels.
+    max_obstacle_loss_db: float = 60.0
 
     @property
     def n_bs(self) -> int:
@@ -58,7 +61,7 @@ class LogDistanceChannel:
         # cells crossed ~ blocked samples x (ray length / cells per sample)
         frac = self.blocked[r, c].mean(-1)
         cells = frac * np.sqrt(((p[:, None, :] - bs[None]) ** 2).sum(-1)) / self.cell_m
-        return -self.pl0_db - 10 * self.exponent * np.log10(d) - self.loss_db * cells
+        return -self.pl0_db - 10 * self.exponent * np.log10(d) - np.minimum(self.loss_db * cells, self.max_obstacle_loss_db)
 
     def gains(self, positions: np.ndarray) -> np.ndarray:
         """Linear |h|^2 [I, B] at positions [I, 2] (m)."""

@@ -158,6 +158,8 @@ def train_surrogate(
     Raises ``LucidInputError`` for too few samples or one class only (``check_trainable``).
     """
     samples = list(data.samples if isinstance(data, FeatureDataset) else data)
+    # Unlabelled samples (planner time-outs, label nan) are no training data: drop them.
+    samples = [s for s in samples if np.isfinite(s.label)]
     labels = np.array([s.label for s in samples], dtype=np.float64)
     check_trainable(labels, min_samples=scfg.min_samples)
     split = stratified_split([s.sample_id for s in samples], labels, val_frac=scfg.val_frac,
