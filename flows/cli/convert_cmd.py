@@ -59,7 +59,8 @@ def register(scene_app: typer.Typer) -> None:
             task = prog.add_task("ingest", total=None)
             scene = ingest_stage(src, progress=lambda n: prog.update(task, completed=n))
             prog.update(task, description="tag materials", total=len(scene.assets), completed=0)
-            tags = tag_scene(scene, make_tagger(cfg), cache_dir=Path(cfg.pipeline.data_dir) / "cache" / "tags")
+            tags = tag_scene(scene, make_tagger(cfg), cache_dir=Path(cfg.pipeline.data_dir) / "cache" / "tags",
+                             low_confidence=cfg.scene.low_confidence)
             prog.update(task, completed=len(scene.assets), description="decimate")
             dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain,
                            normal_bins_per_axis=cfg.scene.normal_bins,
