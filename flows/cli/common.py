@@ -88,17 +88,7 @@ def read_json_file(path: Path, field: str = "INPUT") -> Any:
 
 def print_json(obj: Any) -> None:
     """Print ``obj`` as JSON on stdout (no rich markup, so it stays parseable)."""
-    sys.stdout.write(json.dumps(obj, indent=None, default=_json_default) + "\n")
+    from lucid_core.lake import json_default
+
+    sys.stdout.write(json.dumps(obj, indent=None, default=json_default) + "\n")
     sys.stdout.flush()
-
-
-def _json_default(o: Any) -> Any:
-    import numpy as np
-
-    if isinstance(o, np.integer):
-        return int(o)
-    if isinstance(o, np.floating):
-        return float(o)
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")

@@ -247,10 +247,11 @@ def _jsonable(v: Any) -> Any:
 
 def dumps(obj: Any) -> str:
     """Canonical JSON for ``*_json`` columns (sorted keys, so equal content hashes equal)."""
-    return json.dumps(obj, sort_keys=True, default=_default)
+    return json.dumps(obj, sort_keys=True, default=json_default)
 
 
-def _default(o: Any) -> Any:
+def json_default(o: Any) -> Any:
+    """``json.dumps(default=...)`` for numpy scalars/arrays and pydantic models (else ``TypeError``)."""
     import numpy as np
 
     if isinstance(o, np.integer):
