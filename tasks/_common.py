@@ -17,7 +17,7 @@ from typing import Any, Callable
 
 from prefect import task
 
-from lucid_core.lake import Lake, content_hash, file_hash
+from lucid_core.lake import Lake, content_hash
 
 
 def _source_hash(fn: Callable) -> str:
@@ -86,16 +86,6 @@ def data_path(cfg: Any, *parts: str) -> Path:
     p = Path(cfg.pipeline.data_dir, *parts)
     p.mkdir(parents=True, exist_ok=True)
     return p
-
-
-def scene_file_hash(path: str | Path) -> str:
-    """scene_id: SHA-256 of the USD file's bytes (missing file -> LucidInputError)."""
-    from lucid_core.errors import LucidInputError
-
-    p = Path(path)
-    if not p.is_file():
-        raise LucidInputError("scene", f"no such scene file: {p}")
-    return file_hash(p)
 
 
 def run_cached(t: Any, *args: Any, valid: Callable[[Any], bool] | None = None, **kwargs: Any) -> Any:
