@@ -70,6 +70,13 @@ def handle_errors(fn: F) -> F:
         except FileNotFoundError as e:
             console.print(f"[bold red]error:[/] file not found: {e.filename or e}", highlight=False)
             raise typer.Exit(2) from None
+        except (IsADirectoryError, NotADirectoryError, PermissionError) as e:  # a bad path given as input
+            console.print(f"[bold red]error:[/] cannot read {e.filename or ''}: {e.strerror or e}", highlight=False)
+            raise typer.Exit(2) from None
+        except UnicodeDecodeError as e:  # a binary file given where text (JSON, .map, TOML) is expected
+            console.print(f"[bold red]error:[/] input is not UTF-8 text ({e.reason} at byte {e.start})",
+                          highlight=False)
+            raise typer.Exit(2) from None
 
     return wrapper  # type: ignore[return-value]
 
@@ -80,6 +87,10 @@ def read_json_file(path: Path, field: str = "INPUT") -> Any:
         text = sys.stdin.read() if str(path) == "-" else Path(path).read_text()
     except FileNotFoundError:
         raise LucidInputError(field, f"no such file: {path}") from None
+    except (IsADirectoryError, PermissionError) as e:
+        raise LucidInputError(field, f"cannot read {path}: {e.strerror}") from None
+    except UnicodeDecodeError:
+        raise LucidInputError(field, f"{path}: not UTF-8 text (expected JSON)") from None
     try:
         return json.loads(text)
     except json.JSONDecodeError as e:
