@@ -33,6 +33,7 @@ import numpy as np  # noqa: E402
 DATA = REPO.parent / "shared" / "benchmarks" / "movingai"
 MAP = "warehouse-10-20-10-2-1"
 SCENS = None
+ROBOTS = None
 
 
 def med(xs):
@@ -84,7 +85,7 @@ def wireless_table(quick: bool, time_limit: float):
     ch = AnalyticChannel(bs, exponent=pc.analytic_exponent, ref_loss_db=pc.analytic_ref_loss_db,
                          wall_loss_db=pc.analytic_wall_loss_db, blocked=~m.free, cell_size=cs, dz_m=pc.analytic_dz_m)
     G = ch.gains(g.positions)  # per-node gains, shared by every validator below
-    robots = [4, 8, 12, 16, 20]
+    robots = ROBOTS or [4, 8, 12, 16, 20]
     rates = [3, 9, 15] if quick else [3, 6, 9, 12, 15]
     scens = SCENS or ([1, 2, 3] if quick else [1, 2, 3, 4, 5])
     print(f"\n### Wireless planners on {MAP} ({cs} m cells, {len(bs)} BSs, n={pc.analytic_exponent}, "
@@ -153,8 +154,10 @@ def main():
     ap.add_argument("--scenarios", type=str, default=None, help="comma-separated scenario ids (overrides)")
     ap.add_argument("--time-limit", type=float, default=None,
                     help="seconds per instance (default 60 for mapf, 10 for wireless)")
+    ap.add_argument("--robots", type=str, default=None, help="comma-separated robot counts of the wireless table")
     a = ap.parse_args()
-    global SCENS
+    global SCENS, ROBOTS
+    ROBOTS = [int(x) for x in a.robots.split(",")] if a.robots else None
     SCENS = [int(x) for x in a.scenarios.split(",")] if a.scenarios else None
     if a.table in ("mapf", "both"):
         mapf_table(a.quick, a.time_limit or 60.0)
