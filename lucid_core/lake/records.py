@@ -4,6 +4,7 @@ evaluations the same way (paper Sec. IV: intent, cfg(u), env, trajectories, RRM 
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from lucid_core.lake.hashing import content_hash
@@ -52,3 +53,35 @@ def evaluation_record(lake: Lake, ev: Any, op: Any, env: Any, *, source: str = "
         "rrm_uri": ref.uri if ref else None,
         "rrm_sha256": ref.sha256 if ref else None,
     }
+
+
+def conversion_records(scene_id: str, source: Any, res: Any, *, twin_uri: str, xml_sha256: str,
+                       scene_params: dict, frequency_hz: float) -> dict:
+    """The ``scenes`` row, the ``assets`` rows and the ``twins`` row of one conversion.
+
+    ``res``: a ``lucid_core.scene.convert.ConvertResult`` (read by attribute, so the lake does not
+    import the scene package); ``source``: the USD stage path; ``twin_uri``: where the twin folder
+    lives now; ``scene_params``: the ``scene`` config section as JSON-ready dict, secrets removed;
+    ``frequency_hz``: carrier (Hz). Returns ``{"scene_row", "asset_rows", "twin_row"}``.
+    """
+    sc, tags, dec, ex = res.scene, res.tags, res.decimation, res.export
+    counts = sc.counts.to_dict()
+    scene_row = {
+        "scene_id": scene_id, "source_uri": str(Path(source).resolve()), "name": Path(source).parent.name,
+        "n_prims": counts.get("prims"), "n_meshes": counts.get("meshes"), "n_vertices": counts.get("vertices"),
+        "n_faces": counts.get("faces"), "n_assets": len(sc.assets),
+        "bbox_min_m": [float(v) for v in sc.bbox[0]], "bbox_max_m": [float(v) for v in sc.bbox[1]],
+        "params_json": dumps({"meters_per_unit": sc.meters_per_unit, "up_axis": sc.up_axis}),
+    }
+    asset_rows = [
+        {"scene_id": scene_id, "asset_path": t.asset, "n_prims": int(t.prims), "material": t.material,
+         "confidence": float(t.confidence), "backend": t.backend, "raw_answer": t.raw_answer,
+         "low_confidence": bool(t.low_confidence)}
+        for t in sorted(tags.values(), key=lambda t: t.asset)
+    ]
+    twin_row = {
+        "twin_id": ex.twin_id, "scene_id": scene_id, "twin_uri": twin_uri, "xml_sha256": xml_sha256,
+        "n_faces_in": int(dec.input_faces), "n_faces_out": int(dec.output_faces), "materials": sorted(dec.meshes),
+        "params_json": dumps({"scene": scene_params, "frequency_hz": frequency_hz, "voxel_m": dec.voxel_m}),
+    }
+    return {"scene_row": scene_row, "asset_rows": asset_rows, "twin_row": twin_row}

@@ -1,0 +1,81 @@
+"""One conversion stage, USD stage -> wireless-ready twin folder (paper Sec. V, SimBridge):
+ingest -> material tags -> material-preserving decimation -> Mitsuba XML + binary PLY + report.json.
+
+The only implementation of the conversion steps: the ``convert-usd`` task and ``lucid scene
+convert`` both call ``convert_stage``, so they cannot drift apart.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+#: ``progress(stage, done, total)``: stage is "ingest", "tag", "decimate: <step>" or "export";
+#: done/total are prim counts (ingest), asset counts (tag) or None.
+Progress = Callable[[str, Optional[int], Optional[int]], None]
+
+
+@dataclass
+class ConvertResult:
+    """What ``convert_stage`` produced: the ingested scene, its tags, the decimation, the export
+    and the report written to ``out_dir/report.json``."""
+
+    scene: Any       # IngestedScene
+    tags: dict       # asset key -> MaterialTag
+    decimation: Any  # DecimationResult
+    export: Any      # ExportedTwin
+    report: dict
+    out_dir: Path
+
+    @property
+    def twin_id(self) -> str:
+        return self.export.twin_id
+
+
+def usd_bytes(scene: Any) -> int:
+    """Bytes of the stage file plus every distinct asset file it references."""
+    files = {Path(scene.path).resolve()}
+    files |= {Path(a.file).resolve() for a in scene.assets.values() if a.file is not None}
+    return sum(f.stat().st_size for f in files if f.is_file())
+
+
+def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_dir: Optional[Path | str],
+                  progress: Optional[Progress] = None) -> ConvertResult:
+    """Convert the USD stage ``src`` into ``out_dir`` (scene.xml, meshes/<material>.ply, report.json).
+
+    Tags with ``cfg.scene.tagger`` (cache in ``tag_cache_dir``; None disables it), flags tags
+    below ``cfg.scene.low_confidence``, decimates to the face ratio ``cfg.scene.retain`` with
+    ``cfg.scene.normal_bins`` normal bins per axis, and exports materials valid at
+    ``cfg.radio.frequency_hz`` (Hz). Counts before/after are vertices, faces and bytes (USD
+    files before, XML + PLY after). Raises ``LucidInputError`` for a missing or unusable stage.
+    """
+    from lucid_core.scene.decimate import decimate, world_mesh_source
+    from lucid_core.scene.mitsuba_export import export_scene, write_report
+    from lucid_core.scene.tagging import make_tagger, tag_scene
+    from lucid_core.scene.usd_io import ingest_stage
+
+    say: Progress = progress or (lambda stage, done=None, total=None: None)
+    out_dir = Path(out_dir)
+    t0 = time.perf_counter()
+    say("ingest", 0, None)
+    scene = ingest_stage(src, progress=lambda n: say("ingest", n, None))
+    say("tag", 0, len(scene.assets))
+    tags = tag_scene(scene, make_tagger(cfg), cache_dir=None if tag_cache_dir is None else Path(tag_cache_dir),
+                     low_confidence=cfg.scene.low_confidence, progress=lambda d, t: say("tag", d, t))
+    say("decimate", None, None)
+    dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins,
+                   progress=lambda s: say(f"decimate: {s}", None, None))
+    say("export", None, None)
+    ex = export_scene(dec.meshes, out_dir, frequency_hz=cfg.radio.frequency_hz)
+    before = {"vertices": int(scene.counts.vertices), "faces": int(scene.counts.faces), "bytes": usd_bytes(scene)}
+    after = {"vertices": int(dec.output_vertices), "faces": int(dec.output_faces), "bytes": int(ex.bytes)}
+    report = {
+        "source": str(Path(src).resolve()), "before": before, "after": after,
+        "decimation": dec.summary(), "export": ex.to_dict(), "twin_id": ex.twin_id,
+        "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
+        "seconds": time.perf_counter() - t0,
+    }
+    write_report(out_dir, report)
+    return ConvertResult(scene, tags, dec, ex, report, out_dir)
