@@ -59,13 +59,14 @@ def convert_usd(cfg: Any, scene: str) -> dict:
     Returns the ``scenes`` row, the ``assets`` rows and the ``twins`` row (not yet committed).
     """
     from lucid_core.scene.convert import convert_stage
+    from lucid_core.scene.tagging import tag_cache_dir
 
     scene_id = scene_content_hash(scene)
     key = content_hash(scene_id, cfg.scene, cfg.radio.frequency_hz, length=24)
     final = data_path(cfg, "twins") / key
     tmp = final.with_name(key + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)
-    res = convert_stage(scene, tmp, cfg, tag_cache_dir=data_path(cfg, "cache", "tags"))
+    res = convert_stage(scene, tmp, cfg, tag_cache_dir=tag_cache_dir(cfg))
     shutil.rmtree(final, ignore_errors=True)
     tmp.rename(final)  # a crash before this line leaves no half-written twin folder
     rows = conversion_records(scene_id, scene, res, twin_uri=str(final.resolve()),

@@ -29,6 +29,7 @@ def register(scene_app: typer.Typer) -> None:
 
         from lucid_core.errors import LucidInputError
         from lucid_core.scene.convert import convert_stage
+        from lucid_core.scene.tagging import tag_cache_dir
 
         sets = list(set_ or [])
         if retain is not None:
@@ -44,7 +45,7 @@ def register(scene_app: typer.Typer) -> None:
         with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       console=console, transient=True) as prog:
             task = prog.add_task("ingest", total=None)
-            res = convert_stage(src, out_dir, cfg, tag_cache_dir=Path(cfg.pipeline.data_dir) / "cache" / "tags",
+            res = convert_stage(src, out_dir, cfg, tag_cache_dir=tag_cache_dir(cfg),
                                 progress=lambda stage, done, total: prog.update(
                                     task, description=stage, completed=done or 0, total=total))
         report, dec, ex = res.report, res.decimation, res.export

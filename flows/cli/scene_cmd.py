@@ -88,7 +88,7 @@ def tag(
     src: Annotated[Path, typer.Argument(help="USD stage (or a scene folder)")],
     backend: Annotated[Optional[str], typer.Option("--backend", help="embedded | vlm (default scene.tagger)")] = None,
     out: Annotated[Optional[Path], typer.Option("--out", help="tags JSON (default: <stage>.tags.json beside it)")] = None,
-    cache: Annotated[Optional[Path], typer.Option("--cache", help="tag cache folder (default scene.tag_cache_dir)")] = None,
+    cache: Annotated[Optional[Path], typer.Option("--cache", help="tag cache folder (default scene.tag_cache_dir, empty: <pipeline.data_dir>/cache/tags)")] = None,
     thumbnails: Annotated[Optional[Path], typer.Option("--thumbnails", help="also write the thumbnails here")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
@@ -97,7 +97,7 @@ def tag(
     """Tag every asset with an ITU material and propagate it to all prims that reference it."""
     import json
 
-    from lucid_core.scene.tagging import make_tagger, tag_scene, write_tag_layer
+    from lucid_core.scene.tagging import make_tagger, tag_cache_dir, tag_scene, write_tag_layer
     from lucid_core.scene.usd_io import ingest_stage
 
     cfg = load_cli_config(config, set_)
@@ -106,7 +106,7 @@ def tag(
     stats: dict = {}
     with _progress() as prog:
         task = prog.add_task("rendering thumbnails", total=len(scene.assets))
-        tags = tag_scene(scene, tagger, cache if cache is not None else Path(cfg.scene.tag_cache_dir),
+        tags = tag_scene(scene, tagger, cache if cache is not None else tag_cache_dir(cfg),
                          low_confidence=cfg.scene.low_confidence, stats=stats, thumbnails_dir=thumbnails,
                          progress=lambda d, t: prog.update(task, completed=d, total=t))
     stage = scene.path

@@ -17,7 +17,8 @@ class SceneConfig(Section):
     vlm_api_key: str = ""
     low_confidence: float = Field(0.5, ge=0, le=1, description="tags below this confidence are flagged")
     layout: str = Field("rows", description="generator layout: 'rows', inline JSON or a JSON file of Layout overrides")
-    tag_cache_dir: str = Field("data/cache/tags", description="material-tag cache, keyed by asset content hash")
+    tag_cache_dir: str = Field("", description="material-tag cache, keyed by asset content hash; "
+                               "empty: <pipeline.data_dir>/cache/tags (see lucid_core.scene.tagging.tag_cache_dir)")
     vlm_max_transport_failures: int = Field(2, ge=1, description="consecutive timeouts/errors before the VLM endpoint counts as down")
     retain: float = Field(0.1, gt=0, le=1, description="decimation face ratio target")
     normal_bins: int = Field(6, ge=1, description="normal quantisation bins per axis (cube-map faces x bins^2)")

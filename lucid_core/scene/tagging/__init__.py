@@ -1,7 +1,16 @@
 """Radio-material tagging of scene assets (paper Sec. V): backends, cache, propagation."""
 
+from pathlib import Path
+
 from lucid_core.scene.tagging.base import AssetQuery, MaterialTagger, TagResult, path_sentence, path_tokens
 from lucid_core.scene.tagging.scene_tags import asset_content_hash, tag_scene, write_tag_layer
+
+
+def tag_cache_dir(cfg) -> Path:
+    """The material-tag cache folder of ``cfg``: ``scene.tag_cache_dir``, or, when that is empty,
+    ``<pipeline.data_dir>/cache/tags``. The one rule every caller (``lucid scene tag``,
+    ``lucid scene convert``, the convert task) uses, so they share one cache. Creates nothing."""
+    return Path(cfg.scene.tag_cache_dir) if cfg.scene.tag_cache_dir else Path(cfg.pipeline.data_dir) / "cache" / "tags"
 
 
 def make_tagger(cfg, backend: str | None = None):
@@ -23,5 +32,5 @@ def make_tagger(cfg, backend: str | None = None):
     raise LucidInputError("scene.tagger", f"unknown backend {b!r}; use embedded or vlm")
 
 
-__all__ = ["AssetQuery", "MaterialTagger", "TagResult", "asset_content_hash", "make_tagger", "path_sentence",
+__all__ = ["AssetQuery", "MaterialTagger", "TagResult", "asset_content_hash", "make_tagger", "path_sentence", "tag_cache_dir",
            "path_tokens", "tag_scene", "write_tag_layer"]
