@@ -3,7 +3,6 @@ every evaluation verified by wireless CBS + the RRM validator -> ``intents`` and
 
 from __future__ import annotations
 
-import json
 from typing import Optional
 
 from prefect import flow, get_run_logger
@@ -22,52 +21,24 @@ def evaluate_intent(
     sets: Optional[list[str]] = None,
 ) -> dict:
     """Parse ``request`` against ``state`` ({robots, rate_mbps, scene}; default from ``[problem]``)
-    under the guards, search the operating point it asks for on ``radio_map_id`` and archive the
-    intent and every evaluation. Returns the verdict, the search result and the new state."""
-    from lucid_core.agent import OperatingState, interpret, limits_from_config, make_parser
-    from lucid_core.lake.hashing import content_hash
-    from lucid_core.problem.search import search
-    from tasks.evaluate import evaluate_point
+    under the guards, search the operating point it asks for on ``radio_map_id`` (a radio-map id,
+    or ``synthetic:CAPACITY_MBPS``, the stand-in of docs/agent.md) and archive the intent and every
+    evaluation. Returns the verdict, the search result and the new state."""
+    from tasks.intent import interpret_intent, search_intent
     from tasks.lake import upsert_rows
-    from tasks.twin import load_environment
 
     cfg = flow_config(config, list(sets or []) + ([f"agent.backend={backend}"] if backend else []))
-    st = (OperatingState.from_data(state) if state is not None else
-          OperatingState(robots=cfg.problem.robots, rate_mbps=cfg.problem.rate_mbps, scene=radio_map_id))
-    env = load_environment(cfg, radio_map_id)
-    lim = limits_from_config(cfg, int(len(env.graph.positions)), known_scenes=[st.scene, radio_map_id])
-    parser = make_parser(cfg.agent)
-    v = interpret(request, st, parser, lim, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
-    parsed = v.to_json_dict()
-    intent_id = content_hash(request, st.model_dump(), parsed, cfg.agent.backend, cfg.agent.model)
-    upsert_rows(cfg, "intents", [{"intent_id": intent_id, "request": request, "parsed_json": json.dumps(parsed),
-                                  "guard_verdict": v.status, "guard_reason": v.reason,
-                                  "backend": cfg.agent.backend, "model": cfg.agent.model}])
+    it = interpret_intent(cfg, request, radio_map_id, state)
+    upsert_rows(cfg, "intents", [it["row"]])
     log = get_run_logger()
-    if v.status != "accepted":
-        log.info("intent %s: %s (%s)", intent_id[:12], v.status, v.reason)
-        return {"intent_id": intent_id, "verdict": parsed, "search": None, "state": st.model_dump()}
-    ss = v.guarded.search_state()
-    planner = cfg.planner.method if ss.reroute_allowed else "cbs"
-    s = cfg.problem.seed if seed is None else int(seed)
-    rows: list[dict] = []
-
-    class _Ev:  # what the search reads of one evaluation task's metrics
-        def __init__(self, out: dict):
-            row = out["row"]  # the evaluations row carries the verdict and the diagnosis
-            self.feasible, self.failure_mode = bool(row.get("feasible")), row.get("failure_mode")
-            self.culprit, self.slot = row.get("culprit"), row.get("slot")
-
-    def point(n: int, r: float):
-        out = evaluate_point(cfg, radio_map_id, robots=n, rate_mbps=r, planner=planner, seed=s,
-                             source="evaluate_intent", intent_id=intent_id)
-        rows.append(out["row"])
-        return _Ev(out)
-
-    res = search(ss, point)
-    if rows:
-        upsert_rows(cfg, "evaluations", rows)
-    new = st.moved(robots=res.robots, rate_mbps=res.rate_mbps) if res.feasible else st
-    log.info("intent %s: %s after %d evaluations", intent_id[:12],
-             f"{res.robots} robots at {res.rate_mbps} Mbps" if res.feasible else "infeasible", res.n_evaluations)
-    return {"intent_id": intent_id, "verdict": parsed, "search": res.to_dict(), "state": new.model_dump()}
+    if not it["accepted"]:
+        log.info("intent %s: %s (%s)", it["intent_id"][:12], it["verdict"]["verdict"], it["verdict"]["reason"])
+        return {"intent_id": it["intent_id"], "verdict": it["verdict"], "search": None, "state": it["state"]}
+    out = search_intent(cfg, it["search_state"], it["state"], radio_map_id, it["intent_id"], seed)
+    if out["rows"]:
+        upsert_rows(cfg, "evaluations", out["rows"])
+    res = out["search"]
+    log.info("intent %s: %s after %d evaluations", it["intent_id"][:12],
+             f"{res['robots']} robots at {res['rate_mbps']} Mbps" if res["feasible"] else "infeasible",
+             res["n_evaluations"])
+    return {"intent_id": it["intent_id"], "verdict": it["verdict"], "search": res, "state": out["state"]}

@@ -85,3 +85,13 @@ def conversion_records(scene_id: str, source: Any, res: Any, *, twin_uri: str, x
         "params_json": dumps({"scene": scene_params, "frequency_hz": frequency_hz, "voxel_m": dec.voxel_m}),
     }
     return {"scene_row": scene_row, "asset_rows": asset_rows, "twin_row": twin_row}
+
+
+def intent_record(request: str, state: dict, parsed: dict, *, status: str, reason: Any, backend: str,
+                  model: str) -> dict:
+    """The ``intents`` row of one guarded request. ``intent_id`` is a content hash of the request,
+    the operating state it was read against, the parsed verdict and the backend/model, so the
+    same request read the same way is archived once."""
+    return {"intent_id": content_hash(request, state, parsed, backend, model), "request": request,
+            "parsed_json": dumps(parsed), "guard_verdict": status, "guard_reason": reason,
+            "backend": backend, "model": model}
