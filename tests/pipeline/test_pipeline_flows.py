@@ -118,3 +118,19 @@ def test_crash_midway_then_rerun_no_duplicates_no_losses(pipe):
     assert {m["evaluation_id"] for m in out} <= set(ids)
     scenario(radio_map_id=rid, planners=["cbs", "wcbs"], robots=[3], rates_mbps=[6.0], sets=sets)
     assert lake.count("evaluations") == n0 + 2
+
+
+def test_evaluate_intent_on_the_twin_archives_intent_and_evaluations(pipe):
+    from flows.evaluate_intent import evaluate_intent
+
+    lake, sets = pipe["lake"], pipe["sets"]
+    rid = pipe["first"]["twin"][0]["radio_map_id"]
+    n0 = lake.count("evaluations")
+    out = evaluate_intent(request="Can 3 robots each get 4 Mbps?", radio_map_id=rid,
+                          state={"robots": 3, "rate_mbps": 4.0, "scene": rid}, sets=sets)
+    assert out["verdict"]["verdict"] == "accepted", out["verdict"]
+    assert out["search"]["n_evaluations"] >= 1
+    assert lake.get("intents", intent_id=out["intent_id"])["guard_verdict"] == "accepted"
+    rows = lake.read("evaluations", filters={"intent_id": out["intent_id"]}).to_pylist()
+    assert len(rows) == out["search"]["n_evaluations"] and lake.count("evaluations") == n0 + len(rows)
+    assert all(r["source"] == "evaluate_intent" for r in rows)
