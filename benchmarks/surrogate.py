@@ -41,7 +41,7 @@ TWINS = {  # env_id: grid_twin kwargs (several twins: sizes, BS counts, rack spa
 EDITS = {  # scene edits on twin B: (row0, col0, rows, cols) of a blocked rectangle, small -> large
     "I": (6, 10, 3, 4),
     "II": (4, 8, 8, 10),
-    "III": (2, 4, 14, 20),
+    "III": (4, 4, 10, 14),
 }
 PLANNER = "wecbs"  # labelling planner: wireless ECBS (w = planner.w); see _cfg
 TIME_LIMIT_S = 0.3
@@ -57,9 +57,9 @@ def _cfg(extra=()):
     return load_config(None, [
         "surrogate.gen_robots_min=4", "surrogate.gen_robots_max=20", "surrogate.gen_rate_min_mbps=3.0",
         "surrogate.gen_rate_max_mbps=15.0", f"surrogate.gen_time_limit_s={TIME_LIMIT_S}",
-        f'surrogate.gen_planner="{PLANNER}"', "surrogate.max_epochs=25",
+        f'surrogate.gen_planner="{PLANNER}"', "surrogate.max_epochs=60",
         "surrogate.batch_size=64", "surrogate.learning_rate=3e-3",
-        "surrogate.patience=5", "surrogate.torch_threads=2", *extra])
+        "surrogate.patience=8", "surrogate.torch_threads=2", *extra])
 
 
 def _label_chunk(args):
@@ -283,7 +283,8 @@ def fewshot_data(args, cfg, name, rect):
     """Labelled candidates of edited twin B-<name> (time-outs dropped): test first, then the pool."""
     sizes = [int(x) for x in args.fewshot_sizes.split(",")]
     n = args.fewshot_test + max(sizes) + 60  # + slack for the ~5% time-outs
-    path = Path(args.cache) / f"edit_{name}_{n}_{PLANNER}_{TIME_LIMIT_S}.pkl"
+    rect_s = "-".join(map(str, rect))
+    path = Path(args.cache) / f"edit_{name}_{rect_s}_{n}_{PLANNER}_{TIME_LIMIT_S}.pkl"
     cands, _, _ = cached(path, lambda: label(f"B-{name}", TWINS["B"], cfg, n, seed=23, edit=rect, workers=args.workers))
     return [c for c in cands if c.label is not None]
 
