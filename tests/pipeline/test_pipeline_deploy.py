@@ -64,6 +64,18 @@ def _final_state(api: str, run_id: str, timeout: float = 150.0) -> dict:
     return _wait(done, timeout, f"flow run {run_id}")
 
 
+def _create_flow_run(api: str, deployment_id: str, timeout: float = 90.0) -> dict:
+    """POST create_flow_run; a 503 (the SQLite database busy while `serve` writes) is retried."""
+    end = time.monotonic() + timeout
+    while True:
+        resp = httpx.post(f"{api}/deployments/{deployment_id}/create_flow_run", json={}, timeout=30)
+        if resp.status_code in (200, 201):
+            return resp.json()
+        if resp.status_code != 503 or time.monotonic() > end:
+            raise AssertionError(f"create_flow_run: {resp.status_code} {resp.text[:2000]}")
+        time.sleep(1.0)
+
+
 @pytest.mark.slow
 def test_deployment_triggered_through_rest_api(tmp_path):
     port = _free_port()
@@ -74,6 +86,9 @@ def test_deployment_triggered_through_rest_api(tmp_path):
         "PREFECT_LOCAL_STORAGE_PATH": str(tmp_path / "prefect_home" / "results"),
         "PREFECT_RUNNER_POLL_FREQUENCY": "1",
         "PREFECT_SERVER_ANALYTICS_ENABLED": "false",
+        # SQLite under a loaded 2-core CI machine: give busy transactions time instead of a 503.
+        "PREFECT_SERVER_DATABASE_TIMEOUT": "60",
+        "PREFECT_API_DATABASE_TIMEOUT": "60",
     })
     env.pop("PREFECT_API_URL", None)
     sets = ["--set", f"pipeline.server_port={port}", "--set", f"pipeline.data_dir={tmp_path / 'data'}",
@@ -103,7 +118,7 @@ def test_deployment_triggered_through_rest_api(tmp_path):
         assert {"batch-convert", "convert-scene"} <= names
 
         # The UI's Run button.
-        run = httpx.post(f"{api}/deployments/{dep['id']}/create_flow_run", json={}, timeout=10).json()
+        run = _create_flow_run(api, dep["id"])
         st = _final_state(api, run["id"])
         assert st["type"] == "COMPLETED", (st, (logs / "serve.log").read_text()[-3000:])
         assert (tmp_path / "inbox").is_dir()  # the run used the served config
