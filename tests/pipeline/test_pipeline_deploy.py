@@ -64,11 +64,11 @@ def _final_state(api: str, run_id: str, timeout: float = 150.0) -> dict:
     return _wait(done, timeout, f"flow run {run_id}")
 
 
-def _create_flow_run(api: str, deployment_id: str, timeout: float = 90.0) -> dict:
+def _create_flow_run(api: str, deployment_id: str, body: dict | None = None, timeout: float = 90.0) -> dict:
     """POST create_flow_run; a 503 (the SQLite database busy while `serve` writes) is retried."""
     end = time.monotonic() + timeout
     while True:
-        resp = httpx.post(f"{api}/deployments/{deployment_id}/create_flow_run", json={}, timeout=30)
+        resp = httpx.post(f"{api}/deployments/{deployment_id}/create_flow_run", json=body or {}, timeout=30)
         if resp.status_code in (200, 201):
             return resp.json()
         if resp.status_code != 503 or time.monotonic() > end:
@@ -114,8 +114,12 @@ def test_deployment_triggered_through_rest_api(tmp_path):
         crons = [s["schedule"].get("cron") for s in dep.get("schedules", [])]
         assert "*/30 * * * *" in crons  # pipeline.convert_cron
         # Every flow LUCID ships is deployed, runnable from the UI.
-        names = {d["name"] for d in httpx.post(f"{api}/deployments/filter", json={}, timeout=10).json()}
-        assert {"batch-convert", "convert-scene"} <= names
+        # `serve` registers the deployments one after another: wait for all of them.
+        def names():
+            got = {d["name"] for d in httpx.post(f"{api}/deployments/filter", json={}, timeout=10).json()}
+            return got if {"batch-convert", "convert-scene"} <= got else None
+
+        assert _wait(names, 120, "every deployment", serve)
 
         # The UI's Run button.
         run = _create_flow_run(api, dep["id"])
@@ -124,8 +128,7 @@ def test_deployment_triggered_through_rest_api(tmp_path):
         assert (tmp_path / "inbox").is_dir()  # the run used the served config
 
         # Bad input from the UI: a malformed config override fails the run with a clear message.
-        bad = httpx.post(f"{api}/deployments/{dep['id']}/create_flow_run",
-                         json={"parameters": {"sets": ["pipeline.no_such_key=1"]}}, timeout=10).json()
+        bad = _create_flow_run(api, dep["id"], body={"parameters": {"sets": ["pipeline.no_such_key=1"]}})
         st = _final_state(api, bad["id"])
         assert st["type"] == "FAILED"
         assert "no_such_key" in (st.get("message") or "") + (logs / "serve.log").read_text()
