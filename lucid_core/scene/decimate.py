@@ -77,6 +77,7 @@ class DecimationResult:
     passes: int = 1
     search_evals: int = 0
     history: list[tuple[float, float]] = field(default_factory=list)  # (voxel_m, sample ratio)
+    thin_fraction: float = 0.0  # the thin-part cap actually used (0 = off; may be relaxed, see decimate)
 
     @property
     def output_faces(self) -> int:
@@ -102,6 +103,7 @@ class DecimationResult:
             "output_faces": self.output_faces,
             "passes": self.passes,
             "search_evals": self.search_evals,
+            "thin_fraction": self.thin_fraction,
             "materials": {
                 k: {"vertices": m.n_vertices, "faces": m.n_faces, "input_faces": m.input_faces}
                 for k, m in sorted(self.meshes.items())
@@ -716,15 +718,16 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     exact_sample = stride == 1 and held is not None  # the sample is the whole scene
     scale = dict(voxel_scale or {})
     grid_cache: dict[float, _Grid] = {}
+    thin = float(thin_fraction)  # the cap in force; relaxed below if it makes the ratio unreachable
 
     def grids(voxel: float):
         def grid_for(material: str, extent: float) -> _Grid:
             v = voxel * scale.get(material, 1.0)
-            if thin_fraction > 0 and extent > 0 and v > thin_fraction * extent and material in thin_materials:
+            if thin > 0 and extent > 0 and v > thin * extent and material in thin_materials:
                 # a thin instance (rack beam, upright, mullion): the voxel halves until it is at most
                 # thin_fraction x the instance's thickness, so its faces do not collapse into holes.
                 # Power-of-two levels keep the number of groups (and grids) small.
-                v = v / 2.0 ** math.ceil(math.log2(v / (thin_fraction * extent)))
+                v = v / 2.0 ** math.ceil(math.log2(v / (thin * extent)))
             v = max(v, vmin)
             g = grid_cache.get(v)
             if g is None:
@@ -800,7 +803,16 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     guess = math.sqrt(2.0 * area / max(float(retain) * sample_f, 1.0)) if area > 0 else None
     target = float(retain)
     say(f"searching voxel size on a {sample_f:,}-face sample of {in_f:,} faces")
-    voxel, r_s = search(target, tolerance if exact_sample else 0.02)
+    tol_s = tolerance if exact_sample else 0.02
+    voxel, r_s = search(target, tol_s)
+    while thin > 0 and r_s > target * (1 + tol_s) and any(m in materials for m in thin_materials):
+        # The capped thin parts alone hold more faces than the target allows (a coarsely tessellated
+        # scene whose racks are a large share of its faces): the search then blows the voxel up to
+        # the scene size and the rest of the twin collapses. The face ratio is the contract, so the
+        # cap is relaxed (x2: thin parts may use voxels up to 1, 2, 4 x their thickness), then off.
+        thin = thin * 2.0 if thin < 4.0 else 0.0
+        say(f"ratio {retain} unreachable with the thin-part cap; relaxing it to {thin:g} x thickness")
+        voxel, r_s = search(target, tol_s)
     passes = 0
     meshes: dict[str, DecimatedMesh] = {}
     full: list[tuple[float, float, dict]] = []  # (log voxel, log ratio - log retain, meshes)
@@ -850,7 +862,8 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
             # a material whose every face collapsed at this voxel size: reported, never silent
             say(f"material group '{material}' ({n_faces} faces) has no faces left at voxel {voxel:.4g} m")
     return DecimationResult(meshes=meshes, retain_target=float(retain), voxel_m=voxel, input_vertices=in_v,
-                            input_faces=in_f, bbox=bbox, passes=passes, search_evals=n_evals, history=history)
+                            input_faces=in_f, bbox=bbox, passes=passes, search_evals=n_evals, history=history,
+                            thin_fraction=thin)
 
 
 def world_mesh_source(scene, tags: dict, *, chunk_faces: int = 1_000_000) -> ChunkSource:

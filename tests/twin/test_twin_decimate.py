@@ -111,3 +111,23 @@ def test_bad_ratio(chunks, retain):
 def test_empty_material_group():
     with pytest.raises(LucidInputError, match="empty mesh in material group 'wood'"):
         decimate(lambda: [("wood", np.zeros((0, 3)), np.zeros((0, 3), np.int64), None)], retain=0.5)
+
+
+def test_thin_cap_relaxed_when_ratio_unreachable():
+    # 40 coarse thin metal beams (12 faces each, 5 cm thick: the thin-part cap keeps all their faces)
+    # are ~29 % of the faces, above the 10 % target: the cap must be relaxed so that the ratio is
+    # still met, instead of the voxel growing to the scene size and the floor collapsing.
+    floor = grid_box((0.0, 0.0, -0.2), (20.0, 12.0, 0.0), 10)
+    beams = []
+    for k in range(40):
+        x = 0.4 * k
+        v, f, n = grid_box((x, 1.0, 1.0), (x + 0.05, 11.0, 1.1), 1)
+        beams.append(("metal", v, f, n))
+    chunks = [("concrete", *floor)] + beams
+    metal_share = sum(b[2].shape[0] for b in beams) / sum(c[2].shape[0] for c in chunks)
+    assert metal_share > 0.12, metal_share
+    res = decimate(lambda: chunks, retain=0.1)
+    assert abs(res.ratio / 0.1 - 1) <= 0.05, (res.ratio, res.thin_fraction)
+    assert res.thin_fraction != 0.5  # relaxed (or switched off)
+    assert res.voxel_m < 5.0  # the floor is not collapsed to a scene-sized voxel
+    assert res.meshes["concrete"].n_faces >= 12
