@@ -48,6 +48,10 @@ _TENS = {"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ni
 
 # Numbers attached to these nouns are labels, not quantities ("aisle 3", "robot 7", "at 3 pm").
 _LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"
+# Place labels in the plural with a list: "rack rows 1 and 2", "aisles 3, 4 and 5", "docks 2-4" (a
+# scene-change request names what moved; those numbers are not robot counts or rates).
+_LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
+               r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
 _LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
 
 # --------------------------------------------------------------------------------------------
@@ -320,7 +324,7 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
     for m in re.finditer(r"(?<![\w.])" + NUM + r"(?!\w|\.\d)", t):
         if f.is_used(m.start(1)):
             continue
-        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", t[:m.start()]):
+        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", t[:m.start()]) or re.search(_LABEL_LIST, t[:m.start()]):
             continue
         if re.match(r"\s*" + _LABEL_AFTER + r"\b", t[m.end():]) or re.match(r"\s*(?:%|x\b)", t[m.end():]):
             continue

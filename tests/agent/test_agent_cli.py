@@ -56,7 +56,19 @@ def test_agent_session_carries_state_synthetic(tmp_path):
                        "--input", str(reqs), "--save-state", str(out)])
     assert r.exit_code == 0, r.output
     turns = [json.loads(x) for x in r.stdout.strip().splitlines() if x.startswith("{")]
+    # the paper's four phases: the schema each request maps to, read against the carried state
+    assert [t["intent"]["schema"] for t in turns] == [
+        "max_rate_fixed_count", "check_point", "check_point", "max_count_fixed_rate"]
+    assert [t["intent"]["searched"] for t in turns] == ["rate_mbps", None, None, "robots"]
+    assert [t["state_before"]["robots"] for t in turns] == [8, 10, 15, 15]  # "5 more" is relative
+    assert turns[1]["intent"]["robots"] == 15 and turns[1]["intent"]["rate_mbps"] == 15.0
+    assert turns[1]["intent"]["relaxation_priority"] == ["reroute", "rate"]  # keep the count, lower the rate
+    assert "robots" not in turns[2]["intent"]["relaxation_priority"]
+    assert turns[2]["intent"]["scene"] == "wh_b" and turns[2]["state_before"]["scene"] == "wh_a"
+    assert turns[3]["intent"]["rate_mbps"] == 15.0 and turns[3]["state_before"]["scene"] == "wh_b"
     chosen = [(t["search"]["robots"], t["search"]["rate_mbps"]) for t in turns]
+    # cap 150 on wh_a: 10 x 15; 15 robots: 10 Mbps; cap 110 on wh_b: 15 x 7 (grid 0.5, 7.5 x 15 > 110);
+    # 15 Mbps on wh_b: floor(110 / 15) = 7 robots
     assert chosen == [(10, 15.0), (15, 10.0), (15, 7.0), (7, 15.0)]
-    assert turns[2]["state_after"]["scene"] == "wh_b"
+    assert [t["state_after"]["scene"] for t in turns] == ["wh_a", "wh_a", "wh_b", "wh_b"]
     assert json.loads(out.read_text()) == {"robots": 7, "rate_mbps": 15.0, "scene": "wh_b"}
