@@ -309,8 +309,9 @@ def min_bandwidth(G, R, N0, rho_max):
     bmin = np.empty((n_users, n_bs))
     for i in range(n_users):
         for b in range(n_bs):
-            snr = rho_max * G[i, b] / N0
-            bmin[i, b] = R[i] / math.log2(1.0 + snr) if snr > 0.0 else np.inf
+            # log1p: for a link so weak that 1 + snr rounds to 1, log2(1 + snr) would be 0
+            se = math.log1p(rho_max * G[i, b] / N0) / LN2
+            bmin[i, b] = R[i] / se if se > 0.0 else np.inf
     return bmin
 
 

@@ -76,6 +76,7 @@ def solve_slot(
         rates_bps = np.ascontiguousarray(rates_bps, np.float64)
     if method not in ("alternating", "paper"):
         check_method(method)
+    gains = usable_gains(gains)
     dead = ~(gains > 0.0).any(axis=1)
     if dead.any():
         return _unreachable(gains, rates_bps, dead, float(bandwidth_hz), float(rho_max),
@@ -84,6 +85,20 @@ def solve_slot(
         gains, rates_bps, float(bandwidth_hz), float(rho_max), float(noise_psd), int(k_init),
         int(l_max), int(seed), method == "paper", ALT_MAX_ITER, ALT_TOL)
     return finish(st, gains, rates_bps, a, beta, rho, float(rho_max), float(noise_psd))
+
+
+MIN_USABLE_GAIN = 1e-30
+"""|h|^2 below this (-300 dB) counts as an unusable link (0). It is far below any physical path
+gain (the radio maps floor at -150 dB); such links underflow the power and bandwidth steps
+(1 + snr rounds to 1, denormal divisions) and crashed the compiled kernel."""
+
+
+def usable_gains(gains: np.ndarray) -> np.ndarray:
+    """``gains`` with links weaker than ``MIN_USABLE_GAIN`` set to 0 (a copy only when needed)."""
+    weak = gains < MIN_USABLE_GAIN
+    if weak.any():
+        return np.where(weak, 0.0, gains)
+    return gains
 
 
 def finish(st, gains, rates, a, beta, rho, rho_max, noise_psd) -> RrmResult:

@@ -11,7 +11,14 @@ import numpy as np
 
 from lucid_core.errors import LucidInputError
 from lucid_core.rrm import _kernels as K
-from lucid_core.rrm.association import ALT_MAX_ITER, ALT_TOL, _unreachable, finish, validate_inputs
+from lucid_core.rrm.association import (
+    ALT_MAX_ITER,
+    ALT_TOL,
+    _unreachable,
+    finish,
+    usable_gains,
+    validate_inputs,
+)
 from lucid_core.rrm.result import RrmResult
 
 MAX_ASSOCIATIONS = 4**8  # the contract's I <= 8, B <= 4; any B^I up to this is accepted
@@ -39,6 +46,7 @@ def oracle(
     else:
         gains = np.ascontiguousarray(gains, np.float64)
         rates_bps = np.ascontiguousarray(rates_bps, np.float64)
+    gains = usable_gains(gains)
     n, n_bs = gains.shape
     if n_bs**n > MAX_ASSOCIATIONS:
         raise LucidInputError("gains", f"oracle enumerates B^I associations; {n_bs}^{n} exceeds "

@@ -178,3 +178,14 @@ def test_cli_bad_input_exits_2_without_traceback(tmp_path):
     bad.write_text(json.dumps({"gains": [[1e-9]], "rates_bps": [1e6], "bandwith_hz": 1}))
     p = _lucid("check", str(bad))
     assert p.returncode == 2 and "bandwith_hz" in p.stderr
+
+
+@pytest.mark.parametrize("scale", [1e-30, 1e-200, 1e-310])
+def test_vanishing_gains_give_a_diagnosis_not_an_exception(scale):
+    # Found by the surrogate's analytic twins: 1 + snr rounded to 1 made log2(1 + snr) zero.
+    g = np.random.default_rng(0).uniform(0.1, 1.0, (6, 3)) * scale
+    for fn in (solve_slot, oracle):
+        res = fn(g, np.full(6, 5e6), **KW)
+        assert not res.feasible
+        assert res.diagnosis.mode in ("power_cap", "interference_burst")
+        assert 0 <= res.diagnosis.culprit < 6
