@@ -6,12 +6,17 @@ and decimation throughput beside open3d and meshoptimizer.
 
 Part 1 (fidelity): a generated warehouse is ingested and tagged once, then decimated to each
 retained ratio 10% ... 100%, exported (XML+PLY, plus the decimated meshes as USD for the size
-panel) and ray traced by Sionna RT for several ray seeds. Path-gain RMSE (dB) is against the 100%
-mesh averaged over --seeds extra seeds (seeds 1000..), over cells with signal in both maps, for each
-seed and for the seed-averaged map; the noise floor is an independent 100% average against it;
-time = scene load + solve until the
-path-gain tensor is in numpy (after one warm-up trace that compiles the kernels). Writes
-``fidelity.csv`` and the two-panel ``fidelity.png``.
+panel) and ray traced by Sionna RT with --seeds *ray sets*. Ray set k uses its own Fibonacci
+direction lattice (samples_per_tx * (1 + 0.02 k)) and seed k: Sionna's seed alone only changes the
+reflect/refract choices, not the ray directions, so same-lattice "seeds" are not independent.
+Reference: the 100% mesh averaged over ray sets S..2S-1 (no test map uses them). Path-gain RMSE
+(dB) for each ray set and for the set-averaged map, with two cell sets: "all" = every cell of every
+BS map with signal in both maps (the original metric), "nav" = the same restricted to radio cells
+that are >= 50% navigable floor of the 100% twin (where robots drive: no cells inside racks,
+pallets, walls or under shelves). Noise floor = the 100% row (independent 100% average against the
+reference). Time = scene load + solve until the path-gain tensor is in numpy (after one warm-up
+trace that compiles the kernels). Writes ``fidelity.csv``, ``fidelity_maps.npz`` (reference,
+set-averaged map per ratio, nav cells) and the two-panel ``fidelity.png``.
 
 Part 2 (throughput): a synthetic warehouse-like mesh (~``--throughput-faces`` faces: floor, racks,
 pallets with fine grid tessellation) decimated to 10%: ours end to end (voxel search included) and
@@ -37,6 +42,68 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "twin"))
+
+
+LATTICE_STEP = 0.02  # ray set k traces round(N * (1 + 0.02 k)) rays: its own Fibonacci lattice
+
+
+def lattice_samples(n: int, k: int) -> int:
+    """Rays per BS of ray set ``k``: a different Fibonacci direction lattice per set, same density +-2 %/k."""
+    return int(round(n * (1.0 + LATTICE_STEP * k)))
+
+
+def both_mask(a: np.ndarray, b: np.ndarray, mask: np.ndarray | None = None) -> np.ndarray:
+    """Cells [B, ny, nx] with signal (path gain > 0) in both maps, restricted to ``mask`` when given."""
+    m = (a > 0) & (b > 0)
+    return m & mask if mask is not None else m
+
+
+def rmse_db(a: np.ndarray, b: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """Path-gain RMSE (dB) between two linear maps over the cells of :func:`both_mask`."""
+    m = both_mask(a, b, mask)
+    return float(np.sqrt(np.mean((10 * np.log10(a[m]) - 10 * np.log10(b[m])) ** 2)))
+
+
+RELIABLE_SE_DB = 1.0
+
+
+def reliable_cells(ref_sets: list[np.ndarray], se_db: float = RELIABLE_SE_DB) -> np.ndarray:
+    """bool [B, ny, nx]: cells hit by every reference ray set whose mean (in dB) has a standard
+    error of at most ``se_db``, estimated from the sample spread of the sets (needs >= 2 sets)."""
+    st = np.stack(ref_sets)
+    hit = np.all(st > 0, axis=0)
+    d = 10 * np.log10(np.where(hit, st, 1.0))
+    se = d.std(axis=0, ddof=1) / np.sqrt(st.shape[0]) if st.shape[0] > 1 else np.zeros(hit.shape)
+    return hit & (se <= se_db)
+
+
+def nav_cells(scene_xml: Path, cfg, bbox: np.ndarray, n_bs: int, min_free: float = 0.5) -> np.ndarray:
+    """bool [B, ny, nx]: radio cells (``radio.cell_size_m``) of which at least ``min_free`` of the
+    area is navigable floor in the twin's top-down height map (``nav`` section: the robots' mask).
+
+    Why this set: the paper's use of the map is the uplink of robots that drive on the floor. Cells
+    inside racks, pallets, walls or under shelves (where the 0.5 m plane cuts through solids and only
+    refracted, heavily attenuated rays arrive) are never occupied by a robot, yet carry a large share
+    of the squared error."""
+    from lucid_core.nav.from_twin import navigable_mask
+    from lucid_core.nav.heightmap import trace_height_map
+    from lucid_core.radio.solver import grid_area
+
+    hm = trace_height_map(scene_xml, cfg.radio, cfg.nav, bbox=bbox)
+    free = navigable_mask(hm, cfg.nav.height_threshold_m)
+    x0, y0, w, h = grid_area(bbox, cfg.radio.cell_size_m)
+    nx, ny = int(round(w / cfg.radio.cell_size_m)), int(round(h / cfg.radio.cell_size_m))
+    f = cfg.radio.cell_size_m / hm.cell_size
+    # fraction of each radio cell covered by free height-map cells (height-map cells binned by centre)
+    r = ((np.arange(free.shape[0]) + 0.5) / f).astype(int)
+    c = ((np.arange(free.shape[1]) + 0.5) / f).astype(int)
+    tot = np.zeros((ny, nx))
+    fr = np.zeros((ny, nx))
+    R, C = np.meshgrid(np.minimum(r, ny - 1), np.minimum(c, nx - 1), indexing="ij")
+    np.add.at(tot, (R, C), 1.0)
+    np.add.at(fr, (R, C), free.astype(float))
+    cell = (tot > 0) & (fr >= min_free * np.maximum(tot, 1))
+    return np.broadcast_to(cell, (n_bs, ny, nx)).copy()
 
 
 def write_usd(meshes: dict, path: Path) -> int:
@@ -89,41 +156,64 @@ def fidelity(args, cfg) -> list[dict]:
         ex = export_scene(dec.meshes, d, frequency_hz=cfg.radio.frequency_hz)
         twins[r] = (d, dec, ex, write_usd(dec.meshes, out / f"decimated_{int(r * 100):03d}.usdc"))
     trace_radio_map(twins[1.0][0] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=999,
-                    samples_per_tx=args.samples)  # warm-up: JIT kernels compiled and cached
-    def rmse_db(a, b) -> float:
-        both = (a > 0) & (b > 0)
-        return float(np.sqrt(np.mean((10 * np.log10(a[both]) - 10 * np.log10(b[both])) ** 2)))
+                    samples_per_tx=min(args.samples, 100_000))  # warm-up: JIT kernels compiled and cached
+    # Metric 2's cell set: the robots' navigable floor of the 100 % twin (same mask for every ratio)
+    nav = nav_cells(twins[1.0][0] / "scene.xml", cfg, bbox, bs.shape[0])
 
-    # Reference: the 100% mesh averaged (linear path gain) over seeds 1000.. that no test map uses, so
-    # ray-sampling noise of the reference does not dominate; the noise floor is the RMSE of an
-    # independent average of as many 100% seeds (0..) against it: no ratio can score below it.
-    ref_maps = [trace_radio_map(twins[1.0][0] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=1000 + s,
-                                samples_per_tx=args.samples)[0].path_gain for s in range(args.seeds)]
-    ref = np.mean(ref_maps, axis=0)
+    def trace(d: Path, k: int) -> tuple[np.ndarray, float]:
+        # Ray set k: Sionna's RadioMapSolver shoots rays on a deterministic Fibonacci lattice of
+        # samples_per_tx directions; its seed only drives the reflect/refract choice at each hit.
+        # Two seeds with one lattice therefore share every ray direction (and the LoS/first-bounce
+        # sampling error): averaging them removes little, and a 100 %-vs-100 % comparison of such maps
+        # hides most of the Monte-Carlo error. Each ray set k uses its own lattice (samples_per_tx
+        # raised by 2 % per k: a fully different direction set at the same density) and its own seed.
+        n = lattice_samples(args.samples, k)
+        rm, t = trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=k, samples_per_tx=n)
+        return rm.path_gain, t["load_s"] + t["solve_s"]
+
+    # Reference: the 100 % mesh averaged (linear path gain) over ray sets S..2S-1 that no test map uses;
+    # test maps use ray sets 0..S-1, so the 100 % row is an independent 100 % average against the
+    # reference: its RMSE is the noise floor (no ratio can score below it at this ray count).
+    S = args.seeds
+    ref_sets = [trace(twins[1.0][0], S + k)[0] for k in range(S)]
+    ref = np.mean(ref_sets, axis=0)
+    # Metric 3's cell set: navigable cells where the reference itself is reliable: every reference
+    # ray set hit the cell and the standard error of the reference mean, estimated from the spread
+    # of its S ray sets, is at most RELIABLE_SE_DB. Decided from the 100 % mesh alone (no test map
+    # enters it). A cell the reference cannot pin down to 1 dB measures ray noise, not geometry.
+    rel = nav & reliable_cells(ref_sets)
+    metrics = (("all", None), ("nav", nav), ("rel", rel))
+    maps_out = {"ref": ref.astype(np.float32), "nav": nav, "rel": rel}
     for r in sorted(ratios, reverse=True):
         d, dec, ex, usd_b = twins[r]
-        times, rmses, pgs = [], [], []
-        for s in range(args.seeds):
-            rm, t = trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=s,
-                                    samples_per_tx=args.samples)
-            times.append(t["load_s"] + t["solve_s"])
-            pgs.append(rm.path_gain)
-            rmses.append(rmse_db(rm.path_gain, ref))  # one seed against the averaged reference
-        rmse_avg = rmse_db(np.mean(pgs, axis=0), ref)  # seed-averaged map against the reference
-        if r == 1.0:
-            noise_floor = rmse_avg
-        rows.append({
-            "retain_target": r, "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
-            "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
-            "xml_ply_bytes": ex.bytes, "usd_bytes_decimated": usd_b, "usd_bytes_source": src_bytes,
-            "rmse_db_avg_map": round(rmse_avg, 3), "noise_floor_db": round(noise_floor, 3),
-            "rmse_db_mean": round(statistics.mean(rmses), 3), "rmse_db_std": round(statistics.pstdev(rmses), 3),
-            "load_solve_s_median": round(statistics.median(times), 3),
-            "load_solve_s_std": round(statistics.pstdev(times), 3), "seeds": args.seeds,
-            "samples_per_tx": args.samples, "input_faces": dec.input_faces,
-        })
-        print(f"  retain {r:.1f}: faces {dec.output_faces:>8,}  RMSE {rows[-1]['rmse_db_mean']:.2f} "
-              f"+- {rows[-1]['rmse_db_std']:.2f} dB (seed-avg map {rmse_avg:.2f}, floor {noise_floor:.2f})  load+solve {rows[-1]['load_solve_s_median']:.3f} s", flush=True)
+        times, pgs = [], []
+        for k in range(S):
+            pg, t = trace(d, k)
+            times.append(t)
+            pgs.append(pg)
+        avg = np.mean(pgs, axis=0)
+        maps_out[f"r{int(r * 100):03d}"] = avg.astype(np.float32)
+        one = {m: [rmse_db(pg, ref, mask) for pg in pgs] for m, mask in metrics}
+        row = {"retain_target": r, "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
+               "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
+               "xml_ply_bytes": ex.bytes, "usd_bytes_decimated": usd_b, "usd_bytes_source": src_bytes}
+        for m, mask in metrics:
+            row[f"rmse_{m}_db_avg_map"] = round(rmse_db(avg, ref, mask), 3)
+            row[f"rmse_{m}_db_mean"] = round(statistics.mean(one[m]), 3)
+            row[f"rmse_{m}_db_std"] = round(statistics.pstdev(one[m]), 3)
+            row[f"cells_{m}"] = int(both_mask(avg, ref, mask).sum())
+        row.update({"load_solve_s_median": round(statistics.median(times), 3),
+                    "load_solve_s_std": round(statistics.pstdev(times), 3), "seeds": S,
+                    "samples_per_tx": args.samples, "input_faces": dec.input_faces})
+        rows.append(row)
+        print(f"  retain {r:.1f}: faces {dec.output_faces:>8,}  RMSE all {row['rmse_all_db_avg_map']:.2f} dB, "
+              f"nav {row['rmse_nav_db_avg_map']:.2f}, nav+reliable {row['rmse_rel_db_avg_map']:.2f} dB ({S}-set avg)  load+solve {row['load_solve_s_median']:.3f} s",
+              flush=True)
+    for row in rows:  # the 100 % row is the noise floor of each metric
+        row["noise_floor_all_db"] = rows[0]["rmse_all_db_avg_map"]
+        row["noise_floor_nav_db"] = rows[0]["rmse_nav_db_avg_map"]
+        row["noise_floor_rel_db"] = rows[0]["rmse_rel_db_avg_map"]
+    np.savez_compressed(out / "fidelity_maps.npz", **maps_out)
     rows.sort(key=lambda x: x["retain_target"])
     with open(out / "fidelity.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
@@ -140,26 +230,29 @@ def plot(rows, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     x = [100 * r["retain_target"] for r in rows]
-    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.8), dpi=120)
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4.8), dpi=120)
     a.plot(x, [r["usd_bytes_decimated"] / 1e6 for r in rows], "o-", label="USD (decimated)")
     a.plot(x, [r["xml_ply_bytes"] / 1e6 for r in rows], "s-", label="Mitsuba XML + PLY")
     a.set_xlabel("retained mesh ratio [%]")
     a.set_ylabel("size [MB]")
     a.legend()
     a.grid(alpha=0.3)
-    b.errorbar(x, [r["rmse_db_mean"] for r in rows], yerr=[r["rmse_db_std"] for r in rows], fmt="o:",
-               color="tab:orange", capsize=3, label="one seed")
-    b.plot(x, [r["rmse_db_avg_map"] for r in rows], "o-", color="tab:red", label=f"{rows[0]['seeds']}-seed average")
-    b.axhline(rows[-1]["noise_floor_db"], color="grey", ls="--", lw=1, label="noise floor (100% vs 100%)")
-    b.legend(loc="upper center", fontsize=7)
+    for m, col, lab in (("all", "tab:red", "all cells hit in both"), ("nav", "tab:green", "navigable floor"),
+                        ("rel", "tab:purple", "navigable + reliable ref.")):
+        b.errorbar(x, [r[f"rmse_{m}_db_mean"] for r in rows], yerr=[r[f"rmse_{m}_db_std"] for r in rows], fmt="o:",
+                   color=col, capsize=3, alpha=0.5, label=f"{lab}: one ray set")
+        b.plot(x, [r[f"rmse_{m}_db_avg_map"] for r in rows], "o-", color=col,
+               label=f"{lab}: {rows[0]['seeds']}-set average")
+        b.axhline(rows[-1][f"noise_floor_{m}_db"], color=col, ls="--", lw=1)
+    b.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=6)
     b.set_xlabel("retained mesh ratio [%]")
-    b.set_ylabel("RMSE vs 100% mesh [dB]", color="tab:red")
+    b.set_ylabel("RMSE vs 100% [dB] (dashed: floor)")
     b2 = b.twinx()
     b2.errorbar(x, [r["load_solve_s_median"] for r in rows], yerr=[r["load_solve_s_std"] for r in rows],
                 fmt="s--", color="tab:blue", capsize=3)
     b2.set_ylabel("scene load + solve [s]", color="tab:blue")
     b.grid(alpha=0.3)
-    fig.suptitle(f"fidelity vs cost ({rows[0]['seeds']} seeds, {rows[0]['samples_per_tx']:,} rays/BS, CPU LLVM)")
+    fig.suptitle(f"fidelity vs cost ({rows[0]['seeds']} ray sets, {rows[0]['samples_per_tx']:,} rays/BS, CPU LLVM)")
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -245,8 +338,15 @@ def main() -> None:
     ap.add_argument("--out", default=str(ROOT / "data" / "bench" / "fidelity"))
     ap.add_argument("--skip-fidelity", action="store_true")
     ap.add_argument("--skip-throughput", action="store_true")
+    ap.add_argument("--plot-only", action="store_true", help="redraw fidelity.png from --out/fidelity.csv")
     args = ap.parse_args()
     Path(args.out).mkdir(parents=True, exist_ok=True)
+    if args.plot_only:
+        with open(Path(args.out) / "fidelity.csv") as fh:
+            rows = [{k: (float(v) if k not in ("seeds", "samples_per_tx") else int(v)) for k, v in r.items()}
+                    for r in csv.DictReader(fh)]
+        plot(rows, Path(args.out) / "fidelity.png")
+        return
     # app-shell defaults (this script is an entry point, like the CLI)
     for k, v in {"DO_NOT_TRACK": "true", "HF_HUB_OFFLINE": "1", "TRANSFORMERS_OFFLINE": "1"}.items():
         os.environ.setdefault(k, v)
@@ -258,16 +358,22 @@ def main() -> None:
         rows = fidelity(args, cfg)
         r10 = next(r for r in rows if r["retain_target"] == 0.1)
         r100 = next(r for r in rows if r["retain_target"] == 1.0)
-        print(f"| ratio | faces | voxel m | XML+PLY MB | USD MB | RMSE dB one seed (mean +- sd) | RMSE dB {args.seeds}-seed avg | load+solve s |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("| ratio | faces | voxel m | XML+PLY MB | USD MB | RMSE all, one set | RMSE all, avg | "
+              "RMSE nav, one set | RMSE nav, avg | RMSE nav+rel, one set | RMSE nav+rel, avg | cells all / nav / rel | "
+              "load+solve s |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             print(f"| {r['retain_target']:.1f} ({r['retained_ratio']:.3f}) | {r['faces']:,} | {r['voxel_m']:.3f} | "
                   f"{r['xml_ply_bytes'] / 1e6:.2f} | {r['usd_bytes_decimated'] / 1e6:.2f} | "
-                  f"{r['rmse_db_mean']:.2f} +- {r['rmse_db_std']:.2f} | {r['rmse_db_avg_map']:.2f} | "
-                  f"{r['load_solve_s_median']:.3f} |")
-        print(f"noise floor (independent {args.seeds}-seed 100% averages): {r100['noise_floor_db']:.2f} dB")
-        print(f"10%: RMSE {r10['rmse_db_avg_map']:.2f} dB seed-averaged (target <= 1.1); load+solve speed-up vs 100%: "
-              f"{r100['load_solve_s_median'] / r10['load_solve_s_median']:.2f}x (target >= 1.5x)")
+                  f"{r['rmse_all_db_mean']:.2f} +- {r['rmse_all_db_std']:.2f} | {r['rmse_all_db_avg_map']:.2f} | "
+                  f"{r['rmse_nav_db_mean']:.2f} +- {r['rmse_nav_db_std']:.2f} | {r['rmse_nav_db_avg_map']:.2f} | "
+                  f"{r['rmse_rel_db_mean']:.2f} +- {r['rmse_rel_db_std']:.2f} | {r['rmse_rel_db_avg_map']:.2f} | "
+                  f"{r['cells_all']:,} / {r['cells_nav']:,} / {r['cells_rel']:,} | {r['load_solve_s_median']:.3f} |")
+        print(f"noise floor (independent {args.seeds}-set 100% averages): all {r100['noise_floor_all_db']:.2f} dB, "
+              f"nav {r100['noise_floor_nav_db']:.2f} dB, nav+reliable {r100['noise_floor_rel_db']:.2f} dB")
+        print(f"10%: RMSE {r10['rmse_all_db_avg_map']:.2f} dB all / {r10['rmse_nav_db_avg_map']:.2f} dB nav / "
+              f"{r10['rmse_rel_db_avg_map']:.2f} dB nav+reliable (target <= 1.1); "
+              f"load+solve speed-up vs 100%: {r100['load_solve_s_median'] / r10['load_solve_s_median']:.2f}x (target >= 1.5x)")
         print(f"CSV: {Path(args.out) / 'fidelity.csv'}  figure: {Path(args.out) / 'fidelity.png'}")
     if not args.skip_throughput:
         print(f"== decimation throughput (median of {args.repeats})")
