@@ -40,7 +40,7 @@ def register(root: typer.Typer) -> None:
         rates: Annotated[str, typer.Option(help="comma-separated rates, Mbit/s")] = "3,6,9,12,15",
         planners: Annotated[str, typer.Option(help="comma-separated planners")] = "cbs,wcbs",
         bandwidth_mhz: Annotated[float, typer.Option(
-            help="uplink slice per access point, MHz (ignored when --set rrm.bandwidth_hz=... is given)")] = 5.0,
+            help="uplink slice per access point, MHz (ignored when --set rrm.bandwidth_hz=... is given)")] = 7.5,
         out_dir: Annotated[Path, typer.Option("--out", help="demo folder")] = Path("data/demo"),
         json_out: JsonOpt = False,
     ) -> None:
@@ -140,7 +140,8 @@ def _demo_sets(sets: list[str], bandwidth_mhz: float) -> list[str]:
     """The demo's own settings, each applied unless the user ``--set`` that key.
 
     - ``rrm.bandwidth_hz``: the paper's 8-robot study is radio-limited; with a full 20 MHz channel
-      per AP the small demo warehouse never congests, so the robots' uplink gets a 5 MHz slice.
+      per AP the small demo warehouse never congests at 3-15 Mbit/s, so the robots' uplink gets a
+      7.5 MHz slice (at 5 MHz it congests from 12 Mbit/s on, at 10 MHz never).
     - ``planner.branching = "window"``: the paper's single-slot culprit constraint lets the robot
       wait one slot and meet the same interference again (docs/planning.md); forbidding the
       culprit's position over t* +- k slots finds the same kind of plan in seconds, not minutes.
