@@ -155,7 +155,8 @@ def _why(m: dict) -> str:
     """Short reason an evaluation was not verified: the failure mode or the planner's reason."""
     mode, reason = m.get("failure_mode"), m.get("planner_reason")
     where = {"wireless_infeasible_start": " at start", "wireless_infeasible_goals": " at goals",
-             "time_limit": ", time limit", "node_limit": ", node limit"}.get(reason or "", "")
+             "time_limit": ", time limit", "node_limit": ", node limit",
+             "no_solution": ", no plan found"}.get(reason or "", "")
     return f"{mode or reason or m['outcome']}{where}"
 
 
