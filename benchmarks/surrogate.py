@@ -57,7 +57,7 @@ def _cfg(extra=()):
     return load_config(None, [
         "surrogate.gen_robots_min=4", "surrogate.gen_robots_max=20", "surrogate.gen_rate_min_mbps=3.0",
         "surrogate.gen_rate_max_mbps=15.0", f"surrogate.gen_time_limit_s={TIME_LIMIT_S}",
-        f'surrogate.gen_planner="{PLANNER}"', "surrogate.max_epochs=60",
+        f'surrogate.gen_planner="{PLANNER}"', "surrogate.max_epochs=80",
         "surrogate.batch_size=64", "surrogate.learning_rate=3e-3",
         "surrogate.patience=8", "surrogate.torch_threads=2", *extra])
 
@@ -192,6 +192,8 @@ def main() -> None:
         + [["paper (orig. scene)", "-", "-", "0.9905", "0.9822", "-", "0.0415"]],
     )
     print("failure modes of the failure class:", dict(modes))
+    print(f"decision threshold on P(fail), chosen on the val split and stored in the model: "
+          f"{m['decision_threshold']:.3f}")
     model = res.model
 
     # ---------------------------------------------------------------- inference time

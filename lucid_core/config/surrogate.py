@@ -34,12 +34,16 @@ class SurrogateConfig(Section):
     min_samples: int = Field(20, ge=4, description="fewer labelled rows than this: no training")
     torch_threads: int = Field(2, ge=1, description="torch intra-op threads (the CI machine has 2 cores)")
     seed: int = 0
+    tune_threshold: bool = Field(True, description="choose the P(fail) decision threshold on the validation split (stored in the model)")
+    lr_plateau_patience: int = Field(3, ge=0, description="divide the LR by 3.3 after this many epochs without val-loss gain (0 = constant LR)")
     # --- architecture -------------------------------------------------------------------------
     hidden: int = Field(16, ge=2, description="encoder width (16 keeps inference <= 5 ms/candidate)")
     cnn_channels: list[int] = Field(default_factory=lambda: [8, 16])
     gnn_layers: int = Field(2, ge=1)
     head_hidden: int = Field(32, ge=2)
     dropout: float = Field(0.1, ge=0, lt=1)
+    global_skip: bool = Field(True, description="direct path from the global features to the logit")
+    global_skip_hidden: int = Field(32, ge=0, description="width of the global path's hidden layer (0 = linear)")
     # --- generate_samples (training data) -----------------------------------------------------
     gen_samples: int = Field(200, ge=1, description="candidate points per generate_samples run")
     gen_robots_min: int = Field(4, ge=1)

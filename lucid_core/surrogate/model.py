@@ -6,7 +6,16 @@
   the graphs of a batch are stacked block-diagonally), read out by mean, max and the path-visit
   weighted sum (the nodes the robots actually traverse).
 * Global branch: an MLP over scene and configuration scalars.
-* Head: MLP over the concatenation, one logit; ``sigmoid(logit)`` = P(validator rejects).
+* Head: MLP over the concatenation, one logit, plus a direct linear path from the global features
+  to the logit (``global_skip``): the analytic slot-load proxies and the fixed-slot verdicts are
+  nearly linearly separable on their own, and a deep-only path under-fitted them (train accuracy
+  0.986 without it).
+* Decision threshold: ``decision_threshold`` (a buffer, so it travels in the ``state_dict`` that
+  MLflow stores) is the P(fail) above which the model says "fails", chosen on the validation split
+  by ``train.choose_threshold`` (the class-weighted loss moves the best cut away from 0.5).
+  ``predict_failure`` returns the probability re-centred on it, ``sigmoid(logit - logit(t))``, so
+  every consumer that cuts at 0.5 (screening's ``surrogate.threshold`` on 1 - P(fail), the CLI)
+  applies the validated cut without knowing it.
 """
 
 from __future__ import annotations
@@ -37,6 +46,8 @@ class ModelHParams:
     gnn_layers: int = 2
     head_hidden: int = 32
     dropout: float = 0.1
+    global_skip: bool = True  # direct path global features -> logit
+    global_skip_hidden: int = 0  # 0: linear path; > 0: one hidden ReLU layer of this width
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -47,6 +58,8 @@ class ModelHParams:
     def from_dict(cls, d: dict) -> "ModelHParams":
         d = dict(d)
         d["cnn_channels"] = tuple(d.get("cnn_channels", (8, 16, 32)))
+        d.setdefault("global_skip", False)  # models logged before the skip existed
+        d.setdefault("global_skip_hidden", 0)
         return cls(**d)
 
 
@@ -76,6 +89,22 @@ class FastConfigNet(nn.Module):
             nn.ReLU(),
             nn.Linear(hp.head_hidden // 2, 1),
         )
+        G, K = hp.global_features, hp.global_skip_hidden
+        self.skip = None
+        if hp.global_skip:
+            self.skip = nn.Sequential(nn.Linear(G, K), nn.ReLU(), nn.Linear(K, 1)) if K > 0 else nn.Linear(G, 1)
+        self.register_buffer("decision_threshold", torch.tensor(0.5))
+
+    def load_state_dict(self, state_dict, strict: bool = True, assign: bool = False):
+        """As ``nn.Module``'s; a state without ``decision_threshold`` (older models) keeps 0.5."""
+        if "decision_threshold" not in state_dict:
+            state_dict = dict(state_dict)
+            state_dict["decision_threshold"] = torch.tensor(0.5)
+        return super().load_state_dict(state_dict, strict=strict, assign=assign)
+
+    def set_threshold(self, t: float) -> None:
+        """Set the P(fail) decision threshold (clipped to [0.01, 0.99])."""
+        self.decision_threshold.fill_(float(min(max(t, 0.01), 0.99)))
 
     def forward(self, b: dict) -> torch.Tensor:
         n = b["glob"].shape[0]
@@ -98,16 +127,25 @@ class FastConfigNet(nn.Module):
             ro = torch.cat([h.mean(1), h.amax(1), (h * grp["path_w"][..., None]).sum(1)], dim=1)
             g = g.index_copy(0, grp["idx"], ro)
         z = torch.cat([r, g, self.glob(b["glob"])], dim=1)
-        return self.head(z).squeeze(1)
+        out = self.head(z).squeeze(1)
+        if self.skip is not None:
+            out = out + self.skip(b["glob"]).squeeze(1)
+        return out
 
     @torch.inference_mode()
-    def predict_failure(self, samples: Sequence[FeatureSample], batch_size: int = 256) -> np.ndarray:
-        """P(validator rejects) for each sample, float64 ``[len(samples)]`` (eval mode, no grad)."""
+    def predict_failure(self, samples: Sequence[FeatureSample], batch_size: int = 256, *,
+                        raw: bool = False) -> np.ndarray:
+        """P(validator rejects) for each sample, float64 ``[len(samples)]`` (eval mode, no grad).
+
+        Re-centred on ``decision_threshold`` t (>= 0.5 iff the raw probability >= t) unless ``raw``.
+        """
         was = self.training
         self.eval()
+        t = float(self.decision_threshold)
+        shift = 0.0 if raw else float(np.log(t / (1.0 - t)))
         out = []
         for k in range(0, len(samples), batch_size):
-            out.append(torch.sigmoid(self(collate(samples[k : k + batch_size]))).double().numpy())
+            out.append(torch.sigmoid(self(collate(samples[k : k + batch_size])) - shift).double().numpy())
         self.train(was)
         return np.concatenate(out) if out else np.zeros(0)
 

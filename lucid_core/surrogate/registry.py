@@ -53,7 +53,8 @@ except Exception:  # pragma: no cover
 
 
 class FastConfigNetPyfunc(_PythonModel):  # type: ignore[misc,valid-type]
-    """pyfunc wrapper: ``predict(batch)`` with a ``collate``d batch (dict of arrays) -> P(fail)."""
+    """pyfunc wrapper: ``predict(batch)`` with a ``collate``d batch (dict of arrays) -> P(fail),
+    re-centred on the stored decision threshold (>= 0.5 means "fails")."""
 
     def load_context(self, context) -> None:
         import torch
@@ -68,8 +69,9 @@ class FastConfigNetPyfunc(_PythonModel):  # type: ignore[misc,valid-type]
         import torch
 
         batch = {k: torch.as_tensor(np.asarray(v)) for k, v in dict(model_input).items()}
+        t = float(self.net.decision_threshold)  # re-centred like FastConfigNet.predict_failure
         with torch.no_grad():
-            return torch.sigmoid(self.net(batch)).numpy()
+            return torch.sigmoid(self.net(batch) - float(np.log(t / (1.0 - t)))).numpy()
 
 
 @dataclass

@@ -6,6 +6,12 @@ stopping on the validation loss with the best epoch's weights restored, and the 
 accuracy / F1 / AUROC / test loss on the held-out test split. ``test_loss`` is the *unweighted*
 BCE (the number the paper reports next to accuracy and F1); ``val_loss`` is the weighted one the
 early stopping watches.
+
+The decision threshold on P(fail) is chosen on the validation split after training
+(``choose_threshold``: the cut with the best val accuracy, ties to the better F1, then nearest
+0.5) and stored in the model (``FastConfigNet.decision_threshold``), because the class-weighted
+loss moves the accuracy-optimal cut away from 0.5 (for a 0.2 failure share the weighted optimum
+sits about log(4) in logit toward "fails"). Metrics are reported at that stored threshold.
 """
 
 from __future__ import annotations
@@ -30,8 +36,32 @@ def hparams_from_config(scfg) -> ModelHParams:
     """Architecture sizes of a ``SurrogateConfig``."""
     return ModelHParams(
         cnn_channels=tuple(scfg.cnn_channels), hidden=scfg.hidden, gnn_layers=scfg.gnn_layers,
-        head_hidden=scfg.head_hidden, dropout=scfg.dropout,
+        head_hidden=scfg.head_hidden, dropout=scfg.dropout, global_skip=scfg.global_skip,
+        global_skip_hidden=scfg.global_skip_hidden,
     )
+
+
+def choose_threshold(p_fail: np.ndarray, labels: np.ndarray) -> float:
+    """The P(fail) cut maximising accuracy on (``p_fail``, ``labels``); ties -> better F1, then
+    nearest 0.5 in logit. Cuts are midpoints between consecutive distinct scores; 0.5 if empty."""
+    p = np.asarray(p_fail, dtype=np.float64)
+    y = np.asarray(labels) > 0.5
+    if len(p) == 0 or y.all() or not y.any():
+        return 0.5
+    u = np.unique(p)
+    cuts = np.concatenate([[0.5], (u[1:] + u[:-1]) / 2.0]) if len(u) > 1 else np.array([0.5])
+    o = np.argsort(p)
+    ps, ys = p[o], y[o]
+    k = np.searchsorted(ps, cuts, side="left")  # samples below the cut are predicted feasible
+    pos_below = np.concatenate([[0], np.cumsum(ys)])[k]
+    tp = ys.sum() - pos_below
+    fp = (len(ys) - k) - tp
+    tn = k - pos_below
+    acc = (tp + tn) / len(ys)
+    f1 = 2 * tp / np.maximum(2 * tp + fp + (ys.sum() - tp), 1)
+    lc = np.log(np.clip(cuts, 1e-6, 1 - 1e-6) / (1 - np.clip(cuts, 1e-6, 1 - 1e-6)))
+    best = np.lexsort((np.abs(lc), -f1, -acc))[0]
+    return float(cuts[best])
 
 
 def class_weights(labels: np.ndarray) -> tuple[float, float]:
@@ -49,7 +79,8 @@ def weighted_bce(logits: torch.Tensor, y: torch.Tensor, w0: float, w1: float) ->
     return torch.nn.functional.binary_cross_entropy_with_logits(logits, y, weight=w)
 
 
-def _lightning_module(net: FastConfigNet, lr: float, weight_decay: float, w0: float, w1: float):
+def _lightning_module(net: FastConfigNet, lr: float, weight_decay: float, w0: float, w1: float,
+                      plateau_patience: int = 0):
     import lightning as L
 
     class LitFastConfigNet(L.LightningModule):
@@ -86,7 +117,11 @@ def _lightning_module(net: FastConfigNet, lr: float, weight_decay: float, w0: fl
                 self.best_state = copy.deepcopy(self.net.state_dict())
 
         def configure_optimizers(self):
-            return torch.optim.AdamW(self.net.parameters(), lr=lr, weight_decay=weight_decay)
+            opt = torch.optim.AdamW(self.net.parameters(), lr=lr, weight_decay=weight_decay)
+            if plateau_patience <= 0:
+                return opt
+            sch = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=0.3, patience=plateau_patience)
+            return {"optimizer": opt, "lr_scheduler": {"scheduler": sch, "monitor": "val_loss"}}
 
     return LitFastConfigNet()
 
@@ -130,7 +165,8 @@ def fit(
     for name in ("lightning.pytorch", "lightning.fabric", "pytorch_lightning"):
         logging.getLogger(name).setLevel(logging.ERROR)
     w0, w1 = class_weights(np.array([s.label for s in train]))
-    lit = _lightning_module(model, learning_rate or scfg.learning_rate, scfg.weight_decay, w0, w1)
+    lit = _lightning_module(model, learning_rate or scfg.learning_rate, scfg.weight_decay, w0, w1,
+                            scfg.lr_plateau_patience)
     g = torch.Generator().manual_seed(scfg.seed)
     tl = DataLoader(FeatureDataset(train), batch_size=scfg.batch_size, shuffle=True, collate_fn=collate, generator=g)
     vl = DataLoader(FeatureDataset(val), batch_size=max(scfg.batch_size, 128), shuffle=False, collate_fn=collate)
@@ -169,7 +205,11 @@ def train_surrogate(
         raise LucidInputError("evaluations", f"split {split.sizes()} leaves no val set or one class in train")
     model = copy.deepcopy(init) if init is not None else FastConfigNet(hparams_from_config(scfg))
     model, history, epochs = fit(model, parts["train"], parts["val"], scfg, progress=progress)
-    metrics: dict[str, float] = {}
+    t = 0.5
+    if scfg.tune_threshold:
+        t = choose_threshold(model.predict_failure(parts["val"], raw=True), np.array([s.label for s in parts["val"]]))
+    model.set_threshold(t)
+    metrics: dict[str, float] = {"decision_threshold": float(model.decision_threshold)}
     for k, ss in parts.items():
         for m, v in evaluate_model(model, ss, scfg.threshold).items():
             metrics[f"{k}_{m}"] = v
