@@ -804,6 +804,10 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     target = float(retain)
     say(f"searching voxel size on a {sample_f:,}-face sample of {in_f:,} faces")
     tol_s = tolerance if exact_sample else 0.02
+    if not exact_sample:
+        # A sample misses the merges across its pieces, so its ratio runs above the full scene's:
+        # aim at the upper half of the window so the first full pass usually lands inside it.
+        target *= 1.0 + 0.5 * tolerance
     voxel, r_s = search(target, tol_s)
     while thin > 0 and r_s > target * (1 + tol_s) and any(m in materials for m in thin_materials):
         # The capped thin parts alone hold more faces than the target allows (a coarsely tessellated
