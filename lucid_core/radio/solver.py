@@ -33,6 +33,10 @@ def setup_drjit(radio_cfg) -> None:
     """Point Dr.Jit at the configured LLVM library and kernel cache, then select the Mitsuba variant.
 
     Raises ``LucidInputError`` when the library is missing or Dr.Jit cannot use it.
+
+    The one place ``lucid_core`` writes the environment: Dr.Jit reads its LLVM path and cache
+    folder only from environment variables, at import time. The values come from ``cfg.radio``
+    (never read from the environment here), so the config stays the single source.
     """
     variant = radio_cfg.variant
     if "drjit" not in sys.modules:
