@@ -12,16 +12,14 @@ from pathlib import Path
 
 import pytest
 
+from flows.cli.common import RUNTIME_ENV
+
 _SESSION_TMP = Path(tempfile.mkdtemp(prefix="lucid-tests-"))
 
+# The CLI's runtime defaults (telemetry off, offline models), forced on, then the test-only ones.
+os.environ.update(RUNTIME_ENV)
 os.environ.update(
     {
-        "DO_NOT_TRACK": "true",
-        "PREFECT_SERVER_ANALYTICS_ENABLED": "false",
-        "MLFLOW_DISABLE_TELEMETRY": "true",
-        "HF_HUB_OFFLINE": "1",
-        "TRANSFORMERS_OFFLINE": "1",
-        "TOKENIZERS_PARALLELISM": "false",
         "PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS": "90",
         # A temporary PREFECT_HOME: cached task results must not leak between test runs.
         "PREFECT_HOME": str(_SESSION_TMP / "prefect_home"),

@@ -33,7 +33,7 @@ JsonOpt = Annotated[bool, typer.Option("--json", help="print machine-readable JS
 F = TypeVar("F", bound=Callable[..., Any])
 
 # Runtime defaults of the app shell (lucid_core never reads the environment itself).
-_ENV_DEFAULTS = {
+RUNTIME_ENV = {
     "DO_NOT_TRACK": "true",
     "PREFECT_SERVER_ANALYTICS_ENABLED": "false",
     "MLFLOW_DISABLE_TELEMETRY": "true",
@@ -46,7 +46,7 @@ _ENV_DEFAULTS = {
 
 def set_runtime_env() -> None:
     """Telemetry off and offline model loading, unless the user set these already."""
-    for k, v in _ENV_DEFAULTS.items():
+    for k, v in RUNTIME_ENV.items():
         os.environ.setdefault(k, v)
 
 

@@ -4,6 +4,12 @@ Used where a Sionna twin would take minutes to build: the channel is ``LogDistan
 below (log-distance path loss plus a fixed loss per blocked cell the ray crosses). The radio map is *rendered* from the channel on the map grid (``render_gain_db``), so the surrogate
 sees exactly the gains the solver sees at every node. ``edit`` blocks a rectangle of the floor
 (an obstacle added by a scene edit): its cells leave the nav graph and attenuate rays through it.
+
+Why not ``lucid_core.channel.AnalyticChannel``: that model charges a fixed loss per *wall entered*
+(one value for every obstacle); the surrogate's edits need a per-cell loss map (an edit attenuates
+more than a rack row) and a saturating obstacle loss. Folding both into ``AnalyticChannel`` would
+change every label the surrogate benchmark was measured on, so it is left for a release that
+re-labels the data; ``default_bs`` likewise keeps its 2 x (B/2) lattice instead of ``grid_bs_layout``.
 """
 
 from __future__ import annotations
