@@ -1,15 +1,25 @@
 """FastConfigNet benchmark: metrics table, inference time, screening table, few-shot table + figure.
 
-    .venv/bin/python benchmarks/surrogate.py [--per-twin 750] [--searches 40] [--fewshot-test 400] [--workers 2]
+    .venv/bin/python benchmarks/surrogate.py [--twins sionna|analytic] [--per-twin N] [--searches 40]
+                                             [--fewshot-test 400] [--workers 2] [--label-only]
 
-Data: eight analytic warehouse twins (``lucid_core.surrogate.synthetic``: rack grids of several
-sizes, 2-4 BSs, log-distance + rack-loss channels rendered to radio maps), candidate points drawn as
-``generate_samples`` draws them (4-20 robots, 3-15 Mbit/s), each labelled by the real solver
-(wireless ECBS + the per-slot RRM validator, ``lucid_core.problem.evaluate``) with a short planner
-time limit; a planner time-out is recorded as ``"timeout"`` and is no training label (it says
-nothing about the radio verdict). Labelling runs in ``--workers`` spawned processes (deltalake /
-torch state must not be forked). Labelled data are cached under ``--cache`` so a rerun only
-retrains. Prints medians / ratios from one run; writes ``benchmarks/out/surrogate_fewshot.png``.
+Data (``--twins sionna``, the default): eight generated warehouses (``generate_warehouse``, 'small'
+size, several seeds and layout overrides), each converted by the real SimBridge path
+(``convert_stage``: tags, decimation, Mitsuba XML + PLY; what ``lucid scene convert`` does) and
+twin-built (height map, nav graph from the twin, Sionna RT radio maps per BS; what ``lucid twin
+build`` does) with 2-4 BSs at twin-specific positions (``lucid_core.surrogate.sionna_twins``). The
+few-shot scenes are three ``lucid scene edit`` edits (``remove_boxes``, ``move_rack_row``) of twin
+A, each re-converted and re-traced. ``--twins analytic``: the eight analytic grid twins of
+``lucid_core.surrogate.synthetic`` (log-distance + rack-loss channels) and rectangle edits of B.
+
+Candidate points are drawn as ``generate_samples`` draws them (4-20 robots, 3-15 Mbit/s), each
+labelled by the real solver (wireless ECBS + the per-slot RRM validator,
+``lucid_core.problem.evaluate``) with a short planner time limit; a planner time-out is recorded
+as ``"timeout"`` and is no training label (it says nothing about the radio verdict). Labelling runs
+in ``--workers`` spawned processes (deltalake / torch / Dr.Jit state must not be forked). Twins
+(scene folders, converted twins, height maps, radio maps) and labelled data are cached under
+``--cache`` so a rerun neither re-traces nor re-labels. Prints medians / ratios from one run;
+writes ``benchmarks/out/surrogate_fewshot.png``.
 """
 
 from __future__ import annotations
@@ -28,7 +38,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-TWINS = {  # env_id: grid_twin kwargs (several twins: sizes, BS counts, rack spacing, channels)
+TWINS = {  # analytic source: env_id -> grid_twin kwargs (sizes, BS counts, rack spacing, channels)
     "A": dict(shape=(18, 26), n_bs=2, rack_every=5, loss_db=4.0, exponent=2.8),
     "B": dict(shape=(20, 30), n_bs=4, rack_every=5, loss_db=5.0, exponent=3.0),
     "C": dict(shape=(16, 32), n_bs=3, rack_every=4, loss_db=5.0, exponent=2.9),
@@ -38,16 +48,51 @@ TWINS = {  # env_id: grid_twin kwargs (several twins: sizes, BS counts, rack spa
     "G": dict(shape=(14, 28), n_bs=4, rack_every=4, loss_db=4.0, exponent=3.2),
     "H": dict(shape=(20, 20), n_bs=2, rack_every=5, loss_db=7.0, exponent=2.7),
 }
-EDITS = {  # scene edits on twin B: (row0, col0, rows, cols) of a blocked rectangle, small -> large
+EDITS = {  # analytic scene edits on twin B: (row0, col0, rows, cols) of a blocked rectangle, small -> large
     "I": (6, 10, 3, 4),
     "II": (4, 8, 8, 10),
     "III": (4, 4, 10, 14),
 }
+
+
+def _sionna_specs():
+    """Sionna source: eight generated 'small' warehouses (40 x 25 m unless overridden) with 2-4 BSs,
+    and three edits of A (small -> large). BS (x, y) are fractions of the footprint."""
+    from lucid_core.surrogate.sionna_twins import TwinSpec as T
+
+    q4 = ((0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75))
+    base = {
+        "A": T("A", seed=0, bs_frac=((0.3, 0.3), (0.7, 0.7), (0.5, 0.15))),
+        "B": T("B", seed=1, layout={"rows": 2, "aisle": 4.0, "bays": 8}, bs_frac=((0.25, 0.5), (0.75, 0.5))),
+        "C": T("C", seed=2, layout={"rows": 4}, bs_frac=q4),
+        "D": T("D", seed=3, layout={"width": 34.0, "depth": 22.0, "bays": 6}, bs_frac=((0.2, 0.2), (0.5, 0.8), (0.8, 0.2))),
+        "E": T("E", seed=4, layout={"fill": 0.7}, bs_frac=((0.2, 0.5), (0.4, 0.5), (0.6, 0.5), (0.8, 0.5))),
+        "F": T("F", seed=5, layout={"aisle": 3.5, "bays": 8}, bs_frac=((0.2, 0.8), (0.8, 0.2))),
+        "G": T("G", seed=6, layout={"rows": 4, "fill": 0.1}, bs_frac=((0.15, 0.5), (0.6, 0.25), (0.6, 0.75))),
+        "H": T("H", seed=7, layout={"width": 46.0, "bays": 11}, bs_frac=((0.15, 0.3), (0.4, 0.7), (0.65, 0.3), (0.9, 0.7))),
+    }
+    a = base["A"]
+    edits = {  # `lucid scene edit` on A; the region / rows in metres of A's layout (racks x 12.7-37.2 m)
+        "I": ("remove boxes x 12.7-25 m of rack row 1", (("remove_boxes", (12.7, 2.9, 25.0, 5.5)),)),
+        "II": ("move rack row 2 5 m west", (("move_rack", 2, -5.0, 0.0),)),
+        "III": ("move rows 2 (-5 m x) and 3 (+3 m y), remove every box",
+                (("move_rack", 2, -5.0, 0.0), ("move_rack", 3, 0.0, 3.0), ("remove_boxes", (0.0, 0.0, 40.0, 25.0)))),
+    }
+    edited = {k: (what, T(f"A-{k}", a.size, a.seed, a.layout, a.bs_frac, ops)) for k, (what, ops) in edits.items()}
+    return base, edited
+
+
+# Sionna-twin settings. retain 0.3: at the default 0.1 the small warehouse's decimation collapses
+# every material but the racks (docs/agent_four_phases.md); 1e6 rays per BS (~6 s a twin on CPU).
+# A 7.5 MHz uplink slice per AP (what `lucid demo` uses): at 20 MHz a small warehouse with 2-4
+# ceiling APs serves almost every 4-20 robot / 3-15 Mbit/s point (1 failure in 60 drawn on twin A),
+# which leaves nothing to learn; at 7.5 MHz 30-45% of the points fail on the radio.
+SIONNA_SETS = ["scene.retain=0.3", "radio.samples_per_tx=1000000", "rrm.bandwidth_hz=7.5e6"]
 PLANNER = "wecbs"  # labelling planner: wireless ECBS (w = planner.w); see _cfg
 TIME_LIMIT_S = 0.3
 
 
-def _cfg(extra=()):
+def _cfg(source="sionna", extra=()):
     from lucid_core.config import load_config
 
     # Wireless ECBS (bounded-suboptimal wireless CBS, same per-slot RRM validator) labels the
@@ -59,20 +104,35 @@ def _cfg(extra=()):
         "surrogate.gen_rate_max_mbps=15.0", f"surrogate.gen_time_limit_s={TIME_LIMIT_S}",
         f'surrogate.gen_planner="{PLANNER}"', "surrogate.max_epochs=80",
         "surrogate.batch_size=64", "surrogate.learning_rate=3e-3",
-        "surrogate.patience=8", "surrogate.torch_threads=2", *extra])
+        "surrogate.patience=8", "surrogate.torch_threads=2",
+        *(SIONNA_SETS if source == "sionna" else []), *extra])
+
+
+def make_env(recipe, cfg):
+    """(Environment, SurrogateEnv) of a recipe: ("analytic", env_id, grid_twin kwargs, edit rect)
+    or ("sionna", env_id, twin folder, radio-map file) (files only: no Sionna import)."""
+    if recipe[0] == "analytic":
+        from lucid_core.surrogate.synthetic import grid_twin
+
+        _, env_id, kw, edit = recipe
+        return grid_twin(env_id, edit=edit, **kw)
+    from lucid_core.surrogate.sionna_twins import load_env
+
+    _, env_id, twin_dir, rm_file = recipe
+    return load_env(env_id, twin_dir, rm_file, cfg)
 
 
 def _label_chunk(args):
-    """Worker (spawned process): label one chunk of points on the twin ``(env_id, kwargs, edit)``."""
-    env_id, kw, edit, pts, seed, offset = args
+    """Worker (spawned process): label one chunk of points on the twin of ``recipe``."""
+    source, recipe, pts, seed, offset = args
     import torch
 
     torch.set_num_threads(1)
     from lucid_core.surrogate.samples import candidate_from_evaluation, label_points
-    from lucid_core.surrogate.synthetic import grid_twin
 
-    env, _ = grid_twin(env_id, edit=edit, **kw)
-    cfg = _cfg()
+    cfg = _cfg(source)
+    env, _ = make_env(recipe, cfg)
+    env_id = recipe[1]
     t0 = time.process_time()
     out = []
     for k, (p, (op, ev)) in enumerate(zip(pts, label_points(env, pts, cfg))):
@@ -81,18 +141,17 @@ def _label_chunk(args):
     return out, time.process_time() - t0
 
 
-def label(env_id, kw, cfg, n, seed, *, edit=None, workers=2, chunk=25):
+def label(source, recipe, cfg, n, seed, *, workers=2, chunk=25):
     """Draw ``n`` points on the twin and label them in ``workers`` spawned processes.
 
     Returns (candidates, per-sample solver seconds [n], CPU seconds in total)."""
     import multiprocessing as mp
 
     from lucid_core.surrogate.samples import draw_points
-    from lucid_core.surrogate.synthetic import grid_twin
 
-    env, _ = grid_twin(env_id, edit=edit, **kw)
+    env, _ = make_env(recipe, cfg)
     pts = draw_points(env.graph, cfg.surrogate, n, seed=seed, d_min_m=cfg.nav.d_min_m)
-    jobs = [(env_id, kw, edit, pts[k : k + chunk], seed, k) for k in range(0, n, chunk)]
+    jobs = [(source, recipe, pts[k : k + chunk], seed, k) for k in range(0, n, chunk)]
     if workers <= 1:
         res = [_label_chunk(j) for j in jobs]
     else:
@@ -121,6 +180,7 @@ def table(title, header, rows):
     print("|" + "|".join("-" * (x + 2) for x in w) + "|")
     for r in rows:
         print("| " + " | ".join(str(c).ljust(w[i]) for i, c in enumerate(r)) + " |")
+    sys.stdout.flush()
 
 
 def label_stats(cands):
@@ -128,15 +188,73 @@ def label_stats(cands):
     return c
 
 
-def load_data(args, cfg, twins_kw):
-    """Cached labelled candidates of every twin, with a labelling-cost table."""
-    cache = Path(args.cache)
+class Source:
+    """The benchmark's twins: base recipes (training / test / screening) and edit recipes
+    (few-shot), with a cache tag per recipe (file names of the labelled data)."""
+
+    def __init__(self, name: str, cfg, cache: Path):
+        self.name, self.cfg, self.cache = name, cfg, cache
+        self.base: dict[str, tuple] = {}
+        self.tags: dict[str, str] = {}
+        self.grid: dict[str, str] = {}
+        self.edits: dict[str, tuple[str, tuple]] = {}  # name -> (description, recipe)
+        self.build_rows: list[list] = []
+        if name == "analytic":
+            for k, kw in TWINS.items():
+                self.base[k] = ("analytic", k, kw, None)
+                self.tags[k] = f"twin_{k}"
+                self.grid[k] = "x".join(map(str, kw["shape"]))
+            for e, rect in EDITS.items():
+                self.edits[e] = (f"{rect[2]}x{rect[3]} cells blocked", ("analytic", f"B-{e}", TWINS["B"], rect))
+                self.tags[f"B-{e}"] = f"edit_{e}_{'-'.join(map(str, rect))}"
+        elif name == "sionna":
+            self._build_sionna()
+        else:
+            raise SystemExit(f"--twins must be sionna or analytic, got {name!r}")
+
+    def _build_sionna(self):
+        from lucid_core.surrogate.sionna_twins import build_twin
+
+        base, edited = _sionna_specs()
+        root = self.cache / "sionna"
+        specs = [(k, sp, None) for k, sp in base.items()] + [(sp.name, sp, what) for _, (what, sp) in edited.items()]
+        for k, sp, what in specs:
+            t0 = time.perf_counter()
+            bt = build_twin(sp, self.cfg, scenes_root=root / "scenes", twins_root=root / "twins",
+                            cache_dir=root / "radio_maps")
+            wall = time.perf_counter() - t0
+            first = bt.timings_first
+            rec = ("sionna", k, str(bt.twin_dir), str(bt.radio_map_file))
+            self.tags[k] = f"sionna_{k}_{bt.info['radio_map_key'][:12]}_bw{self.cfg.rrm.bandwidth_hz / 1e6:g}"
+            ny, nx = bt.info["map_shape"][1:]
+            self.grid[k] = f"{ny}x{nx}"
+            if what is None:
+                self.base[k] = rec
+            else:
+                self.edits[k.split("-", 1)[1]] = (what, rec)
+            self.build_rows.append([
+                k, sp.seed, json_short(sp.layout) if what is None else f"A + {what}", sp.n_bs, f"{ny}x{nx}",
+                bt.info["nav_nodes"], f"{first.get('convert_s', 0):.1f}", f"{first.get('height_map_s', 0):.1f}",
+                f"{bt.info['trace_s']:.1f}", f"{wall:.1f}"])
+
+    def cands(self, key, n, seed, workers, suffix=""):
+        rec = self.base.get(key) or next(r for _, r in self.edits.values() if r[1] == key)
+        path = self.cache / f"{self.tags[key]}{suffix}_{n}_{PLANNER}_{TIME_LIMIT_S}.pkl"
+        return cached(path, lambda: label(self.name, rec, self.cfg, n, seed=seed, workers=workers))
+
+
+def json_short(d):
+    return ", ".join(f"{k}={v}" for k, v in (d or {}).items()) or "default"
+
+
+def load_data(args, src: Source):
+    """Cached labelled candidates of every base twin, with a labelling-cost table."""
     cands, rows = [], []
-    for k, kw in twins_kw.items():
-        path = cache / f"twin_{k}_{args.per_twin}_{PLANNER}_{TIME_LIMIT_S}.pkl"
-        c, secs, cpu = cached(path, lambda k=k, kw=kw: label(k, kw, cfg, args.per_twin, seed=11, workers=args.workers))
+    for k, rec in src.base.items():
+        c, secs, cpu = src.cands(k, args.per_twin, 11, args.workers)
         st = label_stats(c)
-        rows.append([k, "x".join(map(str, kw["shape"])), kw["n_bs"], len(c), st["feasible"], st["failure"],
+        env, senv = make_env(rec, src.cfg)
+        rows.append([k, src.grid[k], senv.n_bs, senv.n_nodes, len(c), st["feasible"], st["failure"],
                      st["timeout"], f"{np.median(secs) * 1e3:.0f}", f"{cpu / 60:.1f}"])
         cands += c
     return cands, rows
@@ -144,37 +262,48 @@ def load_data(args, cfg, twins_kw):
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--per-twin", type=int, default=750)
+    ap.add_argument("--twins", choices=("sionna", "analytic"), default="sionna",
+                    help="sionna: generated warehouses through convert + Sionna RT; analytic: grid twins")
+    ap.add_argument("--per-twin", type=int, default=None, help="points per base twin (sionna 1000, analytic 750)")
     ap.add_argument("--test-frac", type=float, default=0.4)
     ap.add_argument("--searches", type=int, default=40)
     ap.add_argument("--fewshot-test", type=int, default=400)
     ap.add_argument("--fewshot-sizes", default="0,50,200,500")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--label-only", action="store_true", help="label (and cache) every data set, then stop")
+    ap.add_argument("--label-only", action="store_true", help="build twins, label (and cache) every data set, then stop")
     ap.add_argument("--cache", default=str(ROOT / "data" / "bench_surrogate"))
     args = ap.parse_args()
+    if args.per_twin is None:
+        args.per_twin = 1000 if args.twins == "sionna" else 750
 
     import torch
 
     from lucid_core.surrogate.features import featurize_many
-    from lucid_core.surrogate.synthetic import grid_twin
     from lucid_core.surrogate.train import train_surrogate
 
     torch.set_num_threads(2)
-    cfg = _cfg([f"surrogate.test_frac={args.test_frac}", "surrogate.val_frac=0.1"])
+    cfg = _cfg(args.twins, [f"surrogate.test_frac={args.test_frac}", "surrogate.val_frac=0.1",
+                            f"pipeline.data_dir={Path(args.cache) / 'pipeline'}"])
     t0 = time.perf_counter()
-    cands, cost_rows = load_data(args, cfg, TWINS)
+    src = Source(args.twins, cfg, Path(args.cache))
+    if src.build_rows:
+        table(f"Sionna twin builds ({cfg.radio.samples_per_tx:,} rays per BS, max depth {cfg.radio.max_depth}, "
+              f"retain {cfg.scene.retain}; first-build seconds, 'this run' = wall now incl. cache hits)",
+              ["twin", "seed", "layout / edit", "BSs", "radio map", "nav nodes", "convert s", "height map s",
+               "Sionna trace s", "this run s"], src.build_rows)
+    cands, cost_rows = load_data(args, src)
     if args.label_only:
-        for name, rect in EDITS.items():
-            fewshot_data(args, cfg, name, rect)
-        print(f"labelled in {time.perf_counter() - t0:.0f} s wall")
+        for name in src.edits:
+            fewshot_data(args, src, name)
+        print(f"built + labelled in {time.perf_counter() - t0:.0f} s wall")
         return
-    table(f"Labelling ({PLANNER}, planner limit {TIME_LIMIT_S} s; time-outs excluded from training)",
-          ["twin", "grid", "BSs", "points", "feasible", "failure", "timeout", "solver ms median", "CPU min"],
-          cost_rows)
+    table(f"Labelling ({PLANNER}, planner limit {TIME_LIMIT_S} s, B = {cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS; "
+          "time-outs excluded from training)",
+          ["twin", "radio map", "BSs", "nav nodes", "points", "feasible", "failure", "timeout", "solver ms median",
+           "CPU min"], cost_rows)
 
     # ---------------------------------------------------------------- metrics table
-    twins = {k: grid_twin(k, **kw) for k, kw in TWINS.items()}
+    twins = {k: make_env(rec, cfg) for k, rec in src.base.items()}
     envs = {k: s for k, (_, s) in twins.items()}
     labelled = [c for c in cands if c.label is not None]
     samples = featurize_many(envs, labelled)
@@ -184,26 +313,29 @@ def main() -> None:
     m = res.metrics
     modes = collections.Counter(c.failure_mode for c in labelled if c.label > 0.5)
     table(
-        f"FastConfigNet on {len(TWINS)} analytic twins ({len(samples)} solver-labelled samples, "
+        f"FastConfigNet on {len(src.base)} {args.twins} twins ({len(samples)} solver-labelled samples, "
         f"training {train_s:.0f} s, {res.epochs + 1} epochs)",
         ["split", "n", "failure share", "accuracy", "F1 (failure)", "AUROC", "loss"],
         [[s, int(m[f"{s}_n"]), f"{m[f'{s}_pos_frac']:.3f}", f"{m[f'{s}_accuracy']:.4f}", f"{m[f'{s}_f1']:.4f}",
           f"{m[f'{s}_auroc']:.4f}", f"{m[f'{s}_loss']:.4f}"] for s in ("train", "val", "test")]
         + [["paper (orig. scene)", "-", "-", "0.9905", "0.9822", "-", "0.0415"]],
     )
+    test_ids = set(res.split_ids["test"])
+    per_twin = collections.Counter(c.env_id for c in labelled if c.sample_id in test_ids)
+    print("test samples per twin:", dict(per_twin))
     print("failure modes of the failure class:", dict(modes))
     print(f"decision threshold on P(fail), chosen on the val split and stored in the model: "
           f"{m['decision_threshold']:.3f}")
     model = res.model
 
     # ---------------------------------------------------------------- inference time
-    inference_table(model, envs, [c for c in labelled if c.sample_id in set(res.split_ids["test"])])
+    inference_table(model, envs, [c for c in labelled if c.sample_id in test_ids])
 
     # ---------------------------------------------------------------- screening table
     screening(cfg, twins, model, args.searches)
 
     # ---------------------------------------------------------------- few-shot table + figure
-    fewshot(cfg, model, args)
+    fewshot(src, model, args)
 
 
 def inference_table(model, envs, test_cands, batch=64, reps=7):
@@ -281,31 +413,42 @@ def screening(cfg, twins, model, n_searches):
           f"(target >= 50%); same final point in {agg['same']}/{agg['n']} searches ({agg['same'] / agg['n']:.0%}, target >= 95%)")
 
 
-def fewshot_data(args, cfg, name, rect):
-    """Labelled candidates of edited twin B-<name> (time-outs dropped): test first, then the pool."""
+def fewshot_data(args, src: Source, name):
+    """Labelled candidates of edited twin <name> (time-outs dropped): test first, then the pool."""
     sizes = [int(x) for x in args.fewshot_sizes.split(",")]
     n = args.fewshot_test + max(sizes) + 60  # + slack for the ~5% time-outs
-    rect_s = "-".join(map(str, rect))
-    path = Path(args.cache) / f"edit_{name}_{rect_s}_{n}_{PLANNER}_{TIME_LIMIT_S}.pkl"
-    cands, _, _ = cached(path, lambda: label(f"B-{name}", TWINS["B"], cfg, n, seed=23, edit=rect, workers=args.workers))
+    key = src.edits[name][1][1]
+    cands, _, _ = src.cands(key, n, 23, args.workers)
     return [c for c in cands if c.label is not None]
 
 
-def fewshot(cfg, model, args):
+def changed_cells(base_senv, senv, threshold_db=3.0):
+    """Fraction of radio-map cells whose best-server path gain moved by > threshold_db dB."""
+    a, b = base_senv.gain_db, senv.gain_db
+    if a.shape != b.shape:
+        return float("nan")
+    return float((np.abs(a.max(0) - b.max(0)) > threshold_db).mean())
+
+
+def fewshot(src: Source, model, args):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     from lucid_core.surrogate.features import featurize_many
-    from lucid_core.surrogate.synthetic import grid_twin
     from lucid_core.surrogate.train import evaluate_model, fit
 
+    cfg = src.cfg
     sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    base_key = "A" if src.name == "sionna" else "B"
+    _, base_senv = make_env(src.base[base_key], cfg)
     results: dict[str, dict[int, dict]] = {}
-    for name, rect in EDITS.items():
-        env, senv = grid_twin(f"B-{name}", edit=rect, **TWINS["B"])
-        cands = fewshot_data(args, cfg, name, rect)
+    info: dict[str, tuple] = {}
+    for name, (what, rec) in src.edits.items():
+        env, senv = make_env(rec, cfg)
+        info[name] = (what, changed_cells(base_senv, senv), senv.n_nodes)
+        cands = fewshot_data(args, src, name)
         ss = featurize_many({senv.env_id: senv}, cands)
         test, pool = ss[: args.fewshot_test], ss[args.fewshot_test :]
         results[name] = {}
@@ -321,11 +464,13 @@ def fewshot(cfg, model, args):
     rows = []
     for name, r in results.items():
         fail = r[0]["pos_frac"]
+        what, frac, nodes = info[name]
         for k in sizes:
-            rows.append([f"Radio map {name} {EDITS[name][2]}x{EDITS[name][3]} cells", f"{fail:.2f}", k,
+            rows.append([f"Radio map {name}: {what}", f"{frac:.3f}", nodes, f"{fail:.2f}", k,
                          f"{r[k]['accuracy']:.4f}", f"{r[k]['f1']:.4f}", f"{r[k]['loss']:.4f}"])
-    table(f"Few-shot adaptation after scene edits of twin B (test {args.fewshot_test} samples per edited twin)",
-          ["edited scene", "failure share", "fine-tune samples", "accuracy", "F1", "test loss"], rows)
+    table(f"Few-shot adaptation after scene edits of twin {base_key} (test {args.fewshot_test} samples per edited twin)",
+          ["edited scene", "cells changed > 3 dB", "nav nodes", "failure share", "fine-tune samples", "accuracy",
+           "F1", "test loss"], rows)
     fig, axs = plt.subplots(1, 3, figsize=(12, 3.4))
     w = 0.27
     for ax, key, lab in zip(axs, ("accuracy", "f1", "loss"), ("Accuracy", "F1 score", "Test loss")):
@@ -337,7 +482,7 @@ def fewshot(cfg, model, args):
         if key != "loss":
             ax.set_ylim(0.5, 1.0)
     axs[0].legend(fontsize=8)
-    fig.suptitle("FastConfigNet few-shot adaptation to edited scenes")
+    fig.suptitle(f"FastConfigNet few-shot adaptation to edited scenes ({src.name} twins)")
     fig.tight_layout()
     out = ROOT / "benchmarks" / "out"
     out.mkdir(parents=True, exist_ok=True)
