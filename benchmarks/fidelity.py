@@ -14,7 +14,8 @@ Reference: the 100% mesh averaged over ray sets S..2S-1 (no test map uses them).
 BS map with signal in both maps (the original metric), "nav" = the same restricted to radio cells
 that are >= 50% navigable floor of the 100% twin (where robots drive: no cells inside racks,
 pallets, walls or under shelves). Noise floor = the 100% row (independent 100% average against the
-reference). Time = scene load + solve until the path-gain tensor is in numpy (after one warm-up
+reference). "Paired" = the paper's protocol: trial k compares the ratio's map with the 100% map of the
+same ray set k (same lattice and seed; the 100% row is 0 by construction), mean +- std over the sets. Time = scene load + solve until the path-gain tensor is in numpy (after one warm-up
 trace that compiles the kernels). Writes ``fidelity.csv``, ``fidelity_maps.npz`` (reference,
 set-averaged map per ratio, nav cells) and the two-panel ``fidelity.png``.
 
@@ -184,6 +185,7 @@ def fidelity(args, cfg) -> list[dict]:
     rel = nav & reliable_cells(ref_sets)
     metrics = (("all", None), ("nav", nav), ("rel", rel))
     maps_out = {"ref": ref.astype(np.float32), "nav": nav, "rel": rel}
+    full_sets: list[np.ndarray] = []  # the 100 % maps of ray sets 0..S-1 (traced first: ratios descend)
     for r in sorted(ratios, reverse=True):
         d, dec, ex, usd_b = twins[r]
         times, pgs = [], []
@@ -191,8 +193,15 @@ def fidelity(args, cfg) -> list[dict]:
             pg, t = trace(d, k)
             times.append(t)
             pgs.append(pg)
+        if r == 1.0:
+            full_sets = pgs
         avg = np.mean(pgs, axis=0)
         maps_out[f"r{int(r * 100):03d}"] = avg.astype(np.float32)
+        # Paired (the paper's protocol): trial k compares the ratio's map with the 100 % map traced
+        # with the *same* ray set k (same lattice and seed), so the ray noise they share cancels and
+        # the 100 % row is exactly 0, as in the paper's figure. What remains is the geometry's effect
+        # plus the noise of rays whose paths the geometry changed. Reported as mean +- std over sets.
+        paired = {m: [rmse_db(pg, fs, mask) for pg, fs in zip(pgs, full_sets)] for m, mask in metrics}
         one = {m: [rmse_db(pg, ref, mask) for pg in pgs] for m, mask in metrics}
         row = {"retain_target": r, "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
                "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
@@ -202,12 +211,16 @@ def fidelity(args, cfg) -> list[dict]:
             row[f"rmse_{m}_db_mean"] = round(statistics.mean(one[m]), 3)
             row[f"rmse_{m}_db_std"] = round(statistics.pstdev(one[m]), 3)
             row[f"cells_{m}"] = int(both_mask(avg, ref, mask).sum())
+            row[f"rmse_{m}_db_paired_mean"] = round(statistics.mean(paired[m]), 3)
+            row[f"rmse_{m}_db_paired_std"] = round(statistics.pstdev(paired[m]), 3)
         row.update({"load_solve_s_median": round(statistics.median(times), 3),
                     "load_solve_s_std": round(statistics.pstdev(times), 3), "seeds": S,
                     "samples_per_tx": args.samples, "input_faces": dec.input_faces})
         rows.append(row)
         print(f"  retain {r:.1f}: faces {dec.output_faces:>8,}  RMSE all {row['rmse_all_db_avg_map']:.2f} dB, "
-              f"nav {row['rmse_nav_db_avg_map']:.2f}, nav+reliable {row['rmse_rel_db_avg_map']:.2f} dB ({S}-set avg)  load+solve {row['load_solve_s_median']:.3f} s",
+              f"nav {row['rmse_nav_db_avg_map']:.2f}, nav+reliable {row['rmse_rel_db_avg_map']:.2f} dB ({S}-set avg); "
+              f"paired nav+reliable {row['rmse_rel_db_paired_mean']:.2f} +- {row['rmse_rel_db_paired_std']:.2f}  "
+              f"load+solve {row['load_solve_s_median']:.3f} s",
               flush=True)
     for row in rows:  # the 100 % row is the noise floor of each metric
         row["noise_floor_all_db"] = rows[0]["rmse_all_db_avg_map"]
@@ -244,6 +257,10 @@ def plot(rows, path: Path) -> None:
         b.plot(x, [r[f"rmse_{m}_db_avg_map"] for r in rows], "o-", color=col,
                label=f"{lab}: {rows[0]['seeds']}-set average")
         b.axhline(rows[-1][f"noise_floor_{m}_db"], color=col, ls="--", lw=1)
+        if f"rmse_{m}_db_paired_mean" in rows[0]:
+            b.errorbar(x, [r[f"rmse_{m}_db_paired_mean"] for r in rows],
+                       yerr=[r[f"rmse_{m}_db_paired_std"] for r in rows], fmt="^-.", color=col, capsize=3,
+                       lw=1, label=f"{lab}: paired (same rays as 100 %)")
     b.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=6)
     b.set_xlabel("retained mesh ratio [%]")
     b.set_ylabel("RMSE vs 100% [dB] (dashed: floor)")
@@ -359,20 +376,24 @@ def main() -> None:
         r10 = next(r for r in rows if r["retain_target"] == 0.1)
         r100 = next(r for r in rows if r["retain_target"] == 1.0)
         print("| ratio | faces | voxel m | XML+PLY MB | USD MB | RMSE all, one set | RMSE all, avg | "
-              "RMSE nav, one set | RMSE nav, avg | RMSE nav+rel, one set | RMSE nav+rel, avg | cells all / nav / rel | "
-              "load+solve s |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+              "RMSE nav, one set | RMSE nav, avg | RMSE nav+rel, one set | RMSE nav+rel, avg | "
+              "paired all / nav / nav+rel | cells all / nav / rel | load+solve s |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             print(f"| {r['retain_target']:.1f} ({r['retained_ratio']:.3f}) | {r['faces']:,} | {r['voxel_m']:.3f} | "
                   f"{r['xml_ply_bytes'] / 1e6:.2f} | {r['usd_bytes_decimated'] / 1e6:.2f} | "
                   f"{r['rmse_all_db_mean']:.2f} +- {r['rmse_all_db_std']:.2f} | {r['rmse_all_db_avg_map']:.2f} | "
                   f"{r['rmse_nav_db_mean']:.2f} +- {r['rmse_nav_db_std']:.2f} | {r['rmse_nav_db_avg_map']:.2f} | "
                   f"{r['rmse_rel_db_mean']:.2f} +- {r['rmse_rel_db_std']:.2f} | {r['rmse_rel_db_avg_map']:.2f} | "
+                  f"{r['rmse_all_db_paired_mean']:.2f} / {r['rmse_nav_db_paired_mean']:.2f} / "
+                  f"{r['rmse_rel_db_paired_mean']:.2f} +- {r['rmse_rel_db_paired_std']:.2f} | "
                   f"{r['cells_all']:,} / {r['cells_nav']:,} / {r['cells_rel']:,} | {r['load_solve_s_median']:.3f} |")
         print(f"noise floor (independent {args.seeds}-set 100% averages): all {r100['noise_floor_all_db']:.2f} dB, "
               f"nav {r100['noise_floor_nav_db']:.2f} dB, nav+reliable {r100['noise_floor_rel_db']:.2f} dB")
         print(f"10%: RMSE {r10['rmse_all_db_avg_map']:.2f} dB all / {r10['rmse_nav_db_avg_map']:.2f} dB nav / "
-              f"{r10['rmse_rel_db_avg_map']:.2f} dB nav+reliable (target <= 1.1); "
+              f"{r10['rmse_rel_db_avg_map']:.2f} dB nav+reliable (target <= 1.1); paired (paper protocol): "
+              f"{r10['rmse_all_db_paired_mean']:.2f} / {r10['rmse_nav_db_paired_mean']:.2f} / "
+              f"{r10['rmse_rel_db_paired_mean']:.2f} dB; "
               f"load+solve speed-up vs 100%: {r100['load_solve_s_median'] / r10['load_solve_s_median']:.2f}x (target >= 1.5x)")
         print(f"CSV: {Path(args.out) / 'fidelity.csv'}  figure: {Path(args.out) / 'fidelity.png'}")
     if not args.skip_throughput:

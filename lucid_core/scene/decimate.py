@@ -809,11 +809,12 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
         # aim at the upper half of the window so the first full pass usually lands inside it.
         target *= 1.0 + 0.5 * tolerance
     voxel, r_s = search(target, tol_s)
-    while thin > 0 and r_s > target * (1 + tol_s) and any(m in materials for m in thin_materials):
+    while thin > 0 and abs(r_s / target - 1) > tol_s and any(m in materials for m in thin_materials):
         # The capped thin parts alone hold more faces than the target allows (a coarsely tessellated
         # scene whose racks are a large share of its faces): the search then blows the voxel up to
-        # the scene size and the rest of the twin collapses. The face ratio is the contract, so the
-        # cap is relaxed (x2: thin parts may use voxels up to 1, 2, 4 x their thickness), then off.
+        # the scene size and the rest of the twin collapses. Or the capped parts collapse all at once
+        # at one voxel size and the ratio jumps over the window. The face ratio is the contract, so
+        # the cap is relaxed (x2: thin parts may use voxels up to 1, 2, 4 x their thickness), then off.
         thin = thin * 2.0 if thin < 4.0 else 0.0
         say(f"ratio {retain} unreachable with the thin-part cap; relaxing it to {thin:g} x thickness")
         voxel, r_s = search(target, tol_s)
