@@ -422,12 +422,17 @@ def fewshot_data(args, src: Source, name):
     return [c for c in cands if c.label is not None]
 
 
-def changed_cells(base_senv, senv, threshold_db=3.0):
-    """Fraction of radio-map cells whose best-server path gain moved by > threshold_db dB."""
+def changed_cells(src: Source, base_rec, rec, base_senv, senv, threshold_db=3.0):
+    """(best-server, any-BS) fraction of radio-map cells whose path gain moved by > threshold_db dB."""
+    if src.name == "sionna":
+        from lucid_core.surrogate.sionna_twins import changed_cell_fraction
+
+        f = changed_cell_fraction(base_rec[3], rec[3], floor_db=src.cfg.radio.gain_floor_db, threshold_db=threshold_db)
+        return f["best_server"], f["any_bs"]
     a, b = base_senv.gain_db, senv.gain_db
     if a.shape != b.shape:
-        return float("nan")
-    return float((np.abs(a.max(0) - b.max(0)) > threshold_db).mean())
+        return float("nan"), float("nan")
+    return float((np.abs(a.max(0) - b.max(0)) > threshold_db).mean()), float((np.abs(a - b) > threshold_db).any(0).mean())
 
 
 def fewshot(src: Source, model, args):
@@ -447,7 +452,7 @@ def fewshot(src: Source, model, args):
     info: dict[str, tuple] = {}
     for name, (what, rec) in src.edits.items():
         env, senv = make_env(rec, cfg)
-        info[name] = (what, changed_cells(base_senv, senv), senv.n_nodes)
+        info[name] = (what, changed_cells(src, src.base[base_key], rec, base_senv, senv), senv.n_nodes)
         cands = fewshot_data(args, src, name)
         ss = featurize_many({senv.env_id: senv}, cands)
         test, pool = ss[: args.fewshot_test], ss[args.fewshot_test :]
@@ -466,10 +471,10 @@ def fewshot(src: Source, model, args):
         fail = r[0]["pos_frac"]
         what, frac, nodes = info[name]
         for k in sizes:
-            rows.append([f"Radio map {name}: {what}", f"{frac:.3f}", nodes, f"{fail:.2f}", k,
+            rows.append([f"Radio map {name}: {what}", f"{frac[0]:.3f} / {frac[1]:.3f}", nodes, f"{fail:.2f}", k,
                          f"{r[k]['accuracy']:.4f}", f"{r[k]['f1']:.4f}", f"{r[k]['loss']:.4f}"])
     table(f"Few-shot adaptation after scene edits of twin {base_key} (test {args.fewshot_test} samples per edited twin)",
-          ["edited scene", "cells changed > 3 dB", "nav nodes", "failure share", "fine-tune samples", "accuracy",
+          ["edited scene", "cells > 3 dB: best BS / any BS", "nav nodes", "failure share", "fine-tune samples", "accuracy",
            "F1", "test loss"], rows)
     fig, axs = plt.subplots(1, 3, figsize=(12, 3.4))
     w = 0.27

@@ -98,6 +98,11 @@ def _edit_chain(spec: TwinSpec, root: Path) -> Path:
     return cur
 
 
+def nav_graph_file(twin_dir: Path | str, nav_cfg: Any) -> Path:
+    """Where ``build_twin`` keeps the nav graph of a twin for a node spacing (``nav.node_spacing_m``)."""
+    return Path(twin_dir) / f"nav_graph_{nav_cfg.node_spacing_m:g}.npz"
+
+
 def bs_positions(spec: TwinSpec, bbox: np.ndarray) -> list[list[float]]:
     """BS (x, y) of ``spec.bs_frac`` on the footprint ``bbox`` [2, 3] (m); z filled in later."""
     bb = np.asarray(bbox, float)
@@ -144,7 +149,7 @@ def build_twin(spec: TwinSpec, cfg: Any, *, scenes_root: Path, twins_root: Path,
         hm.save(hm_path)
         tm["height_map_s"] = time.perf_counter() - t
     graph = build_nav_graph(hm, cfg.nav)
-    save_nav_graph(graph, twin_dir / f"nav_graph_{cfg.nav.node_spacing_m:g}.npz")
+    save_nav_graph(graph, nav_graph_file(twin_dir, cfg.nav))
     bs = bs_layout([[x, y, hm.floor_z + cfg.radio.bs_height_m] for x, y in bs_positions(spec, bbox)], bbox,
                    height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z, field=f"twin {spec.name} bs_frac")
     t = time.perf_counter()
@@ -175,7 +180,7 @@ def load_env(env_id: str, twin_dir: Path | str, radio_map_file: Path | str, cfg:
     from lucid_core.radio import RadioMap, SionnaChannel
 
     twin_dir = Path(twin_dir)
-    gpath = twin_dir / f"nav_graph_{cfg.nav.node_spacing_m:g}.npz"
+    gpath = nav_graph_file(twin_dir, cfg.nav)
     if not gpath.exists():
         raise LucidInputError("nav_graph", f"twin {env_id!r} has no nav graph at {gpath}; build the twin first")
     graph = load_nav_graph(gpath)
