@@ -109,6 +109,20 @@ def bs_positions(spec: TwinSpec, bbox: np.ndarray) -> list[list[float]]:
     return [[bb[0, 0] + fx * (bb[1, 0] - bb[0, 0]), bb[0, 1] + fy * (bb[1, 1] - bb[0, 1])] for fx, fy in spec.bs_frac]
 
 
+def converter_version() -> str:
+    """Short hash of the source files that turn a USD stage into a twin (ingestion, tagging,
+    decimation, export): equal hashes mean an existing converted twin is what the code would make."""
+    import hashlib
+
+    import lucid_core.scene as scene_pkg
+
+    root = Path(scene_pkg.__file__).parent
+    h = hashlib.sha256()
+    for name in ("convert.py", "decimate.py", "mitsuba_export.py", "usd_io.py", "materials.py"):
+        h.update((root / name).read_bytes())
+    return h.hexdigest()[:8]
+
+
 def build_twin(spec: TwinSpec, cfg: Any, *, scenes_root: Path, twins_root: Path, cache_dir: Path) -> BuiltTwin:
     """Generate / edit / convert / trace ``spec`` (each stage cached); returns the ``BuiltTwin``.
 
@@ -129,7 +143,9 @@ def build_twin(spec: TwinSpec, cfg: Any, *, scenes_root: Path, twins_root: Path,
     t = time.perf_counter()
     scene_dir = _edit_chain(spec, Path(scenes_root))
     tm["scene_s"] = time.perf_counter() - t
-    twin_dir = Path(twins_root) / f"{spec.scene_key()}_r{cfg.scene.retain:g}"
+    # The converter's source is part of the folder name: a decimation or export change builds a new
+    # twin instead of silently reusing one made by older code.
+    twin_dir = Path(twins_root) / f"{spec.scene_key()}_r{cfg.scene.retain:g}_c{converter_version()}"
     t = time.perf_counter()
     if not (twin_dir / "scene.xml").exists():
         convert_stage(scene_dir / STAGE_NAME, twin_dir, cfg, tag_cache_dir=tag_cache_dir(cfg))
