@@ -80,7 +80,7 @@ def weighted_bce(logits: torch.Tensor, y: torch.Tensor, w0: float, w1: float) ->
 
 
 def _lightning_module(net: FastConfigNet, lr: float, weight_decay: float, w0: float, w1: float,
-                      plateau_patience: int = 0):
+                      plateau_patience: int = 0, initial_val: float = math.inf):
     import lightning as L
 
     class LitFastConfigNet(L.LightningModule):
@@ -89,7 +89,9 @@ def _lightning_module(net: FastConfigNet, lr: float, weight_decay: float, w0: fl
         def __init__(self) -> None:
             super().__init__()
             self.net = net
-            self.best_val = math.inf
+            # The starting weights are a candidate too (val loss ``initial_val``): fine-tuning a
+            # champion on a few samples returns the champion itself when no epoch beats it on val.
+            self.best_val = initial_val
             self.best_state = copy.deepcopy(net.state_dict())
             self.history: list[dict] = []
             self._val_losses: list[tuple[float, int]] = []
@@ -165,11 +167,12 @@ def fit(
     for name in ("lightning.pytorch", "lightning.fabric", "pytorch_lightning"):
         logging.getLogger(name).setLevel(logging.ERROR)
     w0, w1 = class_weights(np.array([s.label for s in train]))
-    lit = _lightning_module(model, learning_rate or scfg.learning_rate, scfg.weight_decay, w0, w1,
-                            scfg.lr_plateau_patience)
     g = torch.Generator().manual_seed(scfg.seed)
     tl = DataLoader(FeatureDataset(train), batch_size=scfg.batch_size, shuffle=True, collate_fn=collate, generator=g)
     vl = DataLoader(FeatureDataset(val), batch_size=max(scfg.batch_size, 128), shuffle=False, collate_fn=collate)
+    initial = _val_loss(model, vl, w0, w1)
+    lit = _lightning_module(model, learning_rate or scfg.learning_rate, scfg.weight_decay, w0, w1,
+                            scfg.lr_plateau_patience, initial_val=initial)
     trainer = L.Trainer(
         accelerator="cpu", devices=1, max_epochs=max_epochs or scfg.max_epochs, max_steps=scfg.max_steps,
         callbacks=[EarlyStopping("val_loss", patience=scfg.patience, mode="min")],
@@ -179,7 +182,20 @@ def fit(
     trainer.fit(lit, tl, vl)
     model.load_state_dict(lit.best_state)
     model.eval()
-    return model, lit.history, int(trainer.current_epoch)
+    return model, [{"epoch": -1, "val_loss": initial}] + lit.history, int(trainer.current_epoch)
+
+
+def _val_loss(model: FastConfigNet, loader, w0: float, w1: float) -> float:
+    """Class-weighted BCE of ``model`` over ``loader`` (sample-weighted mean over batches)."""
+    model.eval()
+    tot, n = 0.0, 0
+    with torch.no_grad():
+        for batch in loader:
+            k = len(batch["label"])
+            tot += float(weighted_bce(model(batch), batch["label"], w0, w1)) * k
+            n += k
+    model.train()
+    return tot / n if n else math.inf
 
 
 def train_surrogate(
