@@ -52,7 +52,7 @@ def register(scene_app: typer.Typer) -> None:
         before, after = report["before"], report["after"]
         if as_json:
             print_json({"before": before, "after": after, "twin_id": ex.twin_id, "out": str(out_dir),
-                        "retained_ratio": dec.ratio})
+                        "retained_ratio": dec.ratio, "voxel_limited": dec.voxel_limited})
             return
         out.print(f"[bold]{src.name}[/] -> {out_dir}/scene.xml  (twin {ex.twin_id[:12]})")
         out.print(f"  before: {before['vertices']:>12,} vertices {before['faces']:>12,} faces "
@@ -61,3 +61,7 @@ def register(scene_app: typer.Typer) -> None:
                   f"{after['bytes'] / 1e6:>10.1f} MB (XML+PLY)")
         out.print(f"  retained {dec.ratio:.3f} of the faces (target {cfg.scene.retain}), voxel {dec.voxel_m:.4g} m, "
                   f"{len(dec.meshes)} materials, {report['seconds']:.1f} s")
+        if dec.voxel_limited:
+            out.print(f"  [yellow]note:[/] retain {cfg.scene.retain} needs voxels above scene.max_voxel_m = "
+                      f"{dec.max_voxel_m:g} m on this scene; kept that resolution instead "
+                      f"(--set scene.max_voxel_m=0 to force the ratio)")

@@ -21,4 +21,11 @@ class SceneConfig(Section):
                                "empty: <pipeline.data_dir>/cache/tags (see lucid_core.scene.tagging.tag_cache_dir)")
     vlm_max_transport_failures: int = Field(2, ge=1, description="consecutive timeouts/errors before the VLM endpoint counts as down")
     retain: float = Field(0.1, gt=0, le=1, description="decimation face ratio target")
+    # Why a ceiling: on a coarse scene (the small generated warehouse: every face belongs to a box)
+    # 10 % is only reachable with metre-sized voxels, which erase walls, boxes and pallets and leave
+    # a twin of rack beams. 0.5 m = the radio map's cell: the decimation may drop detail below the
+    # resolution the twin is sampled at, never above it.
+    max_voxel_m: float = Field(0.5, ge=0, description="largest voxel (m) the ratio search may use; 0 = no limit. "
+                               "A retain target that needs larger voxels is not met: the twin keeps this "
+                               "resolution and report.json says voxel_limited")
     normal_bins: int = Field(6, ge=1, description="normal quantisation bins per axis (cube-map faces x bins^2)")

@@ -78,6 +78,8 @@ class DecimationResult:
     search_evals: int = 0
     history: list[tuple[float, float]] = field(default_factory=list)  # (voxel_m, sample ratio)
     thin_fraction: float = 0.0  # the thin-part cap actually used (0 = off; may be relaxed, see decimate)
+    max_voxel_m: Optional[float] = None  # the search's voxel ceiling (None = none)
+    voxel_limited: bool = False  # the ratio target needed voxels above max_voxel_m: not met, geometry kept
 
     @property
     def output_faces(self) -> int:
@@ -104,6 +106,8 @@ class DecimationResult:
             "passes": self.passes,
             "search_evals": self.search_evals,
             "thin_fraction": self.thin_fraction,
+            "max_voxel_m": self.max_voxel_m,
+            "voxel_limited": self.voxel_limited,
             "materials": {
                 k: {"vertices": m.n_vertices, "faces": m.n_faces, "input_faces": m.input_faces}
                 for k, m in sorted(self.meshes.items())
@@ -659,6 +663,7 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
              sample_faces: int = 400_000, in_memory_faces: int = 4_000_000, chunk_faces: int = 1_000_000,
              max_passes: int = 4, voxel_scale: Optional[dict[str, float]] = None,
              thin_fraction: float = 0.5, thin_materials: tuple[str, ...] = ("metal",),
+             max_voxel_m: Optional[float] = None,
              progress: Optional[Callable[[str], None]] = None) -> DecimationResult:
     """Simplify every material group so that output faces / input faces is within ``tolerance``
     (relative) of ``retain``, with one global voxel size (m) found by search.
@@ -669,6 +674,9 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     chunks held in memory when the scene has at most ``in_memory_faces`` faces (the source is read
     once), else streamed again from ``source()`` (peak memory: one chunk plus the reduced output).
     A miss corrects the sample's target and repeats, at most ``max_passes`` full passes.
+    ``max_voxel_m`` bounds the voxel (m): when the target needs larger voxels (a coarse scene whose
+    faces are all features), the result keeps the geometry at that resolution, retains more than
+    ``retain`` and says so (``voxel_limited``) instead of collapsing the scene to meet the ratio.
     ``retain = 1.0`` only welds coincident vertices with equal normal bins. Raises
     ``LucidInputError`` for a ratio outside (0, 1], an empty material group or malformed meshes.
     """
@@ -715,6 +723,10 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     n_bins_total = 6 * normal_bins_per_axis**2 + 1
     vmin = min_voxel(bbox, normal_bins_per_axis)
     vmax = float(np.max(hi - lo)) * 2.0 + 1e-3
+    if max_voxel_m is not None:
+        if not (math.isfinite(float(max_voxel_m)) and max_voxel_m > 0):
+            raise LucidInputError("scene.max_voxel_m", f"must be > 0 (or unset), got {max_voxel_m}")
+        vmax = max(min(vmax, float(max_voxel_m)), vmin)
     exact_sample = stride == 1 and held is not None  # the sample is the whole scene
     scale = dict(voxel_scale or {})
     grid_cache: dict[float, _Grid] = {}
@@ -763,7 +775,7 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
             fa = g(1.0)  # a weld keeps (almost) every face
         a = math.log(vmin)
         # first guess: clusters ~ area / voxel^2 on surfaces, about two faces per cluster
-        b = math.log(start or guess or math.exp(a + 0.5 * fa))
+        b = min(math.log(start or guess or math.exp(a + 0.5 * fa)), math.log(vmax))
         r_b = sample_ratio(math.exp(b))
         fb = g(r_b)
         while fb > 0 and b < math.log(vmax):  # expand until bracketed
@@ -809,7 +821,12 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
         # aim at the upper half of the window so the first full pass usually lands inside it.
         target *= 1.0 + 0.5 * tolerance
     voxel, r_s = search(target, tol_s)
-    while thin > 0 and abs(r_s / target - 1) > tol_s and any(m in materials for m in thin_materials):
+    limited = max_voxel_m is not None and voxel >= vmax * (1 - 1e-9) and r_s > target * (1 + tol_s)
+    if limited:
+        # Keeping the thin-part cap: relaxing it would only trade rack beams for the ratio.
+        say(f"ratio {retain} needs voxels above scene.max_voxel_m = {vmax:.3g} m; keeping that resolution "
+            f"(sample ratio {r_s:.3f})")
+    while not limited and thin > 0 and abs(r_s / target - 1) > tol_s and any(m in materials for m in thin_materials):
         # The capped thin parts alone hold more faces than the target allows (a coarsely tessellated
         # scene whose racks are a large share of its faces): the search then blows the voxel up to
         # the scene size and the rest of the twin collapses. Or the capped parts collapse all at once
@@ -830,6 +847,9 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
         history.append((voxel, r_full))
         full.append((math.log(voxel), math.log(max(r_full, 1e-9)) - goal, meshes))
         if exact_sample or abs(r_full / float(retain) - 1) <= tolerance or voxel <= vmin:
+            break
+        if voxel >= vmax * (1 - 1e-9) and r_full > float(retain):
+            limited = max_voxel_m is not None
             break
         # the sample's ratio is biased (merges across its pieces are missed): solve on the full
         # scene, by a secant in log-log; the first step uses the sample's local slope
@@ -868,7 +888,9 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
             say(f"material group '{material}' ({n_faces} faces) has no faces left at voxel {voxel:.4g} m")
     return DecimationResult(meshes=meshes, retain_target=float(retain), voxel_m=voxel, input_vertices=in_v,
                             input_faces=in_f, bbox=bbox, passes=passes, search_evals=n_evals, history=history,
-                            thin_fraction=thin)
+                            thin_fraction=thin, max_voxel_m=None if max_voxel_m is None else vmax,
+                            voxel_limited=bool(limited and voxel >= vmax * (1 - 1e-9)
+                                               and _count_faces(meshes) / in_f > float(retain) * (1 + tolerance)))
 
 
 def world_mesh_source(scene, tags: dict, *, chunk_faces: int = 1_000_000) -> ChunkSource:

@@ -131,3 +131,24 @@ def test_thin_cap_relaxed_when_ratio_unreachable():
     assert res.thin_fraction != 0.5  # relaxed (or switched off)
     assert res.voxel_m < 5.0  # the floor is not collapsed to a scene-sized voxel
     assert res.meshes["concrete"].n_faces >= 12
+
+
+def test_max_voxel_keeps_a_coarse_scene_instead_of_collapsing_it():
+    # A coarse scene: 200 plain 12-face boxes (0.4 m) on a 12-face slab. 10 % is only reachable by
+    # erasing most boxes with metre-sized voxels; with a 0.5 m ceiling the result keeps the boxes,
+    # retains more than asked and says so.
+    chunks = [("concrete", *grid_box((0.0, 0.0, -0.2), (30.0, 20.0, 0.0), 1))]
+    rng = np.random.default_rng(0)
+    for k in range(200):
+        x, y = rng.uniform(1, 28), rng.uniform(1, 18)
+        chunks.append(("chipboard", *grid_box((x, y, 0.0), (x + 0.4, y + 0.4, 0.4), 1)))
+    free = decimate(lambda: chunks, retain=0.1)  # unbounded: metre-sized voxels, boxes merged away
+    res = decimate(lambda: chunks, retain=0.1, max_voxel_m=0.5)
+    assert free.voxel_m > 0.5 and not free.voxel_limited
+    assert res.voxel_limited and res.voxel_m <= 0.5 + 1e-12 and res.ratio > max(0.5, free.ratio)
+    assert res.summary()["voxel_limited"] is True and res.summary()["max_voxel_m"] == 0.5
+    # a reachable target is unaffected by the ceiling
+    ok = decimate(lambda: chunks, retain=0.9, max_voxel_m=0.5)
+    assert abs(ok.ratio / 0.9 - 1) <= 0.05 and not ok.voxel_limited
+    with pytest.raises(LucidInputError, match="max_voxel_m"):
+        decimate(lambda: chunks, retain=0.1, max_voxel_m=-1.0)
