@@ -8,7 +8,8 @@ make, in one function per stage, each cached on disk under folders the caller pa
   (``remove_boxes`` / ``move_rack_row``, each writing a complete scene folder as ``lucid scene
   edit`` does); skipped when the stage exists.
 * ``twin_dir``: ``convert_stage`` (tags, material-preserving decimation, Mitsuba XML + PLY);
-  skipped when ``scene.xml`` exists.
+  skipped when ``scene.xml`` exists (the folder name carries ``converter_version()``, so a
+  converter change never reuses a twin the old code made).
 * ``twin_dir/height_map.npz``, the nav graph (``build_nav_graph`` from the height map; cheap, not
   cached) and the radio maps (``solve_radio_maps``: cached under ``cache_dir`` by twin hash + BS
   layout + solver parameters, so a rerun never re-traces).
