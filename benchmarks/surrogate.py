@@ -82,8 +82,10 @@ def _sionna_specs():
     return base, edited
 
 
-# Sionna-twin settings. retain 0.3: at the default 0.1 the small warehouse's decimation collapses
-# every material but the racks (docs/agent_four_phases.md); 1e6 rays per BS (~6 s a twin on CPU).
+# Sionna-twin settings. retain 0.3 (voxel ~0.45 m, every material group): chosen when the default
+# 0.1 still collapsed the small warehouse to its racks; since scene.max_voxel_m (0.5 m) 0.1 stops
+# at ratio ~0.23 there, close to this. Kept at 0.3 so the cached twins and labels stay valid.
+# 1e6 rays per BS (~6 s a twin on CPU).
 # A 7.5 MHz uplink slice per AP (what `lucid demo` uses): at 20 MHz a small warehouse with 2-4
 # ceiling APs serves almost every 4-20 robot / 3-15 Mbit/s point (1 failure in 60 drawn on twin A),
 # which leaves nothing to learn; at 7.5 MHz 30-45% of the points fail on the radio.
