@@ -16,8 +16,11 @@ that are >= 50% navigable floor of the 100% twin (where robots drive: no cells i
 pallets, walls or under shelves). Noise floor = the 100% row (independent 100% average against the
 reference). "Paired" = the paper's protocol: trial k compares the ratio's map with the 100% map of the
 same ray set k (same lattice and seed; the 100% row is 0 by construction), mean +- std over the sets. Time = scene load + solve until the path-gain tensor is in numpy (after one warm-up
-trace that compiles the kernels). Writes ``fidelity.csv``, ``fidelity_maps.npz`` (reference,
-set-averaged map per ratio, nav cells) and the two-panel ``fidelity.png``.
+trace that compiles the kernels). Geometric part = sqrt(RMSE^2 - floor^2) (``geo_*`` columns).
+Sensitivity rows (``--shift-cm``, default 1 and 5 cm): the 100% mesh moved rigidly in x and y, BSs
+and grid in place, traced with the test ray sets: what a geometry change far below any voxel costs in
+this metric (``fidelity_shift.csv``). Writes ``fidelity.csv``, ``fidelity_maps.npz`` (reference,
+set-averaged map per ratio and shift, nav cells) and the two-panel ``fidelity.png``.
 
 Part 2 (throughput): a synthetic warehouse-like mesh (~``--throughput-faces`` faces: floor, racks,
 pallets with fine grid tessellation) decimated to 10%: ours end to end (voxel search included) and
@@ -30,6 +33,8 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
+import math
 import os
 import resource
 import shutil
@@ -151,7 +156,8 @@ def fidelity(args, cfg) -> list[dict]:
     ratios = [round(0.1 * k, 1) for k in range(1, 11)]
     twins = {}
     for r in ratios:
-        dec = decimate(world_mesh_source(scene, tags), retain=r, normal_bins_per_axis=cfg.scene.normal_bins)
+        dec = decimate(world_mesh_source(scene, tags), retain=r, normal_bins_per_axis=cfg.scene.normal_bins,
+                       positions=args.positions)
         d = out / f"twin_{int(r * 100):03d}"
         shutil.rmtree(d, ignore_errors=True)
         ex = export_scene(dec.meshes, d, frequency_hz=cfg.radio.frequency_hz)
@@ -201,18 +207,10 @@ def fidelity(args, cfg) -> list[dict]:
         # with the *same* ray set k (same lattice and seed), so the ray noise they share cancels and
         # the 100 % row is exactly 0, as in the paper's figure. What remains is the geometry's effect
         # plus the noise of rays whose paths the geometry changed. Reported as mean +- std over sets.
-        paired = {m: [rmse_db(pg, fs, mask) for pg, fs in zip(pgs, full_sets)] for m, mask in metrics}
-        one = {m: [rmse_db(pg, ref, mask) for pg in pgs] for m, mask in metrics}
         row = {"retain_target": r, "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
                "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
                "xml_ply_bytes": ex.bytes, "usd_bytes_decimated": usd_b, "usd_bytes_source": src_bytes}
-        for m, mask in metrics:
-            row[f"rmse_{m}_db_avg_map"] = round(rmse_db(avg, ref, mask), 3)
-            row[f"rmse_{m}_db_mean"] = round(statistics.mean(one[m]), 3)
-            row[f"rmse_{m}_db_std"] = round(statistics.pstdev(one[m]), 3)
-            row[f"cells_{m}"] = int(both_mask(avg, ref, mask).sum())
-            row[f"rmse_{m}_db_paired_mean"] = round(statistics.mean(paired[m]), 3)
-            row[f"rmse_{m}_db_paired_std"] = round(statistics.pstdev(paired[m]), 3)
+        row.update(scores(pgs, full_sets, ref, metrics))
         row.update({"load_solve_s_median": round(statistics.median(times), 3),
                     "load_solve_s_std": round(statistics.pstdev(times), 3), "seeds": S,
                     "samples_per_tx": args.samples, "input_faces": dec.input_faces})
@@ -223,20 +221,68 @@ def fidelity(args, cfg) -> list[dict]:
               f"load+solve {row['load_solve_s_median']:.3f} s",
               flush=True)
     for row in rows:  # the 100 % row is the noise floor of each metric
-        row["noise_floor_all_db"] = rows[0]["rmse_all_db_avg_map"]
-        row["noise_floor_nav_db"] = rows[0]["rmse_nav_db_avg_map"]
-        row["noise_floor_rel_db"] = rows[0]["rmse_rel_db_avg_map"]
+        for m, _mask in metrics:
+            row[f"noise_floor_{m}_db"] = rows[0][f"rmse_{m}_db_avg_map"]
+            row[f"geo_{m}_db"] = geometric_db(row[f"rmse_{m}_db_avg_map"], row[f"noise_floor_{m}_db"])
+    # Sensitivity: the 100 % mesh moved rigidly by a few cm (far below the 10 % voxel; physically the
+    # same warehouse: BSs and grid stay put), traced with the test ray sets. Its RMSE is what a
+    # geometry change of that size costs in this metric, whatever the decimator does.
+    shift_rows = []
+    for cm in args.shift_cm:
+        d = out / f"twin_100_shift{cm:g}cm"
+        shutil.rmtree(d, ignore_errors=True)
+        dm = np.array([cm / 100.0, cm / 100.0, 0.0])
+        export_scene({k: dataclasses.replace(m, vertices=m.vertices + dm) for k, m in twins[1.0][1].meshes.items()},
+                     d, frequency_hz=cfg.radio.frequency_hz)
+        pgs = [trace(d, k)[0] for k in range(S)]
+        maps_out[f"shift{cm:g}cm"] = np.mean(pgs, axis=0).astype(np.float32)
+        srow = {"shift_cm": cm, **scores(pgs, full_sets, ref, metrics)}
+        for m, _mask in metrics:
+            srow[f"geo_{m}_db"] = geometric_db(srow[f"rmse_{m}_db_avg_map"], rows[0][f"rmse_{m}_db_avg_map"])
+        shift_rows.append(srow)
+        print(f"  100 % mesh moved {cm:g} cm in x and y: nav+reliable {srow['rmse_rel_db_avg_map']:.2f} dB "
+              f"({S}-set avg; geometric part {srow['geo_rel_db']:.2f}), paired {srow['rmse_rel_db_paired_mean']:.2f}",
+              flush=True)
+    if shift_rows:
+        with open(out / "fidelity_shift.csv", "w", newline="") as fh:
+            w = csv.DictWriter(fh, fieldnames=list(shift_rows[0]))
+            w.writeheader()
+            w.writerows(shift_rows)
     np.savez_compressed(out / "fidelity_maps.npz", **maps_out)
     rows.sort(key=lambda x: x["retain_target"])
     with open(out / "fidelity.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    plot(rows, out / "fidelity.png")
-    return rows
+    plot(rows, out / "fidelity.png", shift_rows)
+    return rows, shift_rows
 
 
-def plot(rows, path: Path) -> None:
+def scores(pgs: list[np.ndarray], full_sets: list[np.ndarray], ref: np.ndarray, metrics) -> dict:
+    """RMSE columns of one twin's ray sets ``pgs`` (linear [B, ny, nx] each): per metric, the
+    set-averaged map against the independent reference (``avg_map``), each set against it (mean,
+    std), the cells compared, and the paired RMSE of set k against the 100 % map of the same set k."""
+    avg = np.mean(pgs, axis=0)
+    row = {}
+    for m, mask in metrics:
+        one = [rmse_db(pg, ref, mask) for pg in pgs]
+        paired = [rmse_db(pg, fs, mask) for pg, fs in zip(pgs, full_sets)]
+        row[f"rmse_{m}_db_avg_map"] = round(rmse_db(avg, ref, mask), 3)
+        row[f"rmse_{m}_db_mean"] = round(statistics.mean(one), 3)
+        row[f"rmse_{m}_db_std"] = round(statistics.pstdev(one), 3)
+        row[f"cells_{m}"] = int(both_mask(avg, ref, mask).sum())
+        row[f"rmse_{m}_db_paired_mean"] = round(statistics.mean(paired), 3)
+        row[f"rmse_{m}_db_paired_std"] = round(statistics.pstdev(paired), 3)
+    return row
+
+
+def geometric_db(rmse: float, floor: float) -> float:
+    """Geometric part of an RMSE against an independent reference: sqrt(rmse^2 - floor^2) (the ray
+    noise of the test map and of the reference add in quadrature; the floor holds both)."""
+    return round(math.sqrt(max(rmse * rmse - floor * floor, 0.0)), 3)
+
+
+def plot(rows, path: Path, shift_rows: list[dict] | None = None) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -261,6 +307,9 @@ def plot(rows, path: Path) -> None:
             b.errorbar(x, [r[f"rmse_{m}_db_paired_mean"] for r in rows],
                        yerr=[r[f"rmse_{m}_db_paired_std"] for r in rows], fmt="^-.", color=col, capsize=3,
                        lw=1, label=f"{lab}: paired (same rays as 100 %)")
+    for sr, ls in zip(shift_rows or [], (":", "-.", "--")):
+        b.axhline(sr["rmse_rel_db_avg_map"], color="0.3", ls=ls, lw=1,
+                  label=f"100 % mesh moved {sr['shift_cm']:g} cm (nav + reliable, avg)")
     b.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=6)
     b.set_xlabel("retained mesh ratio [%]")
     b.set_ylabel("RMSE vs 100% [dB] (dashed: floor)")
@@ -356,13 +405,22 @@ def main() -> None:
     ap.add_argument("--skip-fidelity", action="store_true")
     ap.add_argument("--skip-throughput", action="store_true")
     ap.add_argument("--plot-only", action="store_true", help="redraw fidelity.png from --out/fidelity.csv")
+    ap.add_argument("--positions", default="quadric", choices=["quadric", "mean"],
+                    help="cluster representatives of the decimator (lucid_core.scene.decimate)")
+    ap.add_argument("--shift-cm", type=lambda t: [float(x) for x in t.split(",") if x], default=[1.0, 5.0],
+                    help="sensitivity rows: the 100%% mesh moved rigidly by these cm in x and y ('' = none)")
     args = ap.parse_args()
     Path(args.out).mkdir(parents=True, exist_ok=True)
     if args.plot_only:
         with open(Path(args.out) / "fidelity.csv") as fh:
             rows = [{k: (float(v) if k not in ("seeds", "samples_per_tx") else int(v)) for k, v in r.items()}
                     for r in csv.DictReader(fh)]
-        plot(rows, Path(args.out) / "fidelity.png")
+        shift_csv = Path(args.out) / "fidelity_shift.csv"
+        shift_rows = []
+        if shift_csv.exists():
+            with open(shift_csv) as fh:
+                shift_rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+        plot(rows, Path(args.out) / "fidelity.png", shift_rows)
         return
     # app-shell defaults (this script is an entry point, like the CLI)
     for k, v in {"DO_NOT_TRACK": "true", "HF_HUB_OFFLINE": "1", "TRANSFORMERS_OFFLINE": "1"}.items():
@@ -372,7 +430,7 @@ def main() -> None:
     cfg = load_config(None, [f"radio.drjit_cache_dir={Path(args.out) / 'drjit_cache'}"])
     if not args.skip_fidelity:
         print(f"== fidelity ({args.size} warehouse, {args.seeds} seeds, {args.samples:,} rays per BS)")
-        rows = fidelity(args, cfg)
+        rows, shift_rows = fidelity(args, cfg)
         r10 = next(r for r in rows if r["retain_target"] == 0.1)
         r100 = next(r for r in rows if r["retain_target"] == 1.0)
         print("| ratio | faces | voxel m | XML+PLY MB | USD MB | RMSE all, one set | RMSE all, avg | "
@@ -395,7 +453,11 @@ def main() -> None:
               f"{r10['rmse_all_db_paired_mean']:.2f} / {r10['rmse_nav_db_paired_mean']:.2f} / "
               f"{r10['rmse_rel_db_paired_mean']:.2f} dB; "
               f"load+solve speed-up vs 100%: {r100['load_solve_s_median'] / r10['load_solve_s_median']:.2f}x (target >= 1.5x)")
-        print(f"CSV: {Path(args.out) / 'fidelity.csv'}  figure: {Path(args.out) / 'fidelity.png'}")
+        print(f"geometric part at 10% (sqrt(RMSE^2 - floor^2), nav+reliable): {r10['geo_rel_db']:.2f} dB")
+        for sr in shift_rows:
+            print(f"100% mesh moved {sr['shift_cm']:g} cm: nav+reliable {sr['rmse_rel_db_avg_map']:.2f} dB avg, "
+                  f"geometric part {sr['geo_rel_db']:.2f} dB, paired {sr['rmse_rel_db_paired_mean']:.2f} dB")
+        print(f"CSV: {Path(args.out) / 'fidelity.csv'} (+ fidelity_shift.csv)  figure: {Path(args.out) / 'fidelity.png'}")
     if not args.skip_throughput:
         print(f"== decimation throughput (median of {args.repeats})")
         res = throughput(args)

@@ -29,5 +29,10 @@ class RadioConfig(Section):
         description="Mitsuba variant; cuda_ad_mono_polarized on a GPU host, auto = CUDA if present else LLVM",
     )
     diffuse_reflection: bool = False
+    diffraction: bool = Field(
+        False,
+        description="Sionna RT wedge diffraction (first order) in the radio-map solver; fills geometric "
+                    "shadows and makes the map far less sensitive to cm-level geometry (docs/twin.md)",
+    )
     refraction: bool = True
     cache_subdir: str = Field("radio_maps", description="radio-map cache folder under pipeline.data_dir")

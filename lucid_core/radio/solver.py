@@ -93,6 +93,8 @@ def radio_map_key(twin_id: str, bs_positions: np.ndarray, radio_cfg, *, z_m: flo
         "tx_power_dbm": radio_cfg.tx_power_dbm, "diffuse_reflection": radio_cfg.diffuse_reflection,
         "refraction": radio_cfg.refraction, "area": [float(a) for a in area],
     }
+    if radio_cfg.diffraction:  # only when on: maps cached before the option existed keep their keys
+        params["diffraction"] = True
     return content_hash({"twin": twin_id, "bs": np.asarray(bs_positions, np.float64), "params": params,
                          "sionna": sionna_version, "solver": _SOLVER_VERSION}, length=32)
 
@@ -125,7 +127,8 @@ def trace_radio_map(scene_xml: Path, bs_positions: np.ndarray, radio_cfg, *, bbo
         cell_size=[radio_cfg.cell_size_m, radio_cfg.cell_size_m],
         samples_per_tx=int(samples_per_tx or radio_cfg.samples_per_tx), max_depth=radio_cfg.max_depth,
         los=True, specular_reflection=True, diffuse_reflection=radio_cfg.diffuse_reflection,
-        refraction=radio_cfg.refraction, seed=int(radio_cfg.seed if seed is None else seed),
+        refraction=radio_cfg.refraction, diffraction=radio_cfg.diffraction,
+        seed=int(radio_cfg.seed if seed is None else seed),
     )
     pg = np.array(rm.path_gain.numpy(), dtype=np.float32)  # [B, ny, nx], materialised
     t2 = time.perf_counter()

@@ -13,8 +13,12 @@ Implementation (vectorised numpy, bounded memory):
   on a *global* grid, so a mesh can be cut into face chunks and the chunks' clusters merged later by
   key with the same result as one whole-material pass. That is what keeps the peak memory bounded by
   the chunk size (``chunk_faces``) plus the reduced output, whatever the scene size;
-* clusters are represented by the mean position of their member vertices (a point inside the voxel,
-  so a bounding box moves by at most one voxel diagonal);
+* a cluster's vertex is placed where the planes of its faces and of its faces' border edges meet
+  best (the quadric of vertex clustering, Lindstrom 2000), regularised towards the members' mean and
+  clamped to the members' bounding box (so a bounding box moves by at most one voxel diagonal). Why
+  not the mean the paper leaves implied: the mean of a voxel's vertices lies inside it, so every part
+  shrinks by up to half a voxel per side; at 10 % the medium warehouse lost 40 % of its wood and
+  plastic area that way. The quadric keeps corners and extents (measured: docs/twin.md);
 * the voxel size is searched (log-log regula falsi) until the retained face ratio is within
   ``tolerance`` of ``retain``. The search runs on an in-memory sample of the chunks (the whole scene
   when it fits ``sample_faces``) and, if the streamed full pass misses, is corrected and repeated;
@@ -41,6 +45,10 @@ MeshChunk = tuple[str, np.ndarray, np.ndarray, Optional[np.ndarray]]
 ChunkSource = Callable[[], Iterable[MeshChunk]]
 
 _KEY_BITS = 63  # packed keys stay non-negative int64
+# Tikhonov weight (x trace of the cluster quadric) pulling a representative towards the member mean:
+# small enough that three planes pin a corner to < 1 mm, large enough to keep near-parallel planes
+# (a 12-segment cylinder's facets) from throwing the point across the voxel.
+_QUADRIC_REG = 1e-3
 
 
 @dataclass
@@ -418,6 +426,177 @@ def _vertex_normals_nb(vertices, faces):
     return out
 
 
+@numba.njit(cache=True, nogil=True)
+def _boundary_edges(faces):
+    """bool [F, 3]: edge j of face i (corners j, j+1) is used by no other face of the mesh — a
+    border, or a crease of a split-normal mesh (each side has its own vertices)."""
+    n = faces.shape[0]
+    size = _table_size(3 * n)
+    mask = np.uint64(size - 1)
+    ka = np.full(size, -1, dtype=np.int64)
+    kb = np.empty(size, dtype=np.int64)
+    cnt = np.zeros(size, dtype=np.int32)
+    slot = np.empty((n, 3), dtype=np.int64)
+    for i in range(n):
+        for j in range(3):
+            a = faces[i, j]
+            b = faces[i, (j + 1) % 3]
+            if a > b:
+                a, b = b, a
+            h = ((np.uint64(a) * _HASH_MUL) ^ (np.uint64(b) * np.uint64(0xC2B2AE3D27D4EB4F))) >> np.uint64(17)
+            k = h & mask
+            while True:
+                if ka[k] == -1:
+                    ka[k] = a
+                    kb[k] = b
+                    break
+                if ka[k] == a and kb[k] == b:
+                    break
+                k = (k + np.uint64(1)) & mask
+            cnt[k] += 1
+            slot[i, j] = k
+    out = np.empty((n, 3), dtype=np.bool_)
+    for i in range(n):
+        for j in range(3):
+            out[i, j] = cnt[slot[i, j]] == 1
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _add_plane(q, c, nx, ny, nz, d, w):
+    q[c, 0] += w * nx * nx
+    q[c, 1] += w * ny * ny
+    q[c, 2] += w * nz * nz
+    q[c, 3] += w * nx * ny
+    q[c, 4] += w * nx * nz
+    q[c, 5] += w * ny * nz
+    q[c, 6] += w * nx * d
+    q[c, 7] += w * ny * d
+    q[c, 8] += w * nz * d
+
+
+@numba.njit(cache=True, nogil=True)
+def _cluster_quadrics(vertices, faces, boundary, inv, n_c):
+    """Per-cluster plane quadrics (Lindstrom-style vertex clustering) and member bounding boxes.
+
+    Returns ``q`` float64 [C, 9] = sum of w (n n^T (6 unique terms), n d) over the planes
+    n.x + d = 0 that touch the cluster: every face's plane (w = its area, m^2) at its three corner
+    clusters, and for every boundary edge the plane through the edge perpendicular to its face
+    (w = edge length^2) at the edge's two clusters. ``lo``/``hi`` [C, 3] m: the AABB of the members.
+    """
+    q = np.zeros((n_c, 9))
+    lo = np.full((n_c, 3), np.inf)
+    hi = np.full((n_c, 3), -np.inf)
+    for i in range(vertices.shape[0]):
+        c = inv[i]
+        if c < 0:
+            continue
+        for k in range(3):
+            x = vertices[i, k]
+            if x < lo[c, k]:
+                lo[c, k] = x
+            if x > hi[c, k]:
+                hi[c, k] = x
+    for i in range(faces.shape[0]):
+        a, b, c = faces[i, 0], faces[i, 1], faces[i, 2]
+        e1x = vertices[b, 0] - vertices[a, 0]
+        e1y = vertices[b, 1] - vertices[a, 1]
+        e1z = vertices[b, 2] - vertices[a, 2]
+        e2x = vertices[c, 0] - vertices[a, 0]
+        e2y = vertices[c, 1] - vertices[a, 1]
+        e2z = vertices[c, 2] - vertices[a, 2]
+        nx = e1y * e2z - e1z * e2y
+        ny = e1z * e2x - e1x * e2z
+        nz = e1x * e2y - e1y * e2x
+        ln = np.sqrt(nx * nx + ny * ny + nz * nz)
+        if ln <= 0.0:
+            continue
+        nx /= ln
+        ny /= ln
+        nz /= ln
+        d = -(nx * vertices[a, 0] + ny * vertices[a, 1] + nz * vertices[a, 2])
+        w = 0.5 * ln
+        for v in (a, b, c):
+            if inv[v] >= 0:
+                _add_plane(q, inv[v], nx, ny, nz, d, w)
+        for j in range(3):
+            if not boundary[i, j]:
+                continue
+            p0 = faces[i, j]
+            p1 = faces[i, (j + 1) % 3]
+            ex = vertices[p1, 0] - vertices[p0, 0]
+            ey = vertices[p1, 1] - vertices[p0, 1]
+            ez = vertices[p1, 2] - vertices[p0, 2]
+            px = ey * nz - ez * ny  # edge x face normal: in the face plane, across the edge
+            py = ez * nx - ex * nz
+            pz = ex * ny - ey * nx
+            lp = np.sqrt(px * px + py * py + pz * pz)
+            if lp <= 0.0:
+                continue
+            px /= lp
+            py /= lp
+            pz /= lp
+            dp = -(px * vertices[p0, 0] + py * vertices[p0, 1] + pz * vertices[p0, 2])
+            we = ex * ex + ey * ey + ez * ez
+            for v in (p0, p1):
+                if inv[v] >= 0:
+                    _add_plane(q, inv[v], px, py, pz, dp, we)
+    return q, lo, hi
+
+
+@numba.njit(cache=True, nogil=True)
+def _quadric_positions(mean, q, lo, hi, reg):
+    """Cluster representatives: the point minimising the cluster's plane quadric, regularised
+    towards the member mean (Tikhonov, ``reg`` x trace), clamped to the members' bounding box.
+    Directions no plane constrains keep the mean; a box corner's three planes pin the corner."""
+    n = mean.shape[0]
+    out = np.empty((n, 3))
+    for c in range(n):
+        a00, a11, a22, a01, a02, a12 = q[c, 0], q[c, 1], q[c, 2], q[c, 3], q[c, 4], q[c, 5]
+        tr = a00 + a11 + a22
+        mx, my, mz = mean[c, 0], mean[c, 1], mean[c, 2]
+        if not tr > 0.0:
+            out[c, 0], out[c, 1], out[c, 2] = mx, my, mz
+            continue
+        # residual r = -(A m + b); solve (A + eps I) dx = r
+        rx = -(a00 * mx + a01 * my + a02 * mz + q[c, 6])
+        ry = -(a01 * mx + a11 * my + a12 * mz + q[c, 7])
+        rz = -(a02 * mx + a12 * my + a22 * mz + q[c, 8])
+        eps = reg * tr
+        b00, b11, b22 = a00 + eps, a11 + eps, a22 + eps
+        c00 = b11 * b22 - a12 * a12
+        c01 = a02 * a12 - a01 * b22
+        c02 = a01 * a12 - a02 * b11
+        c11 = b00 * b22 - a02 * a02
+        c12 = a01 * a02 - b00 * a12
+        c22 = b00 * b11 - a01 * a01
+        det = b00 * c00 + a01 * c01 + a02 * c02
+        if not abs(det) > 0.0:
+            out[c, 0], out[c, 1], out[c, 2] = mx, my, mz
+            continue
+        x = mx + (c00 * rx + c01 * ry + c02 * rz) / det
+        y = my + (c01 * rx + c11 * ry + c12 * rz) / det
+        z = mz + (c02 * rx + c12 * ry + c22 * rz) / det
+        out[c, 0] = min(max(x, lo[c, 0]), hi[c, 0])
+        out[c, 1] = min(max(y, lo[c, 1]), hi[c, 1])
+        out[c, 2] = min(max(z, lo[c, 2]), hi[c, 2])
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _merge_boxes(inv, lo_all, hi_all, n_c):
+    lo = np.full((n_c, 3), np.inf)
+    hi = np.full((n_c, 3), -np.inf)
+    for i in range(inv.shape[0]):
+        c = inv[i]
+        for k in range(3):
+            if lo_all[i, k] < lo[c, k]:
+                lo[c, k] = lo_all[i, k]
+            if hi_all[i, k] > hi[c, k]:
+                hi[c, k] = hi_all[i, k]
+    return lo, hi
+
+
 @dataclass
 class _Clusters:
     """Clusters of one chunk (or merged chunks): unique keys, member position sums, member counts,
@@ -427,11 +606,16 @@ class _Clusters:
     sums: np.ndarray  # float64 [C, 3]
     counts: np.ndarray  # int64 [C]
     faces: np.ndarray  # int64 [F', 3]
+    quad: Optional[np.ndarray] = None  # float64 [C, 9] plane quadrics (see _cluster_quadrics)
+    lo: Optional[np.ndarray] = None  # float64 [C, 3] member AABB, m
+    hi: Optional[np.ndarray] = None
 
 
-def _cluster_chunk(vertices, faces, normals, grid: _Grid, bins: int, counted=None) -> _Clusters:
+def _cluster_chunk(vertices, faces, normals, grid: _Grid, bins: int, counted=None, boundary=None) -> _Clusters:
     """Clusters of one chunk. ``counted`` (bool [V], shared by the chunks of one mesh) marks the
-    vertices already summed by an earlier chunk, so each vertex enters its cluster mean once."""
+    vertices already summed by an earlier chunk, so each vertex enters its cluster mean once.
+    ``boundary`` (bool [F, 3], from the whole mesh): with it, the clusters also carry plane quadrics
+    and member boxes, for quadric-optimal positions (see ``_finalize``)."""
     if normals is None:
         normals = area_weighted_vertex_normals(vertices, faces)
     # only vertices some face uses take part (unused ones would make stray clusters)
@@ -448,7 +632,11 @@ def _cluster_chunk(vertices, faces, normals, grid: _Grid, bins: int, counted=Non
     inv, ukeys = _group_keys(key)
     sums, counts = _sums_counts(inv, vertices, ukeys.shape[0], count)
     f = _remap_faces(np.ascontiguousarray(faces, dtype=np.int64), inv)
-    return _Clusters(ukeys, sums, counts, f)
+    if boundary is None:
+        return _Clusters(ukeys, sums, counts, f)
+    q, lo, hi = _cluster_quadrics(np.ascontiguousarray(vertices, dtype=np.float64),
+                                  np.ascontiguousarray(faces, dtype=np.int64), boundary, inv, ukeys.shape[0])
+    return _Clusters(ukeys, sums, counts, f, q, lo, hi)
 
 
 def _merge_clusters(parts: list[_Clusters]) -> _Clusters:
@@ -469,7 +657,14 @@ def _merge_clusters(parts: list[_Clusters]) -> _Clusters:
         faces.append(p.faces + off)
         off += p.keys.shape[0]
     f = _remap_faces(np.concatenate(faces), inv)  # removes duplicates across chunks
-    return _Clusters(ukeys, sums, counts.astype(np.int64), f)
+    if parts[0].quad is None:
+        return _Clusters(ukeys, sums, counts.astype(np.int64), f)
+    qa = np.concatenate([p.quad for p in parts])
+    q = np.empty((n_c, 9))
+    for k in range(9):
+        q[:, k] = np.bincount(inv, weights=qa[:, k], minlength=n_c)
+    lo, hi = _merge_boxes(inv, np.concatenate([p.lo for p in parts]), np.concatenate([p.hi for p in parts]), n_c)
+    return _Clusters(ukeys, sums, counts.astype(np.int64), f, q, lo, hi)
 
 
 def _unique_face_rows(faces: np.ndarray) -> np.ndarray:
@@ -530,6 +725,8 @@ def _clean_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
 
 def _finalize(material: str, cl: _Clusters, in_v: int, in_f: int, with_normals: bool = True) -> DecimatedMesh:
     verts = cl.sums / np.maximum(cl.counts, 1)[:, None]
+    if cl.quad is not None:
+        verts = _quadric_positions(verts, cl.quad, cl.lo, cl.hi, _QUADRIC_REG)
     faces = _clean_faces(verts, cl.faces)
     used = np.zeros(verts.shape[0], dtype=bool)
     used[faces.ravel()] = True
@@ -541,10 +738,13 @@ def _finalize(material: str, cl: _Clusters, in_v: int, in_f: int, with_normals: 
     return DecimatedMesh(material, verts, faces.astype(np.int64), normals, in_v, in_f)
 
 
-def _split(vertices, faces, normals, chunk_faces: int) -> Iterator[tuple]:
-    """Cut a big mesh into face chunks (keys are global, so the later merge is exact)."""
+def _split(vertices, faces, normals, chunk_faces: int, quadric: bool = False) -> Iterator[tuple]:
+    """Cut a big mesh into face chunks (keys are global, so the later merge is exact). With
+    ``quadric`` each chunk also gets its faces' boundary-edge flags, found on the whole mesh so that
+    a cut does not invent borders."""
+    bnd = _boundary_edges(np.ascontiguousarray(faces, dtype=np.int64)) if quadric else None
     if faces.shape[0] <= chunk_faces:
-        yield vertices, faces, normals, None
+        yield vertices, faces, normals, None, bnd
         return
     if normals is None:  # normals need the whole mesh's faces around each vertex
         normals = area_weighted_vertex_normals(vertices, faces)
@@ -554,7 +754,7 @@ def _split(vertices, faces, normals, chunk_faces: int) -> Iterator[tuple]:
         # faces of real meshes are index-coherent: slicing the vertex range they use is O(1)
         # and exact (vertices in the slice that no face uses are ignored by _cluster_chunk)
         a, b = int(f.min()), int(f.max()) + 1
-        yield vertices[a:b], f - a, normals[a:b], counted[a:b]
+        yield vertices[a:b], f - a, normals[a:b], counted[a:b], None if bnd is None else bnd[s : s + chunk_faces]
 
 
 class _Group:
@@ -576,7 +776,7 @@ class _Group:
 
 
 def _run_pass(chunks: Iterable, grid, bins: int, chunk_faces: int,
-              with_normals: bool = True) -> dict[str, DecimatedMesh]:
+              with_normals: bool = True, quadric: bool = False) -> dict[str, DecimatedMesh]:
     """One clustering pass. ``grid`` is a ``_Grid`` or a callable ``(material, extent_m) -> _Grid``:
     per-material and per-instance voxel sizes (keys never meet across groups, so every (material,
     voxel) group has its own grid; the groups of one material are concatenated at the end). A chunk
@@ -591,9 +791,9 @@ def _run_pass(chunks: Iterable, grid, bins: int, chunk_faces: int,
         g = groups.setdefault((material, gr.voxel), _Group())
         g.in_v += v.shape[0]
         g.in_f += f.shape[0]
-        for cv, cf, cn, cc in _split(v, f, n, chunk_faces):
+        for cv, cf, cn, cc, cb in _split(v, f, n, chunk_faces, quadric):
             # merge the running parts once they hold as many keys as a chunk: bounded list length
-            g.add(_cluster_chunk(cv, cf, cn, gr, bins, cc), compact_at=2 * chunk_faces)
+            g.add(_cluster_chunk(cv, cf, cn, gr, bins, cc, cb), compact_at=2 * chunk_faces)
     per_mat: dict[str, list[DecimatedMesh]] = {}
     for (material, _v), g in groups.items():
         per_mat.setdefault(material, []).append(
@@ -626,11 +826,21 @@ def _count_faces(meshes: dict[str, DecimatedMesh]) -> int:
 
 
 def cluster_at_voxel(chunks: Iterable[MeshChunk], voxel_m: float, *, bbox: np.ndarray, normal_bins_per_axis: int = 6,
-                     chunk_faces: int = 1_000_000) -> dict[str, DecimatedMesh]:
-    """One clustering pass at a fixed voxel size (m); returns one mesh per material."""
+                     chunk_faces: int = 1_000_000, positions: str = "quadric") -> dict[str, DecimatedMesh]:
+    """One clustering pass at a fixed voxel size (m); returns one mesh per material.
+    ``positions``: cluster representatives, see :func:`decimate`."""
     grid = _Grid.make(np.asarray(bbox, float), max(voxel_m, min_voxel(bbox, normal_bins_per_axis)),
                       6 * normal_bins_per_axis**2 + 1)
-    return _run_pass(chunks, grid, normal_bins_per_axis, chunk_faces)
+    return _run_pass(chunks, grid, normal_bins_per_axis, chunk_faces, quadric=_check_positions(positions))
+
+
+POSITIONS = ("quadric", "mean")
+
+
+def _check_positions(positions: str) -> bool:
+    if positions not in POSITIONS:
+        raise LucidInputError("scene.cluster_positions", f"must be one of {', '.join(POSITIONS)}, got {positions!r}")
+    return positions == "quadric"
 
 
 def _validate_chunk(i: int, ch: MeshChunk) -> MeshChunk:
@@ -663,7 +873,7 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
              sample_faces: int = 400_000, in_memory_faces: int = 4_000_000, chunk_faces: int = 1_000_000,
              max_passes: int = 4, voxel_scale: Optional[dict[str, float]] = None,
              thin_fraction: float = 0.5, thin_materials: tuple[str, ...] = ("metal",),
-             max_voxel_m: Optional[float] = None,
+             max_voxel_m: Optional[float] = None, positions: str = "quadric",
              progress: Optional[Callable[[str], None]] = None) -> DecimationResult:
     """Simplify every material group so that output faces / input faces is within ``tolerance``
     (relative) of ``retain``, with one global voxel size (m) found by search.
@@ -677,13 +887,17 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     ``max_voxel_m`` bounds the voxel (m): when the target needs larger voxels (a coarse scene whose
     faces are all features), the result keeps the geometry at that resolution, retains more than
     ``retain`` and says so (``voxel_limited``) instead of collapsing the scene to meet the ratio.
-    ``retain = 1.0`` only welds coincident vertices with equal normal bins. Raises
+    ``retain = 1.0`` only welds coincident vertices with equal normal bins. ``positions`` places each
+    cluster's vertex: ``"quadric"`` (default) at the point nearest the planes of its faces and of its
+    faces' border edges (a box corner stays a corner, a panel keeps its extent), ``"mean"`` at the
+    members' mean (shrinks every small part by up to half a voxel per side). Raises
     ``LucidInputError`` for a ratio outside (0, 1], an empty material group or malformed meshes.
     """
     if not math.isfinite(float(retain)) or not (0.0 < float(retain) <= 1.0):
         raise LucidInputError("scene.retain", f"face ratio must be in (0, 1], got {retain}")
     if normal_bins_per_axis < 1:
         raise LucidInputError("scene.normal_bins", f"must be >= 1, got {normal_bins_per_axis}")
+    quadric = _check_positions(positions)
     say = progress or (lambda s: None)
     piece = int(min(1 << 14, max(256, sample_faces // 32)))  # >= ~32 pieces: a representative mix
 
@@ -747,10 +961,11 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
             return g
         return grid_for
 
-    def run(chunks, voxel) -> dict[str, DecimatedMesh]:
-        # normals are computed once, for the chosen result only
+    def run(chunks, voxel, final: bool = False) -> dict[str, DecimatedMesh]:
+        # normals are computed once, for the chosen result only; quadric positions only on full
+        # passes (a sample pass only counts faces, which positions barely change)
         return _run_pass(chunks, grids(voxel), normal_bins_per_axis, chunk_faces,
-                         with_normals=False)
+                         with_normals=False, quadric=quadric and final)
 
     history: list[tuple[float, float]] = []
     n_evals = 0
@@ -841,7 +1056,7 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     goal = math.log(float(retain))
     for p in range(1 if exact_sample else max_passes):
         say(f"full pass {p + 1} at voxel {voxel:.4g} m")
-        meshes = run(held if held is not None else source(), voxel)
+        meshes = run(held if held is not None else source(), voxel, final=True)
         passes += 1
         r_full = _count_faces(meshes) / in_f
         history.append((voxel, r_full))

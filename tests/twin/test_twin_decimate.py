@@ -90,6 +90,39 @@ def test_streamed_passes_hit_ratio(chunks):
     assert len(calls) == 1 + res.passes  # pass 1 (counts + sample) then full streamed passes
 
 
+def test_quadric_positions_keep_extents_the_mean_shrinks():
+    # A finely tessellated box clustered with voxels of a third of its size: the mean of the vertices
+    # in a corner voxel lies inside the box (every side shrinks), the quadric of the side's plane and
+    # its two border edges pins the corner. Three boxes, offset so voxel boundaries cut them anywhere.
+    for off in (0.0, 0.07, 0.19):
+        lo, hi = np.array([off, 0.0, 0.0]), np.array([off + 0.9, 0.6, 0.45])
+        ch = [("wood", *grid_box(lo, hi, 12))]
+        bbox = np.array([[-1.0, -1.0, -1.0], [2.0, 2.0, 2.0]])
+        q = cluster_at_voxel(ch, 0.3, bbox=bbox)["wood"]
+        mean = cluster_at_voxel(ch, 0.3, bbox=bbox, positions="mean")["wood"]
+        assert q.n_faces == mean.n_faces > 12
+        def top_extent(m):  # in-plane extent of the top side (its own normal bin)
+            t = m.vertices[np.abs(m.vertices[:, 2] - hi[2]) < 1e-9]
+            return t[:, :2].min(0), t[:, :2].max(0)
+        t_lo, t_hi = top_extent(q)
+        np.testing.assert_allclose(t_lo, lo[:2], atol=1e-3)
+        np.testing.assert_allclose(t_hi, hi[:2], atol=1e-3)
+        m_lo, m_hi = top_extent(mean)
+        assert np.all(m_hi - m_lo < (hi - lo)[:2] - 0.05)  # the mean shrinks the side
+        # and the area (the attenuating surface a ray can cross) is kept
+        def area(m):
+            v, f = m.vertices, m.faces
+            return 0.5 * np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1).sum()
+        box_area = 2 * (0.9 * 0.6 + 0.9 * 0.45 + 0.6 * 0.45)
+        assert abs(area(q) / box_area - 1) < 0.01
+        assert area(mean) / box_area < 0.8
+
+
+def test_bad_positions(chunks):
+    with pytest.raises(LucidInputError, match="quadric"):
+        decimate(lambda: chunks, retain=0.3, positions="median")
+
+
 def test_retain_one_is_a_weld():
     ch = [("metal", *grid_box((0, 0, 0), (1, 2, 3), 5))]
     res = decimate(lambda: ch, retain=1.0)
