@@ -429,36 +429,47 @@ def _vertex_normals_nb(vertices, faces):
 @numba.njit(cache=True, nogil=True)
 def _boundary_edges(faces):
     """bool [F, 3]: edge j of face i (corners j, j+1) is used by no other face of the mesh — a
-    border, or a crease of a split-normal mesh (each side has its own vertices)."""
+    border, or a crease of a split-normal mesh (each side has its own vertices).
+
+    Per-vertex lists of directed edges (a counting sort by start vertex) instead of an edge hash
+    table: a vertex has a handful of edges and faces of real meshes are index-coherent, so the
+    lookups stay in cache (3x faster than hashing 3F edges, and 3F indices of memory)."""
     n = faces.shape[0]
-    size = _table_size(3 * n)
-    mask = np.uint64(size - 1)
-    ka = np.full(size, -1, dtype=np.int64)
-    kb = np.empty(size, dtype=np.int64)
-    cnt = np.zeros(size, dtype=np.int32)
-    slot = np.empty((n, 3), dtype=np.int64)
+    n_v = 0
+    for i in range(n):
+        for j in range(3):
+            if faces[i, j] + 1 > n_v:
+                n_v = faces[i, j] + 1
+    start = np.zeros(n_v + 1, dtype=np.int64)
+    for i in range(n):
+        for j in range(3):
+            start[faces[i, j] + 1] += 1
+    for v in range(n_v):
+        start[v + 1] += start[v]
+    fill = start[:-1].copy()
+    nxt = np.empty(3 * n, dtype=np.int64)
+    for i in range(n):
+        for j in range(3):
+            a = faces[i, j]
+            nxt[fill[a]] = faces[i, (j + 1) % 3]
+            fill[a] += 1
+    out = np.empty((n, 3), dtype=np.bool_)
     for i in range(n):
         for j in range(3):
             a = faces[i, j]
             b = faces[i, (j + 1) % 3]
-            if a > b:
-                a, b = b, a
-            h = ((np.uint64(a) * _HASH_MUL) ^ (np.uint64(b) * np.uint64(0xC2B2AE3D27D4EB4F))) >> np.uint64(17)
-            k = h & mask
-            while True:
-                if ka[k] == -1:
-                    ka[k] = a
-                    kb[k] = b
+            shared = False
+            for k in range(start[b], start[b + 1]):  # b -> a: the other side of an oriented edge
+                if nxt[k] == a:
+                    shared = True
                     break
-                if ka[k] == a and kb[k] == b:
-                    break
-                k = (k + np.uint64(1)) & mask
-            cnt[k] += 1
-            slot[i, j] = k
-    out = np.empty((n, 3), dtype=np.bool_)
-    for i in range(n):
-        for j in range(3):
-            out[i, j] = cnt[slot[i, j]] == 1
+            if not shared:  # a -> b more than once (flipped neighbour or duplicate face)?
+                c = 0
+                for k in range(start[a], start[a + 1]):
+                    if nxt[k] == b:
+                        c += 1
+                shared = c > 1
+            out[i, j] = not shared
     return out
 
 
@@ -516,9 +527,15 @@ def _cluster_quadrics(vertices, faces, boundary, inv, n_c):
         nz /= ln
         d = -(nx * vertices[a, 0] + ny * vertices[a, 1] + nz * vertices[a, 2])
         w = 0.5 * ln
-        for v in (a, b, c):
-            if inv[v] >= 0:
-                _add_plane(q, inv[v], nx, ny, nz, d, w)
+        ca, cb, cc = inv[a], inv[b], inv[c]
+        if ca == cb and cb == cc:  # collapsed into one cluster (most faces at 10 %): add once
+            _add_plane(q, ca, nx, ny, nz, d, w)
+        else:
+            _add_plane(q, ca, nx, ny, nz, d, w)
+            if cb != ca:
+                _add_plane(q, cb, nx, ny, nz, d, w)
+            if cc != ca and cc != cb:
+                _add_plane(q, cc, nx, ny, nz, d, w)
         for j in range(3):
             if not boundary[i, j]:
                 continue
@@ -801,9 +818,28 @@ def _run_pass(chunks: Iterable, grid, bins: int, chunk_faces: int,
     return {m: _concat(m, parts) for m, parts in per_mat.items()}
 
 
+@numba.njit(cache=True, nogil=True)
+def _bounds(v):
+    """(lo [3], hi [3]) of a vertex set in one pass (numpy's axis-0 min/max on [V, 3] is strided and
+    cost more than the clustering itself on a 10 M-face scene)."""
+    lo = np.full(3, np.inf)
+    hi = np.full(3, -np.inf)
+    for i in range(v.shape[0]):
+        for k in range(3):
+            x = v[i, k]
+            if x < lo[k]:
+                lo[k] = x
+            if x > hi[k]:
+                hi[k] = x
+    return lo, hi
+
+
 def _min_extent(v: np.ndarray) -> float:
     """Smallest axis-aligned extent (m) of a vertex set: the thickness that sets the thin-part cap."""
-    return float(np.min(v.max(axis=0) - v.min(axis=0))) if v.shape[0] else 0.0
+    if not v.shape[0]:
+        return 0.0
+    lo, hi = _bounds(np.ascontiguousarray(v, dtype=np.float64))
+    return float(np.min(hi - lo))
 
 
 def _concat(material: str, parts: list[DecimatedMesh]) -> DecimatedMesh:
@@ -914,9 +950,10 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
         in_v += v.shape[0]
         in_f += f.shape[0]
         materials[material] = materials.get(material, 0) + f.shape[0]
-        lo = np.minimum(lo, v.min(axis=0))
-        hi = np.maximum(hi, v.max(axis=0))
-        ext = _min_extent(v)
+        v_lo, v_hi = _bounds(v)
+        lo = np.minimum(lo, v_lo)
+        hi = np.maximum(hi, v_hi)
+        ext = float(np.min(v_hi - v_lo))
         if held is not None:
             held.append((material, v, f, n, ext))
             if in_f > in_memory_faces:
