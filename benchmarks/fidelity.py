@@ -167,7 +167,7 @@ def fidelity(args, cfg) -> list[dict]:
     # Metric 2's cell set: the robots' navigable floor of the 100 % twin (same mask for every ratio)
     nav = nav_cells(twins[1.0][0] / "scene.xml", cfg, bbox, bs.shape[0])
 
-    def trace(d: Path, k: int) -> tuple[np.ndarray, float]:
+    def trace(d: Path, k: int) -> tuple[np.ndarray, dict]:
         # Ray set k: Sionna's RadioMapSolver shoots rays on a deterministic Fibonacci lattice of
         # samples_per_tx directions; its seed only drives the reflect/refract choice at each hit.
         # Two seeds with one lattice therefore share every ray direction (and the LoS/first-bounce
@@ -176,7 +176,7 @@ def fidelity(args, cfg) -> list[dict]:
         # raised by 2 % per k: a fully different direction set at the same density) and its own seed.
         n = lattice_samples(args.samples, k)
         rm, t = trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=k, samples_per_tx=n)
-        return rm.path_gain, t["load_s"] + t["solve_s"]
+        return rm.path_gain, t
 
     # Reference: the 100 % mesh averaged (linear path gain) over ray sets S..2S-1 that no test map uses;
     # test maps use ray sets 0..S-1, so the 100 % row is an independent 100 % average against the
@@ -199,6 +199,7 @@ def fidelity(args, cfg) -> list[dict]:
             pg, t = trace(d, k)
             times.append(t)
             pgs.append(pg)
+        totals = [t["load_s"] + t["solve_s"] for t in times]
         if r == 1.0:
             full_sets = pgs
         avg = np.mean(pgs, axis=0)
@@ -211,8 +212,10 @@ def fidelity(args, cfg) -> list[dict]:
                "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
                "xml_ply_bytes": ex.bytes, "usd_bytes_decimated": usd_b, "usd_bytes_source": src_bytes}
         row.update(scores(pgs, full_sets, ref, metrics))
-        row.update({"load_solve_s_median": round(statistics.median(times), 3),
-                    "load_solve_s_std": round(statistics.pstdev(times), 3), "seeds": S,
+        row.update({"load_solve_s_median": round(statistics.median(totals), 3),
+                    "load_solve_s_std": round(statistics.pstdev(totals), 3),
+                    "load_s_median": round(statistics.median(t["load_s"] for t in times), 3),
+                    "solve_s_median": round(statistics.median(t["solve_s"] for t in times), 3), "seeds": S,
                     "samples_per_tx": args.samples, "input_faces": dec.input_faces})
         rows.append(row)
         print(f"  retain {r:.1f}: faces {dec.output_faces:>8,}  RMSE all {row['rmse_all_db_avg_map']:.2f} dB, "
@@ -280,6 +283,57 @@ def geometric_db(rmse: float, floor: float) -> float:
     """Geometric part of an RMSE against an independent reference: sqrt(rmse^2 - floor^2) (the ray
     noise of the test map and of the reference add in quadrature; the floor holds both)."""
     return round(math.sqrt(max(rmse * rmse - floor * floor, 0.0)), 3)
+
+
+def timing(args, cfg) -> list[dict]:
+    """Load + solve time of every ``--out/twin_<ratio>`` at ``--timing-samples`` rays per BS (the
+    twin's operating point, ``radio.samples_per_tx``, unless set): ``--timing-repeats`` traces each
+    after one warm-up trace, ratios interleaved so that host load drifts hit every ratio alike.
+    Medians of load (XML + PLY parse, BVH build) and solve (rays until the tensor is in numpy).
+    Writes ``fidelity_timing.csv``."""
+    from lucid_core.radio.bs_layout import bs_layout
+    from lucid_core.radio.solver import trace_radio_map
+    from lucid_core.scene.mitsuba_export import twin_bbox
+
+    out = Path(args.out)
+    dirs = sorted(d for d in out.glob("twin_[0-9][0-9][0-9]") if (d / "scene.xml").exists())
+    if not dirs:
+        raise SystemExit(f"no twin_<ratio> folders under {out}: run the fidelity part first")
+    bbox = twin_bbox(dirs[-1])
+    bs = bs_layout([], bbox, height_m=cfg.radio.bs_height_m, floor_z=0.0)
+    n = int(args.timing_samples or cfg.radio.samples_per_tx)
+    z = cfg.radio.robot_antenna_height_m
+    trace_radio_map(dirs[-1] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=99, samples_per_tx=n)  # warm-up
+    t = {d.name: [] for d in dirs}
+    for rep in range(args.timing_repeats):
+        for d in dirs:
+            t[d.name].append(trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=rep,
+                                             samples_per_tx=n)[1])
+    rows = []
+    for d in dirs:
+        faces = sum(_ply_faces(p) for p in (d / "meshes").glob("*.ply"))
+        ls = [x["load_s"] for x in t[d.name]]
+        ss = [x["solve_s"] for x in t[d.name]]
+        rows.append({"retain_target": int(d.name.split("_")[1]) / 100.0, "faces": faces, "samples_per_tx": n,
+                     "repeats": args.timing_repeats, "load_s_median": round(statistics.median(ls), 3),
+                     "solve_s_median": round(statistics.median(ss), 3),
+                     "load_solve_s_median": round(statistics.median([a + b for a, b in zip(ls, ss)]), 3)})
+    with open(out / "fidelity_timing.csv", "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    return rows
+
+
+def _ply_faces(path: Path) -> int:
+    """Face count from a PLY header (``element face N``)."""
+    with open(path, "rb") as fh:
+        for line in fh:
+            if line.startswith(b"element face"):
+                return int(line.split()[2])
+            if line.startswith(b"end_header"):
+                break
+    return 0
 
 
 def plot(rows, path: Path, shift_rows: list[dict] | None = None) -> None:
@@ -407,6 +461,10 @@ def main() -> None:
     ap.add_argument("--plot-only", action="store_true", help="redraw fidelity.png from --out/fidelity.csv")
     ap.add_argument("--positions", default="quadric", choices=["quadric", "mean"],
                     help="cluster representatives of the decimator (lucid_core.scene.decimate)")
+    ap.add_argument("--timing-samples", type=int, default=0,
+                    help="rays per BS of the load+solve timing section (0 = radio.samples_per_tx; -1 = skip)")
+    ap.add_argument("--timing-repeats", type=int, default=3)
+    ap.add_argument("--timing-only", action="store_true", help="only the timing section, on the twins in --out")
     ap.add_argument("--shift-cm", type=lambda t: [float(x) for x in t.split(",") if x], default=[1.0, 5.0],
                     help="sensitivity rows: the 100%% mesh moved rigidly by these cm in x and y ('' = none)")
     args = ap.parse_args()
@@ -428,7 +486,7 @@ def main() -> None:
     from lucid_core.config import load_config
 
     cfg = load_config(None, [f"radio.drjit_cache_dir={Path(args.out) / 'drjit_cache'}"])
-    if not args.skip_fidelity:
+    if not args.skip_fidelity and not args.timing_only:
         print(f"== fidelity ({args.size} warehouse, {args.seeds} seeds, {args.samples:,} rays per BS)")
         rows, shift_rows = fidelity(args, cfg)
         r10 = next(r for r in rows if r["retain_target"] == 0.1)
@@ -458,7 +516,21 @@ def main() -> None:
             print(f"100% mesh moved {sr['shift_cm']:g} cm: nav+reliable {sr['rmse_rel_db_avg_map']:.2f} dB avg, "
                   f"geometric part {sr['geo_rel_db']:.2f} dB, paired {sr['rmse_rel_db_paired_mean']:.2f} dB")
         print(f"CSV: {Path(args.out) / 'fidelity.csv'} (+ fidelity_shift.csv)  figure: {Path(args.out) / 'fidelity.png'}")
-    if not args.skip_throughput:
+    if args.timing_samples >= 0 and (args.timing_only or not args.skip_fidelity):
+        trows = timing(args, cfg)
+        print(f"== load + solve time at {trows[0]['samples_per_tx']:,} rays per BS "
+              f"(median of {args.timing_repeats}, ratios interleaved)")
+        print("| ratio | load s | solve s | load + solve s |")
+        print("|---|---|---|---|")
+        for r in trows:
+            print(f"| {r['retain_target']:.1f} | {r['load_s_median']:.2f} | {r['solve_s_median']:.2f} | "
+                  f"{r['load_solve_s_median']:.2f} |")
+        t10 = next(r for r in trows if r["retain_target"] == 0.1)
+        t100 = next(r for r in trows if r["retain_target"] == 1.0)
+        print(f"speed-up 10% vs 100%: load+solve {t100['load_solve_s_median'] / t10['load_solve_s_median']:.2f}x "
+              f"(target >= 1.5x), load {t100['load_s_median'] / t10['load_s_median']:.2f}x, "
+              f"solve {t100['solve_s_median'] / t10['solve_s_median']:.2f}x")
+    if not args.skip_throughput and not args.timing_only:
         print(f"== decimation throughput (median of {args.repeats})")
         res = throughput(args)
         print("| method | input faces/s (M) | retained ratio |")

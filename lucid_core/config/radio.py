@@ -31,8 +31,8 @@ class RadioConfig(Section):
     diffuse_reflection: bool = False
     diffraction: bool = Field(
         False,
-        description="Sionna RT wedge diffraction (first order) in the radio-map solver; fills geometric "
-                    "shadows and makes the map far less sensitive to cm-level geometry (docs/twin.md)",
+        description="Sionna RT diffraction in the radio-map solver (wedges and free edges: a twin's faces "
+                    "share no crease edges); fills geometric shadows, about 2-4x the solve time (docs/twin.md)",
     )
     refraction: bool = True
     cache_subdir: str = Field("radio_maps", description="radio-map cache folder under pipeline.data_dir")

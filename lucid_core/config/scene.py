@@ -29,3 +29,6 @@ class SceneConfig(Section):
                                "A retain target that needs larger voxels is not met: the twin keeps this "
                                "resolution and report.json says voxel_limited")
     normal_bins: int = Field(6, ge=1, description="normal quantisation bins per axis (cube-map faces x bins^2)")
+    cluster_positions: Literal["quadric", "mean"] = Field(
+        "quadric", description="where a merged vertex goes: 'quadric' = nearest the planes of its faces and "
+                               "border edges (keeps corners and extents), 'mean' = the members' mean (shrinks parts)")

@@ -127,7 +127,10 @@ def trace_radio_map(scene_xml: Path, bs_positions: np.ndarray, radio_cfg, *, bbo
         cell_size=[radio_cfg.cell_size_m, radio_cfg.cell_size_m],
         samples_per_tx=int(samples_per_tx or radio_cfg.samples_per_tx), max_depth=radio_cfg.max_depth,
         los=True, specular_reflection=True, diffuse_reflection=radio_cfg.diffuse_reflection,
-        refraction=radio_cfg.refraction, diffraction=radio_cfg.diffraction,
+        refraction=radio_cfg.refraction,
+        # A twin's meshes keep one vertex set per normal bin (decimate), so no two faces share a crease
+        # edge and Sionna finds no wedges: its diffraction then needs the free-edge kind to act at all.
+        diffraction=radio_cfg.diffraction, edge_diffraction=radio_cfg.diffraction,
         seed=int(radio_cfg.seed if seed is None else seed),
     )
     pg = np.array(rm.path_gain.numpy(), dtype=np.float32)  # [B, ny, nx], materialised

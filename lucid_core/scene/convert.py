@@ -66,7 +66,7 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
                      low_confidence=cfg.scene.low_confidence, progress=lambda d, t: say("tag", d, t))
     say("decimate", None, None)
     dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins,
-                   max_voxel_m=cfg.scene.max_voxel_m or None, progress=lambda s: say(f"decimate: {s}", None, None))
+                   max_voxel_m=cfg.scene.max_voxel_m or None, positions=cfg.scene.cluster_positions, progress=lambda s: say(f"decimate: {s}", None, None))
     say("export", None, None)
     ex = export_scene(dec.meshes, out_dir, frequency_hz=cfg.radio.frequency_hz)
     before = {"vertices": int(scene.counts.vertices), "faces": int(scene.counts.faces), "bytes": usd_bytes(scene)}

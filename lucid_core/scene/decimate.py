@@ -433,7 +433,8 @@ def _boundary_edges(faces):
 
     Per-vertex lists of directed edges (a counting sort by start vertex) instead of an edge hash
     table: a vertex has a handful of edges and faces of real meshes are index-coherent, so the
-    lookups stay in cache (3x faster than hashing 3F edges, and 3F indices of memory)."""
+    lookups stay in cache (10 M faces: 0.28 s against 1.27 s for a hash table of the 3F edges, which
+    also needed 20 bytes per slot)."""
     n = faces.shape[0]
     n_v = 0
     for i in range(n):
@@ -491,8 +492,8 @@ def _cluster_quadrics(vertices, faces, boundary, inv, n_c):
     """Per-cluster plane quadrics (Lindstrom-style vertex clustering) and member bounding boxes.
 
     Returns ``q`` float64 [C, 9] = sum of w (n n^T (6 unique terms), n d) over the planes
-    n.x + d = 0 that touch the cluster: every face's plane (w = its area, m^2) at its three corner
-    clusters, and for every boundary edge the plane through the edge perpendicular to its face
+    n.x + d = 0 that touch the cluster: every face's plane (w = its area, m^2) once at each distinct
+    cluster among its corners, and for every boundary edge the plane through the edge perpendicular to its face
     (w = edge length^2) at the edge's two clusters. ``lo``/``hi`` [C, 3] m: the AABB of the members.
     """
     q = np.zeros((n_c, 9))

@@ -62,6 +62,20 @@ def test_cache_never_recomputes(radio_map, small_twin, twin_cfg, monkeypatch):
     k3 = radio_solver.radio_map_key(twin_hash(twin), BS, twin_cfg.radio.model_copy(update={"max_depth": 3}),
                                     z_m=0.5, area=(0, 0, 20, 12))
     assert len({radio_map.key, k1, k2, k3}) == 3 and k1 == radio_map.key
+    k4 = radio_solver.radio_map_key(twin_hash(twin), BS, twin_cfg.radio.model_copy(update={"diffraction": True}),
+                                    z_m=0.5, area=(0, 0, 20, 12))
+    assert k4 != k1  # diffraction on is another map (off keeps the keys maps were cached under)
+
+
+def test_diffraction_reaches_the_solver(small_twin, twin_cfg):
+    # Sionna's wedge diffraction (radio.diffraction) bends energy around the racks' edges into
+    # their geometric shadows: with it, shadowed cells gain and cells no ray reached get hit.
+    twin, _ = small_twin
+    kw = dict(bbox=twin_bbox(twin), z_m=0.5, seed=1, samples_per_tx=20000)
+    off = radio_solver.trace_radio_map(twin / "scene.xml", BS, twin_cfg.radio, **kw)[0].path_gain
+    on = radio_solver.trace_radio_map(twin / "scene.xml", BS, twin_cfg.radio.model_copy(update={"diffraction": True}),
+                                      **kw)[0].path_gain
+    assert (on > 0).sum() > 1.2 * (off > 0).sum()
 
 
 def test_radio_map_save_load(radio_map, tmp_path):
