@@ -336,7 +336,7 @@ def _ply_faces(path: Path) -> int:
     return 0
 
 
-def plot(rows, path: Path, shift_rows: list[dict] | None = None) -> None:
+def plot(rows, path: Path, shift_rows: list[dict] | None = None, timing_rows: list[dict] | None = None) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -369,7 +369,12 @@ def plot(rows, path: Path, shift_rows: list[dict] | None = None) -> None:
     b.set_ylabel("RMSE vs 100% [dB] (dashed: floor)")
     b2 = b.twinx()
     b2.errorbar(x, [r["load_solve_s_median"] for r in rows], yerr=[r["load_solve_s_std"] for r in rows],
-                fmt="s--", color="tab:blue", capsize=3)
+                fmt="s--", color="tab:blue", capsize=3, label=f"{rows[0]['samples_per_tx']:,} rays/BS")
+    if timing_rows:
+        b2.plot([100 * r["retain_target"] for r in timing_rows], [r["load_solve_s_median"] for r in timing_rows],
+                "D-", color="tab:cyan", label=f"{int(timing_rows[0]['samples_per_tx']):,} rays/BS")
+    b2.set_ylim(bottom=0)
+    b2.legend(loc="upper left", fontsize=6, title="load + solve", title_fontsize=6)
     b2.set_ylabel("scene load + solve [s]", color="tab:blue")
     b.grid(alpha=0.3)
     fig.suptitle(f"fidelity vs cost ({rows[0]['seeds']} ray sets, {rows[0]['samples_per_tx']:,} rays/BS, CPU LLVM)")
@@ -478,7 +483,12 @@ def main() -> None:
         if shift_csv.exists():
             with open(shift_csv) as fh:
                 shift_rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fh)]
-        plot(rows, Path(args.out) / "fidelity.png", shift_rows)
+        timing_csv = Path(args.out) / "fidelity_timing.csv"
+        timing_rows = []
+        if timing_csv.exists():
+            with open(timing_csv) as fh:
+                timing_rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fh)]
+        plot(rows, Path(args.out) / "fidelity.png", shift_rows, timing_rows)
         return
     # app-shell defaults (this script is an entry point, like the CLI)
     for k, v in {"DO_NOT_TRACK": "true", "HF_HUB_OFFLINE": "1", "TRANSFORMERS_OFFLINE": "1"}.items():
@@ -527,6 +537,8 @@ def main() -> None:
                   f"{r['load_solve_s_median']:.2f} |")
         t10 = next(r for r in trows if r["retain_target"] == 0.1)
         t100 = next(r for r in trows if r["retain_target"] == 1.0)
+        if not args.timing_only:
+            plot(rows, Path(args.out) / "fidelity.png", shift_rows, trows)
         print(f"speed-up 10% vs 100%: load+solve {t100['load_solve_s_median'] / t10['load_solve_s_median']:.2f}x "
               f"(target >= 1.5x), load {t100['load_s_median'] / t10['load_s_median']:.2f}x, "
               f"solve {t100['solve_s_median'] / t10['solve_s_median']:.2f}x")
