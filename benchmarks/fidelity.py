@@ -408,9 +408,12 @@ def throughput(args) -> list[tuple]:
         return statistics.median(ts), out
 
     t, res = timeit(lambda: decimate(lambda: chunks, retain=0.1), args.repeats)
-    results.append(("ours: material+normal aware, voxel search to 10% (end to end)", F / t, res.ratio))
+    results.append(("ours: material+normal aware, quadric positions, voxel search to 10% (end to end)", F / t,
+                    res.ratio))
     voxel = res.voxel_m
     bbox = res.bbox
+    t, res_m = timeit(lambda: decimate(lambda: chunks, retain=0.1, positions="mean"), args.repeats)
+    results.append(("ours, mean positions (end to end)", F / t, res_m.ratio))
     t, m = timeit(lambda: cluster_at_voxel(chunks, voxel, bbox=bbox), args.repeats)
     results.append(("ours: one pass at the found voxel", F / t, sum(x.n_faces for x in m.values()) / F))
     print(f"  ours done; peak RSS {_rss_mb():.0f} MB", flush=True)
