@@ -143,9 +143,9 @@ def fidelity(args, cfg) -> list[dict]:
     from lucid_core.scene.usd_io import ingest_stage
 
     out = Path(args.out)
-    src = out / f"warehouse_{args.size}"
+    src = out / (f"warehouse_{args.size}" if args.detail is None else f"warehouse_{args.size}_detail{args.detail}")
     if not (src / "warehouse.usda").exists():
-        generate_warehouse(src, size=args.size, seed=0)
+        generate_warehouse(src, size=args.size, seed=0, detail=args.detail)
     scene = ingest_stage(src / "warehouse.usda")
     tags = tag_scene(scene, make_tagger(cfg), cache_dir=out / "tag_cache")
     src_bytes = usd_bytes(scene)
@@ -459,6 +459,8 @@ def throughput(args) -> list[tuple]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", default="small")
+    ap.add_argument("--detail", type=int, default=None, choices=[0, 1, 2],
+                    help="asset level of detail (default: the size's own; medium = 1)")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--samples", type=int, default=200_000)
     ap.add_argument("--throughput-faces", type=int, default=10_000_000)

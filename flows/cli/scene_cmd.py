@@ -27,6 +27,8 @@ def generate(
     size: Annotated[Optional[str], typer.Option("--size", help="small | medium | paper (default scene.size)")] = None,
     seed: Annotated[Optional[int], typer.Option("--seed", help="random seed (default scene.seed)")] = None,
     layout: Annotated[Optional[str], typer.Option("--layout", help="'rows', inline JSON or a JSON file of Layout overrides")] = None,
+    detail: Annotated[Optional[int], typer.Option("--detail", help="asset level of detail 0-2 (default scene.detail; "
+                                                  "-1 = the size's own)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
@@ -40,10 +42,12 @@ def generate(
     if size not in ("small", "medium", "paper"):
         raise LucidInputError("size", f"must be small, medium or paper, got {size!r}")
     seed = cfg.scene.seed if seed is None else seed
+    detail = cfg.scene.detail if detail is None else detail
     with _progress() as prog:
         task = prog.add_task(f"writing {size} warehouse assets", total=None)
         gt = generate_warehouse(out, size=size, seed=seed, layout=layout if layout is not None else cfg.scene.layout,
-                                progress=lambda d, t: prog.update(task, completed=d, total=t))
+                                progress=lambda d, t: prog.update(task, completed=d, total=t),
+                                detail=None if detail == -1 else detail)
     summary = {"stage": str(Path(out) / gt["stage"]), "ground_truth": str(Path(out) / "ground_truth.json"),
                "size": size, "seed": seed, "assets": len(gt["assets"]), "placements": gt["placements"]}
     if json_out:

@@ -10,6 +10,8 @@ from lucid_core.config.base import Section
 class SceneConfig(Section):
     size: Literal["small", "medium", "paper"] = Field("small", description="generated warehouse size")
     seed: int = 0
+    detail: int = Field(-1, ge=-1, le=2, description="generated assets' level of detail 0-2 (tessellation, "
+                        "chamfers, nail heads, bolts); -1 = the size's own (small 0, medium 1, paper 2)")
     tagger: Literal["embedded", "vlm"] = "embedded"
     vlm_endpoint: str = Field("http://127.0.0.1:8000/v1", description="OpenAI-compatible base URL")
     vlm_model: str = "Qwen/Qwen2-VL-7B-Instruct"

@@ -49,3 +49,19 @@ def test_bad_input_exit_2(tmp_path, small_scene):
         res = runner.invoke(app, args)
         assert res.exit_code == 2, (args, res.output)
         assert "error:" in res.output
+
+
+def test_generate_detail_levels(tmp_path):
+    # same layout and placements, more render detail per asset (the fidelity study's --detail)
+    faces = {}
+    for d in (0, 1):
+        out = tmp_path / f"d{d}"
+        g = _json(runner.invoke(app, ["scene", "generate", "--out", str(out), "--size", "small", "--detail", str(d),
+                                      "--json"]))
+        gt = json.loads((out / "ground_truth.json").read_text())
+        assert gt["detail"] == d
+        faces[d] = _json(runner.invoke(app, ["scene", "info", str(out / "warehouse.usda"), "--json"]))["faces"]
+        placements = g["placements"]
+    assert faces[1] > 2 * faces[0] and placements > 100
+    bad = runner.invoke(app, ["scene", "generate", "--out", str(tmp_path / "x"), "--detail", "3"])
+    assert bad.exit_code != 0 and "detail" in bad.output

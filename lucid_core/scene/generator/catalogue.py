@@ -57,10 +57,16 @@ def _cm(x: float) -> int:
     return int(round(x * 100))
 
 
-def build_library(size: str, rng: np.random.Generator, geo: dict) -> Library:
+def build_library(size: str, rng: np.random.Generator, geo: dict, detail: int | None = None) -> Library:
     """Build every asset of a ``size`` scene. ``geo``: the dimensions the layout needs (building
-    width/depth/height, rack height, bay width, rack depth, slab tile, office size)."""
-    lod = LOD[size]
+    width/depth/height, rack height, bay width, rack depth, slab tile, office size). ``detail``: the
+    assets' level of detail 0-2 (tessellation, chamfers, nail heads, bolts); None = the size's own
+    (``LOD``)."""
+    lod = LOD[size] if detail is None else int(detail)
+    if lod not in (0, 1, 2):
+        from lucid_core.errors import LucidInputError
+
+        raise LucidInputError("scene.detail", f"asset detail must be 0, 1 or 2, got {detail}")
     nv = VARIANTS[size]
     R: dict[str, list[A.AssetSpec]] = {}
 

@@ -348,15 +348,16 @@ def _set_xform(ps, t, rz: float) -> None:
 
 
 def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
-                       progress=None) -> dict:
+                       progress=None, detail: int | None = None) -> dict:
     """Generate a warehouse under ``out_dir``; returns the ground-truth dict also written to
-    ``out_dir/ground_truth.json``. Deterministic per (size, seed, layout). ``progress``: optional
+    ``out_dir/ground_truth.json``. Deterministic per (size, seed, layout, detail). ``detail``: asset
+    level of detail 0-2 (None = the size's own: small 0, medium 1, paper 2). ``progress``: optional
     callable(done, total) for asset writing."""
     lay = make_layout(size, layout)
     rng = np.random.default_rng(seed)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    lib = C.build_library(size, rng, _geo(lay))
+    lib = C.build_library(size, rng, _geo(lay), detail=detail)
     P: list[Placement] = []
     rows_meta: list = []
     _place_structure(lay, lib, P)
@@ -383,6 +384,7 @@ def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout
         "stage": STAGE_NAME,
         "size": size,
         "seed": int(seed),
+        "detail": int(C.LOD[size] if detail is None else detail),
         "assets": {s.path: s.material for s in specs},
         "layout": {
             "building": {"width": lay.width, "depth": lay.depth, "height": lay.height},
