@@ -17,8 +17,14 @@ class LucidInputError(LucidError, ValueError):
     def __init__(self, field: str, message: str, index: int | tuple[int, ...] | None = None):
         self.field = field
         self.index = index
+        self.message = message
         where = field if index is None else f"{field}[{_fmt_index(index)}]"
         super().__init__(f"{where}: {message}")
+
+    def __reduce__(self):
+        # picklable with its own arguments: an error raised in a worker process (multiprocessing
+        # pools, Prefect task runners) must reach the parent intact, not kill the pool's result thread
+        return (type(self), (self.field, self.message, self.index))
 
 
 def _fmt_index(index: int | tuple[int, ...]) -> str:

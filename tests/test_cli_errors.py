@@ -25,3 +25,29 @@ def test_directory_or_binary_input_is_a_one_line_error(tmp_path, argv_of):
     assert res.exit_code == 2, (text, res.exception)
     assert "error:" in text and "Traceback" not in text
     assert not isinstance(res.exception, (OSError, UnicodeDecodeError))
+
+
+def test_input_error_survives_a_process_boundary():
+    # raised in a multiprocessing worker, it must come back intact (an unpicklable error kills the
+    # pool's result thread and the parent waits for ever)
+    import multiprocessing as mp
+    import pickle
+
+    from lucid_core.errors import LucidInputError
+
+    e = pickle.loads(pickle.dumps(LucidInputError("radio.bs_positions", "outside the scene", index=(2, 1))))
+    assert isinstance(e, LucidInputError) and str(e) == "radio.bs_positions[2, 1]: outside the scene"
+    assert (e.field, e.index, e.message) == ("radio.bs_positions", (2, 1), "outside the scene")
+    with mp.get_context("spawn").Pool(1) as pool:
+        try:
+            pool.apply(_raise_input_error)
+        except LucidInputError as err:
+            assert err.field == "scene.retain"
+        else:
+            raise AssertionError("no error came back")
+
+
+def _raise_input_error():
+    from lucid_core.errors import LucidInputError
+
+    raise LucidInputError("scene.retain", "face ratio must be in (0, 1]")
