@@ -382,6 +382,18 @@ def _remap_faces(faces, inv):
     return out[:m]
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _face_cross(vertices, a, b, c):
+    """(b - a) x (c - a) of triangle (a, b, c): its normal times twice its area."""
+    e1x = vertices[b, 0] - vertices[a, 0]
+    e1y = vertices[b, 1] - vertices[a, 1]
+    e1z = vertices[b, 2] - vertices[a, 2]
+    e2x = vertices[c, 0] - vertices[a, 0]
+    e2y = vertices[c, 1] - vertices[a, 1]
+    e2z = vertices[c, 2] - vertices[a, 2]
+    return e1y * e2z - e1z * e2y, e1z * e2x - e1x * e2z, e1x * e2y - e1y * e2x
+
+
 @numba.njit(cache=True, nogil=True)
 def _vertex_normals_nb(vertices, faces):
     """Unit vertex normals from area-weighted face normals (float32 [V,3]); a vertex whose sum
@@ -392,15 +404,7 @@ def _vertex_normals_nb(vertices, faces):
     best = np.zeros((n_v, 3))
     for i in range(faces.shape[0]):
         a, b, c = faces[i, 0], faces[i, 1], faces[i, 2]
-        e1x = vertices[b, 0] - vertices[a, 0]
-        e1y = vertices[b, 1] - vertices[a, 1]
-        e1z = vertices[b, 2] - vertices[a, 2]
-        e2x = vertices[c, 0] - vertices[a, 0]
-        e2y = vertices[c, 1] - vertices[a, 1]
-        e2z = vertices[c, 2] - vertices[a, 2]
-        nx = e1y * e2z - e1z * e2y
-        ny = e1z * e2x - e1x * e2z
-        nz = e1x * e2y - e1y * e2x
+        nx, ny, nz = _face_cross(vertices, a, b, c)
         ar = nx * nx + ny * ny + nz * nz
         for v in (a, b, c):
             acc[v, 0] += nx
@@ -511,15 +515,7 @@ def _cluster_quadrics(vertices, faces, boundary, inv, n_c):
                 hi[c, k] = x
     for i in range(faces.shape[0]):
         a, b, c = faces[i, 0], faces[i, 1], faces[i, 2]
-        e1x = vertices[b, 0] - vertices[a, 0]
-        e1y = vertices[b, 1] - vertices[a, 1]
-        e1z = vertices[b, 2] - vertices[a, 2]
-        e2x = vertices[c, 0] - vertices[a, 0]
-        e2y = vertices[c, 1] - vertices[a, 1]
-        e2z = vertices[c, 2] - vertices[a, 2]
-        nx = e1y * e2z - e1z * e2y
-        ny = e1z * e2x - e1x * e2z
-        nz = e1x * e2y - e1y * e2x
+        nx, ny, nz = _face_cross(vertices, a, b, c)
         ln = np.sqrt(nx * nx + ny * ny + nz * nz)
         if ln <= 0.0:
             continue
@@ -781,16 +777,21 @@ class _Group:
     def __init__(self) -> None:
         self.parts: list[_Clusters] = []
         self.n_keys = 0
+        self.merged_keys = 0  # keys of the last merge (parts[0] after it)
         self.in_v = 0
         self.in_f = 0
 
     def add(self, cl: _Clusters, compact_at: int) -> None:
         self.parts.append(cl)
         self.n_keys += cl.keys.shape[0]
-        if len(self.parts) > 1 and self.n_keys > compact_at:
+        # Merge once the parts added since the last merge hold as many keys as it did (and at least
+        # compact_at): geometric, so every key is merged O(log) times. Merging whenever the total
+        # passed compact_at re-merged the whole running result on every chunk once the result alone
+        # was that big: a 7.5 M-face scene at 80 % took 8 min a pass instead of seconds.
+        if len(self.parts) > 1 and self.n_keys - self.merged_keys > max(compact_at, self.merged_keys):
             merged = _merge_clusters(self.parts)
             self.parts = [merged]
-            self.n_keys = merged.keys.shape[0]
+            self.n_keys = self.merged_keys = merged.keys.shape[0]
 
 
 def _run_pass(chunks: Iterable, grid, bins: int, chunk_faces: int,
