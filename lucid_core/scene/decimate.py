@@ -478,6 +478,19 @@ def _boundary_edges(faces):
     return out
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _plane_through(nx, ny, nz, vertices, p):
+    """(unit normal, offset d, |n|) of the plane n.x + d = 0 with normal direction (nx, ny, nz)
+    through vertex p; |n| = 0 (and zeros) when the direction is degenerate."""
+    ln = np.sqrt(nx * nx + ny * ny + nz * nz)
+    if ln <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0
+    nx /= ln
+    ny /= ln
+    nz /= ln
+    return nx, ny, nz, -(nx * vertices[p, 0] + ny * vertices[p, 1] + nz * vertices[p, 2]), ln
+
+
 @numba.njit(cache=True, nogil=True)
 def _add_plane(q, c, nx, ny, nz, d, w):
     q[c, 0] += w * nx * nx
@@ -515,14 +528,10 @@ def _cluster_quadrics(vertices, faces, boundary, inv, n_c):
                 hi[c, k] = x
     for i in range(faces.shape[0]):
         a, b, c = faces[i, 0], faces[i, 1], faces[i, 2]
-        nx, ny, nz = _face_cross(vertices, a, b, c)
-        ln = np.sqrt(nx * nx + ny * ny + nz * nz)
+        fx, fy, fz = _face_cross(vertices, a, b, c)
+        nx, ny, nz, d, ln = _plane_through(fx, fy, fz, vertices, a)
         if ln <= 0.0:
             continue
-        nx /= ln
-        ny /= ln
-        nz /= ln
-        d = -(nx * vertices[a, 0] + ny * vertices[a, 1] + nz * vertices[a, 2])
         w = 0.5 * ln
         ca, cb, cc = inv[a], inv[b], inv[c]
         if ca == cb and cb == cc:  # collapsed into one cluster (most faces at 10 %): add once
@@ -541,16 +550,10 @@ def _cluster_quadrics(vertices, faces, boundary, inv, n_c):
             ex = vertices[p1, 0] - vertices[p0, 0]
             ey = vertices[p1, 1] - vertices[p0, 1]
             ez = vertices[p1, 2] - vertices[p0, 2]
-            px = ey * nz - ez * ny  # edge x face normal: in the face plane, across the edge
-            py = ez * nx - ex * nz
-            pz = ex * ny - ey * nx
-            lp = np.sqrt(px * px + py * py + pz * pz)
+            # edge x face normal: in the face plane, across the edge
+            px, py, pz, dp, lp = _plane_through(ey * nz - ez * ny, ez * nx - ex * nz, ex * ny - ey * nx, vertices, p0)
             if lp <= 0.0:
                 continue
-            px /= lp
-            py /= lp
-            pz /= lp
-            dp = -(px * vertices[p0, 0] + py * vertices[p0, 1] + pz * vertices[p0, 2])
             we = ex * ex + ey * ey + ez * ez
             for v in (p0, p1):
                 if inv[v] >= 0:
