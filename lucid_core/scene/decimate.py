@@ -17,8 +17,9 @@ Implementation (vectorised numpy, bounded memory):
   best (the quadric of vertex clustering, Lindstrom 2000), regularised towards the members' mean and
   clamped to the members' bounding box (so a bounding box moves by at most one voxel diagonal). Why
   not the mean the paper leaves implied: the mean of a voxel's vertices lies inside it, so every part
-  shrinks by up to half a voxel per side; at 10 % the medium warehouse lost 40 % of its wood and
-  plastic area that way. The quadric keeps corners and extents (measured: docs/twin.md);
+  shrinks by up to half a voxel per side (faces a ray no longer crosses are attenuation lost). The
+  quadric keeps corners and extents; the parts narrower than a voxel still vanish (measured:
+  docs/twin.md);
 * the voxel size is searched (log-log regula falsi) until the retained face ratio is within
   ``tolerance`` of ``retain``. The search runs on an in-memory sample of the chunks (the whole scene
   when it fits ``sample_faces``) and, if the streamed full pass misses, is corrected and repeated;
