@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from lucid_core.errors import LucidInputError
+from lucid_core.planning.branching import BRANCHING_RULES
 from lucid_core.planning.cbs import CBS
 from lucid_core.planning.conflicts import ConflictModel
 from lucid_core.planning.ecbs import ECBS
 from lucid_core.planning.types import PlanResult, WirelessValidator
 
 METHODS = ("cbs", "ecbs", "wcbs", "wecbs")
-BRANCHINGS = ("paper", "culprit_pair", "window", "window_pair", "run", "penalty")
 
 
 def check_instance(graph, starts, goals, d_min_m: float | None = None) -> list[list[int]]:
@@ -66,7 +66,8 @@ def plan(graph, starts: list[int], goals: list[int], method: str = "cbs", *, w: 
     suboptimality (>= 1); validator: required by wcbs/wecbs; d_min_m: safe distance in metres
     (None: vertex and swap conflicts only); time_limit_s: wall clock; node_limit: expanded CT
     nodes; branching: wireless conflict branching, "paper" (culprit point constraint, default),
-    "culprit_pair", "window", "window_pair", "run" or "penalty" (docs/planning.md);
+    "culprit_pair", "window", "window_pair", "run", "penalty" or "reserve" (any name in
+    ``planning.branching.BRANCHING_RULES``; docs/planning.md);
     wireless_window: k slots either side of t* for window / run / penalty. See ``PlanResult``.
     """
     if method not in METHODS:
@@ -75,8 +76,8 @@ def plan(graph, starts: list[int], goals: list[int], method: str = "cbs", *, w: 
         raise LucidInputError("w", f"suboptimality bound must be >= 1, got {w}")
     if method in ("wcbs", "wecbs") and validator is None:
         raise LucidInputError("validator", f"method {method} needs a WirelessValidator")
-    if branching not in BRANCHINGS:
-        raise LucidInputError("branching", f"unknown branching {branching!r}; choose one of {', '.join(BRANCHINGS)}")
+    if branching not in BRANCHING_RULES:
+        raise LucidInputError("branching", f"unknown branching {branching!r}; choose one of {', '.join(BRANCHING_RULES)}")
     if not (isinstance(wireless_window, (int, np.integer)) and wireless_window >= 0):
         raise LucidInputError("wireless_window", f"must be an integer >= 0 slots, got {wireless_window!r}")
     if not time_limit_s > 0:

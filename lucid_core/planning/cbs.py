@@ -27,6 +27,7 @@ from itertools import count
 
 import numpy as np
 
+from lucid_core.planning.branching import BRANCHING_RULES
 from lucid_core.planning.conflicts import Conflict, ConflictModel, pad_paths
 from lucid_core.planning.constraints import AgentConstraints, Constraint
 from lucid_core.planning.lowlevel import space_time_astar
@@ -151,45 +152,34 @@ class CBS:
 
     def wireless_split(self, node: CTNode, fail) -> list:
         """Type-II conflict -> CT children: one ``Constraint`` or a tuple of constraints on one
-        robot each (see the module docstring for the branchings)."""
-        t = fail.slot
-        if t <= 0:
+        robot each, from the registered rule (``planning.branching``)."""
+        if fail.slot <= 0:
             return []  # the start configuration itself is infeasible: no constraint can help
-        robots = [fail.culprit]
-        if self.branching == "culprit_pair":
-            second = fail.second
-            explain = getattr(self.validator, "explain_second", None)
-            if second is None and explain is not None:
-                second = explain(node.P.tolist(), fail)
-            if second is not None and second != fail.culprit:
-                robots.append(second)
-        if self.branching == "run":
-            a = fail.culprit
-            v = int(node.P[a, min(t, node.P.shape[1] - 1)])
-            end = self.validator.failed_run(node.P.tolist(), fail)
-            return [tuple(Constraint(a, s, v, -1, "wireless") for s in range(max(1, t - self.window), end + self.window + 1))]
-        if self.branching in ("window", "window_pair"):
-            second = fail.second
-            if self.branching == "window_pair":
-                explain = getattr(self.validator, "explain_second", None)
-                if second is None and explain is not None:
-                    second = explain(node.P.tolist(), fail)
-                if second is not None and second != fail.culprit:
-                    robots.append(second)
-            k = self.window
-            out = []
-            for a in robots:
-                v = int(node.P[a, min(t, node.P.shape[1] - 1)])
-                out.append(tuple(Constraint(a, s, v, -1, "wireless") for s in range(max(1, t - k), t + k + 1)))
-            return out
-        return [Constraint(a, t, int(node.P[a, min(t, node.P.shape[1] - 1)]), -1, "wireless") for a in robots]
+        return BRANCHING_RULES[self.branching].children(self, node, fail)
+
+    def try_repair(self, node: CTNode, fail) -> PlanResult | None:
+        """The rule's repair (if any): a complete plan, returned only once the validator has
+        accepted every slot and the conflict model finds no Type-I conflict."""
+        repair = BRANCHING_RULES[self.branching].repair
+        if repair is None:
+            return None
+        paths = repair(self, node, fail)
+        if paths is None:
+            return None
+        P = pad_paths(paths)
+        self.validator_calls += 1
+        if self.cm.all_conflicts(P) or self.validator.validate(P.tolist()) is not None:
+            return None
+        cost = sum(len(trim(list(p))) - 1 for p in P.tolist())
+        return PlanResult(True, None, paths=P.tolist(), sum_of_costs=cost, makespan=P.shape[1] - 1,
+                          lower_bound=min(node.lb, cost))
 
     def learn_failure(self, node: CTNode, fail) -> None:
         """Hook for ``branching="penalty"`` (ECBS): remember a Type-II failure. CBS: nothing."""
 
     # ---------------------------------------------------------------- search
     def solve(self) -> PlanResult:
-        t0 = time.perf_counter()
+        t0 = self.t0 = time.perf_counter()
         res = self._search(t0)
         res.runtime_s = time.perf_counter() - t0
         res.expanded, res.generated = self.expanded, self.generated
@@ -254,6 +244,9 @@ class CBS:
                 if fail.slot >= max(len(p) for p in node.paths) - 1:
                     return PlanResult(False, "wireless_infeasible_goals", lower_bound=best_lb)
                 self.learn_failure(node, fail)
+                repaired = self.try_repair(node, fail)
+                if repaired is not None:
+                    return repaired
                 constraints = self.wireless_split(node, fail)
             for c in constraints:
                 ch = self.child(node, c)
