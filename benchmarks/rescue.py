@@ -33,7 +33,7 @@ from lucid_core.planning.conflicts import ConflictModel, pad_paths  # noqa: E402
 VARIANTS = [("WCBS paper", "wcbs", "paper"), ("WCBS window", "wcbs", "window"), ("WCBS run", "wcbs", "run"),
             ("WCBS pair", "wcbs", "culprit_pair"), ("WECBS paper", "wecbs", "paper"),
             ("WECBS penalty", "wecbs", "penalty"), ("WCBS reserve", "wcbs", "reserve"),
-            ("WECBS reserve", "wecbs", "reserve")]
+            ("WECBS reserve", "wecbs", "reserve"), ("WCBS lns", "wcbs", "lns"), ("WECBS lns", "wecbs", "lns")]
 
 
 def log(msg):
@@ -73,10 +73,10 @@ def twin_env(cfg, ref):
 
 
 def random_instances(g, k, seeds, d_min):
-    from lucid_core.eval.compare import random_endpoints
+    from lucid_core.problem import sample_starts_goals
 
     for sc in seeds:
-        yield sc, random_endpoints(g, k, sc, d_min)
+        yield sc, sample_starts_goals(g, k, seed=sc, d_min_m=d_min)
 
 
 def main():

@@ -293,18 +293,36 @@ def infeasible_slots(P: np.ndarray, validator, rates: np.ndarray) -> list[int]:
     return [t for t in range(cols.shape[0]) if not validator.check_slot(cols[t], rates)[0]]
 
 
+def removal_group(nodes: np.ndarray, validator, rates: np.ndarray, max_group: int) -> list[int]:
+    """Robots whose removal, one diagnosed culprit at a time, makes the slot ``nodes`` feasible
+    (at most ``max_group``): the part of the slot's minimal infeasible structure the RRM names."""
+    keep = list(range(len(nodes)))
+    group: list[int] = []
+    while len(group) < max_group and keep:
+        ok, _, culprit = validator.check_slot(nodes[keep], rates[keep])
+        if ok:
+            break
+        a = keep[int(culprit) if culprit is not None and 0 <= int(culprit) < len(keep) else 0]
+        group.append(a)
+        keep.remove(a)
+    return group
+
+
 def lns_repair(graph, paths, heuristics, validator, *, near=None, time_limit_s: float = 10.0,
-               seed: int = 0, rates_bps=None, robot_time_s: float = 0.25) -> tuple[list[list[int]] | None, dict]:
+               seed: int = 0, rates_bps=None, robot_time_s: float = 0.25, max_group: int = 4, rounds: int = 20) -> tuple[list[list[int]] | None, dict]:
     """Large-neighbourhood repair of a collision-free plan whose slots the RRM rejects.
 
     In the style of MAPF-LNS2 (Li et al., AAAI 2022), with radio-infeasible slots in the place of
-    collisions: pick one robot involved in an infeasible slot (the diagnosed culprit of a failed
-    slot, or, every other time, a random robot that moves in it), remove it, replan it through the
-    others' reservations with the radio check (``reserve_path(soft=True)``: a path that keeps every
-    slot servable if one is found, else the one with the fewest failed states), and accept the new
-    plan when the number of infeasible slots falls. Returns the plan once no slot fails (validated
-    by ``validator.validate``), else None at the time limit. Incomplete and not cost-optimal: it only
-    ever replans one robot at a time against fixed others.
+    collisions. The neighbourhood targets the collective structure of the failure: at a random
+    failed slot, the diagnosed culprit is removed and the slot re-solved until it is feasible
+    (``removal_group``, at most ``max_group`` robots; every third time a random robot moving
+    around that slot joins). Those robots are replanned one after another through the others'
+    reservations with the radio check (``reserve_path(soft=True)``: a path that keeps every slot
+    servable if one is found, else the one with the fewest failed states), and the new plan is
+    accepted when the number of infeasible slots falls. Returns the plan once no slot fails
+    (validated by ``validator.validate``), else None at the time limit. Incomplete and not
+    cost-optimal: robots outside the neighbourhood keep their paths, and a neighbourhood is
+    replanned in a fixed order.
     """
     t0 = time.perf_counter()
     deadline = t0 + time_limit_s
@@ -321,24 +339,29 @@ def lns_repair(graph, paths, heuristics, validator, *, near=None, time_limit_s: 
     while bad and time.perf_counter() < deadline:
         stats["iterations"] += 1
         t = int(bad[rng.integers(len(bad))])
-        if stats["iterations"] % 2:
-            a = validator.check_slot(P[:, t], rates)[2]
-            a = int(a) if a is not None else int(rng.integers(A))
-        else:
-            lo, hi = max(t - 1, 0), min(t + 1, P.shape[1] - 1)
-            moving = np.flatnonzero(P[:, lo] != P[:, hi])
-            a = int(rng.choice(moving)) if moving.size else int(rng.integers(A))
-        others = [b for b in range(A) if b != a]
-        res = RadioReservations(P[others], near, validator, rates[others + [a]], graph.n_nodes)
-        path = reserve_path(adj, heuristics[a], int(P[a, 0]), int(P[a, -1]), res, P.shape[1] + 2 * ecc[a] + 2,
-                            min(deadline, time.perf_counter() + robot_time_s), soft=True, max_rounds=20)
-        if path is None:
+        group = removal_group(P[:, t], validator, rates, max_group)
+        if stats["iterations"] % 3 == 0:  # now and then, a random robot moving around t joins
+            lo, hi = max(t - 2, 0), min(t + 2, P.shape[1] - 1)
+            moving = [int(b) for b in np.flatnonzero(P[:, lo] != P[:, hi]) if int(b) not in group]
+            if moving:
+                group.append(int(rng.choice(moving)))
+        rest = [b for b in range(A) if b not in group]
+        Q = P.copy()
+        ok = True
+        for a in group:
+            res = RadioReservations(Q[rest], near, validator, rates[rest + [a]], graph.n_nodes)
+            path = reserve_path(adj, heuristics[a], int(P[a, 0]), int(P[a, -1]), res, Q.shape[1] + 2 * ecc[a] + 2,
+                                min(deadline, time.perf_counter() + robot_time_s), soft=True, max_rounds=rounds)
+            if path is None:
+                ok = False
+                break
+            T = max(Q.shape[1], len(path))
+            Q = np.pad(Q, ((0, 0), (0, T - Q.shape[1])), mode="edge")
+            Q[a, :len(path)] = path
+            Q[a, len(path):] = path[-1]
+            rest.append(a)
+        if not ok:
             continue
-        T = max(P.shape[1], len(path))
-        Q = np.pad(P, ((0, 0), (0, T - P.shape[1])), mode="edge")
-        Q[a, :len(path)] = path
-        Q[a, len(path):] = path[-1]
-        # trailing slots where every robot rests add nothing: keep the plan as short as it is
         nb = infeasible_slots(Q, validator, rates)
         if len(nb) < len(bad):
             P, bad = Q, nb
