@@ -85,9 +85,7 @@ def load_environment(cfg: Any, radio_map_id: str):
 
     Raises ``LucidInputError`` for an unknown id or files that do not match their hashes.
     """
-    from lucid_core.nav import NavGraph
-    from lucid_core.problem import Environment
-    from lucid_core.radio import RadioMap, SionnaChannel
+    from lucid_core.eval.environment import environment_from_row
 
     lake = lake_of(cfg)
     key = (lake.root, radio_map_id)
@@ -99,14 +97,6 @@ def load_environment(cfg: Any, radio_map_id: str):
         if row is None:
             raise LucidInputError("radio_map_id", f"no radio map {radio_map_id!r} in the lake at {lake.root}; "
                                   "run build_twin first")
-        t = lake.read_arrays(row["tensor_uri"], row["tensor_sha256"])
-        n = lake.read_arrays(row["nav_graph_uri"], row["nav_graph_sha256"])
-        x0, y0, cs, z = (float(v) for v in t["grid"])
-        rm = RadioMap(path_gain=t["path_gain"], x0=x0, y0=y0, cell_size=cs, z_m=z, bs_positions=t["bs_positions"],
-                      frequency_hz=float(row["frequency_hz"] or cfg.radio.frequency_hz))
-        graph = NavGraph(positions=n["positions"], indptr=n["indptr"], indices=n["indices"], lengths=n["lengths"])
-        env = Environment(graph=graph, channel=SionnaChannel(rm, floor_db=cfg.radio.gain_floor_db),
-                          env_id=radio_map_id, scene_id=row["scene_id"], twin_id=row["twin_id"],
-                          radio_map_id=radio_map_id)
+        env = environment_from_row(cfg, lake, row)
         _ENV_CACHE[key] = env
         return env

@@ -6,6 +6,7 @@ from lucid_core.config.agent import AgentConfig
 from lucid_core.config.base import Section
 from lucid_core.config.nav import NavConfig
 from lucid_core.config.pipeline import PipelineConfig
+from lucid_core.config.evaluation import EvalConfig
 from lucid_core.config.planner import PlannerConfig
 from lucid_core.config.problem import ProblemConfig
 from lucid_core.config.radio import RadioConfig
@@ -24,3 +25,4 @@ class LucidConfig(Section):
     agent: AgentConfig = Field(default_factory=AgentConfig)
     surrogate: SurrogateConfig = Field(default_factory=SurrogateConfig)
     pipeline: PipelineConfig = Field(default_factory=PipelineConfig)
+    eval: EvalConfig = Field(default_factory=EvalConfig)

@@ -8,7 +8,7 @@ CBS plans meet Type-II conflicts from ~12 robots at >= 6 Mbps (see docs/planning
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from lucid_core.config.base import Section
 
@@ -18,12 +18,22 @@ class PlannerConfig(Section):
     w: float = Field(1.5, ge=1.0, description="ECBS suboptimality bound")
     time_limit_s: float = Field(60.0, gt=0)
     node_limit: int = Field(200_000, gt=0, description="high-level CT node limit (expanded nodes)")
-    branching: Literal["paper", "culprit_pair", "window", "window_pair", "run", "penalty"] = Field(
-        "paper", description="wireless conflict branching: paper = culprit constraint only (docs/planning.md)"
+    branching: str = Field(
+        "paper", description="wireless conflict branching, a name in lucid_core.planning.branching.BRANCHING_RULES: "
+                             "paper = culprit constraint only (docs/planning.md)"
     )
     wireless_window: int = Field(
         2, ge=0, description="slots k either side of a Type-II failure for window/run/penalty branching"
     )
+    @field_validator("branching")
+    @classmethod
+    def _known_branching(cls, v: str) -> str:
+        from lucid_core.planning.branching import BRANCHING_RULES
+
+        if v not in BRANCHING_RULES:
+            raise ValueError(f"unknown branching {v!r}; choose one of {', '.join(BRANCHING_RULES)}")
+        return v
+
     analytic_exponent: float = Field(3.0, gt=0, description="path-loss exponent n of the analytic channel")
     analytic_ref_loss_db: float = Field(47.7, description="path loss at 1 m, dB (free space at 5.8 GHz)")
     analytic_wall_loss_db: float = Field(2.0, ge=0, description="penetration loss per wall (obstacle run), dB")

@@ -43,6 +43,7 @@ class RrmSlotValidator:
         self.slot_solves = 0      # solve_slot calls
         self.certified = 0        # slots settled by the certificate
         self.validate_calls = 0
+        self.last_failure: WirelessFailure | None = None  # the latest rejection (for a failed plan's diagnosis)
 
     # ------------------------------------------------------------------ helpers
     def _rates_for(self, n_robots: int) -> np.ndarray:
@@ -147,7 +148,8 @@ class RrmSlotValidator:
         for t in range(T):
             feasible, mode, culprit = self.check_slot(slots[t], rates)
             if not feasible:
-                return WirelessFailure(slot=t, culprit=int(culprit if culprit is not None else 0), mode=mode)
+                self.last_failure = WirelessFailure(slot=t, culprit=int(culprit if culprit is not None else 0), mode=mode)
+                return self.last_failure
         return None
 
     def explain_second(self, paths: list[list[int]], fail: WirelessFailure) -> int | None:
