@@ -16,6 +16,7 @@ FLOWS: dict[str, str] = {
     "build_twin": "flows.build_twin:build_twin",
     "evaluate_config": "flows.evaluate_config:evaluate_config",
     "scenario": "flows.scenario:scenario",
+    "compare_designs": "flows.compare_designs:compare_designs",
     "evaluate_intent": "flows.evaluate_intent:evaluate_intent",
     "generate_samples": "flows.generate_samples:generate_samples",
     "retrain_surrogate": "flows.retrain_surrogate:retrain_surrogate",

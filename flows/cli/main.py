@@ -9,6 +9,7 @@ from flows.cli import (
     config_cmd,
     convert_cmd,
     demo_cmd,
+    eval_cmd,
     mapf_cmd,
     pipeline_cmd,
     rrm_cmd,
@@ -33,6 +34,7 @@ app.add_typer(mapf_cmd.app, name="mapf")
 app.add_typer(scene_cmd.app, name="scene")
 app.add_typer(twin_cmd.app, name="twin")
 app.add_typer(surrogate_cmd.app, name="surrogate")
+app.add_typer(eval_cmd.app, name="eval")
 # Top-level commands (demo, run, serve, server, intent, agent, mlflow) register themselves.
 convert_cmd.register(scene_cmd.app)
 demo_cmd.register(app)

@@ -259,3 +259,80 @@ def trial_export(tr: Trial, env, cfg) -> dict:
                            "power_psd": [s.power_psd[i] for i in served]},
         })
     return out
+
+
+def trial_record(tr: Trial, cfg) -> dict:
+    """The ``trials`` lake row of one trial."""
+    from lucid_core.lake.store import dumps
+
+    return {"trial_id": tr.trial_id, "radio_map_id": tr.env_id, "design": tr.design, "robots": tr.robots,
+            "rate_mbps": tr.rate_mbps, "seed": tr.seed, "committed": tr.committed, "outcome": tr.outcome,
+            "planner_reason": tr.planner_reason, "paths": tr.paths, "plan_runtime_s": tr.plan_runtime_s,
+            "metrics_json": dumps(tr.metrics),
+            "cfg_json": dumps({"planner": cfg.planner.model_dump(), "rrm": cfg.rrm.model_dump(),
+                               "nav": cfg.nav.model_dump(), "eval": cfg.eval.model_dump()})}
+
+
+def check_export_dir(export_dir) -> None:
+    """An export target must be a folder or not exist yet (``LucidInputError('export')``)."""
+    from pathlib import Path
+
+    if export_dir is not None and Path(export_dir).exists() and not Path(export_dir).is_dir():
+        raise LucidInputError("export", f"{export_dir} exists and is not a folder")
+
+
+def write_exports(trials: list[Trial], env, cfg, export_dir) -> list:
+    """One JSON per trial under ``export_dir``, written to a temporary sibling and renamed into
+    place (an existing export folder is replaced whole)."""
+    import os
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    from lucid_core.lake.store import json_default
+
+    out = Path(export_dir)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    files = []
+    try:
+        for tr in trials:
+            name = f"{tr.design}_r{tr.robots}_{tr.rate_mbps:g}mbps_s{tr.seed}.json"
+            (tmp / name).write_text(json.dumps(trial_export(tr, env, cfg), default=json_default, indent=1))
+            files.append(out / name)
+        if out.exists():
+            old = out.parent / f".{out.name}.old.{os.getpid()}"
+            out.rename(old)
+            tmp.rename(out)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            tmp.rename(out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return files
+
+
+def run_comparison(cfg, twin: str, designs: list[str], robots: list[int], rates: list[float], seeds: int, *,
+                   export_dir=None, figure_path=None, record: bool = True,
+                   progress: Callable[[Trial], None] | None = None, env=None) -> dict:
+    """The comparison stage: resolve the twin's radio map (id or unique prefix), check the request,
+    run every trial, then (only once all ran) upsert the ``trials`` rows, write the exports and
+    the figure. Returns {"radio_map_id", "trials": [Trial], "summary": [row], "figure", "exports"}."""
+    from lucid_core.eval.environment import environment_from_lake
+    from lucid_core.eval.figures import plot_comparison
+
+    check_export_dir(export_dir)
+    env = env if env is not None else environment_from_lake(cfg, twin, field="twin")
+    trials = compare_designs(env, cfg, designs, robots, rates, seeds, progress=progress)
+    rows = summarize(trials)
+    if record:
+        from lucid_core.lake import Lake
+
+        Lake.from_config(cfg).upsert("trials", [trial_record(t, cfg) for t in trials])
+    exports = write_exports(trials, env, cfg, export_dir) if export_dir is not None else []
+    fig = None
+    if figure_path is not None:
+        fig = plot_comparison(figure_path, rows, title=f"LUCID vs Separated TP/RRM on {env.env_id[:12]} "
+                                                       f"({seeds} seeds, 95 % CI)")
+    return {"radio_map_id": env.env_id, "trials": trials, "summary": rows, "figure": fig, "exports": exports}

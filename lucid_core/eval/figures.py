@@ -57,3 +57,50 @@ def plot_radio_map_paths(
     fig.savefig(out)
     plt.close(fig)
     return out
+
+
+COMPARISON_PANELS = (("transmit_power_dbm", "transmit power (dBm)"),
+                     ("distance_travelled_m", "distance travelled per robot (m)"),
+                     ("qos_job_throughput", "QoS-weighted job throughput\n(Mbit/s x jobs / min)"),
+                     ("qos_service_throughput_mbps", "QoS-weighted service throughput (Mbit/s)"),
+                     ("rrm_failure_rate", "deadlock-aware RRM failure rate"))
+
+
+def plot_comparison(out_path: str | Path, rows: list[dict], title: str = "") -> Path:
+    """The paper's comparison figure: one row of 5 panels per robot count (power, distance, job
+    throughput, service throughput, failure rate against the rate in Mbit/s), one line per design
+    with its 95 % confidence band over the seeds. ``rows``: ``compare.summarize`` output."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    counts = sorted({r["robots"] for r in rows})
+    designs = sorted({r["design"] for r in rows})
+    fig, axes = plt.subplots(len(counts), len(COMPARISON_PANELS), figsize=(4 * len(COMPARISON_PANELS), 3.2 * len(counts)),
+                             squeeze=False)
+    style = {"lucid": ("tab:blue", "LUCID"), "separated": ("tab:red", "Separated TP/RRM")}
+    for i, k in enumerate(counts):
+        for j, (m, label) in enumerate(COMPARISON_PANELS):
+            ax = axes[i, j]
+            for d in designs:
+                rs = sorted((r for r in rows if r["robots"] == k and r["design"] == d), key=lambda r: r["rate_mbps"])
+                x = np.array([r["rate_mbps"] for r in rs])
+                y = np.array([r[m] for r in rs], float)
+                ci = np.nan_to_num(np.array([r[m + "_ci95"] for r in rs], float))
+                color, name = style.get(d, (None, d))
+                ax.plot(x, y, "o-", color=color, label=name)
+                ax.fill_between(x, y - ci, y + ci, color=color, alpha=0.2)
+            ax.set_xlabel("required rate (Mbit/s)")
+            ax.set_ylabel(label)
+            ax.set_title(f"{k} robots", fontsize=9)
+            ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

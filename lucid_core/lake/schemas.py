@@ -122,6 +122,22 @@ SCHEMAS: dict[str, pa.Schema] = {
         _f("rrm_uri", _S),
         _f("rrm_sha256", _S),
     ),
+    # One closed-loop trial of the design comparison (lucid_core.eval.compare).
+    "trials": _schema(
+        _f("trial_id", _S, False),
+        _f("radio_map_id", _S),
+        _f("design", _S),
+        _f("robots", _I32),
+        _f("rate_mbps", _F64),
+        _f("seed", _I32),
+        _f("committed", pa.list_(_I32)),
+        _f("outcome", _S),
+        _f("planner_reason", _S),
+        _f("paths", pa.list_(pa.list_(_I32))),
+        _f("plan_runtime_s", _F64),
+        _f("metrics_json", _S),
+        _f("cfg_json", _S),
+    ),
 }
 
 KEYS: dict[str, tuple[str, ...]] = {
@@ -131,6 +147,7 @@ KEYS: dict[str, tuple[str, ...]] = {
     "radio_maps": ("radio_map_id",),
     "intents": ("intent_id",),
     "evaluations": ("evaluation_id",),
+    "trials": ("trial_id",),
 }
 
 TABLES: tuple[str, ...] = tuple(SCHEMAS)
