@@ -44,6 +44,7 @@ class RadioReservations:
         self.cache: dict[int, bool] = {}
         self.checks = 0
         self.infeasible = 0
+        self.best_gain = np.asarray(validator.node_gains, float).max(axis=1)
         # vertex reservations t * N + v (with the d_min neighbourhood), for t < T; from T on the
         # robots rest at P[:, T - 1]
         occ: set[int] = set()
@@ -92,7 +93,10 @@ class RadioReservations:
             nodes = np.append(self.P[:, tc], v) if self.k else np.array([v])
             self.checks += 1
             # the vectorised certificate settles most feasible slots for a fraction of a solve
-            hit = bool(self.v.certify(nodes[None, :], self.rates)[0]) or bool(self.v.check_slot(nodes, self.rates)[0])
+            hit = bool(self.v.certify(nodes[None, :], self.rates)[0])
+            if not hit:
+                ok, _, culprit = self.v.check_slot(nodes, self.rates)
+                hit = bool(ok)
             self.infeasible += not hit
             self.cache[key] = hit
         return hit
@@ -142,8 +146,10 @@ class RadioReservations:
 
 
 def _astar(adj, h, start: int, goal: int, res: RadioReservations, t_park: int, horizon: int,
-           banned: set[int], deadline: float) -> list[int] | None:
-    """Shortest collision-free space-time path avoiding the ``banned`` states (t * N + v)."""
+           banned: set[int], deadline: float, eager_below: float = -np.inf) -> list[int] | None:
+    """Shortest collision-free space-time path avoiding the ``banned`` states (t * N + v); states at
+    nodes whose best-server gain is at most ``eager_below`` are radio-checked when expanded."""
+    bg = res.best_gain
     n = res.n
     parent = {start: -1}
     # (f, -t, h, v): ties go to the deeper state, then to the one nearer the goal (a robot that
@@ -153,6 +159,8 @@ def _astar(adj, h, start: int, goal: int, res: RadioReservations, t_park: int, h
     while open_:
         f, nt, _, v = heappop(open_)
         t = -nt
+        if t and bg[v] <= eager_below and not res.radio_ok(v, t):
+            continue
         if v == goal and t >= t_park:
             out, key = [], t * n + v
             while key >= 0:
@@ -200,10 +208,11 @@ def reserve_path(adj, h, start: int, goal: int, res: RadioReservations, horizon:
         if t_park >= 1 << 59:
             return None
     banned: set[int] = set()
+    eager = -np.inf
     n = res.n
     best, best_bad = None, 1 << 60
     for _ in range(max_rounds):
-        path = _astar(adj, h, start, goal, res, t_park, horizon, banned, deadline)
+        path = _astar(adj, h, start, goal, res, t_park, horizon, banned, deadline, eager)
         if path is None:
             return best
         res.prefetch_path(path)
@@ -212,6 +221,9 @@ def reserve_path(adj, h, start: int, goal: int, res: RadioReservations, horizon:
             return path
         if soft and len(bad) < best_bad:
             best, best_bad = path, len(bad)
+        # the robot broke these slots at weak nodes: from now on check nodes that weak (and up
+        # to 3 dB stronger) as they are expanded, so one search finds a way round or a later time
+        eager = max(eager, max(float(res.best_gain[v]) for _, v in bad) * 10 ** 0.3)
         for t, v in bad:
             # interference geometry changes slowly: ban the node's whole failed run around t
             for step in (-1, 1):
@@ -309,7 +321,7 @@ def removal_group(nodes: np.ndarray, validator, rates: np.ndarray, max_group: in
 
 
 def lns_repair(graph, paths, heuristics, validator, *, near=None, time_limit_s: float = 10.0,
-               seed: int = 0, rates_bps=None, robot_time_s: float = 0.25, max_group: int = 4, rounds: int = 20) -> tuple[list[list[int]] | None, dict]:
+               seed: int = 0, rates_bps=None, robot_time_s: float = 1.0, max_group: int = 4, rounds: int = 20) -> tuple[list[list[int]] | None, dict]:
     """Large-neighbourhood repair of a collision-free plan whose slots the RRM rejects.
 
     In the style of MAPF-LNS2 (Li et al., AAAI 2022), with radio-infeasible slots in the place of

@@ -42,6 +42,7 @@ class RrmSlotValidator:
         self.cache: dict[tuple[int, ...], tuple[bool, str | None, int | None]] = {}
         self.slot_solves = 0      # solve_slot calls
         self.certified = 0        # slots settled by the certificate
+        self.seed_solves = 0      # seed-only Alg. 1 calls (the second certificate)
         self.validate_calls = 0
         self.last_failure: WirelessFailure | None = None  # the latest rejection (for a failed plan's diagnosis)
 
@@ -99,10 +100,25 @@ class RrmSlotValidator:
         out[np.flatnonzero(ok)[good]] = True
         return out
 
+    def seeds_feasible(self, nodes: np.ndarray, rates: np.ndarray) -> bool:
+        """Alg. 1's deterministic seeds only (strongest link and, for the alternating method, the
+        per-BS consolidations; no random restarts, no local search). A feasible answer is a real
+        allocation, and the full search evaluates the same seeds first, so its verdict is then
+        feasible too: a second certificate, exact for the verdict, several times cheaper."""
+        from lucid_core.rrm import solve_slot
+
+        c = self.rrm
+        self.seed_solves += 1
+        return solve_slot(self.node_gains[nodes], rates, bandwidth_hz=c.bandwidth_hz, rho_max=c.rho_max,
+                          noise_psd=c.noise_psd, k_init=0, l_max=0, seed=c.seed, method=c.method,
+                          validate=False).feasible
+
     def check_slot(self, nodes: np.ndarray, rates: np.ndarray) -> tuple[bool, str | None, int | None]:
         """(feasible, failure mode, culprit) of one slot, cached by node ids."""
         key = tuple(int(v) for v in nodes)
         hit = self.cache.get(key)
+        if hit is None and self.certificate and self.seeds_feasible(np.asarray(nodes), rates):
+            hit = self.cache[key] = (True, None, None)
         if hit is None:
             r = self._solve(np.asarray(nodes), rates)
             hit = (True, None, None) if r.feasible else (False, r.diagnosis.mode, r.diagnosis.culprit)
