@@ -16,6 +16,7 @@ import typer
 
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
 
+DESIGN_OF = {"cbs": "separated", "wcbs": "lucid"}  # planner of the one-shot row -> design of the closed loop
 PLANNER_LABEL = {"cbs": "CBS+RRM (separated)", "ecbs": "ECBS+RRM (separated)",
                  "wcbs": "wireless CBS (LUCID)", "wecbs": "wireless ECBS (LUCID)"}
 
@@ -76,7 +77,7 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
     cols = [SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()]
     n_eval = len(planner_list) * len(rate_list)
     with Progress(*cols, console=console, transient=False) as prog:
-        stages = prog.add_task("demo", total=3 + n_eval)
+        stages = prog.add_task("demo", total=4 + n_eval)
 
         def stage(name, fl, **kw):
             prog.update(stages, description=f"{name}")
@@ -108,8 +109,22 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
                 results.append(res)
                 prog.advance(stages)
         notes.append((f"evaluate {n_eval} operating points", _cache_note(ev_states), time.perf_counter() - t_ev))
+        # closed-loop execution of both designs (the paper's comparison), one seed per rate
+        prog.update(stages, description="execute both designs slot by slot (goal ratio, job throughput)")
+        from flows.compare_designs import compare_designs
+
+        t = time.perf_counter()
+        closed, cstates, _ = run_flow(compare_designs, config=cfg_path, sets=sets, radio_map_id=twin["radio_map_id"],
+                                      robots=[robots], rates_mbps=rate_list, seeds=1)
+        notes.append(("closed-loop trials (both designs)", _cache_note(cstates), time.perf_counter() - t))
+        prog.advance(stages)
+        loop = {(r["design"], r["rate_mbps"]): r for r in closed}
 
     pngs = _figures(cfg, twin, results, out_dir)
+    for m in results:  # the execution model's view of the same design at the same rate
+        r = loop.get((DESIGN_OF.get(m["planner"], ""), float(m["rate_mbps"])))
+        m["goal_reaching_ratio"] = None if r is None else r["goal_reaching_ratio_requested"]
+        m["qos_job_throughput"] = None if r is None else r["qos_job_throughput"]
     wall = time.perf_counter() - t_all
     if json_out:
         print_json({"radio_map_id": twin["radio_map_id"], "results": results, "pngs": [str(p) for p in pngs],
@@ -119,7 +134,8 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
         console.print(f" {name:<44} {note} [dim]{s:.1f}s[/]")
     tab = Table(title=f"{robots} robots, {len(twin.get('bs_positions_m', [])) or 4} BSs, "
                       f"{cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS, {cfg.planner.branching} branching, twin {twin['radio_map_id'][:12]}")
-    for c in ("planner", "Mbit/s", "verified", "RRM-infeasible slots", "tx dBm", "distance m", "runtime s"):
+    for c in ("planner", "Mbit/s", "verified", "RRM-infeasible slots", "tx dBm", "distance m", "runtime s",
+              "goal ratio", "job thr."):
         tab.add_column(c, justify="right" if c != "planner" else "left", no_wrap=True)
     for m in results:
         share = m["rrm_infeasible_share"]
@@ -128,10 +144,14 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
                     "-" if share != share else f"{share:.0%} ({m['rrm_infeasible_slots']}/{m['n_slots']})",
                     "-" if m["mean_power_dbm"] != m["mean_power_dbm"] else f"{m['mean_power_dbm']:.1f}",
                     "-" if m["distance_m"] != m["distance_m"] or not m["n_slots"] else f"{m['distance_m']:.1f}",
-                    f"{m['runtime_s']:.2f}")
+                    f"{m['runtime_s']:.2f}",
+                    "-" if m["goal_reaching_ratio"] is None else f"{m['goal_reaching_ratio']:.2f}",
+                    "-" if m["qos_job_throughput"] is None else f"{m['qos_job_throughput']:.1f}")
     from rich.console import Console
 
     Console(width=max(out.width, 132)).print(tab)  # the table is wider than a piped 80 columns
+    console.print("goal ratio: robots at their goals / requested, and job thr.: QoS-weighted job throughput "
+                  "(Mbit/s x jobs / min), both from closed-loop execution (docs/evaluation.md)")
     console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
                   f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
 
