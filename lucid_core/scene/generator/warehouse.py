@@ -20,6 +20,7 @@ from lucid_core.errors import LucidInputError
 from lucid_core.scene.generator import catalogue as C
 from lucid_core.scene.generator.assets import AssetSpec
 from lucid_core.scene.generator.layout import MIN_AISLE_M, Layout, make_layout
+from lucid_core.scene.generator.profiles import register_profile
 
 STAGE_NAME = "warehouse.usda"
 GT_NAME = "ground_truth.json"
@@ -295,6 +296,24 @@ def _write_asset(root: Path, spec: AssetSpec) -> None:
     layer.Save()
 
 
+def write_used_assets(out_dir: Path, lib: C.Library, P: list[Placement], progress=None) -> tuple[list[AssetSpec], set]:
+    """Write the asset files the placements reference; returns (specs written, their paths)."""
+    # only asset files the stage references are written (a variant the dice never placed is not
+    # part of the scene, as in a real asset pack copied with the stage)
+    used_ids = {id(p.spec) for p in P}
+    specs = [s for s in lib.all if id(s) in used_ids]
+    seen = set()
+    for s in specs:
+        if s.path in seen:
+            raise RuntimeError(f"duplicate asset path {s.path}")
+        seen.add(s.path)
+    for i, s in enumerate(specs):
+        _write_asset(out_dir, s)
+        if progress:
+            progress(i + 1, len(specs))
+    return specs, seen
+
+
 def write_stage(stage_path: Path, placements: list[Placement], meta: dict) -> None:
     """Author the stage layer: groups as Xforms, placements as instanceable referencing Xforms."""
     from pxr import Sdf, Vt
@@ -348,11 +367,26 @@ def _set_xform(ps, t, rz: float) -> None:
 
 
 def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
+                       progress=None, detail: int | None = None, profile: str | None = None) -> dict:
+    """Generate a warehouse of generator profile ``profile`` (None = ``standard``, see
+    ``profiles.py``) under ``out_dir``; returns the ground-truth dict also written to
+    ``out_dir/ground_truth.json``. Deterministic per (profile, size, seed, layout, detail).
+    ``detail``: asset level of detail 0-2 (None = the size's own: small 0, medium 1, paper 2).
+    ``progress``: optional callable(done, total) for asset writing. A size the profile does not
+    define raises ``LucidInputError`` naming ``size``."""
+    from lucid_core.scene.generator.profiles import get_profile
+
+    prof = get_profile(profile)
+    if size not in prof.sizes:
+        raise LucidInputError("size", f"profile {prof.name!r} has sizes {', '.join(prof.sizes)}, got {size!r}")
+    return prof.generate(Path(out_dir), size=size, seed=seed, layout=layout, progress=progress, detail=detail)
+
+
+@register_profile("standard", sizes=("small", "medium", "paper"),
+                  description="the original procedural warehouse: 8-12 m hall, 3-4 m racks, office, staging, "
+                              "4 automatic ceiling APs")
+def _generate_standard(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
                        progress=None, detail: int | None = None) -> dict:
-    """Generate a warehouse under ``out_dir``; returns the ground-truth dict also written to
-    ``out_dir/ground_truth.json``. Deterministic per (size, seed, layout, detail). ``detail``: asset
-    level of detail 0-2 (None = the size's own: small 0, medium 1, paper 2). ``progress``: optional
-    callable(done, total) for asset writing."""
     lay = make_layout(size, layout)
     rng = np.random.default_rng(seed)
     out_dir = Path(out_dir)
@@ -364,24 +398,13 @@ def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout
     _place_racks(lay, lib, P, rng, rows_meta)
     office = _place_office(lay, lib, P, rng)
     staging = _place_staging(lay, lib, P, rng, office)
-    # only asset files the stage references are written (a variant the dice never placed is not
-    # part of the scene, as in a real asset pack copied with the stage)
-    used_ids = {id(p.spec) for p in P}
-    specs = [s for s in lib.all if id(s) in used_ids]
-    seen = set()
-    for s in specs:
-        if s.path in seen:
-            raise RuntimeError(f"duplicate asset path {s.path}")
-        seen.add(s.path)
-    for i, s in enumerate(specs):
-        _write_asset(out_dir, s)
-        if progress:
-            progress(i + 1, len(specs))
+    specs, seen = write_used_assets(out_dir, lib, P, progress)
     used = {p.spec.path for p in P}
     faces = sum(s.mesh.n_triangles * sum(1 for p in P if p.spec is s) for s in specs) if len(P) < 5000 else None
     meta = {"size": size, "seed": int(seed)}
     gt = {
         "stage": STAGE_NAME,
+        "profile": "standard",
         "size": size,
         "seed": int(seed),
         "detail": int(C.LOD[size] if detail is None else detail),
