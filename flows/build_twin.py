@@ -11,7 +11,8 @@ from flows._config import flow_config
 
 @flow(name="build_twin", log_prints=True)
 def build_twin(twin_id: str, config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
-    """Radio maps for every BS of ``radio.bs_positions`` (empty: 4 ceiling APs) and the nav graph
+    """Radio maps for every BS of ``radio.bs_positions`` (empty: the scene's own APs, else 4 ceiling
+    APs) and the nav graph
     of twin ``twin_id`` (from the ``twins`` table). Returns ``{radio_map_id, n_nodes, ...}``.
     Cached on the twin's content hash, BS layout and radio/nav parameters: never traced twice."""
     from lucid_core.errors import LucidInputError

@@ -17,15 +17,16 @@ from tasks._common import data_path, lucid_task
 
 
 def _gen_key(p: dict) -> Any:
-    return [p["size"], p["seed"], str(Path(p["out_dir"]).resolve())]
+    return [p["cfg"].scene.profile, p["size"], p["seed"], str(Path(p["out_dir"]).resolve())]
 
 
 @lucid_task(name="generate-warehouse", key=_gen_key, code=("lucid_core.scene.generator",))
 def generate_scene(cfg: Any, size: str, seed: int, out_dir: str) -> dict:
-    """Generate the procedural warehouse (``lucid_core.scene.generator``); returns the stage path."""
+    """Generate the procedural warehouse of profile ``scene.profile`` (``lucid_core.scene.generator``);
+    returns the stage path."""
     from lucid_core.scene.generator import STAGE_NAME, generate_warehouse
 
-    gt = generate_warehouse(Path(out_dir), size=size, seed=int(seed))
+    gt = generate_warehouse(Path(out_dir), size=size, seed=int(seed), profile=cfg.scene.profile)
     return {"stage": str(Path(out_dir) / STAGE_NAME), "placements": gt["placements"], "faces": gt.get("faces")}
 
 

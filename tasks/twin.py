@@ -20,14 +20,18 @@ from tasks._common import data_path, lake_of, lucid_task
 
 
 def _twin_key(p: dict) -> Any:
+    from lucid_core.radio.bs_layout import twin_access_points
+
     cfg = p["cfg"]
-    return [p["twin_id"], p["twin_uri"], p["bbox"], cfg.radio, cfg.nav]
+    # the scene's own APs (report.json) are used when radio.bs_positions is empty
+    return [p["twin_id"], p["twin_uri"], p["bbox"], cfg.radio, cfg.nav, twin_access_points(p["twin_uri"])]
 
 
 @lucid_task(name="build-radio-maps-nav", key=_twin_key, retries=1, retry_delay_s=1.0,
             code=("lucid_core.radio", "lucid_core.nav"))
 def build_radio_maps(cfg: Any, twin_id: str, twin_uri: str, bbox: list[list[float]], scene_id: str | None = None) -> dict:
     """Height map -> nav graph, then one Sionna RT path-gain map per BS; both as lake files.
+    BSs: ``radio.bs_positions``, else the scene's own access points, else 4 automatic ceiling APs.
 
     Returns the ``radio_maps`` row (not yet committed). Retried once: Dr.Jit's first JIT compile
     can fail transiently when another process is writing the same kernel cache.
@@ -35,6 +39,7 @@ def build_radio_maps(cfg: Any, twin_id: str, twin_uri: str, bbox: list[list[floa
     from lucid_core.nav.from_twin import build_nav_graph
     from lucid_core.nav.heightmap import trace_height_map
     from lucid_core.radio import bs_layout
+    from lucid_core.radio.bs_layout import choose_bs_positions
     from lucid_core.radio.solver import setup_drjit, solve_radio_maps
 
     twin_dir = Path(twin_uri)
@@ -44,7 +49,8 @@ def build_radio_maps(cfg: Any, twin_id: str, twin_uri: str, bbox: list[list[floa
     setup_drjit(cfg.radio)
     hm = trace_height_map(twin_dir / "scene.xml", cfg.radio, cfg.nav, bbox=bb)
     graph = build_nav_graph(hm, cfg.nav)
-    bs = bs_layout(cfg.radio.bs_positions, bb, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z)
+    positions, source = choose_bs_positions(None, cfg.radio.bs_positions, twin_dir)
+    bs = bs_layout(positions, bb, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z, field=source)
     rm = solve_radio_maps(twin_dir, bs, cfg.radio, cache_dir=data_path(cfg, "cache", "radio_maps"), bbox=bb,
                           floor_z=hm.floor_z, twin_id=twin_id)
     lake = lake_of(cfg)

@@ -24,7 +24,10 @@ def _progress():
 @handle_errors
 def generate(
     out: Annotated[Path, typer.Option("--out", "-o", help="output folder")],
-    size: Annotated[Optional[str], typer.Option("--size", help="small | medium | paper (default scene.size)")] = None,
+    size: Annotated[Optional[str], typer.Option("--size", help="small | medium | paper (default scene.size; "
+                                                "the profile says which it has)")] = None,
+    profile: Annotated[Optional[str], typer.Option("--profile", help="generator profile: standard | highbay "
+                                                   "(default scene.profile)")] = None,
     seed: Annotated[Optional[int], typer.Option("--seed", help="random seed (default scene.seed)")] = None,
     layout: Annotated[Optional[str], typer.Option("--layout", help="'rows', inline JSON or a JSON file of Layout overrides")] = None,
     detail: Annotated[Optional[int], typer.Option("--detail", help="asset level of detail 0-2 (default scene.detail; "
@@ -35,25 +38,33 @@ def generate(
 ):
     """Write DIR/warehouse.usda, its asset library (one file per asset) and DIR/ground_truth.json."""
     from lucid_core.errors import LucidInputError
-    from lucid_core.scene.generator import generate_warehouse
+    from lucid_core.scene.generator import generate_warehouse, get_profile
 
     cfg = load_cli_config(config, set_)
+    prof = get_profile(profile if profile is not None else cfg.scene.profile,
+                       field="--profile" if profile is not None else "scene.profile")
     size = size or cfg.scene.size
-    if size not in ("small", "medium", "paper"):
-        raise LucidInputError("size", f"must be small, medium or paper, got {size!r}")
+    if size not in prof.sizes:
+        raise LucidInputError("--size", f"profile {prof.name!r} has sizes {', '.join(prof.sizes)}, got {size!r}")
     seed = cfg.scene.seed if seed is None else seed
     detail = cfg.scene.detail if detail is None else detail
     with _progress() as prog:
-        task = prog.add_task(f"writing {size} warehouse assets", total=None)
+        task = prog.add_task(f"writing {size} {prof.name} warehouse assets", total=None)
         gt = generate_warehouse(out, size=size, seed=seed, layout=layout if layout is not None else cfg.scene.layout,
                                 progress=lambda d, t: prog.update(task, completed=d, total=t),
-                                detail=None if detail == -1 else detail)
+                                detail=None if detail == -1 else detail, profile=prof.name)
     summary = {"stage": str(Path(out) / gt["stage"]), "ground_truth": str(Path(out) / "ground_truth.json"),
-               "size": size, "seed": seed, "assets": len(gt["assets"]), "placements": gt["placements"]}
+               "profile": prof.name, "size": size, "seed": seed, "assets": len(gt["assets"]),
+               "placements": gt["placements"]}
+    if gt.get("access_points"):
+        summary["access_points"] = [a["xyz"] for a in gt["access_points"]]
     if json_out:
         print_json(summary)
     else:
-        console.print(f"wrote {summary['stage']}: {summary['assets']} asset files, {summary['placements']} placements")
+        console.print(f"wrote {summary['stage']} ({prof.name}): {summary['assets']} asset files, "
+                      f"{summary['placements']} placements")
+        if gt.get("access_points"):
+            console.print(f"  {len(gt['access_points'])} access points in the stage metadata (used by `lucid twin build`)")
 
 
 @app.command()

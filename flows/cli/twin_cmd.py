@@ -75,7 +75,7 @@ def plot_nav_graph(hm, free, graph, path: Path) -> Path:
 def build(
     twin_dir: Annotated[Path, typer.Argument(help="folder written by `lucid scene convert` (scene.xml, meshes/)")],
     bs: Annotated[Optional[str], typer.Option("--bs", help='BS positions "x,y,z;x,y,z" in metres (default: '
-                                               "radio.bs_positions, else 4 ceiling APs)")] = None,
+                                               "radio.bs_positions, else the scene's own APs, else 4 ceiling APs)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     as_json: JsonOpt = False,
@@ -87,7 +87,7 @@ def build(
 
     from lucid_core.nav.from_twin import build_nav_graph, navigable_mask, save_nav_graph
     from lucid_core.nav.heightmap import trace_height_map
-    from lucid_core.radio.bs_layout import bs_layout, parse_bs
+    from lucid_core.radio.bs_layout import bs_layout, choose_bs_positions, parse_bs
     from lucid_core.radio.solver import solve_radio_maps
     from lucid_core.scene.mitsuba_export import twin_bbox, twin_hash
 
@@ -104,9 +104,8 @@ def build(
         prog.update(task, description="navigation graph")
         graph = build_nav_graph(hm, cfg.nav)
         save_nav_graph(graph, twin_dir / "nav_graph.npz")
-        positions = parse_bs(bs) if bs else cfg.radio.bs_positions
-        bs_xyz = bs_layout(positions, bbox, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z,
-                           field="--bs" if bs else "radio.bs_positions")
+        positions, bs_source = choose_bs_positions(parse_bs(bs) if bs else None, cfg.radio.bs_positions, twin_dir)
+        bs_xyz = bs_layout(positions, bbox, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z, field=bs_source)
         prog.update(task, description=f"radio maps: {len(bs_xyz)} BS (Sionna RT)")
         rm = solve_radio_maps(twin_dir, bs_xyz, cfg.radio, cache_dir=Path(cfg.pipeline.data_dir) / cfg.radio.cache_subdir,
                               bbox=bbox, floor_z=hm.floor_z, twin_id=twin_id,
@@ -116,7 +115,7 @@ def build(
         figs = plot_radio_maps(rm, cfg.radio.gain_floor_db, fig_dir)
         figs.append(plot_nav_graph(hm, navigable_mask(hm, cfg.nav.height_threshold_m), graph, fig_dir))
     summary = {
-        "twin_id": twin_id, "radio_map_id": rm.key, "bs_positions": rm.bs_positions.tolist(),
+        "twin_id": twin_id, "radio_map_id": rm.key, "bs_positions": rm.bs_positions.tolist(), "bs_source": bs_source,
         "radio_map_shape": list(rm.path_gain.shape), "coverage": rm.coverage().tolist(),
         "floor_z": hm.floor_z, "nav_nodes": graph.n_nodes, "nav_edges": graph.n_edges,
         "files": {"radio_map": str(twin_dir / "radio_map.npz"), "nav_graph": str(twin_dir / "nav_graph.npz"),
@@ -129,5 +128,6 @@ def build(
         return
     out.print(f"[bold]twin {twin_id[:12]}[/]: radio maps {tuple(rm.path_gain.shape)} (key {rm.key[:12]}), "
               f"coverage {', '.join(f'{c:.0%}' for c in rm.coverage())}")
+    out.print(f"  {rm.n_bs} BSs from {bs_source}")
     out.print(f"  nav graph: {graph.n_nodes} nodes, {graph.n_edges} edges; floor at z = {hm.floor_z:.2f} m")
     out.print(f"  figures: {fig_dir}/")

@@ -21,3 +21,7 @@ class NavConfig(Section):
         4.0, gt=0, description="floor-standing solids up to this height are detected from inside, m"
     )
     max_hits: int = Field(16, ge=2, description="surfaces traced per downward ray to find the floor")
+    wall_probe_m: float = Field(
+        1.0, ge=0, description="height above the floor of horizontal rays that block every cell a surface crosses "
+        "(vertical walls thinner than the decimation voxel lose their top faces and are invisible to vertical rays); "
+        "0 = off, m")

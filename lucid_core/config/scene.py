@@ -8,6 +8,10 @@ from lucid_core.config.base import Section
 
 
 class SceneConfig(Section):
+    # a free string checked against the generator's registry when used (lucid_core.scene.generator
+    # .profiles), so the config layer does not import the generator
+    profile: str = Field("standard", description="generator profile: 'standard' (the original 8 m warehouse) or "
+                         "'highbay' (10 m racks under a 12 m roof, fire wall, APs over the aisles; sizes small, medium)")
     size: Literal["small", "medium", "paper"] = Field("small", description="generated warehouse size")
     seed: int = 0
     detail: int = Field(-1, ge=-1, le=2, description="generated assets' level of detail 0-2 (tessellation, "

@@ -8,7 +8,8 @@ a ground robot). A cell whose topmost surface below the scan height faces down l
 under a solid and is blocked; a cell with no floor below it (a ray that meets nothing upward
 facing) is blocked too. A second set of upward rays, from the height threshold to the scan height,
 blocks every cell with a surface in that band (overhangs, and solids whose bottom is coplanar
-with the floor).
+with the floor). With ``nav.wall_probe_m`` > 0, horizontal rays at that height above the floor
+block every cell a surface crosses (thin walls whose top and bottom faces the decimation removed).
 """
 
 from __future__ import annotations
@@ -153,4 +154,57 @@ def trace_height_map(scene_xml: Path, radio_cfg, nav_cfg, *, bbox: np.ndarray, s
     h = np.where(band | inside, np.inf, h).astype(np.float32)
     dr.sync_thread()
     h = h.reshape(ny, s, nx, s).max(axis=(1, 3))  # the most blocking sub-ray decides
+    probe = float(getattr(nav_cfg, "wall_probe_m", 0.0) or 0.0)
+    if probe > 0:
+        walls = wall_probe_mask(scene, bbox, cs, nx, ny, floor_z + probe, subsamples=s)
+        h = np.where(walls, np.inf, h).astype(np.float32)
     return HeightMap(height=h, floor_z=floor_z, x0=float(bbox[0, 0]), y0=float(bbox[0, 1]), cell_size=cs)
+
+
+def wall_probe_mask(scene, bbox: np.ndarray, cs: float, nx: int, ny: int, z: float, *, subsamples: int = 2,
+                    max_hits: int = 4096) -> np.ndarray:
+    """Cells [ny, nx] crossed by a surface at height ``z`` (m), found by horizontal rays along +x
+    (``subsamples`` per cell row) and +y (per cell column), each continued through every surface.
+
+    Why: a vertical wall thinner than the decimation voxel keeps its two large faces but loses its
+    top and bottom (they collapse inside one voxel), so the downward and upward rays pass through
+    it unseen; a fire wall then looks like open floor. A horizontal ray at robot height meets the
+    wall's faces whatever its thickness.
+    """
+    import mitsuba as mi
+
+    s = int(subsamples)
+    off = (np.arange(s) + 0.5) / s
+    out = np.zeros((ny, nx), dtype=bool)
+    x0, y0 = float(bbox[0, 0]), float(bbox[0, 1])
+    eps = 1e-4
+    for axis in (0, 1):
+        n_lines, n_cells = (ny, nx) if axis == 0 else (nx, ny)
+        lines = (np.arange(n_lines)[:, None] + off[None, :]).ravel() * cs + (y0 if axis == 0 else x0)
+        start = (x0 if axis == 0 else y0) - 0.5
+        end = start + 1.0 + n_cells * cs
+        t0 = np.full(lines.size, start)
+        alive = np.ones(lines.size, dtype=bool)
+        line_idx = np.repeat(np.arange(n_lines), s)
+        d = (1.0, 0.0, 0.0) if axis == 0 else (0.0, 1.0, 0.0)
+        for _ in range(max_hits):
+            if axis == 0:
+                o = mi.Point3f(mi.Float(t0.astype(np.float32)), mi.Float(lines.astype(np.float32)), mi.Float(float(z)))
+            else:
+                o = mi.Point3f(mi.Float(lines.astype(np.float32)), mi.Float(t0.astype(np.float32)), mi.Float(float(z)))
+            si = scene.ray_intersect(mi.Ray3f(o, mi.Vector3f(*d)))
+            valid = np.array(si.is_valid(), dtype=bool) & alive
+            th = t0 + np.array(si.t, dtype=np.float64)
+            valid &= th < end
+            if not valid.any():
+                break
+            c = np.floor((th[valid] - (x0 if axis == 0 else y0)) / cs).astype(np.int64)
+            keep = (c >= 0) & (c < n_cells)
+            r = line_idx[valid][keep]
+            if axis == 0:
+                out[r, c[keep]] = True
+            else:
+                out[c[keep], r] = True
+            alive = valid
+            t0 = np.where(valid, th + eps, t0)
+    return out

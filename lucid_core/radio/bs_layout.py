@@ -1,4 +1,5 @@
-"""Base-station layout: ceiling access points from the config, or four laid out automatically.
+"""Base-station layout: the APs of the command line, the config, or the scene's own deployment,
+else four laid out automatically (``choose_bs_positions`` says which, in that order).
 
 Positions are world metres [x, y, z] (Z up). A BS is *inside the scene* when its (x, y) lies in
 the scene footprint and its height is above the floor and at most ``MAX_ABOVE_TOP_M`` above the
@@ -6,6 +7,9 @@ scene's highest surface (a roofless scene still has a mounting height).
 """
 
 from __future__ import annotations
+
+import json
+from pathlib import Path
 
 import numpy as np
 
@@ -63,3 +67,33 @@ def bs_layout(positions: list[list[float]] | np.ndarray | None, bbox: np.ndarray
             raise LucidInputError(field, f"BS height {z:g} m is outside the scene (floor {z_floor:g} m, "
                                   f"top {bbox[1, 2]:g} m + {MAX_ABOVE_TOP_M:g} m)", index=b)
     return p
+
+
+def twin_access_points(twin_dir: Path | str) -> list[list[float]] | None:
+    """The access points the twin's source scene declares (``report.json`` ``access_points``,
+    written by ``lucid scene convert`` from the stage metadata): [[x, y, z], ...] m, or None."""
+    rep = Path(twin_dir) / "report.json"
+    if not rep.is_file():
+        return None
+    try:
+        aps = json.loads(rep.read_text()).get("access_points")
+    except (json.JSONDecodeError, AttributeError):
+        return None
+    return [list(map(float, p)) for p in aps] if aps else None
+
+
+def choose_bs_positions(cli: list[list[float]] | None, configured: list[list[float]] | None,
+                        twin_dir: Path | str | None) -> tuple[list[list[float]] | None, str]:
+    """The BS positions a twin build uses and where they come from, first that is non-empty:
+    ``--bs`` (``cli``), ``radio.bs_positions`` (``configured``), the scene's own access points
+    (``twin_access_points``: a generated high-bay warehouse carries its deployment), else None =
+    the automatic four-AP layout. The source is the field name ``bs_layout`` reports errors under:
+    ``--bs``, ``radio.bs_positions``, ``report.json access_points`` or ``auto``."""
+    if cli:
+        return cli, "--bs"
+    if configured:
+        return configured, "radio.bs_positions"
+    aps = twin_access_points(twin_dir) if twin_dir is not None else None
+    if aps:
+        return aps, "report.json access_points"
+    return None, "auto"

@@ -49,12 +49,13 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
     below ``cfg.scene.low_confidence``, decimates to the face ratio ``cfg.scene.retain`` with
     ``cfg.scene.normal_bins`` normal bins per axis, and exports materials valid at
     ``cfg.radio.frequency_hz`` (Hz). Counts before/after are vertices, faces and bytes (USD
-    files before, XML + PLY after). Raises ``LucidInputError`` for a missing or unusable stage.
+    files before, XML + PLY after). Access points the stage declares (``usd_io.ACCESS_POINTS_KEY``)
+    go to ``report["access_points"]`` (metres, Z up). Raises ``LucidInputError`` for a missing or unusable stage.
     """
     from lucid_core.scene.decimate import decimate, world_mesh_source
     from lucid_core.scene.mitsuba_export import export_scene, write_report
     from lucid_core.scene.tagging import make_tagger, tag_scene
-    from lucid_core.scene.usd_io import ingest_stage
+    from lucid_core.scene.usd_io import ingest_stage, stage_access_points
 
     say: Progress = progress or (lambda stage, done=None, total=None: None)
     out_dir = Path(out_dir)
@@ -77,5 +78,8 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
         "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
         "seconds": time.perf_counter() - t0,
     }
+    aps = stage_access_points(scene)
+    if aps is not None:  # the scene's own AP deployment: `lucid twin build` uses it by default
+        report["access_points"] = aps
     write_report(out_dir, report)
     return ConvertResult(scene, tags, dec, ex, report, out_dir)

@@ -201,6 +201,30 @@ def _open_stage(path: Path):
     return stage, p
 
 
+#: root-layer ``customLayerData`` key under which a stage may declare its access points:
+#: ``double3[]`` in stage units and up axis (the ``highbay`` generator writes it).
+ACCESS_POINTS_KEY = "lucid:accessPoints"
+
+
+def stage_access_points(scene: "IngestedScene") -> Optional[list[list[float]]]:
+    """The access points the ingested stage declares (``customLayerData[ACCESS_POINTS_KEY]`` of
+    its root layer), converted like the geometry to metres, Z up: [[x, y, z], ...]; None when the
+    stage declares none. A malformed entry raises ``LucidInputError`` naming it."""
+    stage = scene._stage
+    if stage is None:
+        return None
+    data = stage.GetRootLayer().customLayerData
+    if ACCESS_POINTS_KEY not in data:
+        return None
+    try:
+        p = np.asarray([[float(c) for c in v] for v in data[ACCESS_POINTS_KEY]], dtype=np.float64).reshape(-1, 3)
+    except (TypeError, ValueError):
+        raise LucidInputError("SRC", f"customLayerData[{ACCESS_POINTS_KEY!r}] must be double3[] positions") from None
+    if not np.isfinite(p).all():
+        raise LucidInputError("SRC", f"customLayerData[{ACCESS_POINTS_KEY!r}] has a non-finite position")
+    return (p @ conversion_matrix(scene.up_axis, scene.meters_per_unit).T).tolist()
+
+
 def asset_key_for_layer(layer_path: str, stage_dir: Path) -> str:
     """Spell an asset file as ``ground_truth.json`` does: relative to the stage folder when below
     it (forward slashes), else the absolute path."""
