@@ -131,3 +131,78 @@ def build(
     out.print(f"  {rm.n_bs} BSs from {bs_source}")
     out.print(f"  nav graph: {graph.n_nodes} nodes, {graph.n_edges} edges; floor at z = {hm.floor_z:.2f} m")
     out.print(f"  figures: {fig_dir}/")
+
+
+def coverage_table(rows: list[tuple[str, dict]]):
+    """A rich table, one column per (twin name, ``CoverageStats.summary()``), one row per statistic."""
+    from rich.table import Table
+
+    tab = Table(title="best-server gain and SIR over the nav-graph nodes")
+    tab.add_column("statistic")
+    for name, _ in rows:
+        tab.add_column(name, justify="right")
+    f = lambda v: "inf" if v is None else f"{v:.1f}"  # noqa: E731  (None = +inf: a single AP)
+    lines = [("nav nodes", lambda s: str(s["nodes"])), ("APs", lambda s: str(len(s["best_server_share"])))]
+    lines += [(f"gain p{q} (dB)", lambda s, q=q: f(s["gain_db"][f"p{q}"])) for q in (5, 25, 50, 75, 95)]
+    lines += [("gain span max-min (dB)", lambda s: f"{s['gain_span_db']:.1f}"),
+              ("gain p95-p5 (dB)", lambda s: f"{s['gain_p95_p5_db']:.1f}")]
+    lines += [(f"SIR p{q} (dB)", lambda s, q=q: f(s["sir_db"][f"p{q}"])) for q in (5, 25, 50, 75, 95)]
+    lines += [("deep shadow share", lambda s: f"{s['deep_shadow_share']:.1%}"),
+              ("deep shadow threshold (dB)", lambda s: f"{s['deep_shadow_threshold_db']:.1f}"),
+              ("noise-limited share", lambda s: "-" if s.get("noise_limited_share") is None
+               else f"{s['noise_limited_share']:.1%}")]
+    for label, fn in lines:
+        tab.add_row(label, *(fn(s) for _, s in rows))
+    return tab
+
+
+@app.command("stats")
+@handle_errors
+def stats(
+    twin_dir: Annotated[Path, typer.Argument(help="twin folder after `lucid twin build` (radio_map.npz, nav_graph.npz)")],
+    margin_db: Annotated[float, typer.Option("--margin-db", help="deep shadow: best-server gain this far below "
+                                             "the median over the nodes, dB")] = 20.0,
+    rate_mbps: Annotated[Optional[float], typer.Option("--rate-mbps", help="noise-limited share at this rate "
+                                                       "(default problem.rate_mbps)")] = None,
+    robots: Annotated[Optional[int], typer.Option("--robots", help="fleet size for the fair band share "
+                                                  "robots / APs (default problem.robots)")] = None,
+    png: Annotated[Optional[Path], typer.Option("--out", help="PNG (default TWIN_DIR/figures/coverage.png)")] = None,
+    config: ConfigOpt = None,
+    set_: SetOpt = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Best-server gain, SIR and deep-shadow share per nav-graph node: a table and a PNG."""
+    import json
+
+    from lucid_core.errors import LucidInputError
+    from lucid_core.radio.coverage import load_twin_maps, twin_coverage
+    from lucid_core.radio.coverage_figure import plot_coverage
+
+    cfg = load_cli_config(config, set_)
+    if not twin_dir.is_dir():
+        raise LucidInputError("TWIN_DIR", f"no such folder: {twin_dir}")
+    rate = cfg.problem.rate_mbps if rate_mbps is None else rate_mbps
+    n_rob = cfg.problem.robots if robots is None else robots
+    if not rate > 0:
+        raise LucidInputError("--rate-mbps", f"must be > 0, got {rate}")
+    if n_rob < 1:
+        raise LucidInputError("--robots", f"must be >= 1, got {n_rob}")
+    rm, graph = load_twin_maps(twin_dir)
+    st = twin_coverage(rm, graph, floor_db=cfg.radio.gain_floor_db, shadow_margin_db=margin_db, rate_bps=rate * 1e6,
+                       bandwidth_hz=cfg.rrm.bandwidth_hz, rho_max=cfg.rrm.rho_max, noise_psd=cfg.rrm.noise_psd,
+                       share=max(1.0, n_rob / rm.n_bs))
+    summary = st.summary()
+    png = png or twin_dir / "figures" / "coverage.png"
+    plot_coverage(st, graph, rm, png, title=f"{twin_dir.name}: {graph.n_nodes} nav nodes, {rm.n_bs} APs",
+                  floor_db=cfg.radio.gain_floor_db)
+    summary["figure"] = str(png)
+    (twin_dir / "coverage.json").write_text(json.dumps(summary, indent=1))
+    if as_json:
+        print_json(summary)
+        return
+    out.print(coverage_table([(twin_dir.name, summary)]))
+    op = summary["operating_point"]
+    out.print(f"deep shadow: best-server gain < median - {margin_db:g} dB = {summary['deep_shadow_threshold_db']:.1f} dB; "
+              f"noise-limited: < {summary['noise_threshold_db']:.1f} dB = {op['rate_mbps']:g} Mbit/s on "
+              f"{op['bandwidth_mhz']:g} MHz / {op['robots_per_ap']:.2g} robots per AP at rho_max")
+    out.print(f"figure: {png}")
