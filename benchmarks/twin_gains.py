@@ -46,6 +46,8 @@ def main() -> None:
     ap.add_argument("--retain", type=float, default=0.1)
     ap.add_argument("--rate-mbps", type=float, default=15.0, help="noise-limited share at this rate")
     ap.add_argument("--robots", type=int, default=8, help="fleet for the fair band share robots / APs")
+    ap.add_argument("--bandwidth-mhz", type=float, default=7.5,
+                    help="uplink band per AP for the noise-limited share (the demo's 7.5 MHz slice)")
     ap.add_argument("--set", dest="sets", action="append", default=[], help="config override for convert/build/stats")
     ap.add_argument("--out", type=Path, default=ROOT / "data" / "bench" / "twin_gains")
     ap.add_argument("--keep", action="store_true", help="reuse existing scene/twin folders (and the radio-map cache)")
@@ -70,7 +72,7 @@ def main() -> None:
                          str(a.retain)], sets)
         t_build, _ = run(["twin", "build", str(twin)], sets)
         t_stats, out = run(["twin", "stats", str(twin), "--json", "--rate-mbps", str(a.rate_mbps),
-                            "--robots", str(a.robots)], sets)
+                            "--robots", str(a.robots)], sets + [f"rrm.bandwidth_hz={a.bandwidth_mhz * 1e6:g}"])
         s = json.loads(out)
         rows.append((f"{prof} {a.size}", s))
         tw = json.loads((twin / "twin.json").read_text())
@@ -84,7 +86,8 @@ def main() -> None:
     for p, g, c, b, st, n, nb, src in times:
         tab.add_row(p, f"{g:.1f}", f"{c:.1f}", f"{b:.1f}", f"{st:.1f}", f"{c + b:.1f}", str(n), str(nb), src)
     con.print(tab)
-    con.print(f"config sets: {' '.join(a.sets) or '(none)'}; rate {a.rate_mbps:g} Mbit/s, {a.robots} robots; "
+    con.print(f"config sets: {' '.join(a.sets) or '(none)'}; noise-limited at {a.rate_mbps:g} Mbit/s, {a.robots} robots, "
+              f"{a.bandwidth_mhz:g} MHz per AP; "
               f"figures under {a.out}/<profile>/twin/figures/coverage.png")
     (a.out / "summary.json").write_text(json.dumps({"sets": a.sets, "twins": dict(rows),
                                                     "times_s": [dict(zip(("profile", "generate", "convert", "build",
