@@ -162,12 +162,16 @@ def _demo_sets(sets: list[str], bandwidth_mhz: float) -> list[str]:
     - ``rrm.bandwidth_hz``: the paper's 8-robot study is radio-limited; with a full 20 MHz channel
       per AP the small demo warehouse never congests at 3-15 Mbit/s, so the robots' uplink gets a
       7.5 MHz slice (at 5 MHz it congests from 12 Mbit/s on, at 10 MHz never).
+    - ``scene.profile = "highbay"`` with ``radio.max_depth = 8``: a twin where routes matter (10 m
+      racks under the roof, APs over some aisles, a fire wall; docs/twin_highbay.md). At depth 3 rays
+      through goods run out of interactions and 11 % of the nodes get no ray at all.
     - ``planner.branching = "window"``: the paper's single-slot culprit constraint lets the robot
       wait one slot and meet the same interference again (docs/planning.md); forbidding the
       culprit's position over t* +- k slots finds the same kind of plan in seconds, not minutes.
     """
     given = {x.split("=", 1)[0].strip() for x in sets}
-    demo = {"rrm.bandwidth_hz": f"{bandwidth_mhz * 1e6:g}", "planner.branching": '"window"'}
+    demo = {"rrm.bandwidth_hz": f"{bandwidth_mhz * 1e6:g}", "planner.branching": '"window"',
+            "scene.profile": '"highbay"', "radio.max_depth": "8"}
     return sets + [f"{k}={v}" for k, v in demo.items() if k not in given]
 
 

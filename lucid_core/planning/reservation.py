@@ -95,8 +95,8 @@ class RadioReservations:
             # the vectorised certificate settles most feasible slots for a fraction of a solve
             hit = bool(self.v.certify(nodes[None, :], self.rates)[0])
             if not hit:
-                ok, _, culprit = self.v.check_slot(nodes, self.rates)
-                hit = bool(ok)
+                check = getattr(self.v, "feasible", None)
+                hit = bool(check(nodes, self.rates)) if check else bool(self.v.check_slot(nodes, self.rates)[0])
             self.infeasible += not hit
             self.cache[key] = hit
         return hit
@@ -302,7 +302,8 @@ def infeasible_slots(P: np.ndarray, validator, rates: np.ndarray) -> list[int]:
         for t, ok in zip(ts, validator.certify(cols[ts], rates).tolist()):
             if ok:
                 validator.cache[keys[t]] = (True, None, None)
-    return [t for t in range(cols.shape[0]) if not validator.check_slot(cols[t], rates)[0]]
+    check = getattr(validator, "feasible", None) or (lambda nodes, r: validator.check_slot(nodes, r)[0])
+    return [t for t in range(cols.shape[0]) if not check(cols[t], rates)]
 
 
 def removal_group(nodes: np.ndarray, validator, rates: np.ndarray, max_group: int) -> list[int]:

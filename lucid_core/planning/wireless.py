@@ -43,6 +43,7 @@ class RrmSlotValidator:
         self.slot_solves = 0      # solve_slot calls
         self.certified = 0        # slots settled by the certificate
         self.seed_solves = 0      # seed-only Alg. 1 calls (the second certificate)
+        self.verdicts: dict[tuple[int, ...], bool] = {}  # infeasible slots whose diagnosis was not asked for
         self.validate_calls = 0
         self.last_failure: WirelessFailure | None = None  # the latest rejection (for a failed plan's diagnosis)
 
@@ -100,18 +101,47 @@ class RrmSlotValidator:
         out[np.flatnonzero(ok)[good]] = True
         return out
 
+    def _kernel_feasible(self, nodes: np.ndarray, rates: np.ndarray, k_init: int, l_max: int) -> bool:
+        """Alg. 1's verdict (the compiled search of ``solve_slot``) without the diagnosis that an
+        infeasible answer costs there (an eigen-decomposition)."""
+        from lucid_core.rrm import _kernels as K
+        from lucid_core.rrm.association import ALT_MAX_ITER, ALT_TOL, usable_gains
+
+        c = self.rrm
+        g = usable_gains(self.node_gains[nodes])
+        if not (g > 0.0).any(axis=1).all():
+            return False  # a robot without a usable link
+        st = K.solve_kernel(g, np.ascontiguousarray(rates, np.float64), float(c.bandwidth_hz), float(c.rho_max),
+                            float(c.noise_psd), int(k_init), int(l_max), int(c.seed), c.method == "paper",
+                            ALT_MAX_ITER, ALT_TOL)[0]
+        return st == K.OK
+
     def seeds_feasible(self, nodes: np.ndarray, rates: np.ndarray) -> bool:
         """Alg. 1's deterministic seeds only (strongest link and, for the alternating method, the
         per-BS consolidations; no random restarts, no local search). A feasible answer is a real
         allocation, and the full search evaluates the same seeds first, so its verdict is then
         feasible too: a second certificate, exact for the verdict, several times cheaper."""
-        from lucid_core.rrm import solve_slot
-
-        c = self.rrm
         self.seed_solves += 1
-        return solve_slot(self.node_gains[nodes], rates, bandwidth_hz=c.bandwidth_hz, rho_max=c.rho_max,
-                          noise_psd=c.noise_psd, k_init=0, l_max=0, seed=c.seed, method=c.method,
-                          validate=False).feasible
+        return self._kernel_feasible(nodes, rates, 0, 0)
+
+    def feasible(self, nodes: np.ndarray, rates: np.ndarray) -> bool:
+        """The verdict of ``check_slot`` (same cache), without computing a diagnosis for a new
+        infeasible slot: what a search that only needs yes or no asks (``planning.reservation``)."""
+        key = tuple(int(v) for v in nodes)
+        hit = self.cache.get(key)
+        if hit is not None:
+            return hit[0]
+        ok = self.verdicts.get(key)
+        if ok is None:
+            nodes = np.asarray(nodes)
+            ok = (self.certificate and self.seeds_feasible(nodes, rates)) or \
+                self._kernel_feasible(nodes, rates, self.rrm.k_init, self.rrm.l_max)
+            self.slot_solves += 1
+            if ok:
+                self.cache[key] = (True, None, None)
+            else:
+                self.verdicts[key] = False
+        return ok
 
     def check_slot(self, nodes: np.ndarray, rates: np.ndarray) -> tuple[bool, str | None, int | None]:
         """(feasible, failure mode, culprit) of one slot, cached by node ids."""

@@ -48,7 +48,8 @@ def test_analytic_channel():
 
 
 @pytest.mark.parametrize("method", ["wcbs", "wecbs"])
-@pytest.mark.parametrize("branching", ["paper", "culprit_pair", "window", "window_pair", "run", "penalty"])
+@pytest.mark.parametrize("branching", ["paper", "culprit_pair", "window", "window_pair", "run", "penalty", "reserve",
+                                       "lns"])
 def test_wireless_plans_accepted_where_cbs_rejected(world, method, branching):
     g, ch, starts, goals = world
     cfg = RrmConfig()
@@ -75,7 +76,7 @@ def test_validator_caches_slots(world):
     base = plan(g, starts, goals, "cbs")
     assert v.validate(base.paths) is None
     solves, cached = v.slot_solves, len(v.cache)
-    assert cached >= 1 and v.certified + solves >= cached
+    assert cached >= 1 and v.certified + v.seed_solves + solves >= cached
     assert v.validate(base.paths) is None and v.slot_solves == solves  # all slots from the cache
 
 
@@ -87,7 +88,8 @@ def test_infeasible_start_is_reported_at_once(world):
 
 
 VARIANTS = [("wcbs", "paper"), ("wcbs", "culprit_pair"), ("wcbs", "window"), ("wcbs", "window_pair"),
-            ("wcbs", "run"), ("wecbs", "paper"), ("wecbs", "window"), ("wecbs", "penalty")]
+            ("wcbs", "run"), ("wecbs", "paper"), ("wecbs", "window"), ("wecbs", "penalty"),
+            ("wcbs", "reserve"), ("wcbs", "lns"), ("wecbs", "lns")]
 
 
 @pytest.mark.parametrize("method,branching", VARIANTS)
@@ -132,3 +134,31 @@ def test_unknown_branching_is_rejected(world):
 
     with pytest.raises(LucidInputError, match="branching"):
         plan(g, starts, goals, "wcbs", validator=RrmSlotValidator(g, ch, 20e6, RrmConfig()), branching="nope")
+
+
+def test_repairs_return_only_verified_plans_and_say_so(world, assets):
+    """The lns repair solves the 6-robot / 40 Mbit/s instance on its first Type-II rejection (one
+    expanded CT node more than the root), and its plan passes solve_slot at every slot."""
+    g, ch, _, _ = world
+    starts, goals = scenario_nodes(g, load_movingai_scen(assets / "warehouse_small.scen", 6))
+    cfg, rate = RrmConfig(), 40e6
+    r = plan(g, starts, goals, "wcbs", validator=RrmSlotValidator(g, ch, rate, cfg), branching="lns",
+             node_limit=400, time_limit_s=60)
+    assert r.solved and every_slot_feasible(g, ch, r.paths, rate, cfg)
+    assert check_plan(g, starts, goals, r.paths) == r.sum_of_costs
+
+
+def test_seed_certificate_agrees_with_the_full_verdict(world):
+    """seeds_feasible (Alg. 1's deterministic seeds) never says feasible where solve_slot says not."""
+    g, ch, _, _ = world
+    rng = np.random.default_rng(3)
+    v = RrmSlotValidator(g, ch, 30e6, RrmConfig())
+    agree = 0
+    for _ in range(200):
+        nodes = rng.choice(g.n_nodes, size=int(rng.integers(2, 9)), replace=False)
+        rates = np.full(nodes.size, float(rng.choice([5e6, 20e6, 40e6, 60e6])))
+        full = solve_slot(ch.gains(g.positions[nodes]), rates, bandwidth_hz=20e6, rho_max=1e-8, noise_psd=2e-20).feasible
+        seeds = v.seeds_feasible(nodes, rates)
+        assert not seeds or full
+        agree += seeds == full
+    assert agree > 100  # and it is a useful certificate, not one that always says no
