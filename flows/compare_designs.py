@@ -20,6 +20,7 @@ def compare_designs(
     rates_mbps: Annotated[list[float], Field(description="required uplink rates, Mbit/s")] = [3.0, 6.0, 9.0, 12.0, 15.0],  # noqa: B006
     seeds: Annotated[int, Field(description="seeds per (robots, rate): 1..N", ge=1)] = 5,
     designs: Annotated[list[str], Field(description="designs: separated, lucid")] = ["separated", "lucid"],  # noqa: B006
+    first_seed: Annotated[int, Field(description="the first seed (starts and goals); seeds run from it", ge=0)] = 1,
     config: Optional[str] = None,
     sets: Optional[list[str]] = None,
 ) -> list[dict]:
@@ -34,7 +35,7 @@ def compare_designs(
     cfg = flow_config(config, sets)
     check_request(load_environment(cfg, radio_map_id), designs, robots, rates_mbps, seeds, cfg.nav.d_min_m)
     futures = [run_trial_task.submit(cfg, radio_map_id, d, int(k), float(r), int(s))
-               for k in robots for r in rates_mbps for s in range(1, int(seeds) + 1) for d in designs]
+               for k in robots for r in rates_mbps for s in range(int(first_seed), int(first_seed) + int(seeds)) for d in designs]
     rows = [f.result() for f in futures]
     upsert_rows(cfg, "trials", rows)
     trials = [Trial(r["design"], r["robots"], r["rate_mbps"], r["seed"], [], [], committed=r["committed"],

@@ -115,7 +115,8 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
 
         t = time.perf_counter()
         closed, cstates, _ = run_flow(compare_designs, config=cfg_path, sets=sets, radio_map_id=twin["radio_map_id"],
-                                      robots=[robots], rates_mbps=rate_list, seeds=1)
+                                      robots=[robots], rates_mbps=rate_list, seeds=1,
+                                      first_seed=cfg.problem.seed)  # the same starts and goals as the rows
         notes.append(("closed-loop trials (both designs)", _cache_note(cstates), time.perf_counter() - t))
         prog.advance(stages)
         loop = {(r["design"], r["rate_mbps"]): r for r in closed}
@@ -149,7 +150,7 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
                     "-" if m["qos_job_throughput"] is None else f"{m['qos_job_throughput']:.1f}")
     from rich.console import Console
 
-    Console(width=max(out.width, 132)).print(tab)  # the table is wider than a piped 80 columns
+    Console(width=max(out.width, 180)).print(tab)  # the table is wider than a piped 80 columns
     console.print("goal ratio: robots at their goals / requested, and job thr.: QoS-weighted job throughput "
                   "(Mbit/s x jobs / min), both from closed-loop execution (docs/evaluation.md)")
     console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"

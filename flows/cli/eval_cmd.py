@@ -30,6 +30,7 @@ def compare(
     robots: Annotated[str, typer.Option(help="comma-separated robot counts")] = "8,16",
     rates: Annotated[str, typer.Option(help="comma-separated required rates, Mbit/s")] = "3,6,9,12,15",
     seeds: Annotated[int, typer.Option(help="seeds per (robots, rate): 1..N")] = 5,
+    first_seed: Annotated[int, typer.Option("--first-seed", help="the first seed (starts and goals)")] = 1,
     designs: Annotated[str, typer.Option(help="comma-separated designs: separated, lucid")] = "separated,lucid",
     export: Annotated[Optional[Path], typer.Option("--export", help="folder: one JSON file per trial")] = None,
     figure: Annotated[Optional[Path], typer.Option("--figure", help="PNG of the 2 x 5 comparison figure")] = None,
@@ -55,7 +56,8 @@ def compare(
         def step(tr):
             prog.update(bar, advance=1, description=f"{tr.design} {tr.robots} robots @ {tr.rate_mbps:g} Mbit/s seed {tr.seed}")
 
-        res = run_comparison(cfg, twin, ds, rk, rr, seeds, export_dir=export, figure_path=figure, progress=step)
+        res = run_comparison(cfg, twin, ds, rk, rr, seeds, export_dir=export, figure_path=figure, progress=step,
+                             first_seed=first_seed)
     rows = res["summary"]
     if json_out:
         print_json({"radio_map_id": res["radio_map_id"], "summary": rows,

@@ -174,14 +174,15 @@ def check_request(env, designs: list[str], robots: list[int], rates: list[float]
 
 
 def compare_designs(env, cfg, designs: list[str], robots: list[int], rates: list[float], seeds: int,
-                    progress: Callable[[Trial], None] | None = None) -> list[Trial]:
-    """Every trial of designs x robots x rates x seeds 1..``seeds`` (checked first)."""
+                    progress: Callable[[Trial], None] | None = None, first_seed: int = 1) -> list[Trial]:
+    """Every trial of designs x robots x rates x seeds ``first_seed`` .. ``first_seed + seeds - 1``
+    (checked first)."""
     check_request(env, designs, robots, rates, seeds, cfg.nav.d_min_m)
     G = node_gains_of(env)
     out = []
     for k in robots:
         for r in rates:
-            for s in range(1, int(seeds) + 1):
+            for s in range(int(first_seed), int(first_seed) + int(seeds)):
                 for d in designs:
                     tr = run_trial(env, cfg, d, k, r, s, G=G)
                     out.append(tr)
@@ -315,7 +316,7 @@ def write_exports(trials: list[Trial], env, cfg, export_dir) -> list:
 
 def run_comparison(cfg, twin: str, designs: list[str], robots: list[int], rates: list[float], seeds: int, *,
                    export_dir=None, figure_path=None, record: bool = True,
-                   progress: Callable[[Trial], None] | None = None, env=None) -> dict:
+                   progress: Callable[[Trial], None] | None = None, env=None, first_seed: int = 1) -> dict:
     """The comparison stage: resolve the twin's radio map (id or unique prefix), check the request,
     run every trial, then (only once all ran) upsert the ``trials`` rows, write the exports and
     the figure. Returns {"radio_map_id", "trials": [Trial], "summary": [row], "figure", "exports"}."""
@@ -324,7 +325,7 @@ def run_comparison(cfg, twin: str, designs: list[str], robots: list[int], rates:
 
     check_export_dir(export_dir)
     env = env if env is not None else environment_from_lake(cfg, twin, field="twin")
-    trials = compare_designs(env, cfg, designs, robots, rates, seeds, progress=progress)
+    trials = compare_designs(env, cfg, designs, robots, rates, seeds, progress=progress, first_seed=first_seed)
     rows = summarize(trials)
     if record:
         from lucid_core.lake import Lake
