@@ -33,7 +33,8 @@ from lucid_core.planning.conflicts import ConflictModel, pad_paths  # noqa: E402
 VARIANTS = [("WCBS paper", "wcbs", "paper"), ("WCBS window", "wcbs", "window"), ("WCBS run", "wcbs", "run"),
             ("WCBS pair", "wcbs", "culprit_pair"), ("WECBS paper", "wecbs", "paper"),
             ("WECBS penalty", "wecbs", "penalty"), ("WCBS reserve", "wcbs", "reserve"),
-            ("WECBS reserve", "wecbs", "reserve"), ("WCBS lns", "wcbs", "lns"), ("WECBS lns", "wecbs", "lns")]
+            ("WECBS reserve", "wecbs", "reserve"), ("WCBS lns", "wcbs", "lns"), ("WECBS lns", "wecbs", "lns"),
+            ("WECBS shadow", "wecbs", "shadow")]
 
 
 def log(msg):

@@ -142,3 +142,8 @@ def lns_repair_rule(solver, node, fail):
 register(BranchingRule("lns", window, repair=lns_repair_rule,
                        doc="large-neighbourhood repair of the first rejected candidate (one robot at a time "
                            "through radio-checked reservations); then the window rule"))
+
+
+register(BranchingRule("shadow", window,
+                       doc="ECBS: a focal penalty on the weakest 10 % of nodes from the root on (paths avoid "
+                           "shadows within the bound w), then the window rule; in CBS = window"))

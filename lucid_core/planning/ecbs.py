@@ -25,6 +25,10 @@ class ECBS(CBS):
         # branching="penalty": space-time keys (t * N + v) -> weight, per robot, learned from the
         # Type-II failures seen so far anywhere in the CT (a heuristic: it only reorders FOCAL)
         self.wpen: list[dict[int, int]] = [{} for _ in self.starts]
+        # branching="shadow": a static per-node penalty on the weakest best-server nodes, counted
+        # like a conflict by the focal low level, so paths within the bound w avoid shadows and
+        # cell edges from the root on (a radio-aware low level; the CT and the bound are unchanged)
+        self.node_pen = shadow_penalty(self.validator) if self.branching == "shadow" else None
 
     def learn_failure(self, node: CTNode, fail) -> None:
         if self.branching != "penalty":
@@ -41,7 +45,12 @@ class ECBS(CBS):
     def _focal(self, a: int, cons: AgentConstraints):
         fn = self.occ.conflicts
         pen = self.wpen[a]
-        if pen:
+        if self.node_pen is not None:
+            occ0, npen = self.occ.conflicts, self.node_pen
+
+            def fn(v: int, u: int, t: int) -> int:
+                return occ0(v, u, t) + npen[u]
+        elif pen:
             n, occ = self.n, self.occ.conflicts
 
             def fn(v: int, u: int, t: int) -> int:
@@ -64,3 +73,19 @@ class ECBS(CBS):
         self.occ.sync(node.paths)
         self.occ.set_path(a, None)
         return self._focal(a, cons)
+
+
+SHADOW_QUANTILE = 0.10
+"""The nodes whose best-server gain is in the lowest 10 % of the graph count as shadow nodes."""
+
+
+def shadow_penalty(validator) -> list[int] | None:
+    """1 for every nav node in the weakest ``SHADOW_QUANTILE`` of best-server gains, else 0 (None
+    without a validator that knows its node gains)."""
+    import numpy as np
+
+    G = getattr(validator, "node_gains", None)
+    if G is None:
+        return None
+    best = np.asarray(G, float).max(axis=1)
+    return (best <= np.quantile(best, SHADOW_QUANTILE)).astype(int).tolist()
