@@ -34,7 +34,7 @@ VARIANTS = [("WCBS paper", "wcbs", "paper"), ("WCBS window", "wcbs", "window"), 
             ("WCBS pair", "wcbs", "culprit_pair"), ("WECBS paper", "wecbs", "paper"),
             ("WECBS penalty", "wecbs", "penalty"), ("WCBS reserve", "wcbs", "reserve"),
             ("WECBS reserve", "wecbs", "reserve"), ("WCBS lns", "wcbs", "lns"), ("WECBS lns", "wecbs", "lns"),
-            ("WECBS shadow", "wecbs", "shadow")]
+            ("WECBS shadow", "wecbs", "shadow"), ("WCBS staged", "wcbs", "staged"), ("WECBS staged", "wecbs", "staged")]
 
 
 def log(msg):

@@ -147,3 +147,24 @@ register(BranchingRule("lns", window, repair=lns_repair_rule,
 register(BranchingRule("shadow", window,
                        doc="ECBS: a focal penalty on the weakest 10 % of nodes from the root on (paths avoid "
                            "shadows within the bound w), then the window rule; in CBS = window"))
+
+
+def staged_repair_rule(solver, node, fail):
+    """``planning.reservation.staged_repair`` of the first rejected candidate, then ``lns`` on it
+    with the time left (both once per search)."""
+    if getattr(solver, "_staged_tried", False):
+        return None
+    solver._staged_tried = True
+    import time
+
+    from lucid_core.planning.reservation import staged_repair
+
+    left = solver.time_limit_s - (time.perf_counter() - solver.t0)
+    paths, stats = staged_repair(solver.graph, node.P.tolist(), solver.h, solver.validator, near=solver.cm.near,
+                                 time_limit_s=max(left, 0.0) / 2)
+    solver.repair_stats = stats
+    return paths if paths is not None else lns_repair_rule(solver, node, fail)
+
+
+register(BranchingRule("staged", window, repair=staged_repair_rule,
+                       doc="stage the robots that break the radio after the others (then lns, then the window rule)"))
