@@ -47,6 +47,8 @@ class SceneAsset:
     ``mesh_paths``: the mesh prims (world paths, instance proxies included) ingested for it.
     ``file``: resolved file on disk, or None for geometry authored in the stage itself.
     ``vertices``/``faces``: totals over all its world meshes (triangles).
+    ``point_instances``: PointInstancer instances of the asset (they have no prim of their own,
+    so they are counted here and not listed in ``prim_paths``).
     """
 
     key: str
@@ -55,25 +57,35 @@ class SceneAsset:
     file: Optional[Path] = None
     vertices: int = 0
     faces: int = 0
+    point_instances: int = 0
 
     @property
     def prims(self) -> int:
         """Number of prims/instances this asset's material propagates to."""
-        return len(self.prim_paths)
+        return len(self.prim_paths) + self.point_instances
 
 
 @dataclass
 class SceneCounts:
-    """Counts of an ingested stage. ``prims``: every prim traversed (instance proxies included);
-    ``meshes``: Mesh prims ingested; ``vertices``/``faces``: world totals after triangulation."""
+    """Counts of an ingested stage. ``prims``: every prim traversed (instance proxies and prototype
+    prims visited once per instancer included); ``meshes``: Mesh placements ingested (a point
+    instance of a prototype mesh counts once per instance); ``gprims``: implicit-gprim placements
+    by type (``{"Cube": 3}``), their own category; ``point_instances``: PointInstancer instances
+    expanded (visible and active); ``instancers``: PointInstancer prims; ``vertices``/``faces``:
+    world totals after triangulation and tessellation."""
 
     prims: int = 0
     meshes: int = 0
     vertices: int = 0
     faces: int = 0
+    gprims: dict[str, int] = field(default_factory=dict)
+    point_instances: int = 0
+    instancers: int = 0
 
-    def to_dict(self) -> dict[str, int]:
-        return {"prims": self.prims, "meshes": self.meshes, "vertices": self.vertices, "faces": self.faces}
+    def to_dict(self) -> dict:
+        return {"prims": self.prims, "meshes": self.meshes, "vertices": self.vertices, "faces": self.faces,
+                "implicit_gprims": dict(self.gprims), "point_instances": self.point_instances,
+                "instancers": self.instancers}
 
 
 @dataclass
@@ -103,6 +115,12 @@ class IngestedScene:
     issues: list[SkippedPrim] = field(default_factory=list)
     meters_per_unit: float = 1.0
     up_axis: str = "Z"
+    # referenced/payloaded/sublayered files that could not be opened (only with allow_missing):
+    # [{"prim": ..., "path": ..., "arc": "reference" | "payload" | "sublayer"}]
+    missing: list[dict] = field(default_factory=list)
+    payloads_loaded: bool = True
+    time_code: object = "default"  # "default" or the float time code the stage was read at
+    subdivision_meshes: int = 0  # Mesh placements with a subdivisionScheme other than none: read as their cage
     _mesh_source: Optional[Callable[[Optional[Iterable[str]]], Iterator[WorldMesh]]] = field(
         default=None, repr=False
     )
@@ -118,6 +136,7 @@ class IngestedScene:
         """The JSON answer of ``lucid scene info``."""
         d = self.counts.to_dict()
         d["assets"] = len(self.assets)
+        d["missing"] = len(self.missing)
         d["bbox"] = [[float(v) for v in self.bbox[0]], [float(v) for v in self.bbox[1]]]
         return d
 

@@ -1,24 +1,40 @@
-"""Open any USD stage and ingest its meshes in world space (metres, Z up), grouped by asset file.
+"""Open any USD stage and ingest its surfaces in world space (metres, Z up), grouped by asset file.
 
-``ingest_stage(path)`` traverses with instance proxies, evaluates world transforms
-(``UsdGeom.XformCache``), honours the stage's ``upAxis`` and ``metersPerUnit`` (USD's own
-fallbacks, Y and 0.01, apply when they are not authored, and that is reported), fan-triangulates
-polygons, and groups meshes by the asset file whose layer *defines* the mesh prim (the weakest
-``def`` spec of its prim stack: the referenced or payloaded file), else by the defining spec's prim
-path for geometry authored in the stage itself. Geometry shared by instances (same prototype) or by
+``ingest_stage(path)`` traverses with instance proxies (``Usd.PrimRange`` + ``TraverseInstanceProxies``),
+evaluates world transforms (``UsdGeom.XformCache``) at the configured time code, honours the stage's
+``upAxis`` and ``metersPerUnit`` (USD's own fallbacks, Y and 0.01, apply when they are not authored,
+and that is reported), and reads:
+
+* ``Mesh`` prims, fan-triangulated; a subdivision surface is its control cage (not refined: the
+  cage is what the asset's author modelled and refinement multiplies faces the decimation removes);
+* implicit gprims (``Cube``, ``Sphere``, ``Cylinder``, ``Capsule``, ``Cone``, ``Plane`` and the
+  ``_1`` variants), tessellated by ``lucid_core.scene.gprims`` at a chord length of the radio cell;
+* ``PointInstancer`` instances (``lucid_core.scene.instancer``): every visible, active instance of
+  every prototype, nested instancers and instancers inside scene-graph instances included. The
+  prototype's geometry is read once and kept once; an instance is one 4x4 transform.
+
+Composition is USD's own: selected variants, payloads (loaded unless ``load_payloads=False``),
+references; invisible subtrees and prims whose computed purpose is not kept (guide, proxy) are
+skipped. Meshes are grouped by the asset file whose layer *defines* the prim (the weakest ``def``
+spec of its prim stack: the referenced or payloaded file), else by the defining spec's prim path
+for geometry authored in the stage itself. Geometry shared by instances (same prototype) or by
 non-instanced copies (same authored specs) is read once.
 
 Nothing is dropped silently: prims that cannot be used are in ``IngestedScene.skipped`` with
 their path and reason, partial repairs (degenerate faces removed, non-planar polygons
-fan-triangulated) in ``IngestedScene.issues``.
+fan-triangulated) and pxr's warnings (captured, one line each) in ``IngestedScene.issues``,
+referenced files that cannot be opened in ``IngestedScene.missing`` (an error unless allowed).
 
-Memory: ingestion keeps per mesh only a 4x4 transform and a geometry key, and per unique geometry
-a few counts and its convex-hull points (for the exact world bbox). ``iter_world_meshes`` re-reads
-geometry through a small LRU cache, so peak memory is bounded by the largest assets, not the scene.
+Memory: ingestion keeps per placement only a 4x4 transform and a geometry key, and per unique
+geometry a few counts and its convex-hull points (for the exact world bbox). ``iter_world_meshes``
+re-reads geometry through a small LRU cache and yields instances in batches, so peak memory is
+bounded by the largest assets (and the batch size), not by the scene.
 """
 
 from __future__ import annotations
 
+import math
+import os
 from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,6 +47,13 @@ from lucid_core.scene.types import IngestedScene, SceneAsset, SceneCounts, Skipp
 
 _USD_SUFFIXES = {".usd", ".usda", ".usdc", ".usdz"}
 NONPLANAR_TOL = 1e-3  # relative out-of-plane deviation that counts a polygon as non-planar
+# Computed purposes kept: render geometry and default (unassigned) geometry is what a renderer
+# shows; guide (helpers) and proxy (stand-ins for the render geometry) would double or fake it.
+DEFAULT_PURPOSES = ("default", "render")
+# A mesh whose points leave +-1000 km (after metersPerUnit) is not a building: its coordinates
+# would also overflow the decimation's packed voxel keys and float32 PLY precision, so it is
+# skipped with that reason rather than allowed to blow up the scene's bbox.
+MAX_COORD_M = 1e6
 
 
 @dataclass
@@ -56,7 +79,7 @@ class _Record:
     asset: str
     prim_path: str
     geom_key: tuple
-    matrix: np.ndarray  # 4x4 local-to-world (row-vector convention, stage units)
+    matrices: np.ndarray  # [K, 4, 4] local-to-world, one per placement (row vectors, stage units)
 
 
 class MeshError(ValueError):
@@ -138,33 +161,59 @@ def triangulate(counts: np.ndarray, indices: np.ndarray, points: np.ndarray) -> 
     return faces, issues
 
 
-def read_mesh_geometry(prim) -> MeshGeometry:
-    """Read and triangulate one ``UsdGeom.Mesh`` prim (default time). Raises ``MeshError``."""
-    from pxr import UsdGeom
+def read_mesh_geometry(prim, time=None) -> MeshGeometry:
+    """Read and triangulate one ``UsdGeom.Mesh`` prim at ``time`` (default time when None). A
+    subdivision surface is read as its control cage (the polygons as authored, not refined).
+    Raises ``MeshError``."""
+    from pxr import Usd, UsdGeom
 
+    t = Usd.TimeCode.Default() if time is None else time
     mesh = UsdGeom.Mesh(prim)
-    pts = mesh.GetPointsAttr().Get()
+    pts = mesh.GetPointsAttr().Get(t)
     if pts is None or len(pts) == 0:
         raise MeshError("no points")
     points = np.asarray(pts, dtype=np.float64).reshape(-1, 3)
     if not np.all(np.isfinite(points)):
         raise MeshError(f"{int((~np.isfinite(points)).any(1).sum())} NaN/inf points")
-    counts = mesh.GetFaceVertexCountsAttr().Get()
-    indices = mesh.GetFaceVertexIndicesAttr().Get()
+    counts = mesh.GetFaceVertexCountsAttr().Get(t)
+    indices = mesh.GetFaceVertexIndicesAttr().Get(t)
     if counts is None or indices is None:
         raise MeshError("no faceVertexCounts/faceVertexIndices")
-    faces, issues = triangulate(np.asarray(counts), np.asarray(indices), points)
+    with np.errstate(over="ignore", invalid="ignore"):  # huge coordinates: judged by the caller
+        faces, issues = triangulate(np.asarray(counts), np.asarray(indices), points)
     normals = None
     pv = UsdGeom.PrimvarsAPI(prim).GetPrimvar("normals")
     if pv and pv.HasAuthoredValue():
-        vals, interp = pv.ComputeFlattened(), pv.GetInterpolation()
+        vals, interp = pv.ComputeFlattened(t), pv.GetInterpolation()
     else:
-        vals, interp = mesh.GetNormalsAttr().Get(), mesh.GetNormalsInterpolation()
+        vals, interp = mesh.GetNormalsAttr().Get(t), mesh.GetNormalsInterpolation()
     if vals is not None and len(vals) == len(points) and interp in ("vertex", "varying"):
         nrm = np.asarray(vals, dtype=np.float32).reshape(-1, 3)
         if np.all(np.isfinite(nrm)):
             normals = nrm
     return MeshGeometry(points, faces, normals, issues)
+
+
+def read_geometry(prim, time, geom_key: tuple) -> MeshGeometry:
+    """The triangulated local geometry of a Mesh or implicit-gprim prim. ``geom_key`` is the key
+    ingestion gave it: for an implicit gprim ``("gprim", kind, params, segments)``, so re-reads
+    tessellate at the same resolution. Raises ``MeshError``."""
+    if geom_key and geom_key[0] == "gprim":
+        from lucid_core.scene.gprims import GprimError, tessellate
+
+        _, kind, params, seg = geom_key
+        try:
+            points, faces = tessellate(kind, dict(params), seg)
+        except GprimError as e:
+            raise MeshError(str(e)) from None
+        area2 = np.linalg.norm(np.cross(points[faces[:, 1]] - points[faces[:, 0]],
+                                        points[faces[:, 2]] - points[faces[:, 0]]), axis=1)
+        keep = area2 > 1e-12 * max(float(np.ptp(points, axis=0).max()), 1e-300) ** 2
+        if not keep.any():
+            raise MeshError("zero size")
+        issues = [] if keep.all() else [f"{int((~keep).sum())} degenerate triangles of a zero-size dimension removed"]
+        return MeshGeometry(points, faces[keep], None, issues)
+    return read_mesh_geometry(prim, time)
 
 
 def _hull_points(points: np.ndarray) -> np.ndarray:
@@ -178,8 +227,10 @@ def _hull_points(points: np.ndarray) -> np.ndarray:
         return np.unique(points, axis=0)
 
 
-def _open_stage(path: Path):
+def _open_stage(path: Path, load_payloads: bool = True):
     from pxr import Tf, Usd
+
+    from lucid_core.scene.usd_diag import one_line_error
 
     p = Path(path)
     if not p.exists():
@@ -191,14 +242,44 @@ def _open_stage(path: Path):
         p = cand
     if p.suffix.lower() not in _USD_SUFFIXES:
         raise LucidInputError("SRC", f"{p}: not a USD file (expected one of {sorted(_USD_SUFFIXES)})")
+    if not os.access(p, os.R_OK):
+        raise LucidInputError("SRC", f"cannot open {p}: permission denied")
+    load = Usd.Stage.LoadAll if load_payloads else Usd.Stage.LoadNone
     try:
-        stage = Usd.Stage.Open(str(p), Usd.Stage.LoadAll)
+        stage = Usd.Stage.Open(str(p), load)
     except Tf.ErrorException as e:
-        msg = str(e).strip().splitlines()
-        raise LucidInputError("SRC", f"cannot open {p}: {msg[-1].strip() if msg else 'invalid USD'}") from None
+        raise LucidInputError("SRC", one_line_error(p, str(e))) from None
     if stage is None:
-        raise LucidInputError("SRC", f"cannot open {p}: invalid or corrupted USD")
+        raise LucidInputError("SRC", f"cannot open {p}: not a readable USD file (invalid, truncated or corrupt)")
     return stage, p
+
+
+def parse_time_code(value: str | float | None):
+    """``Usd.TimeCode`` of a config value: ``"default"`` (or None) = the default time (what a
+    renderer shows without animation), ``"earliest"`` = the first time sample, else a number."""
+    from pxr import Usd
+
+    if value is None or str(value).strip().lower() in ("", "default"):
+        return Usd.TimeCode.Default()
+    if str(value).strip().lower() == "earliest":
+        return Usd.TimeCode.EarliestTime()
+    try:
+        t = float(value)
+    except (TypeError, ValueError):
+        raise LucidInputError("scene.time_code", f"must be 'default', 'earliest' or a number, got {value!r}") from None
+    if not math.isfinite(t):
+        raise LucidInputError("scene.time_code", f"must be finite, got {value!r}")
+    return Usd.TimeCode(t)
+
+
+def ingest_options(cfg) -> dict:
+    """The ``ingest_stage`` keyword arguments that ``cfg`` (a ``LucidConfig``) sets: payloads,
+    missing references, time code, purposes and the implicit-gprim edge length (``scene.gprim_edge_m``;
+    0 = the radio map's cell, ``radio.cell_size_m``)."""
+    s = cfg.scene
+    return {"load_payloads": bool(s.load_payloads), "allow_missing": bool(s.allow_missing),
+            "time_code": s.time_code, "purposes": tuple(s.purposes),
+            "gprim_edge_m": float(s.gprim_edge_m or cfg.radio.cell_size_m)}
 
 
 def asset_key_for_layer(layer_path: str, stage_dir: Path) -> str:
@@ -211,132 +292,278 @@ def asset_key_for_layer(layer_path: str, stage_dir: Path) -> str:
         return lp.as_posix()
 
 
-def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] = None) -> IngestedScene:
+def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] = None, load_payloads: bool = True,
+                 allow_missing: bool = False, time_code: str | float | None = None,
+                 purposes: Iterable[str] = DEFAULT_PURPOSES, gprim_edge_m: float = 0.5) -> IngestedScene:
     """Ingest a USD stage (usda/usdc/usdz/usd; a folder means its ``warehouse.usda``).
 
-    Returns an ``IngestedScene``: counts (prims traversed incl. instance proxies, meshes, world
-    vertices and triangles), bbox in metres Z up, assets keyed by file (see module doc), skipped
-    prims with reasons. Raises ``LucidInputError`` for a missing/corrupt file or a stage without
-    any usable mesh. ``progress(n_prims)`` is called every 2000 prims.
+    Returns an ``IngestedScene``: counts (prims traversed incl. instance proxies, Mesh placements,
+    implicit gprims by type, point instances, world vertices and triangles), bbox in metres Z up,
+    assets keyed by file (see module doc), skipped prims with reasons, missing referenced files.
+
+    ``load_payloads`` False opens the stage with ``InitialLoadSet.LoadNone`` (payload geometry is
+    left out); ``allow_missing`` turns a referenced file that cannot be opened from an error into
+    an entry of ``IngestedScene.missing`` (and a warning); ``time_code`` is read by
+    ``parse_time_code`` (transforms, points, visibility and instancer arrays are evaluated at it);
+    ``purposes`` are the computed purposes kept (guide and proxy are dropped by default);
+    ``gprim_edge_m`` (m) is the longest chord of a tessellated implicit gprim (module
+    ``gprims``). Raises ``LucidInputError`` for a missing/corrupt file, a missing referenced file
+    (without ``allow_missing``), bad PointInstancer arrays, a negative gprim size, or a stage
+    without any usable geometry. ``progress(n_prims)`` is called every 2000 prims.
     """
-    from pxr import Sdf, Usd, UsdGeom
+    from pxr import UsdGeom
 
-    stage, p = _open_stage(Path(path))
-    stage_dir = p.parent
-    up = UsdGeom.GetStageUpAxis(stage)
-    mpu = float(UsdGeom.GetStageMetersPerUnit(stage))
-    issues: list[tuple[str, str]] = []
-    if not stage.HasAuthoredMetadata("upAxis"):
-        issues.append(("/", f"upAxis not authored; USD fallback {up} used"))
-    if not UsdGeom.StageHasAuthoredMetersPerUnit(stage):
-        issues.append(("/", f"metersPerUnit not authored; USD fallback {mpu} used"))
-    if not mpu > 0:
-        raise LucidInputError("SRC", f"metersPerUnit must be > 0, got {mpu}")
-    C = conversion_matrix(up, mpu)
-    skipped: list[SkippedPrim] = []
-    for err in stage.GetCompositionErrors():
-        skipped.append(SkippedPrim(_error_site(err), f"composition error: {str(err).strip().splitlines()[0]}"))
+    from lucid_core.scene.usd_diag import captured, missing_assets
 
-    root_stack = {lay.identifier for lay in stage.GetLayerStack(includeSessionLayers=True)}
-    xf = UsdGeom.XformCache(Usd.TimeCode.Default())
-    geom_stats: dict[tuple, _GeomStats | MeshError] = {}
-    geom_issues: dict[tuple, list[str]] = {}
-    asset_of_proto: dict[str, tuple[str, Optional[str], int]] = {}
-    records: list[_Record] = []
-    assets: dict[str, SceneAsset] = {}
-    n_prims = 0
-    it = iter(Usd.PrimRange.Stage(stage, Usd.TraverseInstanceProxies(Usd.PrimDefaultPredicate)))
-    for prim in it:
-        n_prims += 1
-        if progress and n_prims % 2000 == 0:
-            progress(n_prims)
-        if not prim.IsA(UsdGeom.Gprim):
-            continue
+    with captured() as diag:
+        stage, p = _open_stage(Path(path), load_payloads)
+        time = parse_time_code(time_code)
+        missing = missing_assets(stage)
+        if missing and not allow_missing:
+            m = missing[0]
+            more = f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""
+            raise LucidInputError("SRC", f"{m['prim']}: referenced file not found: {m['path']}{more}; "
+                                  "--allow-missing converts without it")
+        up = UsdGeom.GetStageUpAxis(stage)
+        mpu = float(UsdGeom.GetStageMetersPerUnit(stage))
+        if not (mpu > 0 and math.isfinite(mpu)):
+            raise LucidInputError("SRC", f"metersPerUnit must be a finite number > 0, got {mpu}")
+        ing = _Ingest(stage, p, time, conversion_matrix(up, mpu), mpu, tuple(purposes), float(gprim_edge_m), progress)
+        if not stage.HasAuthoredMetadata("upAxis"):
+            ing.issues.append(("/", f"upAxis not authored; USD fallback {up} used"))
+        if not UsdGeom.StageHasAuthoredMetersPerUnit(stage):
+            ing.issues.append(("/", f"metersPerUnit not authored; USD fallback {mpu} used"))
+        missing_paths = {m["path"] for m in missing}
+        for err in stage.GetCompositionErrors():
+            text = " ".join(str(err).split())
+            if any(f"@{mp}@" in text for mp in missing_paths):
+                continue  # reported in ``missing``
+            ing.skipped.append(SkippedPrim(_error_site(err), f"composition error: {text[:300]}"))
+        ing.run()
+    for msg in diag.messages:
+        if "Could not open asset" not in msg:  # missing files are in ``missing`` already
+            ing.issues.append(("/", f"pxr: {msg[:300]}"))
+    scene = ing.result(up, mpu)
+    scene.missing = missing
+    scene.payloads_loaded = bool(load_payloads)
+    scene.time_code = "default" if time.IsDefault() else float(time.GetValue())
+    return scene
+
+
+class _Ingest:
+    """One traversal of a stage: the prims seen, the geometry records and the assets."""
+
+    def __init__(self, stage, p: Path, time, C: np.ndarray, mpu: float, purposes: tuple, edge_m: float, progress):
+        from pxr import UsdGeom
+
+        self.stage, self.p, self.time, self.C, self.mpu = stage, p, time, C, mpu
+        self.purposes = set(purposes)
+        self.edge_m, self.progress = edge_m, progress
+        self.stage_dir = p.parent
+        self.root_stack = {lay.identifier for lay in stage.GetLayerStack(includeSessionLayers=True)}
+        self.xf = UsdGeom.XformCache(time)
+        self.geom_stats: dict[tuple, _GeomStats | MeshError] = {}
+        self.geom_issues: dict[tuple, list[str]] = {}
+        self.asset_of_proto: dict[str, tuple[str, Optional[str], int]] = {}
+        self.records: list[_Record] = []
+        self.assets: dict[str, SceneAsset] = {}
+        self.sites: dict[str, set] = {}
+        self.skipped: list[SkippedPrim] = []
+        self.issues: list[tuple[str, str]] = []
+        self.n_prims = 0
+        self.meshes = 0
+        self.gprims: dict[str, int] = {}
+        self.point_instances = 0
+        self.instancers = 0
+        self.subdiv = 0
+        self.depth = 0
+
+    # ------------------------------------------------------------------ traversal
+    def run(self) -> None:
+        from pxr import Usd
+
+        self.visit(Usd.PrimRange.Stage(self.stage, Usd.TraverseInstanceProxies(Usd.PrimDefaultPredicate)), None)
+
+    def visit(self, rng, base: Optional[tuple]) -> None:
+        """Walk ``rng``. ``base`` None: stage prims, world transform from the XformCache; else
+        (prototype root R, T [K,4,4]): the prims of a prototype, placed at R-parent-space -> world
+        transforms ``T`` (one per instance)."""
+        from pxr import UsdGeom
+
+        it = iter(rng)
+        for prim in it:
+            self.n_prims += 1
+            if self.progress and self.n_prims % 2000 == 0:
+                self.progress(self.n_prims)
+            if not prim.IsA(UsdGeom.Imageable):
+                continue
+            vis = UsdGeom.Imageable(prim).GetVisibilityAttr().Get(self.time)
+            if vis == UsdGeom.Tokens.invisible:
+                self.skipped.append(SkippedPrim(str(prim.GetPath()), "invisible (with everything below it)"))
+                it.PruneChildren()
+                continue
+            if prim.IsA(UsdGeom.PointInstancer):
+                it.PruneChildren()  # prototypes below an instancer are drawn only through it
+                self.instancer(prim, self.place(prim, base))
+                continue
+            if prim.IsA(UsdGeom.Gprim):
+                self.gprim(prim, self.place(prim, base), point_instance=base is not None)
+
+    def place(self, prim, base: Optional[tuple]) -> np.ndarray:
+        """[K,4,4] local-to-world transforms of ``prim`` (stage units, row vectors)."""
+        if base is None:
+            return np.array(self.xf.GetLocalToWorldTransform(prim), dtype=np.float64)[None]
+        root, T = base
+        if prim == root:
+            return T
+        rel, _ = self.xf.ComputeRelativeTransform(prim, root)
+        return np.einsum("ij,kjl->kil", np.array(rel, dtype=np.float64), T)
+
+    def instancer(self, prim, W: np.ndarray) -> None:
+        from pxr import Usd
+
+        from lucid_core.scene.instancer import instance_transforms
+
+        self.depth += 1
+        try:
+            if self.depth > 8:
+                raise LucidInputError("SRC", f"{prim.GetPath()}: PointInstancers nested more than 8 deep")
+            ex = instance_transforms(prim, self.time)
+            self.instancers += 1
+            if ex.masked:
+                self.skipped.append(SkippedPrim(str(prim.GetPath()), f"{ex.masked} of {ex.total} point instances "
+                                                "hidden by invisibleIds/inactiveIds"))
+            pred = Usd.TraverseInstanceProxies(Usd.PrimIsActive & Usd.PrimIsLoaded)
+            for proto, Tk in zip(ex.prototypes, ex.transforms):
+                if len(Tk) == 0:
+                    continue
+                # instance k of this prototype, instancer-parent copy w: Tk[k] @ W[w]
+                T = np.einsum("kij,wjl->wkil", Tk, W).reshape(-1, 4, 4)
+                self.point_instances += len(T)
+                self.visit(Usd.PrimRange(proto, pred), (proto, T))
+        finally:
+            self.depth -= 1
+
+    def gprim(self, prim, mats: np.ndarray, point_instance: bool) -> None:
+        from pxr import UsdGeom
+
+        from lucid_core.scene.gprims import GPRIM_TYPES, check_size, gprim_params, max_scale, segments_for
+
         ppath = str(prim.GetPath())
-        if not prim.IsA(UsdGeom.Mesh):
-            skipped.append(SkippedPrim(ppath, f"{prim.GetTypeName()} is not a Mesh (only Mesh prims are ingested)"))
-            continue
-        img = UsdGeom.Imageable(prim)
-        purpose = img.ComputePurpose()
-        if purpose in (UsdGeom.Tokens.guide, UsdGeom.Tokens.proxy):
-            skipped.append(SkippedPrim(ppath, f"purpose '{purpose}' (not render geometry)"))
-            continue
-        if img.ComputeVisibility() == UsdGeom.Tokens.invisible:
-            skipped.append(SkippedPrim(ppath, "invisible"))
-            continue
-        # --- which geometry, which asset
+        kind = str(prim.GetTypeName())
+        is_mesh = prim.IsA(UsdGeom.Mesh)
+        if not is_mesh and kind not in GPRIM_TYPES:
+            self.skipped.append(SkippedPrim(ppath, f"{kind} is not a surface this reader ingests (Mesh or an implicit gprim)"))
+            return
+        purpose = UsdGeom.Imageable(prim).ComputePurpose()
+        if purpose not in self.purposes:
+            self.skipped.append(SkippedPrim(ppath, f"purpose '{purpose}' (kept: {', '.join(sorted(self.purposes))})"))
+            return
         src = prim.GetPrimInPrototype() if prim.IsInstanceProxy() else prim
-        if prim.IsInstanceProxy():
-            gkey = ("proto", str(src.GetPath()))
+        if is_mesh:
+            if prim.IsInstanceProxy():
+                gkey: tuple = ("proto", str(src.GetPath()))
+            else:
+                gkey = ("specs",) + tuple(_strongest_spec(prim.GetAttribute(n)) for n in
+                                          ("points", "faceVertexCounts", "faceVertexIndices"))
         else:
-            gkey = ("specs",) + tuple(_strongest_spec(prim.GetAttribute(n)) for n in
-                                      ("points", "faceVertexCounts", "faceVertexIndices"))
-        if gkey not in geom_stats:
+            kind, params, radius = gprim_params(prim, self.time)
+            check_size(kind, params, ppath)
+            scale = max(max_scale(M, self.mpu) for M in mats[: min(len(mats), 4096)])
+            seg = segments_for(radius * scale, self.edge_m)
+            gkey = ("gprim", kind, tuple(sorted(params.items())), seg)
+        if gkey not in self.geom_stats:
             try:
-                g = read_mesh_geometry(prim)
-                geom_stats[gkey] = _GeomStats(len(g.points), len(g.faces), _hull_points(g.points))
-                geom_issues[gkey] = g.issues
+                g = read_geometry(prim, self.time, gkey)
+                self.geom_stats[gkey] = _GeomStats(len(g.points), len(g.faces), _hull_points(g.points))
+                self.geom_issues[gkey] = g.issues
             except MeshError as e:
-                geom_stats[gkey] = e
-        st = geom_stats[gkey]
+                self.geom_stats[gkey] = e
+        st = self.geom_stats[gkey]
         if isinstance(st, MeshError):
-            skipped.append(SkippedPrim(ppath, f"unusable mesh: {st}"))
-            continue
-        for msg in geom_issues.get(gkey, []):
-            issues.append((ppath, msg))
-        pk = str(src.GetPath()) if prim.IsInstanceProxy() else None
-        if pk is not None and pk in asset_of_proto:
-            key, fpath, up_levels = asset_of_proto[pk]
+            self.skipped.append(SkippedPrim(ppath, f"unusable {'mesh' if is_mesh else kind}: {st}"))
+            return
+        # a bound on |world coordinate| without materialising K x H points: |t| + |h| ||A||_F
+        rh = float(np.linalg.norm(st.hull, axis=1).max(initial=0.0))
+        bound = np.abs(mats[:, 3, :3]).max(1) + rh * np.linalg.norm(mats[:, :3, :3], axis=(1, 2))
+        if not np.all(np.isfinite(mats)) or float(bound.max(initial=0.0)) * self.mpu > MAX_COORD_M:
+            self.skipped.append(SkippedPrim(ppath, f"world coordinates beyond {MAX_COORD_M:g} m (not a building)"))
+            return
+        for msg in self.geom_issues.get(gkey, []):
+            self.issues.append((ppath, msg))
+        K = len(mats)
+        if is_mesh:
+            self.meshes += K
+            scheme = UsdGeom.Mesh(prim).GetSubdivisionSchemeAttr().Get()
+            if scheme is not None and str(scheme) != "none":
+                self.subdiv += K
         else:
-            key, fpath, up_levels = _asset_of(prim, root_stack, stage_dir)
-            if pk is not None:
-                asset_of_proto[pk] = (key, fpath, up_levels)
+            self.gprims[kind] = self.gprims.get(kind, 0) + K
+        pk = str(src.GetPath())
+        if pk in self.asset_of_proto:
+            key, fpath, up_levels = self.asset_of_proto[pk]
+        else:
+            key, fpath, up_levels = _asset_of(prim, self.root_stack, self.stage_dir)
+            self.asset_of_proto[pk] = (key, fpath, up_levels)
         site = prim
         for _ in range(up_levels):
             site = site.GetParent()
-        M = np.array(xf.GetLocalToWorldTransform(prim), dtype=np.float64)
-        records.append(_Record(key, ppath, gkey, M))
-        a = assets.get(key)
+        self.records.append(_Record(key, ppath, gkey, mats))
+        a = self.assets.get(key)
         if a is None:
-            a = assets[key] = SceneAsset(key=key, file=Path(fpath) if fpath else None)
-            a._sites = set()  # type: ignore[attr-defined]
+            a = self.assets[key] = SceneAsset(key=key, file=Path(fpath) if fpath else None)
+            self.sites[key] = set()
         sp = str(site.GetPath())
-        if sp not in a._sites:  # type: ignore[attr-defined]
-            a._sites.add(sp)  # type: ignore[attr-defined]
+        if point_instance:
+            # a prototype's placement is its instances, not the prim itself: counted, not listed
+            tag = ("pi", sp, id(mats))
+            if tag not in self.sites[key]:
+                self.sites[key].add(tag)
+                a.point_instances += K
+        elif sp not in self.sites[key]:
+            self.sites[key].add(sp)
             a.prim_paths.append(sp)
         a.mesh_paths.append(ppath)
-        a.vertices += st.n_vertices
-        a.faces += st.n_faces
-    for a in assets.values():
-        del a._sites  # type: ignore[attr-defined]
-    if not records:
-        detail = f"; {len(skipped)} prims skipped, first: {skipped[0].prim_path}: {skipped[0].reason}" if skipped else ""
-        raise LucidInputError("SRC", f"{p}: stage has no usable Mesh prims{detail}")
-    # exact world bbox from each geometry's hull points under all of its transforms
-    lo = np.full(3, np.inf)
-    hi = np.full(3, -np.inf)
-    by_key: dict[tuple, list[np.ndarray]] = {}
-    for r in records:
-        by_key.setdefault(r.geom_key, []).append(r.matrix)
-    for gk, mats in by_key.items():
-        h = geom_stats[gk].hull  # type: ignore[union-attr]
-        Ms = np.stack(mats)  # [K, 4, 4]
-        w = np.einsum("hj,kji->khi", h, Ms[:, :3, :3]) + Ms[:, None, 3, :3]
-        w = w.reshape(-1, 3) @ C.T
-        lo = np.minimum(lo, w.min(0))
-        hi = np.maximum(hi, w.max(0))
-    counts = SceneCounts(
-        prims=n_prims,
-        meshes=len(records),
-        vertices=int(sum(geom_stats[r.geom_key].n_vertices for r in records)),  # type: ignore[union-attr]
-        faces=int(sum(geom_stats[r.geom_key].n_faces for r in records)),  # type: ignore[union-attr]
-    )
-    scene = IngestedScene(path=p, counts=counts, bbox=np.stack([lo, hi]), assets=assets, skipped=skipped,
-                          meters_per_unit=mpu, up_axis=up)
-    scene.issues = _summarise(issues)
-    scene._mesh_source = _make_source(stage, records, C)
-    scene._stage = stage
-    return scene
+        a.vertices += st.n_vertices * K
+        a.faces += st.n_faces * K
+
+    # ------------------------------------------------------------------ result
+    def result(self, up: str, mpu: float) -> IngestedScene:
+        if not self.records:
+            sk = self.skipped
+            detail = f"; {len(sk)} prims skipped, first: {sk[0].prim_path}: {sk[0].reason}" if sk else ""
+            raise LucidInputError("SRC", f"{self.p}: stage has no usable Mesh or implicit gprim{detail}")
+        lo = np.full(3, np.inf)
+        hi = np.full(3, -np.inf)
+        by_key: dict[tuple, list[np.ndarray]] = {}
+        for r in self.records:
+            by_key.setdefault(r.geom_key, []).append(r.matrices)
+        for gk, mats in by_key.items():
+            h = self.geom_stats[gk].hull  # type: ignore[union-attr]
+            for Ms in mats:
+                for s in range(0, len(Ms), 4096):  # bounded temporaries at paper scale
+                    M = Ms[s:s + 4096]
+                    w = np.einsum("hj,kji->khi", h, M[:, :3, :3]) + M[:, None, 3, :3]
+                    w = w.reshape(-1, 3) @ self.C.T
+                    lo = np.minimum(lo, w.min(0))
+                    hi = np.maximum(hi, w.max(0))
+        st = self.geom_stats
+        counts = SceneCounts(
+            prims=self.n_prims,
+            meshes=self.meshes,
+            vertices=int(sum(st[r.geom_key].n_vertices * len(r.matrices) for r in self.records)),  # type: ignore[union-attr]
+            faces=int(sum(st[r.geom_key].n_faces * len(r.matrices) for r in self.records)),  # type: ignore[union-attr]
+            gprims=dict(sorted(self.gprims.items())),
+            point_instances=self.point_instances,
+            instancers=self.instancers,
+        )
+        scene = IngestedScene(path=self.p, counts=counts, bbox=np.stack([lo, hi]), assets=self.assets,
+                              skipped=self.skipped, meters_per_unit=mpu, up_axis=up)
+        scene.issues = _summarise(self.issues)
+        scene.subdivision_meshes = self.subdiv
+        scene._mesh_source = _make_source(self.stage, self.records, self.C, self.time)
+        scene._stage = self.stage
+        return scene
 
 
 def _summarise(issues: list[tuple[str, str]], limit: int = 200) -> list[SkippedPrim]:
@@ -409,7 +636,14 @@ def _asset_of(prim, root_stack: set, stage_dir: Path) -> tuple[str, Optional[str
     return key, real, levels
 
 
-def _make_source(stage, records: list[_Record], C: np.ndarray, cache_size: int = 16):
+def _make_source(stage, records: list[_Record], C: np.ndarray, time=None, cache_size: int = 16,
+                 batch_faces: int = 250_000):
+    """``iter_world_meshes``: per record, its geometry (read once per key through a small LRU)
+    under its instance transforms, batched so that one yielded mesh holds at most about
+    ``batch_faces`` faces (many small point instances make one chunk, not thousands)."""
+    from pxr import Usd
+
+    t = Usd.TimeCode.Default() if time is None else time
     order: dict[str, list[int]] = {}
     for i, r in enumerate(records):
         order.setdefault(r.asset, []).append(i)
@@ -425,15 +659,40 @@ def _make_source(stage, records: list[_Record], C: np.ndarray, cache_size: int =
                 r = records[i]
                 g = lru.get(r.geom_key)
                 if g is None:
-                    g = read_mesh_geometry(stage.GetPrimAtPath(r.prim_path))
+                    g = read_geometry(stage.GetPrimAtPath(r.prim_path), t, r.geom_key)
                     lru[r.geom_key] = g
                     if len(lru) > cache_size:
                         lru.popitem(last=False)
                 else:
                     lru.move_to_end(r.geom_key)
-                yield world_mesh(r.asset, r.prim_path, g, r.matrix, C)
+                step = max(1, batch_faces // max(len(g.faces), 1))
+                for s in range(0, len(r.matrices), step):
+                    yield world_mesh_batch(r.asset, r.prim_path, g, r.matrices[s:s + step], C)
 
     return source
+
+
+def world_mesh_batch(asset: str, prim_path: str, g: MeshGeometry, Ms: np.ndarray, C: np.ndarray) -> WorldMesh:
+    """One ``WorldMesh`` of the geometry ``g`` placed under each 4x4 row-vector transform of
+    ``Ms`` [K,4,4] (then ``C``): K copies, faces re-indexed, mirrored copies' winding flipped."""
+    if len(Ms) == 1:
+        return world_mesh(asset, prim_path, g, Ms[0], C)
+    A = np.einsum("kij,lj->kil", Ms[:, :3, :3], C)  # M[:3,:3] @ C.T per instance
+    tr = Ms[:, 3, :3] @ C.T
+    v = (np.einsum("vj,kji->kvi", g.points, A) + tr[:, None, :]).reshape(-1, 3)
+    nv = len(g.points)
+    flip = np.linalg.det(A) < 0
+    f = np.broadcast_to(g.faces, (len(Ms),) + g.faces.shape).copy()
+    f[flip] = f[flip][:, :, ::-1]
+    f = (f + (np.arange(len(Ms)) * nv)[:, None, None]).reshape(-1, 3)
+    normals = None
+    if g.normals is not None:
+        inv_t = np.transpose(np.linalg.inv(A), (0, 2, 1))
+        n = np.einsum("vj,kji->kvi", g.normals.astype(np.float64), inv_t).reshape(-1, 3)
+        ln = np.linalg.norm(n, axis=1, keepdims=True)
+        normals = (n / np.where(ln > 0, ln, 1.0)).astype(np.float32)
+    return WorldMesh(asset=asset, prim_path=prim_path, vertices=v, faces=np.ascontiguousarray(f, np.int64),
+                     normals=normals)
 
 
 def world_mesh(asset: str, prim_path: str, g: MeshGeometry, M: np.ndarray, C: np.ndarray) -> WorldMesh:

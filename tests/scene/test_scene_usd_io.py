@@ -155,13 +155,15 @@ def Xform "W" {
     def Xform "Broken" (prepend references = @./does_not_exist.usda@) {}
 }
 """)
-    s = ingest_stage(stage)
-    assert s.counts.meshes == 1 and s.counts.faces == 1
+    with pytest.raises(LucidInputError, match="/W/Broken: referenced file not found: .*does_not_exist.usda"):
+        ingest_stage(stage)
+    s = ingest_stage(stage, allow_missing=True)
+    # the implicit Cube is ingested too now (12 triangles), in its own category
+    assert s.counts.meshes == 1 and s.counts.faces == 1 + 12 and s.counts.gprims == {"Cube": 1}
     reasons = {k.prim_path: k.reason for k in s.skipped}
     assert "NaN" in reasons["/W/NaN"]
     assert "out of range" in reasons["/W/BadIndex"]
-    assert "not a Mesh" in reasons["/W/Prim"]
-    assert any("does_not_exist" in r for r in reasons.values())
+    assert [(m["prim"], Path(m["path"]).name) for m in s.missing] == [("/W/Broken", "does_not_exist.usda")]
 
 
 def test_bad_files(tmp_path):
