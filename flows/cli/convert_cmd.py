@@ -8,6 +8,7 @@ from typing import Annotated, Optional
 import typer
 
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
+from flows.cli.usd_opts import AllowMissingOpt, NoPayloadsOpt, ingest_sets, warn_missing
 from lucid_core.scene.convert import usd_bytes  # noqa: F401  (re-exported: benchmarks/fidelity.py imports it here)
 
 
@@ -17,9 +18,11 @@ def register(scene_app: typer.Typer) -> None:
     @scene_app.command("convert")
     @handle_errors
     def convert(
-        src: Annotated[Path, typer.Argument(help="USD stage (.usd/.usda/.usdc)")],
+        src: Annotated[Path, typer.Argument(help="USD stage (.usd/.usda/.usdc/.usdz)")],
         out_dir: Annotated[Path, typer.Option("--out", "-o", help="twin folder: scene.xml, meshes/*.ply, report.json")],
         retain: Annotated[Optional[float], typer.Option("--retain", help="face ratio to keep, (0, 1] (scene.retain)")] = None,
+        no_payloads: NoPayloadsOpt = False,
+        allow_missing: AllowMissingOpt = False,
         config: ConfigOpt = None,
         set_: SetOpt = None,
         as_json: JsonOpt = False,
@@ -31,7 +34,7 @@ def register(scene_app: typer.Typer) -> None:
         from lucid_core.scene.convert import convert_stage
         from lucid_core.scene.tagging import tag_cache_dir
 
-        sets = list(set_ or [])
+        sets = ingest_sets(set_, no_payloads, allow_missing)
         if retain is not None:
             sets.append(f"scene.retain={retain}")
         try:
@@ -48,6 +51,7 @@ def register(scene_app: typer.Typer) -> None:
             res = convert_stage(src, out_dir, cfg, tag_cache_dir=tag_cache_dir(cfg),
                                 progress=lambda stage, done, total: prog.update(
                                     task, description=stage, completed=done or 0, total=total))
+        warn_missing(res.scene)
         report, dec, ex = res.report, res.decimation, res.export
         before, after = report["before"], report["after"]
         if as_json:

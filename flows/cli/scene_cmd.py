@@ -9,6 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
+from flows.cli.usd_opts import AllowMissingOpt, NoPayloadsOpt, ingest_sets, warn_missing
 
 app = typer.Typer(help="scene commands: generate, edit, tag, info.", no_args_is_help=True)
 
@@ -94,45 +95,59 @@ def tag(
     out: Annotated[Optional[Path], typer.Option("--out", help="tags JSON (default: <stage>.tags.json beside it)")] = None,
     cache: Annotated[Optional[Path], typer.Option("--cache", help="tag cache folder (default scene.tag_cache_dir, empty: <pipeline.data_dir>/cache/tags)")] = None,
     thumbnails: Annotated[Optional[Path], typer.Option("--thumbnails", help="also write the thumbnails here")] = None,
+    overrides: Annotated[Optional[Path], typer.Option("--overrides", help="TOML: asset path or glob -> ITU material; "
+                                                      "wins over every backend (scene.tag_overrides)")] = None,
+    no_payloads: NoPayloadsOpt = False,
+    allow_missing: AllowMissingOpt = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
 ):
-    """Tag every asset with an ITU material and propagate it to all prims that reference it."""
+    """Tag every asset with an ITU material and propagate it to all prims that reference it.
+    Tags below scene.tag_review_below are marked needs_review; --overrides settles them."""
     import json
 
-    from lucid_core.scene.tagging import make_tagger, tag_cache_dir, tag_scene, write_tag_layer
-    from lucid_core.scene.usd_io import ingest_stage
+    from lucid_core.scene.tagging import make_tagger, tag_cache_dir, tag_options, tag_scene, write_tag_layer
+    from lucid_core.scene.usd_io import ingest_options, ingest_stage
 
-    cfg = load_cli_config(config, set_)
+    cfg = load_cli_config(config, ingest_sets(set_, no_payloads, allow_missing, overrides))
     tagger = make_tagger(cfg, backend)
-    scene = ingest_stage(src)
+    topts = tag_options(cfg)
+    scene = ingest_stage(src, **ingest_options(cfg))
+    warn_missing(scene)
     stats: dict = {}
     with _progress() as prog:
         task = prog.add_task("rendering thumbnails", total=len(scene.assets))
         tags = tag_scene(scene, tagger, cache if cache is not None else tag_cache_dir(cfg),
-                         low_confidence=cfg.scene.low_confidence, stats=stats, thumbnails_dir=thumbnails,
-                         progress=lambda d, t: prog.update(task, completed=d, total=t))
+                         stats=stats, thumbnails_dir=thumbnails,
+                         progress=lambda d, t: prog.update(task, completed=d, total=t), **topts)
     stage = scene.path
     out = out or stage.with_name(stage.stem + ".tags.json")
     payload = {"stage": str(stage), "frequency_hz": cfg.radio.frequency_hz, "summary": stats,
+               "overrides": cfg.scene.tag_overrides or None, "missing_assets": scene.missing,
                "assets": [t.to_dict() for t in tags.values()]}
     out.write_text(json.dumps(payload, indent=1))
     n_layer = write_tag_layer(scene, tags, out.with_suffix(".usda"))
     if json_out:
         print_json({"assets": [{"asset": t.asset, "material": t.material, "confidence": round(t.confidence, 4),
-                                "backend": t.backend, "prims": t.prims} for t in tags.values()],
-                    "summary": stats})
+                                "backend": t.backend, "prims": t.prims, "needs_review": t.needs_review,
+                                "source": t.source} for t in tags.values()],
+                    "summary": stats, "missing_assets": scene.missing})
         return
     from rich.table import Table
 
-    tab = Table(title=f"{len(tags)} assets, {stats['prims_covered']} prims covered, {stats['cache_hits']} cached")
-    for c in ("asset", "material", "confidence", "backend", "prims"):
+    tab = Table(title=f"{len(tags)} assets, {stats['prims_covered']} prims covered, {stats['cache_hits']} cached, "
+                      f"{stats['needs_review']} need review")
+    for c in ("asset", "material", "confidence", "backend", "prims", "review"):
         tab.add_column(c)
     for t in tags.values():
         name = t.asset if len(t.asset) < 70 else "..." + t.asset[-67:]
-        tab.add_row(name, t.material, f"{t.confidence:.2f}{' (low)' if t.low_confidence else ''}", t.backend, str(t.prims))
+        tab.add_row(name, t.material, f"{t.confidence:.2f}{' (low)' if t.low_confidence else ''}", t.backend, str(t.prims),
+                    "needs_review" if t.needs_review else "")
     console.print(tab)
+    if stats["needs_review"]:
+        console.print(f"{stats['needs_review']} tags below scene.tag_review_below={cfg.scene.tag_review_below} need "
+                      "review: settle them with --overrides FILE.toml (asset path or glob = \"ITU material\")")
     console.print(f"tags: {out}; USD overlay with lucid:radioMaterial on {n_layer} prims: {out.with_suffix('.usda')}")
 
 
@@ -140,21 +155,26 @@ def tag(
 @handle_errors
 def info(
     src: Annotated[Path, typer.Argument(help="USD stage (usda/usdc/usdz) or a scene folder")],
+    no_payloads: NoPayloadsOpt = False,
+    allow_missing: AllowMissingOpt = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
 ):
-    """Counts (prims, meshes, vertices, faces, assets) and the bbox in metres, Z up."""
-    from lucid_core.scene.usd_io import ingest_stage
+    """Counts (prims, meshes, implicit gprims by type, point instances, vertices, faces, assets)
+    and the bbox in metres, Z up."""
+    from lucid_core.scene.usd_io import ingest_options, ingest_stage
 
-    load_cli_config(config, set_)
-    scene = ingest_stage(src)
+    cfg = load_cli_config(config, ingest_sets(set_, no_payloads, allow_missing))
+    scene = ingest_stage(src, **ingest_options(cfg))
+    warn_missing(scene)
     d = scene.info()
     if json_out:
+        d["missing_assets"] = scene.missing
         print_json(d)
         return
     for k, v in d.items():
-        console.print(f"{k:>9}: {v}")
+        console.print(f"{k:>15}: {v}")
     console.print(f"units: metersPerUnit={scene.meters_per_unit} upAxis={scene.up_axis}; "
                   f"{len(scene.skipped)} prims skipped, {len(scene.issues)} issues")
     for s in scene.skipped[:10]:

@@ -34,3 +34,22 @@ class SceneConfig(Section):
     cluster_positions: Literal["quadric", "mean"] = Field(
         "quadric", description="where a merged vertex goes: 'quadric' = nearest the planes of its faces and "
                                "border edges (keeps corners and extents), 'mean' = the members' mean (shrinks parts)")
+    # ---- ingestion of third-party USD (issue 20)
+    load_payloads: bool = Field(True, description="load payloads (USD's default); false = "
+                                "InitialLoadSet.LoadNone, payload geometry left out (CLI --no-payloads)")
+    allow_missing: bool = Field(False, description="a referenced/payloaded file that cannot be opened is an error; "
+                                "true = warn, go on without it and record it (CLI --allow-missing)")
+    time_code: str = Field("default", description="time at which transforms, points, visibility and instancer "
+                           "arrays are read: 'default', 'earliest' or a number")
+    purposes: list[Literal["default", "render", "proxy", "guide"]] = Field(
+        ["default", "render"], min_length=1, description="computed purposes kept (guide and proxy are helpers "
+                                                          "and stand-ins, not the render geometry)")
+    gprim_edge_m: float = Field(0.0, ge=0, description="longest chord (m) of a tessellated implicit gprim "
+                                "(Sphere, Cylinder, ...); 0 = radio.cell_size_m")
+    # Why 0.3: the embedded tagger scores warehouse vocabulary (racks, pallets, boxes, walls) at
+    # 0.4-0.9 and objects outside it (chess pieces, teapots) at 0.18-0.27; between the two a
+    # person should look. Lower than low_confidence (0.5), which only flags.
+    tag_review_below: float = Field(0.3, ge=0, le=1, description="tags below this confidence are marked "
+                                    "needs_review (lake, report.json, lucid scene tag)")
+    tag_overrides: str = Field("", description="TOML file of asset path or glob -> ITU material; wins over "
+                               "every tagger backend (CLI lucid scene tag --overrides)")

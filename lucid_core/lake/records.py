@@ -71,12 +71,15 @@ def conversion_records(scene_id: str, source: Any, res: Any, *, twin_uri: str, x
         "n_prims": counts.get("prims"), "n_meshes": counts.get("meshes"), "n_vertices": counts.get("vertices"),
         "n_faces": counts.get("faces"), "n_assets": len(sc.assets),
         "bbox_min_m": [float(v) for v in sc.bbox[0]], "bbox_max_m": [float(v) for v in sc.bbox[1]],
-        "params_json": dumps({"meters_per_unit": sc.meters_per_unit, "up_axis": sc.up_axis}),
+        "params_json": dumps({"meters_per_unit": sc.meters_per_unit, "up_axis": sc.up_axis,
+                              "missing_assets": list(getattr(sc, "missing", [])),
+                              "payloads_loaded": bool(getattr(sc, "payloads_loaded", True))}),
     }
     asset_rows = [
         {"scene_id": scene_id, "asset_path": t.asset, "n_prims": int(t.prims), "material": t.material,
          "confidence": float(t.confidence), "backend": t.backend, "raw_answer": t.raw_answer,
-         "low_confidence": bool(t.low_confidence)}
+         "low_confidence": bool(t.low_confidence), "needs_review": bool(getattr(t, "needs_review", False)),
+         "tag_source": getattr(t, "source", "")}
         for t in sorted(tags.values(), key=lambda t: t.asset)
     ]
     twin_row = {

@@ -52,6 +52,8 @@ SCHEMAS: dict[str, pa.Schema] = {
         _f("backend", _S),
         _f("raw_answer", _S),
         _f("low_confidence", _B),
+        _f("needs_review", _B),   # confidence below scene.tag_review_below and not overridden
+        _f("tag_source", _S),     # an override's FILE:PATTERN; empty for a tagger's answer
     ),
     # A decimated, exported wireless-ready scene (Mitsuba XML + PLY folder).
     "twins": _schema(

@@ -41,29 +41,47 @@ def usd_bytes(scene: Any) -> int:
     return sum(f.stat().st_size for f in files if f.is_file())
 
 
+def ingest_report(scene: Any, cfg: Any) -> dict:
+    """The ``ingest`` section of report.json: what was read and how (composition choices, the
+    categories of geometry, missing referenced files, subdivision surfaces read as their cage)."""
+    c = scene.counts
+    return {
+        "payloads_loaded": bool(scene.payloads_loaded), "time_code": scene.time_code,
+        "purposes": list(cfg.scene.purposes), "meshes": int(c.meshes), "implicit_gprims": dict(c.gprims),
+        "point_instances": int(c.point_instances), "instancers": int(c.instancers),
+        "missing_assets": list(scene.missing),
+        "subdivision": {"meshes": int(scene.subdivision_meshes),
+                        "treated_as": "control cage (the authored polygons, not refined)"},
+        "skipped_prims": len(scene.skipped),
+    }
+
+
 def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_dir: Optional[Path | str],
                   progress: Optional[Progress] = None) -> ConvertResult:
     """Convert the USD stage ``src`` into ``out_dir`` (scene.xml, meshes/<material>.ply, report.json).
 
-    Tags with ``cfg.scene.tagger`` (cache in ``tag_cache_dir``; None disables it), flags tags
-    below ``cfg.scene.low_confidence``, decimates to the face ratio ``cfg.scene.retain`` with
+    Ingests with ``usd_io.ingest_options(cfg)`` (payloads, missing references, time code,
+    purposes, gprim resolution), tags with ``cfg.scene.tagger`` (cache in ``tag_cache_dir``; None
+    disables it; ``cfg.scene.tag_overrides`` win), flags tags below ``cfg.scene.low_confidence``
+    and marks those below ``cfg.scene.tag_review_below`` needs_review, decimates to the face ratio ``cfg.scene.retain`` with
     ``cfg.scene.normal_bins`` normal bins per axis, and exports materials valid at
     ``cfg.radio.frequency_hz`` (Hz). Counts before/after are vertices, faces and bytes (USD
     files before, XML + PLY after). Raises ``LucidInputError`` for a missing or unusable stage.
     """
     from lucid_core.scene.decimate import decimate, world_mesh_source
     from lucid_core.scene.mitsuba_export import export_scene, write_report
-    from lucid_core.scene.tagging import make_tagger, tag_scene
-    from lucid_core.scene.usd_io import ingest_stage
+    from lucid_core.scene.tagging import make_tagger, tag_options, tag_scene
+    from lucid_core.scene.usd_io import ingest_options, ingest_stage
 
     say: Progress = progress or (lambda stage, done=None, total=None: None)
     out_dir = Path(out_dir)
     t0 = time.perf_counter()
     say("ingest", 0, None)
-    scene = ingest_stage(src, progress=lambda n: say("ingest", n, None))
+    topts = tag_options(cfg)  # a bad overrides file fails before the (slow) ingestion
+    scene = ingest_stage(src, progress=lambda n: say("ingest", n, None), **ingest_options(cfg))
     say("tag", 0, len(scene.assets))
     tags = tag_scene(scene, make_tagger(cfg), cache_dir=None if tag_cache_dir is None else Path(tag_cache_dir),
-                     low_confidence=cfg.scene.low_confidence, progress=lambda d, t: say("tag", d, t))
+                     progress=lambda d, t: say("tag", d, t), **topts)
     say("decimate", None, None)
     dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins,
                    max_voxel_m=cfg.scene.max_voxel_m or None, positions=cfg.scene.cluster_positions, progress=lambda s: say(f"decimate: {s}", None, None))
@@ -74,7 +92,9 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
     report = {
         "source": str(Path(src).resolve()), "before": before, "after": after,
         "decimation": dec.summary(), "export": ex.to_dict(), "twin_id": ex.twin_id,
+        "ingest": ingest_report(scene, cfg),
         "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
+        "needs_review": sorted(k for k, t in tags.items() if t.needs_review),
         "seconds": time.perf_counter() - t0,
     }
     write_report(out_dir, report)

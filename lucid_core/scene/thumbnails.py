@@ -135,17 +135,26 @@ def asset_meshes(stage, mesh_paths: list[str], C: np.ndarray) -> list[ColoredMes
     """World meshes (with colours) of the given mesh prim paths of ``stage``."""
     from pxr import Usd, UsdGeom
 
-    from lucid_core.scene.usd_io import MeshError, read_mesh_geometry, world_mesh
+    from lucid_core.scene.gprims import GPRIM_TYPES, GprimError, gprim_params
+    from lucid_core.scene.usd_io import MeshError, read_geometry, world_mesh
 
-    xf = UsdGeom.XformCache(Usd.TimeCode.Default())
+    t = Usd.TimeCode.Default()
+    xf = UsdGeom.XformCache(t)
     out = []
     for mp in mesh_paths:
         prim = stage.GetPrimAtPath(mp)
         if not prim:
             continue
         try:
-            g = read_mesh_geometry(prim)
-        except MeshError:
+            if prim.IsA(UsdGeom.Mesh):
+                key: tuple = ("mesh",)
+            elif str(prim.GetTypeName()) in GPRIM_TYPES:
+                kind, params, _ = gprim_params(prim, t)
+                key = ("gprim", kind, tuple(sorted(params.items())), 32)  # 32 segments: plenty at 256 px
+            else:
+                continue
+            g = read_geometry(prim, t, key)
+        except (MeshError, GprimError):
             continue
         M = np.array(xf.GetLocalToWorldTransform(prim), float)
         wm = world_mesh("", mp, g, M, C)
@@ -167,7 +176,7 @@ def thumbnail_for_asset(scene, key: str, size: int = 256) -> np.ndarray:
         st = Usd.Stage.Open(str(a.file))
         C = conversion_matrix(UsdGeom.GetStageUpAxis(st), float(UsdGeom.GetStageMetersPerUnit(st)))
         paths = [str(p.GetPath()) for p in Usd.PrimRange.Stage(st, Usd.TraverseInstanceProxies(Usd.PrimDefaultPredicate))
-                 if p.IsA(UsdGeom.Mesh)]
+                 if p.IsA(UsdGeom.Gprim)]
         return render(asset_meshes(st, paths, C), size)
     stage = scene._stage
     C = conversion_matrix(scene.up_axis, scene.meters_per_unit)

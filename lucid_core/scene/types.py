@@ -150,6 +150,9 @@ class MaterialTag:
     ``"vlm->embedded"`` when the VLM failed and the embedded answer was used. ``raw_answer``: the
     backend's text before canonicalisation. ``prims``: number of prims/instances covered.
     ``low_confidence``: confidence below ``scene.low_confidence``. ``top3``: [(id, score), ...].
+    ``needs_review``: confidence below ``scene.tag_review_below`` and not overridden: a person
+    should look (``lucid scene tag --overrides``). ``source``: where an override came from
+    (``FILE:PATTERN``), empty for a tagger's answer.
     """
 
     asset: str
@@ -160,6 +163,8 @@ class MaterialTag:
     prims: int = 0
     low_confidence: bool = False
     top3: list[tuple[str, float]] = field(default_factory=list)
+    needs_review: bool = False
+    source: str = ""
 
     def to_dict(self) -> dict:
         return {
@@ -171,6 +176,8 @@ class MaterialTag:
             "low_confidence": bool(self.low_confidence),
             "raw_answer": self.raw_answer,
             "top3": [[m, float(s)] for m, s in self.top3],
+            "needs_review": bool(self.needs_review),
+            "source": self.source,
         }
 
     @classmethod
@@ -184,4 +191,6 @@ class MaterialTag:
             prims=int(d.get("prims", 0)),
             low_confidence=bool(d.get("low_confidence", False)),
             top3=[(m, float(s)) for m, s in d.get("top3", [])],
+            needs_review=bool(d.get("needs_review", False)),
+            source=str(d.get("source", "")),
         )

@@ -3,6 +3,7 @@
 from pathlib import Path
 
 from lucid_core.scene.tagging.base import AssetQuery, MaterialTagger, TagResult, path_sentence, path_tokens
+from lucid_core.scene.tagging.overrides import TagOverrides, load_overrides
 from lucid_core.scene.tagging.scene_tags import asset_content_hash, tag_scene, write_tag_layer
 
 
@@ -32,5 +33,13 @@ def make_tagger(cfg, backend: str | None = None):
     raise LucidInputError("scene.tagger", f"unknown backend {b!r}; use embedded or vlm")
 
 
-__all__ = ["AssetQuery", "MaterialTagger", "TagResult", "asset_content_hash", "make_tagger", "path_sentence", "tag_cache_dir",
-           "path_tokens", "tag_scene", "write_tag_layer"]
+def tag_options(cfg, overrides: Path | str | None = None) -> dict:
+    """The ``tag_scene`` keyword arguments ``cfg`` sets: the low-confidence flag, the review
+    threshold and the overrides file (``overrides`` if given, else ``scene.tag_overrides``)."""
+    src = overrides if overrides is not None else (cfg.scene.tag_overrides or None)
+    return {"low_confidence": cfg.scene.low_confidence, "review_below": cfg.scene.tag_review_below,
+            "overrides": None if src is None else load_overrides(src, cfg.radio.frequency_hz)}
+
+
+__all__ = ["AssetQuery", "MaterialTagger", "TagOverrides", "TagResult", "asset_content_hash", "load_overrides",
+           "make_tagger", "path_sentence", "tag_cache_dir", "tag_options", "path_tokens", "tag_scene", "write_tag_layer"]

@@ -17,6 +17,7 @@ import numpy as np
 
 from lucid_core.lake.hashing import file_hash
 from lucid_core.scene.tagging.base import AssetQuery, MaterialTagger
+from lucid_core.scene.tagging.overrides import TagOverrides
 from lucid_core.scene.thumbnails import thumbnail_for_asset, to_png
 from lucid_core.scene.types import IngestedScene, MaterialTag
 
@@ -44,14 +45,27 @@ def asset_content_hash(scene: IngestedScene, key: str) -> str:
 
 def tag_scene(scene: IngestedScene, tagger: MaterialTagger, cache_dir: Optional[Path], *,
               low_confidence: float = 0.5, progress: Optional[Callable[[int, int], None]] = None,
-              stats: Optional[dict] = None, thumbnails_dir: Optional[Path] = None) -> dict[str, MaterialTag]:
+              stats: Optional[dict] = None, thumbnails_dir: Optional[Path] = None,
+              review_below: float = 0.0, overrides: Optional[TagOverrides] = None) -> dict[str, MaterialTag]:
     """Tag each asset once and propagate it to all its prims (``MaterialTag.prims``).
 
     ``cache_dir`` None disables the cache. ``stats`` (if given) receives cache hits/misses and
-    totals. ``thumbnails_dir`` (if given) receives one PNG per tagged asset.
+    totals. ``thumbnails_dir`` (if given) receives one PNG per tagged asset. A tag whose
+    confidence is below ``review_below`` is marked ``needs_review``. ``overrides`` (see
+    ``tagging.overrides``) settle the assets they match before any backend runs: those get the
+    overridden material, confidence 1.0, backend ``override`` and their source; never cached.
     """
     keys = list(scene.assets)
     tags: dict[str, MaterialTag] = {}
+    n_over = 0
+    if overrides is not None:
+        for k in keys:
+            m = overrides.match(k)
+            if m is not None:
+                src = f"{overrides.source}:{m[0]}"
+                tags[k] = MaterialTag(asset=k, material=m[1], confidence=1.0, backend="override", raw_answer=src,
+                                      prims=scene.assets[k].prims, source=src)
+                n_over += 1
     cache = Path(cache_dir) if cache_dir is not None else None
     if cache is not None:
         cache.mkdir(parents=True, exist_ok=True)
@@ -59,6 +73,8 @@ def tag_scene(scene: IngestedScene, tagger: MaterialTagger, cache_dir: Optional[
     todo: list[tuple[str, str]] = []
     hits = 0
     for k in keys:
+        if k in tags:  # overridden
+            continue
         ck = hashlib.sha256(f"{asset_content_hash(scene, k)}|{k}|{tid}".encode()).hexdigest()
         f = cache / f"{ck}.json" if cache is not None else None
         if f is not None and f.exists():
@@ -91,10 +107,13 @@ def tag_scene(scene: IngestedScene, tagger: MaterialTagger, cache_dir: Optional[
         tags[k] = t
         if cache is not None:
             (cache / f"{ck}.json").write_text(json.dumps(t.to_dict()))
+    for t in tags.values():
+        t.needs_review = t.backend != "override" and t.confidence < review_below
     if stats is not None:
         stats.update(assets=len(keys), cache_hits=hits, tagged=len(todo),
                      prims_covered=sum(t.prims for t in tags.values()),
-                     low_confidence=sum(t.low_confidence for t in tags.values()))
+                     low_confidence=sum(t.low_confidence for t in tags.values()),
+                     needs_review=sum(t.needs_review for t in tags.values()), overridden=n_over)
     return {k: tags[k] for k in keys}
 
 
