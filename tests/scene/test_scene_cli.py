@@ -21,14 +21,18 @@ def test_generate_info_tag_edit(tmp_path, small_scene):
     g = _json(runner.invoke(app, ["scene", "generate", "--out", str(out), "--size", "small", "--seed", "3", "--json"]))
     assert g["assets"] > 20 and (out / "warehouse.usda").exists()
     info = _json(runner.invoke(app, ["scene", "info", str(out / "warehouse.usda"), "--json"]))
-    assert set(info) == {"prims", "meshes", "vertices", "faces", "assets", "bbox"}
+    assert set(info) == {"prims", "meshes", "vertices", "faces", "assets", "bbox", "implicit_gprims", "point_instances",
+                         "instancers", "missing", "missing_assets"}
+    assert info["implicit_gprims"] == {} and info["point_instances"] == 0 and info["missing"] == 0
     assert info["assets"] == g["assets"] and len(info["bbox"]) == 2 and info["bbox"][1][2] > 7
     tags = _json(runner.invoke(app, ["scene", "tag", str(out / "warehouse.usda"), "--json", "--cache", str(tmp_path / "c"),
                                      "--set", "scene.tagger=embedded"]))
     gt = json.loads((out / "ground_truth.json").read_text())["assets"]
     assert {a["asset"] for a in tags["assets"]} == set(gt)
     a0 = tags["assets"][0]
-    assert set(a0) == {"asset", "material", "confidence", "backend", "prims"}
+    assert set(a0) == {"asset", "material", "confidence", "backend", "prims", "needs_review", "source"}
+    # the warehouse vocabulary is what the tagger knows: (almost) nothing asks for review
+    assert sum(a["needs_review"] for a in tags["assets"]) <= 0.05 * len(gt)
     assert sum(a["material"] == gt[a["asset"]] for a in tags["assets"]) / len(gt) >= 0.95
     assert (out / "warehouse.tags.json").exists() and (out / "warehouse.tags.usda").exists()
     e = _json(runner.invoke(app, ["scene", "edit", str(out), "--move-rack", "1", "-0.5", "0", "--out", str(tmp_path / "e"),
