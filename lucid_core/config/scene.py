@@ -46,10 +46,11 @@ class SceneConfig(Section):
                                                           "and stand-ins, not the render geometry)")
     gprim_edge_m: float = Field(0.0, ge=0, description="longest chord (m) of a tessellated implicit gprim "
                                 "(Sphere, Cylinder, ...); 0 = radio.cell_size_m")
-    # Why 0.3: the embedded tagger scores warehouse vocabulary (racks, pallets, boxes, walls) at
-    # 0.4-0.9 and objects outside it (chess pieces, teapots) at 0.18-0.27; between the two a
-    # person should look. Lower than low_confidence (0.5), which only flags.
-    tag_review_below: float = Field(0.3, ge=0, le=1, description="tags below this confidence are marked "
+    # Why 0.45: measured with the embedded tagger, the 36 assets of the small generated warehouse
+    # (warehouse vocabulary) score 0.55-1.0, and objects outside it score 0.19-0.39 (chess pawn
+    # 0.24, king 0.39, board 0.39, teapot 0.19, shader ball 0.20, cup 0.20; the issue saw chess
+    # pieces at 0.18-0.27): the threshold sits in the gap. Below low_confidence (0.5), which only flags.
+    tag_review_below: float = Field(0.45, ge=0, le=1, description="tags below this confidence are marked "
                                     "needs_review (lake, report.json, lucid scene tag)")
     tag_overrides: str = Field("", description="TOML file of asset path or glob -> ITU material; wins over "
                                "every tagger backend (CLI lucid scene tag --overrides)")

@@ -540,9 +540,10 @@ class _Ingest:
             by_key.setdefault(r.geom_key, []).append(r.matrices)
         for gk, mats in by_key.items():
             h = self.geom_stats[gk].hull  # type: ignore[union-attr]
+            step = max(1, (1 << 18) // max(len(h), 1))  # <= 256k points (6 MB) per temporary
             for Ms in mats:
-                for s in range(0, len(Ms), 4096):  # bounded temporaries at paper scale
-                    M = Ms[s:s + 4096]
+                for s in range(0, len(Ms), step):
+                    M = Ms[s:s + step]
                     w = np.einsum("hj,kji->khi", h, M[:, :3, :3]) + M[:, None, 3, :3]
                     w = w.reshape(-1, 3) @ self.C.T
                     lo = np.minimum(lo, w.min(0))
