@@ -43,7 +43,10 @@ def scene_content_hash(scene: str) -> str:
 
 def _convert_key(p: dict) -> Any:
     cfg = p["cfg"]
-    return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz]
+    # the overrides file's bytes too: editing it must re-tag, though its path stays the same
+    ov = cfg.scene.tag_overrides
+    ov_hash = file_hash(Path(ov)) if ov and Path(ov).is_file() else None
+    return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz, ov_hash]
 
 
 def twin_files_exist(out: dict) -> bool:

@@ -118,7 +118,7 @@ class Lake:
                     return UpsertResult(0, 0, data.num_rows, attempt, dt.version())
                 predicate = " AND ".join(f"t.{k} = s.{k}" for k in keys)
                 (
-                    dt.merge(fresh, predicate=predicate, source_alias="s", target_alias="t")
+                    dt.merge(fresh, predicate=predicate, source_alias="s", target_alias="t", merge_schema=True)
                     .when_matched_update_all(predicate="t.row_hash <> s.row_hash")
                     .when_not_matched_insert_all()
                     .execute()

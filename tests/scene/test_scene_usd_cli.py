@@ -99,6 +99,14 @@ def test_missing_assets_reach_the_lake(missing_stage, tmp_path):
     res = convert_stage(missing_stage, tmp_path / "twin", cfg, tag_cache_dir=None)
     rows = conversion_records("s1", missing_stage, res, twin_uri=str(tmp_path / "twin"), xml_sha256="x",
                               scene_params={}, frequency_hz=5.8e9)
+    import pyarrow as pa
+    from deltalake import DeltaTable
+
+    from lucid_core.lake.schemas import SCHEMAS
+
+    # a lake whose assets table predates the review columns gains them on the next upsert
+    old = pa.schema([f for f in SCHEMAS["assets"] if f.name not in ("needs_review", "tag_source")])
+    DeltaTable.create(str(tmp_path / "lake" / "assets"), old, name="assets")
     lake = Lake(str(tmp_path / "lake"))
     lake.upsert("scenes", [rows["scene_row"]])
     lake.upsert("assets", rows["asset_rows"])
