@@ -72,6 +72,8 @@ class _GeomStats:
     n_vertices: int
     n_faces: int
     hull: np.ndarray  # [H, 3] local points whose transformed bbox equals the mesh's
+    radius: float = 0.0  # max |hull point|, stage units (bounds world coordinates cheaply)
+    subdiv: Optional[bool] = None  # subdivisionScheme other than none (Mesh only; None = not asked yet)
 
 
 @dataclass
@@ -475,7 +477,9 @@ class _Ingest:
         if gkey not in self.geom_stats:
             try:
                 g = read_geometry(prim, self.time, gkey)
-                self.geom_stats[gkey] = _GeomStats(len(g.points), len(g.faces), _hull_points(g.points))
+                hull = _hull_points(g.points)
+                self.geom_stats[gkey] = _GeomStats(len(g.points), len(g.faces), hull,
+                                                   float(np.sqrt((hull ** 2).sum(1)).max(initial=0.0)))
                 self.geom_issues[gkey] = g.issues
             except MeshError as e:
                 self.geom_stats[gkey] = e
@@ -484,9 +488,8 @@ class _Ingest:
             self.skipped.append(SkippedPrim(ppath, f"unusable {'mesh' if is_mesh else kind}: {st}"))
             return
         # a bound on |world coordinate| without materialising K x H points: |t| + |h| ||A||_F
-        rh = float(np.linalg.norm(st.hull, axis=1).max(initial=0.0))
-        bound = np.abs(mats[:, 3, :3]).max(1) + rh * np.linalg.norm(mats[:, :3, :3], axis=(1, 2))
-        if not np.all(np.isfinite(mats)) or float(bound.max(initial=0.0)) * self.mpu > MAX_COORD_M:
+        bound = float(np.abs(mats[:, 3, :3]).max()) + st.radius * math.sqrt(float((mats[:, :3, :3] ** 2).sum(axis=(1, 2)).max()))
+        if not math.isfinite(bound) or bound * self.mpu > MAX_COORD_M:
             self.skipped.append(SkippedPrim(ppath, f"world coordinates beyond {MAX_COORD_M:g} m (not a building)"))
             return
         for msg in self.geom_issues.get(gkey, []):
@@ -494,8 +497,10 @@ class _Ingest:
         K = len(mats)
         if is_mesh:
             self.meshes += K
-            scheme = UsdGeom.Mesh(prim).GetSubdivisionSchemeAttr().Get()
-            if scheme is not None and str(scheme) != "none":
+            if st.subdiv is None:  # a property of the geometry: asked once per key
+                scheme = UsdGeom.Mesh(prim).GetSubdivisionSchemeAttr().Get()
+                st.subdiv = scheme is not None and str(scheme) != "none"
+            if st.subdiv:
                 self.subdiv += K
         else:
             self.gprims[kind] = self.gprims.get(kind, 0) + K
