@@ -71,7 +71,7 @@ def _placements(n: int, seed: int = 0):
 
 
 def write_scenes(d: Path, n: int, proto_faces: int, prototypes: int) -> dict[str, Path]:
-    from pxr import Gf, Sdf, Usd, UsdGeom, Vt
+    from pxr import Gf, Usd, UsdGeom, Vt
 
     d.mkdir(parents=True, exist_ok=True)
     (d / "lib").mkdir(exist_ok=True)
@@ -97,14 +97,13 @@ def write_scenes(d: Path, n: int, proto_faces: int, prototypes: int) -> dict[str
     s = Usd.Stage.CreateNew(str(d / "references.usda"))
     UsdGeom.SetStageUpAxis(s, "Z")
     UsdGeom.SetStageMetersPerUnit(s, 1.0)
-    if True:  # (no Sdf.ChangeBlock: Usd-level edits are not allowed inside one)
-        for i in range(n):
-            x = UsdGeom.Xform.Define(s, f"/World/Pawns/Pawn_{i:05d}")
-            x.GetPrim().GetReferences().AddReference("./lib/pawn.usda")
-            x.AddTranslateOp().Set(Gf.Vec3d(*map(float, pos[i])))
-            qh = Gf.Quath(*map(float, quat[i]))  # the instancer stores halves: same rotation here
-            x.AddOrientOp().Set(Gf.Quatf(float(qh.GetReal()), Gf.Vec3f(qh.GetImaginary())))
-            x.AddScaleOp().Set(Gf.Vec3f(float(scl[i]), float(scl[i]), float(scl[i])))
+    for i in range(n):  # (no Sdf.ChangeBlock: Usd-level edits are not allowed inside one)
+        x = UsdGeom.Xform.Define(s, f"/World/Pawns/Pawn_{i:05d}")
+        x.GetPrim().GetReferences().AddReference("./lib/pawn.usda")
+        x.AddTranslateOp().Set(Gf.Vec3d(*map(float, pos[i])))
+        qh = Gf.Quath(*map(float, quat[i]))  # the instancer stores halves: same rotation here
+        x.AddOrientOp().Set(Gf.Quatf(float(qh.GetReal()), Gf.Vec3f(qh.GetImaginary())))
+        x.AddScaleOp().Set(Gf.Vec3f(float(scl[i]), float(scl[i]), float(scl[i])))
     s.GetRootLayer().Save()
     out["references"] = d / "references.usda"
     (d / "overrides.toml").write_text('"*" = "wood"\n')
