@@ -545,14 +545,17 @@ class _Ingest:
             by_key.setdefault(r.geom_key, []).append(r.matrices)
         for gk, mats in by_key.items():
             h = self.geom_stats[gk].hull  # type: ignore[union-attr]
-            step = max(1, (1 << 18) // max(len(h), 1))  # <= 256k points (6 MB) per temporary
+            # per instance k the bbox of h @ B_k + t_k, with B_k = A_k C^T: one BLAS product
+            # h [H,3] @ [3, 3K] instead of K x H points (bounded: <= 1M values per product)
+            step = max(1, (1 << 20) // (3 * max(len(h), 1)))
             for Ms in mats:
                 for s in range(0, len(Ms), step):
                     M = Ms[s:s + step]
-                    w = np.einsum("hj,kji->khi", h, M[:, :3, :3]) + M[:, None, 3, :3]
-                    w = w.reshape(-1, 3) @ self.C.T
-                    lo = np.minimum(lo, w.min(0))
-                    hi = np.maximum(hi, w.max(0))
+                    B = M[:, :3, :3] @ self.C.T  # [k, 3, 3]
+                    t = M[:, 3, :3] @ self.C.T   # [k, 3]
+                    P = (h @ np.transpose(B, (1, 0, 2)).reshape(3, -1)).reshape(len(h), len(M), 3)
+                    lo = np.minimum(lo, (P.min(0) + t).min(0))
+                    hi = np.maximum(hi, (P.max(0) + t).max(0))
         st = self.geom_stats
         counts = SceneCounts(
             prims=self.n_prims,
