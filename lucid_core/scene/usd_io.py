@@ -313,7 +313,7 @@ def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] 
     (without ``allow_missing``), bad PointInstancer arrays, a negative gprim size, or a stage
     without any usable geometry. ``progress(n_prims)`` is called every 2000 prims.
     """
-    from pxr import UsdGeom
+    from pxr import Tf, UsdGeom
 
     from lucid_core.scene.usd_diag import captured, missing_assets
 
@@ -341,7 +341,13 @@ def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] 
             if any(f"@{mp}@" in text for mp in missing_paths):
                 continue  # reported in ``missing``
             ing.skipped.append(SkippedPrim(_error_site(err), f"composition error: {text[:300]}"))
-        ing.run()
+        try:
+            ing.run()
+        except Tf.ErrorException as e:  # crate data is read lazily: corruption can surface here
+            from lucid_core.scene.usd_diag import pxr_messages
+
+            msg = (pxr_messages(str(e)) or ["invalid data"])[0][:200]
+            raise LucidInputError("SRC", f"cannot read {p}: {msg}") from None
     for msg in diag.messages:
         if "Could not open asset" not in msg:  # missing files are in ``missing`` already
             ing.issues.append(("/", f"pxr: {msg[:300]}"))
