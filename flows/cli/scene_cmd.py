@@ -134,6 +134,7 @@ def tag(
                                 "source": t.source} for t in tags.values()],
                     "summary": stats, "missing_assets": scene.missing})
         return
+    from rich.markup import escape  # usdz asset keys look like markup: pkg.usdz[lib/box.usda]
     from rich.table import Table
 
     tab = Table(title=f"{len(tags)} assets, {stats['prims_covered']} prims covered, {stats['cache_hits']} cached, "
@@ -142,7 +143,7 @@ def tag(
         tab.add_column(c)
     for t in tags.values():
         name = t.asset if len(t.asset) < 70 else "..." + t.asset[-67:]
-        tab.add_row(name, t.material, f"{t.confidence:.2f}{' (low)' if t.low_confidence else ''}", t.backend, str(t.prims),
+        tab.add_row(escape(name), t.material, f"{t.confidence:.2f}{' (low)' if t.low_confidence else ''}", t.backend, str(t.prims),
                     "needs_review" if t.needs_review else "")
     console.print(tab)
     if stats["needs_review"]:
@@ -177,5 +178,7 @@ def info(
         console.print(f"{k:>15}: {v}")
     console.print(f"units: metersPerUnit={scene.meters_per_unit} upAxis={scene.up_axis}; "
                   f"{len(scene.skipped)} prims skipped, {len(scene.issues)} issues")
+    from rich.markup import escape
+
     for s in scene.skipped[:10]:
-        console.print(f"  skipped {s.prim_path}: {s.reason}")
+        console.print(escape(f"  skipped {s.prim_path}: {s.reason}"))
