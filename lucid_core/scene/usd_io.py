@@ -372,7 +372,7 @@ class _Ingest:
         self.xf = UsdGeom.XformCache(time)
         self.geom_stats: dict[tuple, _GeomStats | MeshError] = {}
         self.geom_issues: dict[tuple, list[str]] = {}
-        self.asset_of_proto: dict[str, tuple[str, Optional[str], int]] = {}
+        self.asset_of_proto: dict = {}  # Sdf.Path of the geometry's source prim -> (key, file, levels)
         self.records: list[_Record] = []
         self.assets: dict[str, SceneAsset] = {}
         self.sites: dict[str, set] = {}
@@ -405,7 +405,7 @@ class _Ingest:
                 self.progress(self.n_prims)
             if not prim.IsA(UsdGeom.Imageable):
                 continue
-            vis = UsdGeom.Imageable(prim).GetVisibilityAttr().Get(self.time)
+            vis = prim.GetAttribute("visibility").Get(self.time)  # (cheaper than the schema wrapper)
             if vis == UsdGeom.Tokens.invisible:
                 self.skipped.append(SkippedPrim(str(prim.GetPath()), "invisible (with everything below it)"))
                 it.PruneChildren()
@@ -494,7 +494,13 @@ class _Ingest:
             self.skipped.append(SkippedPrim(ppath, f"unusable {'mesh' if is_mesh else kind}: {st}"))
             return
         # a bound on |world coordinate| without materialising K x H points: |t| + |h| ||A||_F
-        bound = float(np.abs(mats[:, 3, :3]).max()) + st.radius * math.sqrt(float((mats[:, :3, :3] ** 2).sum(axis=(1, 2)).max()))
+        if len(mats) == 1:  # the common case, in plain Python (numpy's per-call cost dominates 4x4s)
+            m = mats[0].tolist()
+            bound = max(abs(m[3][0]), abs(m[3][1]), abs(m[3][2])) + st.radius * math.sqrt(
+                sum(v * v for r in m[:3] for v in r[:3]))
+        else:
+            bound = float(np.abs(mats[:, 3, :3]).max()) + st.radius * math.sqrt(
+                float((mats[:, :3, :3] ** 2).sum(axis=(1, 2)).max()))
         if not math.isfinite(bound) or bound * self.mpu > MAX_COORD_M:
             self.skipped.append(SkippedPrim(ppath, f"world coordinates beyond {MAX_COORD_M:g} m (not a building)"))
             return
@@ -510,7 +516,7 @@ class _Ingest:
                 self.subdiv += K
         else:
             self.gprims[kind] = self.gprims.get(kind, 0) + K
-        pk = str(src.GetPath())
+        pk = src.GetPath()
         if pk in self.asset_of_proto:
             key, fpath, up_levels = self.asset_of_proto[pk]
         else:
@@ -524,7 +530,7 @@ class _Ingest:
         if a is None:
             a = self.assets[key] = SceneAsset(key=key, file=Path(fpath) if fpath else None)
             self.sites[key] = set()
-        sp = str(site.GetPath())
+        sp = site.GetPath()
         if point_instance:
             # a prototype's placement is its instances, not the prim itself: counted, not listed
             tag = ("pi", sp, id(mats))
@@ -533,7 +539,7 @@ class _Ingest:
                 a.point_instances += K
         elif sp not in self.sites[key]:
             self.sites[key].add(sp)
-            a.prim_paths.append(sp)
+            a.prim_paths.append(str(sp))
         a.mesh_paths.append(ppath)
         a.vertices += st.n_vertices * K
         a.faces += st.n_faces * K
@@ -554,14 +560,14 @@ class _Ingest:
             # per instance k the bbox of h @ B_k + t_k, with B_k = A_k C^T: one BLAS product
             # h [H,3] @ [3, 3K] instead of K x H points (bounded: <= 1M values per product)
             step = max(1, (1 << 20) // (3 * max(len(h), 1)))
-            for Ms in mats:
-                for s in range(0, len(Ms), step):
-                    M = Ms[s:s + step]
-                    B = M[:, :3, :3] @ self.C.T  # [k, 3, 3]
-                    t = M[:, 3, :3] @ self.C.T   # [k, 3]
-                    P = (h @ np.transpose(B, (1, 0, 2)).reshape(3, -1)).reshape(len(h), len(M), 3)
-                    lo = np.minimum(lo, (P.min(0) + t).min(0))
-                    hi = np.maximum(hi, (P.max(0) + t).max(0))
+            Ms = mats[0] if len(mats) == 1 else np.concatenate(mats)  # one pass per geometry, not per record
+            for s in range(0, len(Ms), step):
+                M = Ms[s:s + step]
+                B = M[:, :3, :3] @ self.C.T  # [k, 3, 3]
+                t = M[:, 3, :3] @ self.C.T   # [k, 3]
+                P = (h @ np.transpose(B, (1, 0, 2)).reshape(3, -1)).reshape(len(h), len(M), 3)
+                lo = np.minimum(lo, (P.min(0) + t).min(0))
+                hi = np.maximum(hi, (P.max(0) + t).max(0))
         st = self.geom_stats
         counts = SceneCounts(
             prims=self.n_prims,
