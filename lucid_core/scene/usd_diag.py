@@ -83,6 +83,34 @@ def captured() -> Iterator[Captured]:
         del delegate
 
 
+@contextmanager
+def stderr_to(lines: list[str]) -> Iterator[None]:
+    """Redirect the process's file descriptor 2 for the block and append what C++ wrote there
+    (pxr's crate reader prints some complaints, e.g. ``failed call to posix_madvise``, straight to
+    stderr, past TfDiagnosticMgr) to ``lines``. Use it around short native calls only: anything
+    else writing to stderr meanwhile (a progress bar) is captured too."""
+    import os
+    import sys
+    import tempfile
+
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError):  # no usable fd 2 (embedded interpreters): nothing to capture
+        yield
+        return
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            text = tmp.read(65536).decode("utf-8", "replace")
+            lines.extend(_squash(ln) for ln in text.splitlines() if ln.strip())
+
+
 _MISSING = re.compile(r"Could not open asset @([^@]*)@ for (\w+) introduced by @[^@]*@<([^>]*)>")
 _SUBLAYER = re.compile(r"Could not load sublayer @([^@]*)@ of layer @([^@]*)@")
 

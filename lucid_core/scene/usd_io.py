@@ -230,9 +230,10 @@ def _hull_points(points: np.ndarray) -> np.ndarray:
 
 
 def _open_stage(path: Path, load_payloads: bool = True):
+    """(stage, resolved path, lines the native code printed on stderr while opening)."""
     from pxr import Tf, Usd
 
-    from lucid_core.scene.usd_diag import one_line_error
+    from lucid_core.scene.usd_diag import one_line_error, stderr_to
 
     p = Path(path)
     if not p.exists():
@@ -247,13 +248,15 @@ def _open_stage(path: Path, load_payloads: bool = True):
     if not os.access(p, os.R_OK):
         raise LucidInputError("SRC", f"cannot open {p}: permission denied")
     load = Usd.Stage.LoadAll if load_payloads else Usd.Stage.LoadNone
+    native: list[str] = []
     try:
-        stage = Usd.Stage.Open(str(p), load)
+        with stderr_to(native):  # C++ text that bypasses Tf diagnostics stays off the terminal
+            stage = Usd.Stage.Open(str(p), load)
     except Tf.ErrorException as e:
         raise LucidInputError("SRC", one_line_error(p, str(e))) from None
     if stage is None:
         raise LucidInputError("SRC", f"cannot open {p}: not a readable USD file (invalid, truncated or corrupt)")
-    return stage, p
+    return stage, p, native[:50]
 
 
 def parse_time_code(value: str | float | None):
@@ -318,7 +321,7 @@ def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] 
     from lucid_core.scene.usd_diag import captured, missing_assets
 
     with captured() as diag:
-        stage, p = _open_stage(Path(path), load_payloads)
+        stage, p, native = _open_stage(Path(path), load_payloads)
         time = parse_time_code(time_code)
         missing = missing_assets(stage)
         if missing and not allow_missing:
@@ -348,6 +351,8 @@ def ingest_stage(path: Path | str, *, progress: Optional[Callable[[int], None]] 
 
             msg = (pxr_messages(str(e)) or ["invalid data"])[0][:200]
             raise LucidInputError("SRC", f"cannot read {p}: {msg}") from None
+    for msg in native:
+        ing.issues.append(("/", f"pxr (stderr): {msg[:300]}"))
     for msg in diag.messages:
         if "Could not open asset" not in msg:  # missing files are in ``missing`` already
             ing.issues.append(("/", f"pxr: {msg[:300]}"))

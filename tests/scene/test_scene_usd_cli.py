@@ -191,3 +191,17 @@ def test_no_payloads_flag(tmp_path):
     light = json.loads(runner.invoke(app, ["scene", "info", str(st), "--json", "--no-payloads"]).stdout.strip().splitlines()[-1])
     assert full["faces"] == 24 and light["faces"] == 12
     assert light["bbox"] == [[5.0, 0.0, 0.0], [6.0, 1.0, 1.0]]
+
+
+def test_native_stderr_is_captured_not_leaked(capfd):
+    """What C++ prints straight to fd 2 while a stage opens (the crate reader's posix_madvise
+    complaints on corrupt offsets) is kept as lines, not shown."""
+    import os
+
+    from lucid_core.scene.usd_diag import stderr_to
+
+    lines: list[str] = []
+    with stderr_to(lines):
+        os.write(2, b"failed call to posix_madvise(1, 2)ret=12\n  second   line \n")
+    assert lines == ["failed call to posix_madvise(1, 2)ret=12", "second line"]
+    assert "posix_madvise" not in capfd.readouterr().err
