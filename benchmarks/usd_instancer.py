@@ -17,7 +17,7 @@ includes the interpreter, pxr and numba: the ``baseline`` row is the same proces
 everything and converting nothing). Tags come from an overrides file (every asset ``wood``), so
 the numbers are the geometry path: ingest, decimation at ``--retain``, export. ``ingest RSS`` is
 the process's peak right after a plain ingestion (``lucid scene info``'s work), ``peak RSS`` after
-the whole conversion. Prints one table;
+the whole conversion (``--ingest-only``: no conversion). Prints one table;
 writes ``usd_instancer.csv``.
 """
 
@@ -117,7 +117,7 @@ def _child(src: str, out_dir: str, retain: float, overrides: str) -> None:
     from lucid_core.scene.convert import convert_stage
     from lucid_core.scene.decimate import decimate  # noqa: F401  (import cost in the baseline too)
 
-    cfg = load_config(None, [f"scene.retain={retain}", f"scene.tag_overrides={json.dumps(overrides)}"])
+    cfg = load_config(None, [f"scene.retain={abs(retain)}", f"scene.tag_overrides={json.dumps(overrides)}"])
     row = {"faces_in": 0, "faces_out": 0, "ingest_s": 0.0, "convert_s": 0.0,
            "ingest_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
     if src != "-":
@@ -127,13 +127,14 @@ def _child(src: str, out_dir: str, retain: float, overrides: str) -> None:
         sc = ingest_stage(src, **ingest_options(cfg))
         row["ingest_s"] = time.perf_counter() - t0
         row["ingest_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+        row["faces_in"] = int(sc.counts.faces)
+        row["point_instances"] = int(sc.counts.point_instances)
+        row["prims"] = int(sc.counts.prims)
+    if src != "-" and retain > 0:
         t0 = time.perf_counter()
         res = convert_stage(src, out_dir, cfg, tag_cache_dir=None)
         row["convert_s"] = time.perf_counter() - t0
-        row["faces_in"] = int(res.report["before"]["faces"])
         row["faces_out"] = int(res.report["after"]["faces"])
-        row["point_instances"] = int(sc.counts.point_instances)
-        row["prims"] = int(sc.counts.prims)
     row["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print("ROW " + json.dumps(row))
 
@@ -146,6 +147,7 @@ def main() -> None:
     ap.add_argument("--retain", type=float, default=0.1)
     ap.add_argument("--repeats", type=int, default=1)
     ap.add_argument("--out", default="data/bench/usd_instancer")
+    ap.add_argument("--ingest-only", action="store_true", help="ingest (lucid scene info's work), no conversion")
     ap.add_argument("--child", nargs=4, help=argparse.SUPPRESS)
     a = ap.parse_args()
     if a.child:
@@ -158,8 +160,8 @@ def main() -> None:
     for name, src in [("baseline", "-")] + list(scenes.items()):
         best = None
         for r in range(a.repeats):
-            cmd = [sys.executable, __file__, "--child", str(src), str(out / f"twin_{name}_{r}"), str(a.retain),
-                   str(out / "scenes" / "overrides.toml")]
+            cmd = [sys.executable, __file__, "--child", str(src), str(out / f"twin_{name}_{r}"),
+                   str(-1.0 if a.ingest_only else a.retain), str(out / "scenes" / "overrides.toml")]
             t0 = time.perf_counter()
             p = subprocess.run(cmd, capture_output=True, text=True, env=env)
             wall = time.perf_counter() - t0
