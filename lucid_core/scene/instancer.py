@@ -31,6 +31,7 @@ class InstancerExpansion:
     transforms: list[np.ndarray]
     masked: int
     total: int
+    note: str = ""  # why nothing was expanded, when the arrays exist only as time samples
 
 
 def _len(attr, time) -> int | None:
@@ -60,7 +61,13 @@ def instance_transforms(prim, time) -> InstancerExpansion:
             raise LucidInputError("SRC", f"{where}: PointInstancer inside an instance targets prototype {t}, "
                                   "which is not a descendant of the instancer")
         protos.append(p)
-    idx_v = pi.GetProtoIndicesAttr().Get(time)
+    idx_attr = pi.GetProtoIndicesAttr()
+    idx_v = idx_attr.Get(time)
+    if idx_v is None and time.IsDefault() and idx_attr.GetNumTimeSamples() > 0:
+        # a DCC export (Houdini writes frame 1 as a sample) read at the default time: say so
+        return InstancerExpansion(protos, [np.zeros((0, 4, 4)) for _ in protos], 0, 0,
+                                  note="protoIndices only time-sampled, nothing at the default time: set "
+                                       "scene.time_code (earliest or a frame)")
     idx = np.asarray(idx_v if idx_v is not None else [], dtype=np.int64).reshape(-1)
     n = idx.size
     npos = _len(pi.GetPositionsAttr(), time)

@@ -54,6 +54,9 @@ DEFAULT_PURPOSES = ("default", "render")
 # would also overflow the decimation's packed voxel keys and float32 PLY precision, so it is
 # skipped with that reason rather than allowed to blow up the scene's bbox.
 MAX_COORD_M = 1e6
+# Expanded point instances per stage: 128 bytes of transform each, so 5 M is 640 MB; the paper's
+# warehouse has 18.5 k placements. Beyond it (runaway nesting) the stage is refused, not swapped.
+MAX_POINT_INSTANCES = 5_000_000
 
 
 @dataclass
@@ -172,6 +175,8 @@ def read_mesh_geometry(prim, time=None) -> MeshGeometry:
     t = Usd.TimeCode.Default() if time is None else time
     mesh = UsdGeom.Mesh(prim)
     pts = mesh.GetPointsAttr().Get(t)
+    if pts is None and t.IsDefault() and mesh.GetPointsAttr().GetNumTimeSamples() > 0:
+        raise MeshError("points only time-sampled, none at the default time: set scene.time_code (earliest or a frame)")
     if pts is None or len(pts) == 0:
         raise MeshError("no points")
     points = np.asarray(pts, dtype=np.float64).reshape(-1, 3)
@@ -443,6 +448,8 @@ class _Ingest:
                 raise LucidInputError("SRC", f"{prim.GetPath()}: PointInstancers nested more than 8 deep")
             ex = instance_transforms(prim, self.time)
             self.instancers += 1
+            if ex.note:
+                self.skipped.append(SkippedPrim(str(prim.GetPath()), ex.note))
             if ex.masked:
                 self.skipped.append(SkippedPrim(str(prim.GetPath()), f"{ex.masked} of {ex.total} point instances "
                                                 "hidden by invisibleIds/inactiveIds"))
@@ -451,6 +458,9 @@ class _Ingest:
                 if len(Tk) == 0:
                     continue
                 # instance k of this prototype, instancer-parent copy w: Tk[k] @ W[w]
+                if len(Tk) * len(W) + self.point_instances > MAX_POINT_INSTANCES:
+                    raise LucidInputError("SRC", f"{prim.GetPath()}: more than {MAX_POINT_INSTANCES:,} point instances "
+                                          "(nested instancers multiply); not a warehouse this converter can hold")
                 T = np.einsum("kij,wjl->wkil", Tk, W).reshape(-1, 4, 4)
                 self.point_instances += len(T)
                 self.visit(Usd.PrimRange(proto, pred), (proto, T))

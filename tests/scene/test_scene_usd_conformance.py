@@ -483,3 +483,33 @@ def test_overrides_naming_an_unknown_material(tmp_path):
     f.write_text('"lib/pawn.usda" = 3\n')
     with pytest.raises(LucidInputError, match="must map to an ITU material name"):
         load_overrides(f, 5.8e9)
+
+
+def test_time_sampled_only_arrays_are_reported_not_dropped(tmp_path):
+    """A DCC export that writes the instancer and mesh arrays as time samples only: at the default
+    time there is nothing, and the skip says which knob reads them; at 'earliest' they are read."""
+    s = _new_stage(tmp_path / "ts.usda")
+    pi = UsdGeom.PointInstancer.Define(s, "/PI")
+    _box_mesh(s, "/PI/P/Box")
+    pi.CreatePrototypesRel().SetTargets([Sdf.Path("/PI/P/Box")])
+    pi.CreateProtoIndicesAttr().Set([0, 0], 1.0)
+    pi.CreatePositionsAttr().Set([Gf.Vec3f(0, 0, 0), Gf.Vec3f(3, 0, 0)], 1.0)
+    m = UsdGeom.Mesh.Define(s, "/Anim")
+    _box_mesh(s, "/Anim")
+    pts = m.GetPointsAttr().Get()
+    m.GetPointsAttr().Clear()
+    m.GetPointsAttr().Set(pts, 1.0)
+    s.GetRootLayer().Save()
+    with pytest.raises(LucidInputError, match=r"no usable Mesh.*only time-sampled.*scene.time_code"):
+        ingest_stage(tmp_path / "ts.usda")
+    sc = ingest_stage(tmp_path / "ts.usda", time_code="earliest")
+    assert sc.counts.faces == 3 * 12 and sc.counts.point_instances == 2
+    np.testing.assert_allclose(sc.bbox, [[0, 0, 0], [4, 1, 1]])
+
+
+def test_runaway_nesting_is_refused(tmp_path, monkeypatch):
+    import lucid_core.scene.usd_io as usd_io
+
+    monkeypatch.setattr(usd_io, "MAX_POINT_INSTANCES", 5)
+    with pytest.raises(LucidInputError, match="more than 5 point instances"):
+        ingest_stage(_instancer(tmp_path, idx=[0] * 6, npos=6))
