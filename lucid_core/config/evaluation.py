@@ -9,4 +9,5 @@ class EvalConfig(Section):
     deadlock_slots: int = Field(10, ge=1, description="K: a trial is deadlocked when no robot advances for K slots")
     horizon_factor: float = Field(3.0, ge=1.0, description="c: execution stops after c x the plan's makespan")
     plan_time_limit_s: float = Field(10.0, gt=0, description="planner time limit per attempt in a trial, s")
-    max_drops: int = Field(8, ge=0, description="LUCID's relaxation: at most this many robots left uncommitted")
+    max_drops: int = Field(-1, ge=-1, description="LUCID's relaxation: at most this many robots left uncommitted "
+                                                  "(-1: as many as it takes, down to one robot)")

@@ -14,8 +14,9 @@ Designs are a registry (``DESIGNS``): a function from the problem to (committed 
   is left idle and the rest is planned again, at most ``[eval] max_drops`` times. Uncommitted
   robots neither move nor transmit; ratios are reported over committed and requested robots.
 
-A trial whose planner gives up (time limit or no plan, after the relaxation) is recorded with
-``outcome = "timeout"``, never as a success and never dropped.
+A trial without a plan is recorded, never dropped and never a success: ``outcome = "timeout"`` when
+the planner hit its time (or node) limit, ``"no_plan"`` when the relaxation ran out of robots to
+leave idle (or the planner proved there is none).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ from lucid_core.errors import LucidInputError
 class Trial:
     """One executed trial. committed: indices into the requested robots; starts/goals: node ids
     of the requested robots; paths: the committed robots' plan (node ids per slot); outcome:
-    completed | deadlocked | horizon | timeout."""
+    completed | deadlocked | horizon | timeout | no_plan."""
 
     design: str
     robots: int
@@ -71,7 +72,8 @@ def _plan_lucid(graph, G, starts, goals, rates, cfg):
 
     active = list(range(len(starts)))
     res = None
-    for _ in range(cfg.eval.max_drops + 1):
+    drops = cfg.eval.max_drops if cfg.eval.max_drops >= 0 else len(starts) - 1
+    for _ in range(drops + 1):
         if not active:
             break
         r_act = rates[active]
@@ -123,7 +125,8 @@ def run_trial(env, cfg, design: str, robots: int, rate_mbps: float, seed: int, *
     tr.plan_runtime_s = time.perf_counter() - t0
     tr.planner_reason = None if res is None else res.reason
     if not committed:
-        tr.outcome = "timeout"
+        # the planner's time limit, or no verified plan for any fleet the relaxation tried
+        tr.outcome = "timeout" if tr.planner_reason in ("time_limit", "node_limit") else "no_plan"
         tr.metrics = timeout_metrics(int(robots))
         return tr
     tr.committed, tr.paths = committed, [list(map(int, p)) for p in paths]
@@ -217,7 +220,7 @@ def summarize(trials: list[Trial]) -> list[dict]:
     rows = []
     for (k, r, d), ts in sorted(groups.items()):
         row = {"robots": k, "rate_mbps": r, "design": d, "trials": len(ts),
-               "timeouts": sum(t.outcome == "timeout" for t in ts),
+               "timeouts": sum(t.outcome in ("timeout", "no_plan") for t in ts),
                "deadlocks": sum(t.outcome == "deadlocked" for t in ts),
                "committed_mean": float(np.mean([len(t.committed) for t in ts]))}
         for m in SUMMARY_METRICS:
