@@ -49,7 +49,7 @@ def test_analytic_channel():
 
 @pytest.mark.parametrize("method", ["wcbs", "wecbs"])
 @pytest.mark.parametrize("branching", ["paper", "culprit_pair", "window", "window_pair", "run", "penalty", "reserve",
-                                       "lns"])
+                                       "lns", "staged", "shadow"])
 def test_wireless_plans_accepted_where_cbs_rejected(world, method, branching):
     g, ch, starts, goals = world
     cfg = RrmConfig()
@@ -89,7 +89,8 @@ def test_infeasible_start_is_reported_at_once(world):
 
 VARIANTS = [("wcbs", "paper"), ("wcbs", "culprit_pair"), ("wcbs", "window"), ("wcbs", "window_pair"),
             ("wcbs", "run"), ("wecbs", "paper"), ("wecbs", "window"), ("wecbs", "penalty"),
-            ("wcbs", "reserve"), ("wcbs", "lns"), ("wecbs", "lns")]
+            ("wcbs", "reserve"), ("wcbs", "lns"), ("wecbs", "lns"), ("wcbs", "staged"), ("wecbs", "staged"),
+            ("wecbs", "shadow")]
 
 
 @pytest.mark.parametrize("method,branching", VARIANTS)
