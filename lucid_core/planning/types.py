@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Literal, Protocol, runtime_checkable
 
 Method = Literal["cbs", "ecbs", "wcbs", "wecbs"]
-FailureMode = Literal["interference_burst", "power_cap"]
+FailureMode = Literal["interference_burst", "power_cap", "rate_unreachable"]
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,14 @@ caches it on disk (``cache=True``). The public, documented API lives in ``associ
 Units: gains ``G[i, b]`` = |h_{i,b}|^2 (linear), rates bit/s, bandwidth Hz, PSDs and noise W/Hz.
 
 Status codes returned by the kernels: ``OK`` (feasible), ``BURST`` (rho(TS) >= 1, interference
-burst), ``CAP`` (rho(TS) < 1 but some rho*_i > rho_max, power-cap violation).
+burst), ``CAP`` (rho(TS) < 1 but some rho*_i > rho_max, power-cap violation), ``UNREACH`` (some
+robot's rate needs an SINR beyond float64 even alone on its best link with the whole band: no
+finite PSD reaches it, whatever the association; see ``unreachable``).
+
+Totality: for every finite input of the documented domain (gains >= 0, every robot with a link
+>= MIN_USABLE_GAIN, rates, bandwidth, caps and noise finite and > 0) the kernels return a status;
+overflows become inf/NaN, which every test below treats as "not feasible" (comparisons are
+written ``not (x > 0)`` so NaN fails them), never an index or a division by zero.
 """
 
 from __future__ import annotations
@@ -21,10 +28,33 @@ LN2 = math.log(2.0)
 OK = 0
 BURST = 1
 CAP = 2
+UNREACH = 3
 
 # 2**1000 ~ 1e301: a rate that needs more spectral efficiency than this cannot be met at any
 # finite PSD in float64; the power step reports it as a power-cap violation (infinite demand).
 _EXP_MAX = 1000.0
+
+
+# ----------------------------------------------------------------------------- reachability
+@njit(cache=True)
+def unreachable(G, R, W, N0):
+    """True when some robot's rate is out of float64 reach: even alone on its strongest link with
+    the whole band W, the SINR it needs, 2^(R_i / W) - 1, exceeds 2^_EXP_MAX, or the PSD that
+    SINR needs, tau_i N0 / max_b |h_{i,b}|^2, overflows. Bandwidth splits only shrink beta_i and
+    interference only adds to N0, so no association, split or power vector can help: the slot is
+    infeasible (diagnosis ``rate_unreachable``). O(I B); checked before any search."""
+    n_users, n_bs = G.shape
+    for i in range(n_users):
+        e = R[i] / W
+        if not (e <= _EXP_MAX):
+            return True
+        g = 0.0
+        for b in range(n_bs):
+            if G[i, b] > g:
+                g = G[i, b]
+        if not math.isfinite(math.expm1(e * LN2) * (N0 / g)):
+            return True
+    return False
 
 
 # ----------------------------------------------------------------------------------- power
@@ -462,6 +492,17 @@ def _repair(G, R, W, N0, rho_max, bmin, a, beta, rho, cur_st, cur_key, l_max, ma
 
 
 @njit(cache=True)
+def _unreach_answer(G, R, W, strongest):
+    """(UNREACH, strongest-link association, its equal split, PSDs all inf)."""
+    n_users = G.shape[0]
+    a = strongest.copy()
+    beta = np.empty(n_users)
+    equal_split(a, G.shape[1], W, beta)
+    rho = np.full(n_users, np.inf)
+    return UNREACH, a, beta, rho
+
+
+@njit(cache=True)
 def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol):
     """Alg. 1: seeds, local search of one-user reassignments, (alternating) final allocation.
 
@@ -478,7 +519,6 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
     """
     n_users, n_bs = G.shape
     M = np.empty((n_users, n_users))
-    bmin = min_bandwidth(G, R, N0, rho_max)
     n_usable = np.zeros(n_users, np.int64)
     strongest = np.zeros(n_users, np.int64)
     for i in range(n_users):
@@ -487,6 +527,9 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
                 n_usable[i] += 1
             if G[i, b] > G[i, strongest[i]]:
                 strongest[i] = b
+    if unreachable(G, R, W, N0):
+        return _unreach_answer(G, R, W, strongest)
+    bmin = min_bandwidth(G, R, N0, rho_max)
 
     a = np.empty(n_users, np.int64)
     beta = np.empty(n_users)
@@ -575,6 +618,8 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
                 cur_st = diag_st
                 cur_key = infeasibility(G, R, a, beta, rho, rho_max, cur_st)
             else:
+                if not (bad_key < np.inf):
+                    break  # no seed had a finite rank: best_a was never filled
                 a[:] = best_a
                 beta[:] = best_beta
                 rho[:] = best_rho
@@ -645,6 +690,13 @@ def oracle_kernel(G, R, W, rho_max, N0, max_alt, tol):
     as the local search judges its first seed (so both report the same diagnosis).
     """
     n_users, n_bs = G.shape
+    if unreachable(G, R, W, N0):
+        strongest = np.zeros(n_users, np.int64)
+        for i in range(n_users):
+            for b in range(n_bs):
+                if G[i, b] > G[i, strongest[i]]:
+                    strongest[i] = b
+        return _unreach_answer(G, R, W, strongest)
     M = np.empty((n_users, n_users))
     bmin = min_bandwidth(G, R, N0, rho_max)
     a = np.zeros(n_users, np.int64)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from lucid_core.rrm import _kernels as K
-from lucid_core.rrm.diagnostics import FEASIBLE, Diagnosis, diagnose
+from lucid_core.rrm.diagnostics import FEASIBLE, Diagnosis, diagnose, unreachable_culprit
 from lucid_core.rrm.instance import (
     check_gains,
     check_int,
@@ -84,7 +84,8 @@ def solve_slot(
     st, a, beta, rho = K.solve_kernel(
         gains, rates_bps, float(bandwidth_hz), float(rho_max), float(noise_psd), int(k_init),
         int(l_max), int(seed), method == "paper", ALT_MAX_ITER, ALT_TOL)
-    return finish(st, gains, rates_bps, a, beta, rho, float(rho_max), float(noise_psd))
+    return finish(st, gains, rates_bps, a, beta, rho, float(rho_max), float(noise_psd),
+                  float(bandwidth_hz))
 
 
 MIN_USABLE_GAIN = 1e-30
@@ -101,11 +102,15 @@ def usable_gains(gains: np.ndarray) -> np.ndarray:
     return gains
 
 
-def finish(st, gains, rates, a, beta, rho, rho_max, noise_psd) -> RrmResult:
+def finish(st, gains, rates, a, beta, rho, rho_max, noise_psd, bandwidth_hz) -> RrmResult:
     """Wrap a kernel answer; an infeasible one gets its diagnosis (and exact mode) here."""
     if st == K.OK:
         return RrmResult(True, a, beta, rho, float(rho.sum()), FEASIBLE, gains=gains,
                          rates=rates)
+    if st == K.UNREACH:
+        culprit = unreachable_culprit(gains, rates, bandwidth_hz, noise_psd)
+        return RrmResult(False, a, beta, rho, None, Diagnosis("rate_unreachable", culprit),
+                         spectral_radius=None)
     diag, power, radius = diagnose(gains, rates, a, beta, noise_psd, rho_max)
     if diag.mode is None:  # kernel and eigen-solver disagree on a knife edge: stay infeasible
         diag = Diagnosis("power_cap", int(np.argmax(power)))

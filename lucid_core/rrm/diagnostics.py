@@ -3,6 +3,14 @@
 ``interference_burst``: rho(TS) >= 1, no finite PSD vector meets the SINR targets; culprit = the
 largest entry of the dominant right eigenvector of TS (participation score).
 ``power_cap``: rho(TS) < 1 but some rho*_i > rho_max; culprit = argmax rho*_i / rho_max.
+``rate_unreachable`` (beyond the paper's two modes): some robot's rate needs an SINR, or a PSD,
+beyond float64 even alone on its strongest link with the whole band, so no allocation can meet it
+(``_kernels.unreachable``); culprit = the robot with the largest such demand. The paper never
+meets these rates (its are Mbit/s); a separate mode keeps "raise the power cap" advice away from
+a rate that no power cap can serve.
+
+Every function here is total on finite inputs: products that overflow are scaled or reported as
+infinite demand, never passed to LAPACK (which refuses inf/NaN).
 """
 
 from __future__ import annotations
@@ -14,7 +22,7 @@ import numpy as np
 
 from lucid_core.rrm.power import coupling
 
-Mode = Literal["interference_burst", "power_cap"]
+Mode = Literal["interference_burst", "power_cap", "rate_unreachable"]
 
 
 @dataclass(frozen=True)
@@ -49,18 +57,50 @@ def diagnose(
     n = len(t)
     if not np.all(np.isfinite(t)):
         power = np.where(np.isfinite(t), np.nan, np.inf)
-        culprit = int(np.argmax(np.where(np.isfinite(t), -np.inf, rates_bps / bandwidth_hz)))
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            demand = np.asarray(rates_bps, float) / np.asarray(bandwidth_hz, float)
+        culprit = int(np.argmax(np.where(np.isfinite(t), -np.inf, np.nan_to_num(demand, posinf=1e308))))
         return Diagnosis("power_cap", culprit), power, None
-    ts = t[:, None] * s
-    # One eigen-decomposition serves both the radius and the Perron vector.
+    if n == 0:
+        return FEASIBLE, np.zeros(0), 0.0
+    # One eigen-decomposition serves both the radius and the Perron vector. TS is scaled by its
+    # largest entry first: t_i up to ~1e308 times gains overflow, eig would refuse inf, and the
+    # spectrum (and the eigenvectors) scale exactly.
+    scale = float(t.max()) * float(s.max()) if s.size else 0.0
+    with np.errstate(over="ignore", invalid="ignore"):
+        ts = (t / t.max())[:, None] * (s / s.max()) if scale > 0 else np.zeros((n, n))
     w, v = np.linalg.eig(ts)
-    radius = float(np.max(np.abs(w))) if n else 0.0
+    r_scaled = float(np.max(np.abs(w)))
+    with np.errstate(over="ignore"):
+        radius = r_scaled * float(t.max()) * float(s.max()) if r_scaled > 0 else 0.0
     if radius >= 1.0:
         vec = np.abs(v[:, int(np.argmax(w.real))].real)
         culprit = int(np.argmax(vec))
         return Diagnosis("interference_burst", culprit), np.full(n, float(rho_max)), radius
-    power = np.linalg.solve(np.eye(n) - ts, t * noise_psd)
-    ratio = power / rho_max
+    with np.errstate(over="ignore", invalid="ignore"):
+        full = t[:, None] * s
+    if not np.all(np.isfinite(full)):
+        # rho(TS) < 1 with an overflowing entry (one-way coupling): rho*_i >= t_i N0 and the
+        # coupled terms overflow, so the demand is beyond float64: a power-cap violation.
+        power = np.where(np.isfinite(full).all(axis=1), t * noise_psd, np.inf)
+        return Diagnosis("power_cap", int(np.argmax(power))), power, radius
+    try:
+        power = np.linalg.solve(np.eye(n) - full, t * noise_psd)
+    except np.linalg.LinAlgError:  # I - TS singular to working precision: rho(TS) is 1
+        vec = np.abs(v[:, int(np.argmax(w.real))].real)
+        return Diagnosis("interference_burst", int(np.argmax(vec))), np.full(n, float(rho_max)), 1.0
+    with np.errstate(over="ignore", invalid="ignore"):
+        ratio = power / rho_max
     if np.any(ratio > 1.0) or not np.all(power > 0):
-        return Diagnosis("power_cap", int(np.argmax(ratio))), power, radius
+        return Diagnosis("power_cap", int(np.argmax(np.where(np.isnan(ratio), np.inf, ratio)))), power, radius
     return FEASIBLE, power, radius
+
+
+def unreachable_culprit(gains: np.ndarray, rates_bps: np.ndarray, bandwidth_hz: float,
+                        noise_psd: float) -> int:
+    """The robot with the largest interference-free PSD demand on its strongest link with the
+    whole band (in log form, so it never overflows): the culprit of ``rate_unreachable``."""
+    g = np.asarray(gains, float).max(axis=1)
+    with np.errstate(divide="ignore"):
+        log_need = np.asarray(rates_bps, float) / bandwidth_hz * np.log(2) + np.log(noise_psd) - np.log(g)
+    return int(np.argmax(log_need))

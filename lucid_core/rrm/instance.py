@@ -17,18 +17,26 @@ import numpy as np
 from lucid_core.errors import LucidInputError
 
 METHODS = ("alternating", "paper")
+# Domain limits on the slot size: the power step keeps an I x I float64 workspace (4096 robots:
+# 134 MB), far above any warehouse fleet (the paper plans tens of robots); beyond this a slot would
+# exhaust memory instead of getting a verdict.
+MAX_ROBOTS = 4096
+MAX_BS = 4096
 _KEYS = {"gains", "rates_bps", "bandwidth_hz", "rho_max", "noise_psd", "k_init", "l_max", "seed",
          "method"}
 
 
 def check_gains(gains: Any, field: str = "gains") -> np.ndarray:
-    """float64 [I, B], every entry finite and >= 0 (0 = unusable link), I, B >= 1."""
+    """float64 [I, B], every entry finite and >= 0 (0 = unusable link), 1 <= I <= MAX_ROBOTS,
+    1 <= B <= MAX_BS."""
     try:
         g = np.asarray(gains, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise LucidInputError(field, "must be an I x B array of numbers") from None
+    except (TypeError, ValueError, OverflowError):
+        raise LucidInputError(field, "must be an I x B array of finite numbers") from None
     if g.ndim != 2 or g.shape[0] < 1 or g.shape[1] < 1:
         raise LucidInputError(field, f"must be a non-empty I x B array, got shape {g.shape}")
+    if g.shape[0] > MAX_ROBOTS or g.shape[1] > MAX_BS:
+        raise LucidInputError(field, f"at most {MAX_ROBOTS} robots x {MAX_BS} BSs per slot, got {g.shape}")
     bad = ~np.isfinite(g) | (g < 0)
     if bad.any():
         i, b = (int(v) for v in np.argwhere(bad)[0])
@@ -41,8 +49,8 @@ def check_rates(rates: Any, n_users: int, field: str = "rates_bps") -> np.ndarra
     """float64 [I], every entry finite and > 0 (bit/s)."""
     try:
         r = np.asarray(rates, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise LucidInputError(field, "must be a list of numbers (bit/s)") from None
+    except (TypeError, ValueError, OverflowError):
+        raise LucidInputError(field, "must be a list of finite numbers (bit/s)") from None
     if r.ndim != 1 or r.shape[0] != n_users:
         raise LucidInputError(field, f"must have one rate per robot ({n_users}), got shape {r.shape}")
     bad = ~np.isfinite(r) | (r <= 0)
@@ -56,18 +64,24 @@ def check_positive(value: Any, field: str) -> float:
     """A finite number > 0."""
     try:
         v = float(value)
-    except (TypeError, ValueError):
-        raise LucidInputError(field, f"must be a number, got {value!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise LucidInputError(field, f"must be a number, got {_short(value)}") from None
     if isinstance(value, bool) or not math.isfinite(v) or v <= 0:
-        raise LucidInputError(field, f"must be finite and > 0, got {value!r}")
+        raise LucidInputError(field, f"must be finite and > 0, got {_short(value)}")
     return v
+
+
+def _short(value: Any, n: int = 60) -> str:
+    """repr of a user value cut to ``n`` characters (errors stay one short line)."""
+    r = repr(value)
+    return r if len(r) <= n else r[: n - 3] + "..."
 
 
 def check_int(value: Any, field: str, lo: int = 0, hi: int = 2**32 - 1) -> int:
     """An integer in [lo, hi]."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         if not (isinstance(value, float) and value.is_integer()):
-            raise LucidInputError(field, f"must be an integer, got {value!r}")
+            raise LucidInputError(field, f"must be an integer, got {_short(value)}")
     v = int(value)
     if not lo <= v <= hi:
         raise LucidInputError(field, f"must be in [{lo}, {hi}], got {v}")
@@ -76,7 +90,7 @@ def check_int(value: Any, field: str, lo: int = 0, hi: int = 2**32 - 1) -> int:
 
 def check_method(value: Any, field: str = "method") -> str:
     if value not in METHODS:
-        raise LucidInputError(field, f"must be one of {METHODS}, got {value!r}")
+        raise LucidInputError(field, f"must be one of {METHODS}, got {_short(value)}")
     return value
 
 
@@ -107,7 +121,7 @@ def parse_instance(obj: Any, defaults: Any = None, prefix: str = "") -> RrmInsta
         raise LucidInputError(prefix.rstrip(".") or "instance", "must be a JSON object")
     unknown = sorted(set(obj) - _KEYS)
     if unknown:
-        raise LucidInputError(prefix + unknown[0], f"unknown key (allowed: {sorted(_KEYS)})")
+        raise LucidInputError(prefix + _short(unknown[0], 40).strip("'"), f"unknown key (allowed: {sorted(_KEYS)})")
     for key in ("gains", "rates_bps"):
         if key not in obj:
             raise LucidInputError(prefix + key, "is required")

@@ -57,4 +57,5 @@ def oracle(
                             float(noise_psd))
     st, a, beta, rho = K.oracle_kernel(gains, rates_bps, float(bandwidth_hz), float(rho_max),
                                        float(noise_psd), ALT_MAX_ITER, ALT_TOL)
-    return finish(st, gains, rates_bps, a, beta, rho, float(rho_max), float(noise_psd))
+    return finish(st, gains, rates_bps, a, beta, rho, float(rho_max), float(noise_psd),
+                  float(bandwidth_hz))

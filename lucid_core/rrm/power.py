@@ -22,9 +22,9 @@ def coupling(
     gains = np.asarray(gains, float)
     a = np.asarray(association, np.int64)
     n = gains.shape[0]
-    with np.errstate(over="ignore"):
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         tau = np.expm1(np.asarray(rates_bps, float) / np.asarray(bandwidth_hz, float) * np.log(2))
-    t = tau / gains[np.arange(n), a]
+        t = tau / gains[np.arange(n), a]
     s = gains[:, a].T.copy()  # s[i, j] = |h_{j, b_i}|^2
     s[a[:, None] == a[None, :]] = 0.0
     return t, s
@@ -37,7 +37,12 @@ def spectral_radius(
     t, s = coupling(gains, rates_bps, association, bandwidth_hz)
     if not np.all(np.isfinite(t)):
         return float("inf")
-    return float(np.max(np.abs(np.linalg.eigvals(t[:, None] * s)))) if len(t) else 0.0
+    if not len(t) or not (t.max() > 0 and s.max() > 0):
+        return 0.0
+    # scaled so that the eigen-solver never sees an overflowed product (the spectrum scales exactly)
+    ts = (t / t.max())[:, None] * (s / s.max())
+    with np.errstate(over="ignore"):
+        return float(np.max(np.abs(np.linalg.eigvals(ts))) * t.max() * s.max())
 
 
 def dominant_eigenvector(ts: np.ndarray) -> np.ndarray:
