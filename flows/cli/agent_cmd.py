@@ -21,8 +21,21 @@ from pathlib import Path
 from typing import Annotated, Any, Callable, Optional
 
 import typer
+from rich.markup import escape
 
-from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
+from flows.cli.common import (
+    ConfigOpt,
+    JsonOpt,
+    SetOpt,
+    console,
+    handle_errors,
+    load_cli_config,
+    one_line,
+    out,
+    print_json,
+    quote_request,
+)
+from lucid_core.io_text import read_user_text
 
 BackendOpt = Annotated[Optional[str], typer.Option("--backend", "-b", help="embedded | openai | anthropic")]
 StateOpt = Annotated[Optional[Path], typer.Option("--state", help="STATE.json: robots, rate_mbps, scene")]
@@ -223,12 +236,34 @@ def _setup(config, sets, backend, state_path, scenes, nodes):
 # printing
 
 
+def _refuse(reason: str, request: Any, json_answer: Optional[dict]) -> None:
+    """A refused request: the verdict as JSON on stdout when asked for, then one line
+    ``error: REQUEST: <reason> (request: '<at most 200 characters>')`` on stderr, exit 2."""
+    from flows.cli.common import print_error
+
+    if json_answer is not None:
+        print_json(json_answer)
+    print_error(f"REQUEST: refused: {reason} (request: {quote_request(request if isinstance(request, str) else repr(request))})")
+    raise typer.Exit(2)
+
+
+def _short_turn(turn: Any) -> dict:
+    """``turn.to_dict()`` with the echoed request cut to 200 characters (a 100 KB paste is not
+    echoed back whole)."""
+    d = turn.to_dict()
+    r = d.get("request")
+    if isinstance(r, str) and len(r) > 200:
+        d["request"] = r[:200] + "..."
+        d["request_chars"] = len(r)
+    return d
+
+
 def _print_turn(turn: Any, synthetic: bool) -> None:
     from rich.table import Table
 
     v = turn.verdict
     st = turn.state_before
-    out.print(f"[bold]> {turn.request}[/]", highlight=False)
+    out.print(f"[bold]> {escape(one_line(turn.request, 200))}[/]", highlight=False)
     out.print(f"  state: {st.robots} robots, {st.rate_mbps:g} Mbps, scene {st.scene}", highlight=False)
     if v.intent is not None:
         it = v.intent
@@ -288,7 +323,7 @@ def intent_cmd(
         if batch is not None:
             if not batch.is_file():
                 raise LucidInputError("--batch", f"no such file: {batch}")
-            for i, line in enumerate(batch.read_text().splitlines()):
+            for i, line in enumerate(read_user_text(batch, "--batch", "JSONL").splitlines()):
                 if not line.strip():
                     continue
                 try:
@@ -303,6 +338,10 @@ def intent_cmd(
             items.append((request, st))
         for text, s_i in items:
             v = interpret(text, s_i, parser, lim, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
+            if batch is None and v.status == "refused":
+                # one request refused as bad input: exit 2 like every other bad input; a batch
+                # keeps going (each JSONL answer carries its own verdict)
+                _refuse(v.reason, text, v.to_json_dict() if json_out else None)
             if json_out:
                 print_json(v.to_json_dict())
             else:
@@ -320,8 +359,10 @@ def intent_cmd(
     session = AgentSession(parser, lim, st, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
     sc.prime(lim.max_robots)
     turn = session.handle(request, sc.evaluator())
+    if turn.verdict.status == "refused":
+        _refuse(turn.verdict.reason, request, _short_turn(turn) if json_out else None)
     if json_out:
-        print_json(turn.to_dict())
+        print_json(_short_turn(turn))
     else:
         _print_turn(turn, any(s.startswith("synthetic:") for s in sc.specs.values()))
     if turn.verdict.status != "accepted":
@@ -353,14 +394,14 @@ def agent_cmd(
         sc.prime(lim.max_robots)
     evaluator = None if parse_only else sc.evaluator()
     synthetic = any(s.startswith("synthetic:") for s in sc.specs.values())
-    src = input_.read_text().splitlines() if input_ is not None else sys.stdin
+    src = read_user_text(input_, "--input").splitlines() if input_ is not None else sys.stdin
     for line in src:
         text = line.rstrip("\n")
         if not text.strip() or text.lstrip().startswith("#"):
             continue
         turn = session.handle(text, evaluator)
         if json_out:
-            print_json(turn.to_dict())
+            print_json(_short_turn(turn))
         else:
             _print_turn(turn, synthetic)
             out.print("")

@@ -16,7 +16,7 @@ from flows.cli import (
     surrogate_cmd,
     twin_cmd,
 )
-from flows.cli.common import set_runtime_env
+from flows.cli.common import OneLineGroup, set_runtime_env
 
 set_runtime_env()
 
@@ -26,6 +26,7 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     add_completion=False,
+    cls=OneLineGroup,
 )
 app.add_typer(config_cmd.app, name="config")
 app.add_typer(rrm_cmd.app, name="rrm")

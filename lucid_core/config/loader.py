@@ -10,6 +10,7 @@ from pydantic import ValidationError
 
 from lucid_core.config.models import LucidConfig
 from lucid_core.errors import LucidInputError
+from lucid_core.io_text import read_user_text
 
 DEFAULT_CONFIG_PATH = Path(__file__).resolve().parents[2] / "conf" / "lucid.toml"
 
@@ -54,7 +55,7 @@ def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -
     if not p.is_file():
         raise LucidInputError("--config", f"no such file: {p}")
     try:
-        data = tomllib.loads(p.read_text())
+        data = tomllib.loads(read_user_text(p, "--config", "TOML"))
     except tomllib.TOMLDecodeError as e:
         raise LucidInputError("--config", f"{p}: invalid TOML: {e}") from e
     data = apply_overrides(data, overrides)

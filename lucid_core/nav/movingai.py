@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from lucid_core.errors import LucidInputError
+from lucid_core.io_text import read_user_text
 
 PASSABLE = frozenset(".GS")
 BLOCKED = frozenset("@OTW")
@@ -45,8 +46,8 @@ class MovingAIScenario:
 def load_movingai_map(path: str | Path) -> MovingAIMap:
     """Read a ``.map`` file; a malformed file raises ``LucidInputError`` naming its line."""
     p = Path(path)
-    lines = p.read_text().splitlines()
     field = f"map {p.name}"
+    lines = read_user_text(p, "--map", "MovingAI .map").splitlines()
     hdr: dict[str, str] = {}
     i = 0
     while i < len(lines):
@@ -99,7 +100,7 @@ def load_movingai_scen(path: str | Path, n_agents: int | None = None) -> MovingA
     starts: list[tuple[int, int]] = []
     goals: list[tuple[int, int]] = []
     map_name, width, height = "", 0, 0
-    for ln, raw in enumerate(p.read_text().splitlines(), 1):
+    for ln, raw in enumerate(read_user_text(p, "--scen", "MovingAI .scen").splitlines(), 1):
         s = raw.strip()
         if not s or s.startswith("version"):
             continue
