@@ -190,3 +190,22 @@ def _fsync_dir(d: Path) -> None:
             os.fsync(fd)
         finally:
             os.close(fd)
+
+
+def link_tree(src: Path | str, dst: Path | str, skip: tuple[str, ...] = ()) -> None:
+    """Fill ``dst`` with ``src``'s files, hard-linked (copied across file systems), leaving out
+    the top-level entries named in ``skip`` and hidden leftovers of ``atomic_dir``. Used to stage a
+    new version of a folder that keeps most of its files (``lucid twin build``)."""
+    src, dst = Path(src), Path(dst)
+    for root, dirs, files in os.walk(src):
+        rel = Path(root).relative_to(src)
+        if rel == Path("."):
+            dirs[:] = [d for d in dirs if d not in skip and not d.startswith(".")]
+            files = [f for f in files if f not in skip and not f.startswith(".")]
+        (dst / rel).mkdir(parents=True, exist_ok=True)
+        for f in files:
+            s, d = Path(root) / f, dst / rel / f
+            try:
+                os.link(s, d)
+            except OSError:
+                shutil.copy2(s, d)

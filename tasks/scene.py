@@ -7,7 +7,6 @@ config section and the carrier frequency. Outputs live under ``data/``.
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +24,7 @@ def generate_scene(cfg: Any, size: str, seed: int, out_dir: str) -> dict:
     """Generate the procedural warehouse (``lucid_core.scene.generator``); returns the stage path."""
     from lucid_core.scene.generator import STAGE_NAME, generate_warehouse
 
-    gt = generate_warehouse(Path(out_dir), size=size, seed=int(seed))
+    gt = generate_warehouse(Path(out_dir), size=size, seed=int(seed), force=True)  # its own cache folder
     return {"stage": str(Path(out_dir) / STAGE_NAME), "placements": gt["placements"], "faces": gt.get("faces")}
 
 
@@ -64,11 +63,9 @@ def convert_usd(cfg: Any, scene: str) -> dict:
     scene_id = scene_content_hash(scene)
     key = content_hash(scene_id, cfg.scene, cfg.radio.frequency_hz, length=24)
     final = data_path(cfg, "twins") / key
-    tmp = final.with_name(key + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    res = convert_stage(scene, tmp, cfg, tag_cache_dir=tag_cache_dir(cfg))
-    shutil.rmtree(final, ignore_errors=True)
-    tmp.rename(final)  # a crash before this line leaves no half-written twin folder
+    # atomic (lucid_core.io_atomic): a crash leaves the old twin folder or none; the folder is
+    # this task's own cache entry, so a rerun replaces it whole
+    res = convert_stage(scene, final, cfg, tag_cache_dir=tag_cache_dir(cfg), force=True)
     rows = conversion_records(scene_id, scene, res, twin_uri=str(final.resolve()),
                               xml_sha256=file_hash(final / "scene.xml"),
                               scene_params=cfg.scene.model_dump(mode="json", exclude={"vlm_api_key"}),

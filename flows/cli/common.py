@@ -72,6 +72,7 @@ SetOpt = Annotated[
     typer.Option("--set", "-s", help="override a config value: section.key=value (repeatable)"),
 ]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print machine-readable JSON on stdout")]
+ForceOpt = Annotated[bool, typer.Option("--force", help="replace an existing non-empty output folder as a whole")]
 
 F = TypeVar("F", bound=Callable[..., Any])
 

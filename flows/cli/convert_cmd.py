@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
+from flows.cli.common import ConfigOpt, ForceOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, out, print_json
 from lucid_core.scene.convert import usd_bytes  # noqa: F401  (re-exported: benchmarks/fidelity.py imports it here)
 
 
@@ -23,6 +23,7 @@ def register(scene_app: typer.Typer) -> None:
         config: ConfigOpt = None,
         set_: SetOpt = None,
         as_json: JsonOpt = False,
+        force: ForceOpt = False,
     ) -> None:
         """USD -> material tags -> material-preserving decimation -> Mitsuba XML + binary PLY."""
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -42,12 +43,15 @@ def register(scene_app: typer.Typer) -> None:
             raise e
         if not src.exists():
             raise LucidInputError("SRC", f"no such file: {src}")
+        from lucid_core.io_atomic import check_target
+
+        check_target(out_dir, force, "--out")
         with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       console=console, transient=True) as prog:
             task = prog.add_task("ingest", total=None)
             res = convert_stage(src, out_dir, cfg, tag_cache_dir=tag_cache_dir(cfg),
                                 progress=lambda stage, done, total: prog.update(
-                                    task, description=stage, completed=done or 0, total=total))
+                                    task, description=stage, completed=done or 0, total=total), force=force)
         report, dec, ex = res.report, res.decimation, res.export
         before, after = report["before"], report["after"]
         if as_json:

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
+from flows.cli.common import ConfigOpt, ForceOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
 
 app = typer.Typer(help="scene commands: generate, edit, tag, info.", no_args_is_help=True)
 
@@ -32,6 +32,7 @@ def generate(
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
+    force: ForceOpt = False,
 ):
     """Write DIR/warehouse.usda, its asset library (one file per asset) and DIR/ground_truth.json."""
     from lucid_core.errors import LucidInputError
@@ -47,7 +48,7 @@ def generate(
         task = prog.add_task(f"writing {size} warehouse assets", total=None)
         gt = generate_warehouse(out, size=size, seed=seed, layout=layout if layout is not None else cfg.scene.layout,
                                 progress=lambda d, t: prog.update(task, completed=d, total=t),
-                                detail=None if detail == -1 else detail)
+                                detail=None if detail == -1 else detail, force=force)
     summary = {"stage": str(Path(out) / gt["stage"]), "ground_truth": str(Path(out) / "ground_truth.json"),
                "size": size, "seed": seed, "assets": len(gt["assets"]), "placements": gt["placements"]}
     if json_out:
@@ -66,6 +67,7 @@ def edit(
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
+    force: ForceOpt = False,
 ):
     """Phase III scene change: remove the boxes in a region, or move a rack row."""
     from lucid_core.errors import LucidInputError
@@ -75,11 +77,11 @@ def edit(
     if (remove_boxes is None) == (move_rack is None):
         raise LucidInputError("edit", "give exactly one of --remove-boxes REGION or --move-rack ROW DX DY")
     if remove_boxes is not None:
-        res = edits.remove_boxes(src, edits.parse_region(remove_boxes), out)
+        res = edits.remove_boxes(src, edits.parse_region(remove_boxes), out, force=force)
         res.pop("prims")
     else:
         row, dx, dy = move_rack
-        res = edits.move_rack_row(src, row, dx, dy, out)
+        res = edits.move_rack_row(src, row, dx, dy, out, force=force)
     if json_out:
         print_json(res)
     else:

@@ -81,6 +81,34 @@ def build(
     as_json: JsonOpt = False,
 ) -> None:
     """Ray-trace path-gain maps per BS and build the navigation graph; write figures as PNG."""
+    from lucid_core.io_atomic import atomic_dir, link_tree
+    from lucid_core.scene.mitsuba_export import twin_bbox, twin_hash
+
+    cfg = load_cli_config(config, set_)
+    twin_id = twin_hash(twin_dir)
+    bbox = twin_bbox(twin_dir)
+    # Atomic build: the products are written into a staged copy of the twin (its other files
+    # hard-linked) that replaces the folder only when every product is there; an interrupted or
+    # failed build leaves the folder as it was. A rebuild replaces the previous build's products
+    # whole: they are derived from this same twin, so no --force is asked for.
+    with atomic_dir(twin_dir, force=True, field="TWIN_DIR") as work:
+        link_tree(twin_dir, work, skip=BUILD_PRODUCTS)
+        summary = _build_into(work, twin_dir, twin_id, bbox, bs, cfg)
+    if as_json:
+        print_json(summary)
+        return
+    out.print(f"[bold]twin {twin_id[:12]}[/]: radio maps {tuple(summary['radio_map_shape'])} (key {summary['radio_map_id'][:12]}), "
+              f"coverage {', '.join(f'{c:.0%}' for c in summary['coverage'])}")
+    out.print(f"  nav graph: {summary['nav_nodes']} nodes, {summary['nav_edges']} edges; floor at z = {summary['floor_z']:.2f} m")
+    out.print(f"  figures: {twin_dir / 'figures'}/")
+
+
+#: what ``lucid twin build`` writes into a twin folder (replaced whole by a rebuild)
+BUILD_PRODUCTS = ("figures", "height_map.npz", "nav_graph.npz", "radio_map.npz", "twin.json")
+
+
+def _build_into(work: Path, twin_dir: Path, twin_id: str, bbox, bs, cfg) -> dict:
+    """Write every build product into ``work``; paths in the summary name ``twin_dir``."""
     import json
 
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
@@ -89,29 +117,25 @@ def build(
     from lucid_core.nav.heightmap import trace_height_map
     from lucid_core.radio.bs_layout import bs_layout, parse_bs
     from lucid_core.radio.solver import solve_radio_maps
-    from lucid_core.scene.mitsuba_export import twin_bbox, twin_hash
 
-    cfg = load_cli_config(config, set_)
-    twin_id = twin_hash(twin_dir)
-    bbox = twin_bbox(twin_dir)
-    fig_dir = twin_dir / "figures"
+    fig_dir = work / "figures"
     fig_dir.mkdir(parents=True, exist_ok=True)
     with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console,
                   transient=True) as prog:
         task = prog.add_task("height map (Mitsuba downward rays)", total=None)
-        hm = trace_height_map(twin_dir / "scene.xml", cfg.radio, cfg.nav, bbox=bbox)
-        hm.save(twin_dir / "height_map.npz")
+        hm = trace_height_map(work / "scene.xml", cfg.radio, cfg.nav, bbox=bbox)
+        hm.save(work / "height_map.npz")
         prog.update(task, description="navigation graph")
         graph = build_nav_graph(hm, cfg.nav)
-        save_nav_graph(graph, twin_dir / "nav_graph.npz")
+        save_nav_graph(graph, work / "nav_graph.npz")
         positions = parse_bs(bs) if bs else cfg.radio.bs_positions
         bs_xyz = bs_layout(positions, bbox, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z,
                            field="--bs" if bs else "radio.bs_positions")
         prog.update(task, description=f"radio maps: {len(bs_xyz)} BS (Sionna RT)")
-        rm = solve_radio_maps(twin_dir, bs_xyz, cfg.radio, cache_dir=Path(cfg.pipeline.data_dir) / cfg.radio.cache_subdir,
+        rm = solve_radio_maps(work, bs_xyz, cfg.radio, cache_dir=Path(cfg.pipeline.data_dir) / cfg.radio.cache_subdir,
                               bbox=bbox, floor_z=hm.floor_z, twin_id=twin_id,
                               progress=lambda s: prog.update(task, description=s))
-        rm.save(twin_dir / "radio_map.npz")
+        rm.save(work / "radio_map.npz")
         prog.update(task, description="figures")
         figs = plot_radio_maps(rm, cfg.radio.gain_floor_db, fig_dir)
         figs.append(plot_nav_graph(hm, navigable_mask(hm, cfg.nav.height_threshold_m), graph, fig_dir))
@@ -121,13 +145,7 @@ def build(
         "floor_z": hm.floor_z, "nav_nodes": graph.n_nodes, "nav_edges": graph.n_edges,
         "files": {"radio_map": str(twin_dir / "radio_map.npz"), "nav_graph": str(twin_dir / "nav_graph.npz"),
                   "height_map": str(twin_dir / "height_map.npz")},
-        "figures": [str(p) for p in figs],
+        "figures": [str(twin_dir / "figures" / p.name) for p in figs],
     }
-    (twin_dir / "twin.json").write_text(json.dumps(summary, indent=2))
-    if as_json:
-        print_json(summary)
-        return
-    out.print(f"[bold]twin {twin_id[:12]}[/]: radio maps {tuple(rm.path_gain.shape)} (key {rm.key[:12]}), "
-              f"coverage {', '.join(f'{c:.0%}' for c in rm.coverage())}")
-    out.print(f"  nav graph: {graph.n_nodes} nodes, {graph.n_edges} edges; floor at z = {hm.floor_z:.2f} m")
-    out.print(f"  figures: {fig_dir}/")
+    (work / "twin.json").write_text(json.dumps(summary, indent=2))
+    return summary

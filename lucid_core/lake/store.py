@@ -213,8 +213,15 @@ class Lake:
         rows = self.read(table, filters=key).to_pylist()
         return rows[0] if rows else None
 
-    def count(self, table: str) -> int:
-        return self.read(table, columns=[KEYS[table][0]]).num_rows
+    def count(self, table: str, version: int | None = None) -> int:
+        """Exact number of rows of ``table`` (at Delta ``version`` when given; 0 if absent)."""
+        if version is None:
+            return self.read(table, columns=[KEYS[table][0]]).num_rows
+        from deltalake import DeltaTable
+
+        _check_table(table)
+        dt = DeltaTable(self.table_uri(table), version=version, storage_options=self.storage_options)
+        return _scan(dt, table, [KEYS[table][0]]).num_rows
 
     def version(self, table: str) -> int | None:
         """Current Delta version of ``table`` (None if it does not exist yet)."""
@@ -223,9 +230,22 @@ class Lake:
 
 
 def _scan(dt, table: str, columns: list[str] | None) -> pa.Table:
-    # Filters are applied in memory after the scan: delta-rs writes string statistics as
-    # string_view, which pyarrow's dataset pruning cannot compare with plain strings.
-    t = dt.to_pyarrow_dataset(schema=SCHEMAS[table]).to_table(columns=columns)
+    """The table's rows (``columns`` or all) with the schema's own types, sorted by key.
+
+    Read with delta-rs's own DataFusion engine, never through ``to_pyarrow_dataset()``: threads
+    of pyarrow's dataset scanner can outlive the interpreter and abort a short process at exit
+    (SIGABRT, "terminate called without an active exception") after it printed the right answer;
+    the DataFusion scan is finished and joined when this call returns. Its string columns come
+    back as string_view; they are cast to the schema's types. DataFusion does not promise a row
+    order, so rows are sorted by the table key: readers see one deterministic order.
+    """
+    schema = SCHEMAS[table]
+    names = list(columns) if columns is not None else list(schema.names)
+    t = dt.to_pyarrow_table(columns=names, engine="datafusion")
+    t = t.cast(pa.schema([schema.field(n) for n in names]))
+    keys = [k for k in KEYS[table] if k in names]
+    if keys and t.num_rows > 1:
+        t = t.sort_by([(k, "ascending") for k in keys])
     return t
 
 

@@ -42,7 +42,7 @@ def usd_bytes(scene: Any) -> int:
 
 
 def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_dir: Optional[Path | str],
-                  progress: Optional[Progress] = None) -> ConvertResult:
+                  progress: Optional[Progress] = None, force: bool = False) -> ConvertResult:
     """Convert the USD stage ``src`` into ``out_dir`` (scene.xml, meshes/<material>.ply, report.json).
 
     Tags with ``cfg.scene.tagger`` (cache in ``tag_cache_dir``; None disables it), flags tags
@@ -50,14 +50,19 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
     ``cfg.scene.normal_bins`` normal bins per axis, and exports materials valid at
     ``cfg.radio.frequency_hz`` (Hz). Counts before/after are vertices, faces and bytes (USD
     files before, XML + PLY after). Raises ``LucidInputError`` for a missing or unusable stage.
+
+    The folder is written atomically (``lucid_core.io_atomic.atomic_dir``): an interrupted run
+    leaves the old ``out_dir`` or none. An existing non-empty ``out_dir`` is refused before any
+    work unless ``force``, which replaces it as a whole.
     """
+    from lucid_core.io_atomic import atomic_dir, check_target
     from lucid_core.scene.decimate import decimate, world_mesh_source
     from lucid_core.scene.mitsuba_export import export_scene, write_report
     from lucid_core.scene.tagging import make_tagger, tag_scene
     from lucid_core.scene.usd_io import ingest_stage
 
     say: Progress = progress or (lambda stage, done=None, total=None: None)
-    out_dir = Path(out_dir)
+    out_dir = check_target(out_dir, force, "--out")  # refuse before the expensive part
     t0 = time.perf_counter()
     say("ingest", 0, None)
     scene = ingest_stage(src, progress=lambda n: say("ingest", n, None))
@@ -68,14 +73,15 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
     dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins,
                    max_voxel_m=cfg.scene.max_voxel_m or None, positions=cfg.scene.cluster_positions, progress=lambda s: say(f"decimate: {s}", None, None))
     say("export", None, None)
-    ex = export_scene(dec.meshes, out_dir, frequency_hz=cfg.radio.frequency_hz)
-    before = {"vertices": int(scene.counts.vertices), "faces": int(scene.counts.faces), "bytes": usd_bytes(scene)}
-    after = {"vertices": int(dec.output_vertices), "faces": int(dec.output_faces), "bytes": int(ex.bytes)}
-    report = {
-        "source": str(Path(src).resolve()), "before": before, "after": after,
-        "decimation": dec.summary(), "export": ex.to_dict(), "twin_id": ex.twin_id,
-        "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
-        "seconds": time.perf_counter() - t0,
-    }
-    write_report(out_dir, report)
+    with atomic_dir(out_dir, force=force, field="--out") as tmp:
+        ex = export_scene(dec.meshes, tmp, frequency_hz=cfg.radio.frequency_hz).relocated(out_dir)
+        before = {"vertices": int(scene.counts.vertices), "faces": int(scene.counts.faces), "bytes": usd_bytes(scene)}
+        after = {"vertices": int(dec.output_vertices), "faces": int(dec.output_faces), "bytes": int(ex.bytes)}
+        report = {
+            "source": str(Path(src).resolve()), "before": before, "after": after,
+            "decimation": dec.summary(), "export": ex.to_dict(), "twin_id": ex.twin_id,
+            "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
+            "seconds": time.perf_counter() - t0,
+        }
+        write_report(tmp, report)
     return ConvertResult(scene, tags, dec, ex, report, out_dir)

@@ -7,14 +7,17 @@ a scene object after its shape id without the ``mesh-`` prefix, so BSDFs are ``i
 shapes ``mesh-<material>``. Thicknesses are per material (metres); the slab model uses them for
 transmission through thin walls, racks and pallets.
 
-The twin hash (``twin_id``) is a content hash of the XML and PLY bytes: every downstream key
-(radio maps, nav graph) is derived from it.
+The twin hash (``twin_id``) is a content hash of ``scene.xml`` and of the files it references
+(names and bytes): every downstream key (radio maps, nav graph) is derived from it, so a stray
+file in the folder cannot change a twin's id. ``export_scene`` writes into the folder it is given;
+``convert_stage`` gives it the temporary sibling of ``lucid_core.io_atomic.atomic_dir``.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Mapping
 
@@ -56,6 +59,12 @@ class ExportedTwin:
     bytes: int
     twin_id: str
     bbox: list[list[float]] | None = None  # [[xmin, ymin, zmin], [xmax, ymax, zmax]] m
+
+    def relocated(self, out_dir: Path) -> "ExportedTwin":
+        """The same export with its paths under ``out_dir`` (where the atomic rename put it)."""
+        out_dir = Path(out_dir)
+        return replace(self, xml_path=out_dir / self.xml_path.name,
+                       ply_paths={k: out_dir / "meshes" / v.name for k, v in self.ply_paths.items()})
 
     def to_dict(self) -> dict:
         return {
@@ -192,15 +201,44 @@ def twin_bbox(twin_dir: Path) -> np.ndarray:
     return np.stack([lo, hi]).astype(np.float64)
 
 
-def twin_hash(twin_dir: Path) -> str:
-    """Content hash of a twin folder: ``scene.xml`` and every ``meshes/*.ply`` (names and bytes)."""
+def referenced_files(twin_dir: Path) -> list[str]:
+    """Relative paths of the files ``scene.xml`` references (``<string name="filename">``),
+    sorted. Raises ``LucidInputError`` for an unreadable XML, a reference that leaves the folder
+    or a referenced file that is missing."""
     twin_dir = Path(twin_dir)
     xml = twin_dir / "scene.xml"
     if not xml.exists():
         raise LucidInputError("twin", f"{twin_dir} has no scene.xml; run `lucid scene convert` first")
-    parts = {"scene.xml": file_hash(xml)}
-    for p in sorted((twin_dir / "meshes").glob("*.ply")):
-        parts[f"meshes/{p.name}"] = file_hash(p)
+    try:
+        root = ET.parse(xml).getroot()
+    except ET.ParseError as e:
+        raise LucidInputError("twin", f"{xml}: not valid XML ({e})") from None
+    rels = set()
+    base = twin_dir.resolve()
+    for el in root.iter("string"):
+        if el.get("name") != "filename":
+            continue
+        rel = el.get("value") or ""
+        p = (twin_dir / rel).resolve()
+        if not rel or base not in p.parents:
+            raise LucidInputError("twin", f"{xml}: reference {rel!r} leaves the twin folder")
+        if not p.is_file():
+            raise LucidInputError("twin", f"{xml} references {rel}, which is missing")
+        rels.add(rel)
+    return sorted(rels)
+
+
+def twin_hash(twin_dir: Path) -> str:
+    """Content hash of a twin: ``scene.xml`` and every file it references (names and bytes).
+
+    Files in the folder that ``scene.xml`` does not reference (an old conversion's PLYs, build
+    products, notes) do not enter the hash. For a folder written by ``export_scene`` the hash is
+    the one the earlier all-``meshes/*.ply`` rule gave (same names, same bytes)."""
+    twin_dir = Path(twin_dir)
+    refs = referenced_files(twin_dir)
+    parts = {"scene.xml": file_hash(twin_dir / "scene.xml")}
+    for rel in refs:
+        parts[rel] = file_hash(twin_dir / rel)
     return content_hash(parts)
 
 

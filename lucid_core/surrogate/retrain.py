@@ -79,10 +79,7 @@ def retrain(cfg: Any, lake: Any, *, env_loader: Callable | None = None, progress
     n_new = None
     if since is not None:
         try:
-            from deltalake import DeltaTable
-
-            dt = DeltaTable(lake.table_uri("evaluations"), version=since, storage_options=lake.storage_options)
-            n_new = info["n_rows"] - dt.to_pyarrow_dataset().count_rows()
+            n_new = info["n_rows"] - lake.count("evaluations", version=since)
         except Exception:
             n_new = None
     base = {"lake_version": info["lake_version"], "champion_lake_version": since, "new_rows": n_new,

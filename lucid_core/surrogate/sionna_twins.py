@@ -83,16 +83,16 @@ def _edit_chain(spec: TwinSpec, root: Path) -> Path:
     base = TwinSpec(spec.name, spec.size, spec.seed, spec.layout, spec.bs_frac, ())
     cur = root / base.scene_key()
     if not (cur / STAGE_NAME).exists():
-        generate_warehouse(cur, size=spec.size, seed=spec.seed, layout=spec.layout)
+        generate_warehouse(cur, size=spec.size, seed=spec.seed, layout=spec.layout, force=True)
     for k in range(len(spec.edits)):
         step = TwinSpec(spec.name, spec.size, spec.seed, spec.layout, spec.bs_frac, spec.edits[: k + 1])
         nxt = root / step.scene_key()
         if not (nxt / STAGE_NAME).exists():
             e = spec.edits[k]
             if e[0] == "remove_boxes":
-                E.remove_boxes(cur, tuple(float(v) for v in e[1]), nxt)
+                E.remove_boxes(cur, tuple(float(v) for v in e[1]), nxt, force=True)
             elif e[0] == "move_rack":
-                E.move_rack_row(cur, int(e[1]), float(e[2]), float(e[3]), nxt)
+                E.move_rack_row(cur, int(e[1]), float(e[2]), float(e[3]), nxt, force=True)
             else:
                 raise LucidInputError("edits", f"unknown edit {e[0]!r} (remove_boxes | move_rack)", index=k)
         cur = nxt
@@ -149,7 +149,7 @@ def build_twin(spec: TwinSpec, cfg: Any, *, scenes_root: Path, twins_root: Path,
     twin_dir = Path(twins_root) / f"{spec.scene_key()}_r{cfg.scene.retain:g}_c{converter_version()}"
     t = time.perf_counter()
     if not (twin_dir / "scene.xml").exists():
-        convert_stage(scene_dir / STAGE_NAME, twin_dir, cfg, tag_cache_dir=tag_cache_dir(cfg))
+        convert_stage(scene_dir / STAGE_NAME, twin_dir, cfg, tag_cache_dir=tag_cache_dir(cfg), force=True)
         tm["convert_s"] = time.perf_counter() - t
     else:
         tm["convert_s"] = 0.0

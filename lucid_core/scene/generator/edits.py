@@ -38,10 +38,19 @@ def _resolve(src: Path) -> tuple[Path, Path]:
     return stage, stage.parent
 
 
-def _prepare_dst(src_dir: Path, dst: Path, stage_name: str) -> Path:
+def _check_dst(src_dir: Path, dst: Path, force: bool) -> None:
+    from lucid_core.io_atomic import check_target
+
     dst = Path(dst)
-    if dst.resolve() == src_dir.resolve():
-        raise LucidInputError("out", "DST must differ from the source scene folder")
+    if dst.resolve() == src_dir.resolve() or src_dir.resolve() in dst.resolve().parents:
+        raise LucidInputError("out", "DST must differ from (and lie outside) the source scene folder")
+    check_target(dst, force, "--out")
+
+
+def _prepare_dst(src_dir: Path, dst: Path, stage_name: str) -> Path:
+    """Fill the (temporary) folder ``dst`` with the source scene's files but the stage and the
+    ground truth, hard-linked (copied across file systems)."""
+    dst = Path(dst)
     dst.mkdir(parents=True, exist_ok=True)
     for root, _, files in os.walk(src_dir):
         rel = Path(root).relative_to(src_dir)
@@ -66,12 +75,16 @@ def _gt(src_dir: Path) -> dict:
     return json.loads(p.read_text()) if p.exists() else {"assets": {}}
 
 
-def remove_boxes(src: Path, region: tuple[float, float, float, float], dst: Path) -> dict:
+def remove_boxes(src: Path, region: tuple[float, float, float, float], dst: Path, force: bool = False) -> dict:
     """Remove every cardboard-box placement whose world XY origin lies in ``region`` (m).
-    Returns {"removed": n, "prims": [...], "stage": DST stage}."""
+    Returns {"removed": n, "prims": [...], "stage": DST stage}. DST is written atomically; an
+    existing non-empty DST is refused unless ``force`` (replaced as a whole)."""
     from pxr import Sdf, Usd, UsdGeom
 
+    from lucid_core.io_atomic import atomic_dir
+
     stage_path, src_dir = _resolve(src)
+    _check_dst(src_dir, dst, force)
     stage = Usd.Stage.Open(str(stage_path))
     xf = UsdGeom.XformCache()
     x0, y0, x1, y1 = region
@@ -88,7 +101,6 @@ def remove_boxes(src: Path, region: tuple[float, float, float, float], dst: Path
         if x0 <= t[0] <= x1 and y0 <= t[1] <= y1:
             victims.append(prim.GetPath())
     layer = Sdf.Layer.FindOrOpen(str(stage_path))
-    out_dir = _prepare_dst(src_dir, dst, stage_path.name)
     new = Sdf.Layer.CreateAnonymous(".usda")
     new.TransferContent(layer)
     with Sdf.ChangeBlock():
@@ -97,23 +109,29 @@ def remove_boxes(src: Path, region: tuple[float, float, float, float], dst: Path
             if spec:
                 parent = new.GetPrimAtPath(p.GetParentPath())
                 del parent.nameChildren[spec.name]
-    out = out_dir / stage_path.name
-    new.Export(str(out))
     gt = _gt(src_dir)
     gt.setdefault("edits", []).append({"op": "remove_boxes", "region": list(region), "removed": len(victims)})
-    (out_dir / GT_NAME).write_text(json.dumps(gt, indent=1))
+    with atomic_dir(dst, force=force, field="--out") as tmp:
+        out_dir = _prepare_dst(src_dir, tmp, stage_path.name)
+        new.Export(str(out_dir / stage_path.name))
+        (out_dir / GT_NAME).write_text(json.dumps(gt, indent=1))
+    out = Path(dst) / stage_path.name
     return {"removed": len(victims), "prims": [str(p) for p in victims], "stage": str(out)}
 
 
-def move_rack_row(src: Path, row: int, dx: float, dy: float, dst: Path) -> dict:
+def move_rack_row(src: Path, row: int, dx: float, dy: float, dst: Path, force: bool = False) -> dict:
     """Translate rack row ``row`` (1-based, ``/World/Racks/Row_NN`` with its loads) by (dx, dy) m.
 
     Refused (``LucidInputError``) when the row does not exist or the move would leave an aisle
     narrower than ``MIN_AISLE_M`` to another row, the office, a staging block or the walls.
+    DST is written atomically; an existing non-empty DST is refused unless ``force``.
     """
     from pxr import Gf, Sdf
 
+    from lucid_core.io_atomic import atomic_dir
+
     stage_path, src_dir = _resolve(src)
+    _check_dst(src_dir, dst, force)
     gt = _gt(src_dir)
     rows = gt.get("layout", {}).get("rows", [])
     meta = next((r for r in rows if r["row"] == row), None)
@@ -135,7 +153,6 @@ def move_rack_row(src: Path, row: int, dx: float, dy: float, dst: Path) -> dict:
             if max(gap_x, gap_y) < MIN_AISLE_M:
                 raise LucidInputError("move", f"row {row} would leave {max(gap_x, gap_y):.2f} m to {kind} {idx} "
                                               f"(< {MIN_AISLE_M} m aisle)", index=row)
-    out_dir = _prepare_dst(src_dir, dst, stage_path.name)
     new = Sdf.Layer.CreateAnonymous(".usda")
     new.TransferContent(layer)
     spec = new.GetPrimAtPath(prim_path)
@@ -149,11 +166,13 @@ def move_rack_row(src: Path, row: int, dx: float, dy: float, dst: Path) -> dict:
 
             o = Sdf.AttributeSpec(spec, "xformOpOrder", Sdf.ValueTypeNames.TokenArray, Sdf.VariabilityUniform)
             o.default = Vt.TokenArray(["xformOp:translate"])
-    out = out_dir / stage_path.name
-    new.Export(str(out))
     if meta:
         meta["xy_min"] = [meta["xy_min"][0] + dx, meta["xy_min"][1] + dy]
         meta["xy_max"] = [meta["xy_max"][0] + dx, meta["xy_max"][1] + dy]
     gt.setdefault("edits", []).append({"op": "move_rack", "row": row, "dx": dx, "dy": dy})
-    (out_dir / GT_NAME).write_text(json.dumps(gt, indent=1))
+    with atomic_dir(dst, force=force, field="--out") as tmp:
+        out_dir = _prepare_dst(src_dir, tmp, stage_path.name)
+        new.Export(str(out_dir / stage_path.name))
+        (out_dir / GT_NAME).write_text(json.dumps(gt, indent=1))
+    out = Path(dst) / stage_path.name
     return {"row": row, "moved": [dx, dy], "prim": str(prim_path), "stage": str(out)}

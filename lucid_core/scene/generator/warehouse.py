@@ -348,11 +348,22 @@ def _set_xform(ps, t, rz: float) -> None:
 
 
 def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
-                       progress=None, detail: int | None = None) -> dict:
+                       progress=None, detail: int | None = None, force: bool = False) -> dict:
     """Generate a warehouse under ``out_dir``; returns the ground-truth dict also written to
     ``out_dir/ground_truth.json``. Deterministic per (size, seed, layout, detail). ``detail``: asset
     level of detail 0-2 (None = the size's own: small 0, medium 1, paper 2). ``progress``: optional
-    callable(done, total) for asset writing."""
+    callable(done, total) for asset writing.
+
+    Atomic (``lucid_core.io_atomic.atomic_dir``): an interrupted run leaves the old folder or
+    none; an existing non-empty ``out_dir`` is refused unless ``force`` (replaced as a whole)."""
+    from lucid_core.io_atomic import atomic_dir
+
+    make_layout(size, layout)  # bad size/layout: refused before the folder is touched
+    with atomic_dir(out_dir, force=force, field="--out") as tmp:
+        return _write_warehouse(tmp, size, seed, layout, progress, detail)
+
+
+def _write_warehouse(out_dir: Path, size: str, seed: int, layout, progress, detail) -> dict:
     lay = make_layout(size, layout)
     rng = np.random.default_rng(seed)
     out_dir = Path(out_dir)
