@@ -18,7 +18,8 @@ Replacing an existing folder takes two renames (old -> hidden backup, new -> tar
 no portable atomic exchange of two non-empty directories. Between them the target is briefly
 absent, never partial, which is the "old folder or nothing" promise. A backup left by a crash
 between the two renames is restored by the next ``atomic_dir`` call for that target when the
-target is missing (the old folder comes back), else deleted.
+target is missing (the old folder comes back), else deleted. Concurrent writers of one target
+each publish a complete folder; the last one wins (``commit``).
 
 ``atomic_write_bytes`` / ``atomic_write_text`` do the same for one file (tmp + fsync + rename).
 """
@@ -26,6 +27,7 @@ target is missing (the old folder comes back), else deleted.
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import shutil
 import uuid
@@ -126,25 +128,32 @@ def atomic_dir(target: Path | str, *, force: bool = False, field: str = "--out")
         raise
 
 
-def commit(tmp: Path, target: Path) -> None:
-    """Move the finished folder ``tmp`` onto ``target`` (replacing it whole if it exists)."""
-    if not target.exists():
-        os.replace(tmp, target)  # rename(2): atomic; an empty target dir is replaced too
-        _fsync_dir(target.parent)
-        return
-    if target.is_dir() and not any(target.iterdir()):
-        os.replace(tmp, target)
-        _fsync_dir(target.parent)
-        return
-    old = _hidden(target, _OLD_TAG)
-    os.replace(target, old)
+def commit(tmp: Path, target: Path, attempts: int = 100) -> None:
+    """Move the finished folder ``tmp`` onto ``target`` (replacing it whole if it exists).
+
+    Safe against concurrent writers of the same target: each rename is atomic, and a writer that
+    finds the target gone or re-filled between its two renames simply tries again, so the last
+    writer wins with its complete folder and no writer fails or leaves a mix."""
+    olds: list[Path] = []
     try:
-        os.replace(tmp, target)
-    except BaseException:
-        os.replace(old, target)  # put the old folder back: never leave nothing when we can help it
-        raise
-    _fsync_dir(target.parent)
-    shutil.rmtree(old, ignore_errors=True)
+        for _ in range(attempts):
+            try:
+                os.replace(tmp, target)  # rename(2): atomic onto a missing or empty folder
+                _fsync_dir(target.parent)
+                return
+            except OSError as e:
+                if e.errno not in (errno.ENOTEMPTY, errno.EEXIST):
+                    raise
+            old = _hidden(target, _OLD_TAG)
+            try:
+                os.replace(target, old)  # move the current folder aside
+            except FileNotFoundError:
+                continue  # another writer moved it first: try to take the empty place
+            olds.append(old)
+        raise OSError(errno.EBUSY, f"{target}: could not replace it in {attempts} attempts (other writers)")
+    finally:
+        for old in olds:
+            shutil.rmtree(old, ignore_errors=True)
 
 
 def atomic_write_bytes(path: Path | str, data: bytes) -> Path:
