@@ -9,6 +9,7 @@ from flows.cli import (
     config_cmd,
     convert_cmd,
     demo_cmd,
+    lake_cmd,
     mapf_cmd,
     pipeline_cmd,
     rrm_cmd,
@@ -34,6 +35,7 @@ app.add_typer(mapf_cmd.app, name="mapf")
 app.add_typer(scene_cmd.app, name="scene")
 app.add_typer(twin_cmd.app, name="twin")
 app.add_typer(surrogate_cmd.app, name="surrogate")
+app.add_typer(lake_cmd.app, name="lake")
 # Top-level commands (demo, run, serve, server, intent, agent, mlflow) register themselves.
 convert_cmd.register(scene_cmd.app)
 demo_cmd.register(app)

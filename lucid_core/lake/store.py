@@ -208,6 +208,7 @@ class Lake:
 
     def get(self, table: str, **key: Any) -> dict | None:
         """The row with this key as a dict, or None."""
+        _check_table(table)
         if set(key) != set(KEYS[table]):
             raise LucidInputError("key", f"{table} is keyed on {KEYS[table]}, got {sorted(key)}")
         rows = self.read(table, filters=key).to_pylist()
@@ -215,6 +216,7 @@ class Lake:
 
     def count(self, table: str, version: int | None = None) -> int:
         """Exact number of rows of ``table`` (at Delta ``version`` when given; 0 if absent)."""
+        _check_table(table)
         if version is None:
             return self.read(table, columns=[KEYS[table][0]]).num_rows
         from deltalake import DeltaTable
