@@ -24,6 +24,11 @@ import math
 import numpy as np
 from numba import njit
 
+# error_model="numpy": a float division by zero gives inf/NaN as IEEE 754 says, as in numpy; numba's
+# default ("python") raises ZeroDivisionError instead, which made an underflowed PSD (a denormal
+# noise PSD times a tiny SINR) abort the whole slot. Every test below is written so that inf/NaN
+# reads as "not feasible" (see the module docstring).
+
 LN2 = math.log(2.0)
 OK = 0
 BURST = 1
@@ -36,7 +41,7 @@ _EXP_MAX = 1000.0
 
 
 # ----------------------------------------------------------------------------- reachability
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def unreachable(G, R, W, N0):
     """True when some robot's rate is out of float64 reach: even alone on its strongest link with
     the whole band W, the SINR it needs, 2^(R_i / W) - 1, exceeds 2^_EXP_MAX, or the PSD that
@@ -58,7 +63,7 @@ def unreachable(G, R, W, N0):
 
 
 # ----------------------------------------------------------------------------------- power
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def power_step(G, R, assoc, beta, N0, rho_max, M, rho):
     """Least PSD vector rho* = (I - TS)^-1 T n for a fixed association and bandwidth (eq. 6).
 
@@ -111,7 +116,7 @@ def power_step(G, R, assoc, beta, N0, rho_max, M, rho):
 
 
 # ------------------------------------------------------------------------------- bandwidth
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def alloc_bs(members, n, q, R, W, beta, u_ws, lnk):
     """Split W Hz among users ``members[:n]`` of one BS minimising sum_i q_i (2^(R_i/beta_i) - 1).
 
@@ -166,7 +171,7 @@ def alloc_bs(members, n, q, R, W, beta, u_ws, lnk):
         beta[members[k]] *= f
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def group(assoc, n_bs, members, start, count):
     """Users of each BS: ``members[start[b]:start[b] + count[b]]``."""
     for b in range(n_bs):
@@ -184,7 +189,7 @@ def group(assoc, n_bs, members, start, count):
         fill[b] += 1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def equal_split(assoc, n_bs, W, beta):
     """Equal per-BS bandwidth initialisation of Alg. 1: beta_i = W / (users of b_i)."""
     cnt = np.zeros(n_bs, np.int64)
@@ -194,7 +199,7 @@ def equal_split(assoc, n_bs, W, beta):
         beta[i] = W / cnt[assoc[i]]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def interference(G, assoc, p, N0, itot):
     """itot[b] = sum over users j not served by b of p_j |h_{j,b}|^2 + N0 (W/Hz), eq. (2)."""
     n_bs = G.shape[1]
@@ -207,7 +212,7 @@ def interference(G, assoc, p, N0, itot):
                 itot[b] += p[j] * G[j, b]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def noise_limited_ok(bmin, assoc, W):
     """Necessary condition: with no interference and every PSD at rho_max, each BS's users need
     at least bmin[i, b] = R_i / log2(1 + rho_max |h_{i,b}|^2 / N0) Hz; their sum must fit in W."""
@@ -221,7 +226,7 @@ def noise_limited_ok(bmin, assoc, W):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _measure(status, rho, rho_max):
     if status == BURST:
         return np.inf
@@ -231,7 +236,7 @@ def _measure(status, rho, rho_max):
     return m
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def alternate(G, R, W, N0, rho_max, assoc, beta, rho, M, max_iter, tol):
     """Alternate the power step and the Lambert-W bandwidth step for a fixed association.
 
@@ -307,7 +312,7 @@ def alternate(G, R, W, N0, rho_max, assoc, beta, rho, M, max_iter, tol):
 
 
 # ------------------------------------------------------------------------ seeds and search
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _xorshift(state):
     state ^= (state << 13) & 0xFFFFFFFF
     state ^= state >> 17
@@ -315,7 +320,7 @@ def _xorshift(state):
     return state
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def check_seed(G, R, W, N0, rho_max, bmin, assoc, beta, rho, M, paper, max_alt, tol):
     """Judge one seed association: RrmCheck after equal per-BS bandwidth (Alg. 1 line 2); in
     the alternating method, a seed that fails is re-tried with alternating bandwidth/power
@@ -332,7 +337,7 @@ def check_seed(G, R, W, N0, rho_max, bmin, assoc, beta, rho, M, paper, max_alt, 
     return alternate(G, R, W, N0, rho_max, assoc, beta, rho, M, max_alt, tol)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def min_bandwidth(G, R, N0, rho_max):
     """bmin[i, b] (Hz): least bandwidth for R_i at rho_max with no interference (inf if g=0)."""
     n_users, n_bs = G.shape
@@ -345,7 +350,7 @@ def min_bandwidth(G, R, N0, rho_max):
     return bmin
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _cost(q_i, R_i, beta_i):
     e = R_i / beta_i
     if e > _EXP_MAX:
@@ -354,7 +359,7 @@ def _cost(q_i, R_i, beta_i):
 
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def radius_estimate(G, R, assoc, beta, iters):
     """Rough rho(TS) by power iteration on TS + I (the shift avoids the oscillation of the
     block structure of TS); O(I B) per iteration, used only to rank infeasible allocations."""
@@ -383,7 +388,7 @@ def radius_estimate(G, R, assoc, beta, iters):
     return lam
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def infeasibility(G, R, assoc, beta, rho, rho_max, st):
     """Scalar rank of an infeasible allocation (lower is closer to feasible): max_i rho*_i /
     rho_max (>= 1) for a power-cap violation, 1e12 * (1 + rho(TS)) for an interference burst."""
@@ -392,7 +397,7 @@ def infeasibility(G, R, assoc, beta, rho, rho_max, st):
     return _measure(st, rho, rho_max)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _resplit_two(G, R, W, N0, a, t_a, beta, t_beta, p, b1, b2, members, q, u_ws, lnk, itot_new):
     """t_beta = beta re-split at BSs b1, b2 for association t_a, interference from PSDs p.
     Returns the change of F (sum of q (2^(R/beta) - 1)) over the users of b1, b2."""
@@ -419,7 +424,7 @@ def _resplit_two(G, R, W, N0, a, t_a, beta, t_beta, p, b1, b2, members, q, u_ws,
     return df
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _move_order(G, a, score):
     """One sweep of one-user reassignments, most promising first (largest gain ratio of the
     new over the current link; the paper leaves the order open). Unusable moves score inf."""
@@ -434,7 +439,7 @@ def _move_order(G, a, score):
     return np.argsort(score)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _repair(G, R, W, N0, rho_max, bmin, a, beta, rho, cur_st, cur_key, l_max, max_alt, tol, M,
             members, q, u_ws, lnk, itot, t_a, t_beta, t_rho, p, score):
     """Repair search (beyond the paper): steepest-descent one-user moves on the infeasibility
@@ -491,7 +496,7 @@ def _repair(G, R, W, N0, rho_max, bmin, a, beta, rho, cur_st, cur_key, l_max, ma
     return found, updates
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _unreach_answer(G, R, W, strongest):
     """(UNREACH, strongest-link association, its equal split, PSDs all inf)."""
     n_users = G.shape[0]
@@ -502,7 +507,7 @@ def _unreach_answer(G, R, W, strongest):
     return UNREACH, a, beta, rho
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol):
     """Alg. 1: seeds, local search of one-user reassignments, (alternating) final allocation.
 
@@ -678,7 +683,7 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
     return OK, a, beta, rho
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def oracle_kernel(G, R, W, rho_max, N0, max_alt, tol):
     """Exhaustive search over every association (B^I of them) with the same alternating
     bandwidth/power steps as the local search, started from the equal per-BS split.

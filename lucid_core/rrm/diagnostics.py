@@ -101,6 +101,6 @@ def unreachable_culprit(gains: np.ndarray, rates_bps: np.ndarray, bandwidth_hz: 
     """The robot with the largest interference-free PSD demand on its strongest link with the
     whole band (in log form, so it never overflows): the culprit of ``rate_unreachable``."""
     g = np.asarray(gains, float).max(axis=1)
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         log_need = np.asarray(rates_bps, float) / bandwidth_hz * np.log(2) + np.log(noise_psd) - np.log(g)
     return int(np.argmax(log_need))
