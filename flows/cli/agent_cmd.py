@@ -352,6 +352,11 @@ def intent_cmd(
                           highlight=False)
         return
 
+    from lucid_core.agent.guards import check_request_text
+
+    reason = check_request_text(request, cfg.agent.max_request_chars)
+    if reason is not None:  # bad request text is refused before the scenes are even looked at
+        _refuse(reason, request, None)
     if not sc.names:
         raise LucidInputError("--scene", "the search needs at least one --scene NAME=SPEC (or use --parse-only)")
     from lucid_core.agent.session import AgentSession
