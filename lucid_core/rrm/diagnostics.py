@@ -63,23 +63,26 @@ def diagnose(
         return Diagnosis("power_cap", culprit), power, None
     if n == 0:
         return FEASIBLE, np.zeros(0), 0.0
-    # One eigen-decomposition serves both the radius and the Perron vector. TS is scaled by its
-    # largest entry first: t_i up to ~1e308 times gains overflow, eig would refuse inf, and the
-    # spectrum (and the eigenvectors) scale exactly.
-    scale = float(t.max()) * float(s.max()) if s.size else 0.0
+    # One eigen-decomposition serves both the radius and the Perron vector. When t_i times a gain
+    # overflows (t_i reaches ~1e308 near the float64 limit of 2^(R/beta)), eig would refuse inf:
+    # TS is then scaled by its largest factors first (the spectrum and eigenvectors scale exactly).
     with np.errstate(over="ignore", invalid="ignore"):
-        ts = (t / t.max())[:, None] * (s / s.max()) if scale > 0 else np.zeros((n, n))
-    w, v = np.linalg.eig(ts)
-    r_scaled = float(np.max(np.abs(w)))
-    with np.errstate(over="ignore"):
-        radius = r_scaled * float(t.max()) * float(s.max()) if r_scaled > 0 else 0.0
+        full = t[:, None] * s
+    finite = bool(np.isfinite(full).all())
+    if finite:
+        w, v = np.linalg.eig(full)
+        radius = float(np.max(np.abs(w)))
+    else:
+        ts = (t / t.max())[:, None] * (s / s.max())
+        w, v = np.linalg.eig(ts)
+        r_scaled = float(np.max(np.abs(w)))
+        with np.errstate(over="ignore"):
+            radius = r_scaled * float(t.max()) * float(s.max()) if r_scaled > 0 else 0.0
     if radius >= 1.0:
         vec = np.abs(v[:, int(np.argmax(w.real))].real)
         culprit = int(np.argmax(vec))
         return Diagnosis("interference_burst", culprit), np.full(n, float(rho_max)), radius
-    with np.errstate(over="ignore", invalid="ignore"):
-        full = t[:, None] * s
-    if not np.all(np.isfinite(full)):
+    if not finite:
         # rho(TS) < 1 with an overflowing entry (one-way coupling): rho*_i >= t_i N0 and the
         # coupled terms overflow, so the demand is beyond float64: a power-cap violation.
         power = np.where(np.isfinite(full).all(axis=1), t * noise_psd, np.inf)
