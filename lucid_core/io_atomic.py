@@ -218,3 +218,22 @@ def link_tree(src: Path | str, dst: Path | str, skip: tuple[str, ...] = ()) -> N
                 os.link(s, d)
             except OSError:
                 shutil.copy2(s, d)
+
+
+@contextlib.contextmanager
+def atomic_file(path: Path | str) -> Iterator:
+    """A binary file handle whose content replaces ``path`` only when the block succeeds
+    (temporary sibling, fsync, rename): for writers that stream (``np.savez`` into a handle)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = _hidden(path, _TMP_TAG)
+    try:
+        with open(tmp, "wb") as fh:
+            yield fh
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise

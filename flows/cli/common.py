@@ -43,7 +43,7 @@ def one_line(text: str, limit: int = MAX_ERROR_CHARS) -> str:
             parts.append(ch.encode("unicode_escape", "backslashreplace").decode("ascii"))
         else:
             parts.append(ch)
-    line = " ".join("".join(parts).split(" ")).strip()
+    line = "".join(parts).strip()
     return line if len(line) <= limit else line[: limit - 3] + "..."
 
 

@@ -108,12 +108,15 @@ def build_nav_graph(height_map: HeightMap, nav_cfg) -> NavGraph:
 
 
 def save_nav_graph(graph: NavGraph, path) -> None:
-    """Write a ``NavGraph`` as .npz (positions m, undirected edges, lengths m)."""
+    """Write a ``NavGraph`` as .npz (positions m, undirected edges, lengths m), atomically."""
+    from lucid_core.io_atomic import atomic_file
+
     src = np.repeat(np.arange(graph.n_nodes), np.diff(graph.indptr))
     dst = np.asarray(graph.indices)
     one = src < dst
-    np.savez_compressed(path, positions=graph.positions, edges=np.stack([src[one], dst[one]], 1),
-                        lengths=np.asarray(graph.lengths)[one])
+    with atomic_file(path) as fh:
+        np.savez_compressed(fh, positions=graph.positions, edges=np.stack([src[one], dst[one]], 1),
+                            lengths=np.asarray(graph.lengths)[one])
 
 
 def load_nav_graph(path) -> NavGraph:

@@ -46,7 +46,11 @@ class HeightMap:
                          self.y0 + (np.asarray(rows) + 0.5) * self.cell_size], axis=1)
 
     def save(self, path: Path) -> Path:
-        np.savez_compressed(path, height=self.height, info=np.array([self.floor_z, self.x0, self.y0, self.cell_size]))
+        """Write ``path`` (.npz) atomically: a crash never leaves a half-written cache entry."""
+        from lucid_core.io_atomic import atomic_file
+
+        with atomic_file(path) as fh:
+            np.savez_compressed(fh, height=self.height, info=np.array([self.floor_z, self.x0, self.y0, self.cell_size]))
         return Path(path)
 
     @classmethod
