@@ -287,3 +287,34 @@ def test_fuzz_lake_upserts(tmp_path_factory, batches):
         got = {(r["scene_id"], r["asset_path"]): {"n_prims": r["n_prims"], "material": r["material"]}
                for r in lake.read("assets").to_pylist()}
         assert got == expect
+
+
+@st.composite
+def tiny_mapf(draw):
+    h, w = draw(st.integers(1, 5)), draw(st.integers(1, 5))
+    grid = ["".join(draw(st.lists(st.sampled_from(".@."), min_size=w, max_size=w))) for _ in range(h)]
+    coord = st.integers(-1, 6)
+    rows = [f"0\tm.map\t{w}\t{h}\t{draw(coord)}\t{draw(coord)}\t{draw(coord)}\t{draw(coord)}\t1"
+            for _ in range(draw(st.integers(0, 4)))]
+    return (f"type octile\nheight {h}\nwidth {w}\nmap\n" + "\n".join(grid) + "\n",
+            "version 1\n" + "\n".join(rows) + "\n", draw(st.integers(1, 4)))
+
+
+@fuzz_settings(60)
+@given(tiny_mapf())
+def test_fuzz_mapf_cli_on_random_tiny_maps(tmp_path_factory, case):
+    """``lucid mapf solve`` end to end (parse, scenario checks, planner): exit 0 with a plan or
+    exit 2 with one error line; never a traceback."""
+    from flows.cli.main import app
+
+    count("MovingAI map+scen through `lucid mapf solve`")
+    d = tmp_path_factory.getbasetemp()
+    (d / "m.map").write_text(case[0])
+    (d / "s.scen").write_text(case[1])
+    r = CliRunner().invoke(app, ["mapf", "solve", "--map", str(d / "m.map"), "--scen", str(d / "s.scen"),
+                                 "-k", str(case[2])])
+    assert r.exception is None or isinstance(r.exception, SystemExit), repr(r.exception)
+    assert r.exit_code in (0, 2), (r.exit_code, r.output[-800:])
+    if r.exit_code == 2:
+        lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+        assert len(lines) == 1 and lines[0].startswith("error: "), r.stderr[-800:]
