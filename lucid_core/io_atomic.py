@@ -101,8 +101,16 @@ def check_target(target: Path | str, force: bool, field: str = "--out") -> Path:
     target = Path(target)
     if target.exists() and not target.is_dir():
         raise LucidInputError(field, f"{target} exists and is not a folder")
-    if not force and is_nonempty_dir(target):
+    if not is_nonempty_dir(target):
+        return target
+    if not force:
         raise LucidInputError(field, f"{target} exists and is not empty; pass --force to replace it as a whole")
+    # --force deletes the old folder: never one that holds the working directory or the home
+    # folder (a mistyped `--out .` or `--out ~` must not wipe them)
+    real = target.resolve()
+    for guarded in (Path.cwd().resolve(), Path.home().resolve()):
+        if real == guarded or real in guarded.parents:
+            raise LucidInputError(field, f"refusing to replace {target}: it contains {guarded}")
     return target
 
 

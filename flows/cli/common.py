@@ -115,7 +115,7 @@ def handle_errors(fn: F) -> F:
             print_error(f"file not found: {e.filename or e}")
             raise typer.Exit(2) from None
         except (IsADirectoryError, NotADirectoryError, PermissionError) as e:  # a bad path given as input
-            print_error(f"cannot read {e.filename or ''}: {e.strerror or e}")
+            print_error(f"cannot use {e.filename or ''}: {e.strerror or e}")
             raise typer.Exit(2) from None
         except UnicodeDecodeError as e:  # a binary file given where text is expected (readers that
             # know the path raise LucidInputError naming it; this is the last resort)

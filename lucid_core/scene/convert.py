@@ -56,6 +56,7 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
     work unless ``force``, which replaces it as a whole.
     """
     from lucid_core.io_atomic import atomic_dir, check_target
+    from lucid_core.errors import LucidInputError
     from lucid_core.scene.decimate import decimate, world_mesh_source
     from lucid_core.scene.mitsuba_export import export_scene, write_report
     from lucid_core.scene.tagging import make_tagger, tag_scene
@@ -63,6 +64,9 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
 
     say: Progress = progress or (lambda stage, done=None, total=None: None)
     out_dir = check_target(out_dir, force, "--out")  # refuse before the expensive part
+    if Path(out_dir).resolve() in Path(src).resolve().parents:
+        # --force would replace the folder the stage (and its assets) live in
+        raise LucidInputError("--out", f"{out_dir} holds the source stage {src}; choose another folder")
     t0 = time.perf_counter()
     say("ingest", 0, None)
     scene = ingest_stage(src, progress=lambda n: say("ingest", n, None))

@@ -236,3 +236,23 @@ def test_convert_cli_refusal_is_one_line_and_costs_nothing(tiny, tmp_path):
                        env={**os.environ, "PYTHONPATH": str(REPO_ROOT)})
     line = one_line_error(p)
     assert "--out" in line and "--force" in line and time.perf_counter() - t0 < 60
+
+
+def test_force_never_replaces_the_source_or_the_working_directory(tiny, tmp_path, monkeypatch):
+    from lucid_core.io_atomic import check_target
+    from lucid_core.scene.convert import convert_stage
+
+    d, stage, cfg = tiny
+    with pytest.raises(LucidInputError, match="holds the source stage"):
+        convert_stage(stage, d, cfg, tag_cache_dir=d / "tags", force=True)
+    assert stage.is_file()
+    work = tmp_path / "work"
+    (work / "sub").mkdir(parents=True)
+    monkeypatch.chdir(work / "sub")
+    for t in (work / "sub", work):
+        with pytest.raises(LucidInputError, match="refusing to replace"):
+            check_target(t, force=True)
+    assert (work / "sub").is_dir()
+    res = runner.invoke(app, ["scene", "edit", str(d), "--out", str(d.parent), "--remove-boxes", "0,0,1,1",
+                              "--force"])
+    assert res.exit_code == 2 and stage.is_file(), res.output

@@ -42,8 +42,9 @@ def _check_dst(src_dir: Path, dst: Path, force: bool) -> None:
     from lucid_core.io_atomic import check_target
 
     dst = Path(dst)
-    if dst.resolve() == src_dir.resolve() or src_dir.resolve() in dst.resolve().parents:
-        raise LucidInputError("out", "DST must differ from (and lie outside) the source scene folder")
+    d, s = dst.resolve(), src_dir.resolve()
+    if d == s or s in d.parents or d in s.parents:
+        raise LucidInputError("out", "DST must differ from the source scene folder, neither inside it nor holding it")
     check_target(dst, force, "--out")
 
 
