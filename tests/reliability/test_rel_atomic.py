@@ -248,6 +248,7 @@ def test_force_never_replaces_the_source_or_the_working_directory(tiny, tmp_path
     assert stage.is_file()
     work = tmp_path / "work"
     (work / "sub").mkdir(parents=True)
+    (work / "sub" / "mine.txt").write_text("keep")
     monkeypatch.chdir(work / "sub")
     for t in (work / "sub", work):
         with pytest.raises(LucidInputError, match="refusing to replace"):
