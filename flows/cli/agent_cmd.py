@@ -411,5 +411,7 @@ def agent_cmd(
             _print_turn(turn, synthetic)
             out.print("")
     if save_state is not None:
-        save_state.write_text(json.dumps(session.state.model_dump()) + "\n")
+        from lucid_core.io_atomic import atomic_write_text
+
+        atomic_write_text(save_state, json.dumps(session.state.model_dump()) + "\n")
         console.print(f"state saved to {save_state}")

@@ -50,8 +50,14 @@ def one_line(text: str, limit: int = MAX_ERROR_CHARS) -> str:
 def print_error(message: str) -> None:
     """Write ``error: <message>`` as exactly one line on stderr (plain text: no rich markup is
     parsed from user data, so a message holding ``[/]`` cannot crash the printer)."""
-    line = "error: " + one_line(message)
     stream = sys.stderr
+    head = "error:"
+    try:
+        if stream.isatty() and "NO_COLOR" not in os.environ:
+            head = "\x1b[1;31merror:\x1b[0m"  # the red of the old rich output, on terminals only
+    except (AttributeError, ValueError):
+        pass
+    line = head + " " + one_line(message)
     try:
         stream.write(line + "\n")
         stream.flush()
