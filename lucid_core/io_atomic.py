@@ -108,9 +108,10 @@ def check_target(target: Path | str, force: bool, field: str = "--out") -> Path:
     # --force deletes the old folder: never one that holds the working directory or the home
     # folder (a mistyped `--out .` or `--out ~` must not wipe them)
     real = target.resolve()
-    for guarded in (Path.cwd().resolve(), Path.home().resolve()):
+    for guarded, what in ((Path.cwd().resolve(), "the working directory; run from another folder"),
+                          (Path.home().resolve(), "the home folder")):
         if real == guarded or real in guarded.parents:
-            raise LucidInputError(field, f"refusing to replace {target}: it contains {guarded}")
+            raise LucidInputError(field, f"refusing to replace {target}: it holds {what} ({guarded})")
     return target
 
 

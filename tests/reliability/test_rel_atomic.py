@@ -251,7 +251,7 @@ def test_force_never_replaces_the_source_or_the_working_directory(tiny, tmp_path
     (work / "sub" / "mine.txt").write_text("keep")
     monkeypatch.chdir(work / "sub")
     for t in (work / "sub", work):
-        with pytest.raises(LucidInputError, match="refusing to replace"):
+        with pytest.raises(LucidInputError, match="refusing to replace .* holds the working directory"):
             check_target(t, force=True)
     assert (work / "sub").is_dir()
     res = runner.invoke(app, ["scene", "edit", str(d), "--out", str(d.parent), "--remove-boxes", "0,0,1,1",
