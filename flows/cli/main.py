@@ -10,6 +10,7 @@ from flows.cli import (
     convert_cmd,
     demo_cmd,
     eval_cmd,
+    lake_cmd,
     mapf_cmd,
     pipeline_cmd,
     rrm_cmd,
@@ -17,7 +18,7 @@ from flows.cli import (
     surrogate_cmd,
     twin_cmd,
 )
-from flows.cli.common import set_runtime_env
+from flows.cli.common import OneLineGroup, set_runtime_env
 
 set_runtime_env()
 
@@ -27,6 +28,7 @@ app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     add_completion=False,
+    cls=OneLineGroup,
 )
 app.add_typer(config_cmd.app, name="config")
 app.add_typer(rrm_cmd.app, name="rrm")
@@ -35,6 +37,7 @@ app.add_typer(scene_cmd.app, name="scene")
 app.add_typer(twin_cmd.app, name="twin")
 app.add_typer(surrogate_cmd.app, name="surrogate")
 app.add_typer(eval_cmd.app, name="eval")
+app.add_typer(lake_cmd.app, name="lake")
 # Top-level commands (demo, run, serve, server, intent, agent, mlflow) register themselves.
 convert_cmd.register(scene_cmd.app)
 demo_cmd.register(app)

@@ -7,7 +7,14 @@ caches it on disk (``cache=True``). The public, documented API lives in ``associ
 Units: gains ``G[i, b]`` = |h_{i,b}|^2 (linear), rates bit/s, bandwidth Hz, PSDs and noise W/Hz.
 
 Status codes returned by the kernels: ``OK`` (feasible), ``BURST`` (rho(TS) >= 1, interference
-burst), ``CAP`` (rho(TS) < 1 but some rho*_i > rho_max, power-cap violation).
+burst), ``CAP`` (rho(TS) < 1 but some rho*_i > rho_max, power-cap violation), ``UNREACH`` (some
+robot's rate needs an SINR beyond float64 even alone on its best link with the whole band: no
+finite PSD reaches it, whatever the association; see ``unreachable``).
+
+Totality: for every finite input of the documented domain (gains >= 0, every robot with a link
+>= MIN_USABLE_GAIN, rates, bandwidth, caps and noise finite and > 0) the kernels return a status;
+overflows become inf/NaN, which every test below treats as "not feasible" (comparisons are
+written ``not (x > 0)`` so NaN fails them), never an index or a division by zero.
 """
 
 from __future__ import annotations
@@ -17,18 +24,46 @@ import math
 import numpy as np
 from numba import njit
 
+# error_model="numpy": a float division by zero gives inf/NaN as IEEE 754 says, as in numpy; numba's
+# default ("python") raises ZeroDivisionError instead, which made an underflowed PSD (a denormal
+# noise PSD times a tiny SINR) abort the whole slot. Every test below is written so that inf/NaN
+# reads as "not feasible" (see the module docstring).
+
 LN2 = math.log(2.0)
 OK = 0
 BURST = 1
 CAP = 2
+UNREACH = 3
 
 # 2**1000 ~ 1e301: a rate that needs more spectral efficiency than this cannot be met at any
 # finite PSD in float64; the power step reports it as a power-cap violation (infinite demand).
 _EXP_MAX = 1000.0
 
 
+# ----------------------------------------------------------------------------- reachability
+@njit(cache=True, error_model="numpy")
+def unreachable(G, R, W, N0):
+    """True when some robot's rate is out of float64 reach: even alone on its strongest link with
+    the whole band W, the SINR it needs, 2^(R_i / W) - 1, exceeds 2^_EXP_MAX, or the PSD that
+    SINR needs, tau_i N0 / max_b |h_{i,b}|^2, overflows. Bandwidth splits only shrink beta_i and
+    interference only adds to N0, so no association, split or power vector can help: the slot is
+    infeasible (diagnosis ``rate_unreachable``). O(I B); checked before any search."""
+    n_users, n_bs = G.shape
+    for i in range(n_users):
+        e = R[i] / W
+        if not (e <= _EXP_MAX):
+            return True
+        g = 0.0
+        for b in range(n_bs):
+            if G[i, b] > g:
+                g = G[i, b]
+        if not math.isfinite(math.expm1(e * LN2) * (N0 / g)):
+            return True
+    return False
+
+
 # ----------------------------------------------------------------------------------- power
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def power_step(G, R, assoc, beta, N0, rho_max, M, rho):
     """Least PSD vector rho* = (I - TS)^-1 T n for a fixed association and bandwidth (eq. 6).
 
@@ -81,7 +116,7 @@ def power_step(G, R, assoc, beta, N0, rho_max, M, rho):
 
 
 # ------------------------------------------------------------------------------- bandwidth
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def alloc_bs(members, n, q, R, W, beta, u_ws, lnk):
     """Split W Hz among users ``members[:n]`` of one BS minimising sum_i q_i (2^(R_i/beta_i) - 1).
 
@@ -136,7 +171,7 @@ def alloc_bs(members, n, q, R, W, beta, u_ws, lnk):
         beta[members[k]] *= f
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def group(assoc, n_bs, members, start, count):
     """Users of each BS: ``members[start[b]:start[b] + count[b]]``."""
     for b in range(n_bs):
@@ -154,7 +189,7 @@ def group(assoc, n_bs, members, start, count):
         fill[b] += 1
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def equal_split(assoc, n_bs, W, beta):
     """Equal per-BS bandwidth initialisation of Alg. 1: beta_i = W / (users of b_i)."""
     cnt = np.zeros(n_bs, np.int64)
@@ -164,7 +199,7 @@ def equal_split(assoc, n_bs, W, beta):
         beta[i] = W / cnt[assoc[i]]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def interference(G, assoc, p, N0, itot):
     """itot[b] = sum over users j not served by b of p_j |h_{j,b}|^2 + N0 (W/Hz), eq. (2)."""
     n_bs = G.shape[1]
@@ -177,7 +212,7 @@ def interference(G, assoc, p, N0, itot):
                 itot[b] += p[j] * G[j, b]
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def noise_limited_ok(bmin, assoc, W):
     """Necessary condition: with no interference and every PSD at rho_max, each BS's users need
     at least bmin[i, b] = R_i / log2(1 + rho_max |h_{i,b}|^2 / N0) Hz; their sum must fit in W."""
@@ -191,7 +226,7 @@ def noise_limited_ok(bmin, assoc, W):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _measure(status, rho, rho_max):
     if status == BURST:
         return np.inf
@@ -201,7 +236,7 @@ def _measure(status, rho, rho_max):
     return m
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def alternate(G, R, W, N0, rho_max, assoc, beta, rho, M, max_iter, tol):
     """Alternate the power step and the Lambert-W bandwidth step for a fixed association.
 
@@ -277,7 +312,7 @@ def alternate(G, R, W, N0, rho_max, assoc, beta, rho, M, max_iter, tol):
 
 
 # ------------------------------------------------------------------------ seeds and search
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _xorshift(state):
     state ^= (state << 13) & 0xFFFFFFFF
     state ^= state >> 17
@@ -285,7 +320,7 @@ def _xorshift(state):
     return state
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def check_seed(G, R, W, N0, rho_max, bmin, assoc, beta, rho, M, paper, max_alt, tol):
     """Judge one seed association: RrmCheck after equal per-BS bandwidth (Alg. 1 line 2); in
     the alternating method, a seed that fails is re-tried with alternating bandwidth/power
@@ -302,7 +337,7 @@ def check_seed(G, R, W, N0, rho_max, bmin, assoc, beta, rho, M, paper, max_alt, 
     return alternate(G, R, W, N0, rho_max, assoc, beta, rho, M, max_alt, tol)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def min_bandwidth(G, R, N0, rho_max):
     """bmin[i, b] (Hz): least bandwidth for R_i at rho_max with no interference (inf if g=0)."""
     n_users, n_bs = G.shape
@@ -315,7 +350,7 @@ def min_bandwidth(G, R, N0, rho_max):
     return bmin
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _cost(q_i, R_i, beta_i):
     e = R_i / beta_i
     if e > _EXP_MAX:
@@ -324,7 +359,7 @@ def _cost(q_i, R_i, beta_i):
 
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def radius_estimate(G, R, assoc, beta, iters):
     """Rough rho(TS) by power iteration on TS + I (the shift avoids the oscillation of the
     block structure of TS); O(I B) per iteration, used only to rank infeasible allocations."""
@@ -353,7 +388,7 @@ def radius_estimate(G, R, assoc, beta, iters):
     return lam
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def infeasibility(G, R, assoc, beta, rho, rho_max, st):
     """Scalar rank of an infeasible allocation (lower is closer to feasible): max_i rho*_i /
     rho_max (>= 1) for a power-cap violation, 1e12 * (1 + rho(TS)) for an interference burst."""
@@ -362,7 +397,7 @@ def infeasibility(G, R, assoc, beta, rho, rho_max, st):
     return _measure(st, rho, rho_max)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _resplit_two(G, R, W, N0, a, t_a, beta, t_beta, p, b1, b2, members, q, u_ws, lnk, itot_new):
     """t_beta = beta re-split at BSs b1, b2 for association t_a, interference from PSDs p.
     Returns the change of F (sum of q (2^(R/beta) - 1)) over the users of b1, b2."""
@@ -389,7 +424,7 @@ def _resplit_two(G, R, W, N0, a, t_a, beta, t_beta, p, b1, b2, members, q, u_ws,
     return df
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _move_order(G, a, score):
     """One sweep of one-user reassignments, most promising first (largest gain ratio of the
     new over the current link; the paper leaves the order open). Unusable moves score inf."""
@@ -404,7 +439,7 @@ def _move_order(G, a, score):
     return np.argsort(score)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _repair(G, R, W, N0, rho_max, bmin, a, beta, rho, cur_st, cur_key, l_max, max_alt, tol, M,
             members, q, u_ws, lnk, itot, t_a, t_beta, t_rho, p, score):
     """Repair search (beyond the paper): steepest-descent one-user moves on the infeasibility
@@ -461,7 +496,18 @@ def _repair(G, R, W, N0, rho_max, bmin, a, beta, rho, cur_st, cur_key, l_max, ma
     return found, updates
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
+def _unreach_answer(G, R, W, strongest):
+    """(UNREACH, strongest-link association, its equal split, PSDs all inf)."""
+    n_users = G.shape[0]
+    a = strongest.copy()
+    beta = np.empty(n_users)
+    equal_split(a, G.shape[1], W, beta)
+    rho = np.full(n_users, np.inf)
+    return UNREACH, a, beta, rho
+
+
+@njit(cache=True, error_model="numpy")
 def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol):
     """Alg. 1: seeds, local search of one-user reassignments, (alternating) final allocation.
 
@@ -478,7 +524,6 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
     """
     n_users, n_bs = G.shape
     M = np.empty((n_users, n_users))
-    bmin = min_bandwidth(G, R, N0, rho_max)
     n_usable = np.zeros(n_users, np.int64)
     strongest = np.zeros(n_users, np.int64)
     for i in range(n_users):
@@ -487,6 +532,9 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
                 n_usable[i] += 1
             if G[i, b] > G[i, strongest[i]]:
                 strongest[i] = b
+    if unreachable(G, R, W, N0):
+        return _unreach_answer(G, R, W, strongest)
+    bmin = min_bandwidth(G, R, N0, rho_max)
 
     a = np.empty(n_users, np.int64)
     beta = np.empty(n_users)
@@ -575,6 +623,8 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
                 cur_st = diag_st
                 cur_key = infeasibility(G, R, a, beta, rho, rho_max, cur_st)
             else:
+                if not (bad_key < np.inf):
+                    break  # no seed had a finite rank: best_a was never filled
                 a[:] = best_a
                 beta[:] = best_beta
                 rho[:] = best_rho
@@ -633,7 +683,7 @@ def solve_kernel(G, R, W, rho_max, N0, k_init, l_max, seed, paper, max_alt, tol)
     return OK, a, beta, rho
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def oracle_kernel(G, R, W, rho_max, N0, max_alt, tol):
     """Exhaustive search over every association (B^I of them) with the same alternating
     bandwidth/power steps as the local search, started from the equal per-BS split.
@@ -645,6 +695,13 @@ def oracle_kernel(G, R, W, rho_max, N0, max_alt, tol):
     as the local search judges its first seed (so both report the same diagnosis).
     """
     n_users, n_bs = G.shape
+    if unreachable(G, R, W, N0):
+        strongest = np.zeros(n_users, np.int64)
+        for i in range(n_users):
+            for b in range(n_bs):
+                if G[i, b] > G[i, strongest[i]]:
+                    strongest[i] = b
+        return _unreach_answer(G, R, W, strongest)
     M = np.empty((n_users, n_users))
     bmin = min_bandwidth(G, R, N0, rho_max)
     a = np.zeros(n_users, np.int64)

@@ -367,19 +367,27 @@ def _set_xform(ps, t, rz: float) -> None:
 
 
 def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
-                       progress=None, detail: int | None = None, profile: str | None = None) -> dict:
+                       progress=None, detail: int | None = None, profile: str | None = None,
+                       force: bool = False) -> dict:
     """Generate a warehouse of generator profile ``profile`` (None = ``standard``, see
     ``profiles.py``) under ``out_dir``; returns the ground-truth dict also written to
     ``out_dir/ground_truth.json``. Deterministic per (profile, size, seed, layout, detail).
     ``detail``: asset level of detail 0-2 (None = the size's own: small 0, medium 1, paper 2).
     ``progress``: optional callable(done, total) for asset writing. A size the profile does not
-    define raises ``LucidInputError`` naming ``size``."""
+    define raises ``LucidInputError`` naming ``size``.
+
+    Atomic (``lucid_core.io_atomic.atomic_dir``): an interrupted run leaves the old folder or
+    none; an existing non-empty ``out_dir`` is refused unless ``force`` (replaced as a whole)."""
+    from lucid_core.io_atomic import atomic_dir
     from lucid_core.scene.generator.profiles import get_profile
 
     prof = get_profile(profile)
     if size not in prof.sizes:
         raise LucidInputError("size", f"profile {prof.name!r} has sizes {', '.join(prof.sizes)}, got {size!r}")
-    return prof.generate(Path(out_dir), size=size, seed=seed, layout=layout, progress=progress, detail=detail)
+    if prof.name == "standard":
+        make_layout(size, layout)  # bad size/layout: refused before the folder is touched
+    with atomic_dir(out_dir, force=force, field="--out") as tmp:
+        return prof.generate(Path(tmp), size=size, seed=seed, layout=layout, progress=progress, detail=detail)
 
 
 @register_profile("standard", sizes=("small", "medium", "paper"),
