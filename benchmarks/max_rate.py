@@ -26,7 +26,8 @@ from lucid_core.config import load_config  # noqa: E402
 from lucid_core.planning import RrmSlotValidator, plan  # noqa: E402
 
 METHODS = {"cbs": ("cbs", "paper"), "ecbs": ("ecbs", "paper"), "wcbs": ("wcbs", "paper"),
-           "wecbs": ("wecbs", "paper"), "wcbs-lns": ("wcbs", "lns"), "wcbs-window": ("wcbs", "window")}
+           "wecbs": ("wecbs", "paper"), "wcbs-lns": ("wcbs", "lns"), "wcbs-window": ("wcbs", "window"),
+           "wcbs-staged": ("wcbs", "staged"), "wecbs-staged": ("wecbs", "staged")}
 
 
 def verified(g, ch, G, st, go, rate, method, cfg, d_min, limit) -> bool:
