@@ -88,6 +88,8 @@ def main():
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--twin", default=None, help="radio map id or name in the lake (default: MovingAI)")
     ap.add_argument("--variants", default=None, help="comma-separated names from the list (default: all)")
+    ap.add_argument("--passing", action="store_true",
+                    help="instead: the instances whose CBS plan passes the validator; runtime of each variant")
     ap.add_argument("--set", dest="sets", action="append", default=[])
     a = ap.parse_args()
     cfg = load_config(None, a.sets)
@@ -116,9 +118,9 @@ def main():
                 if not (v0.check_slot(np.asarray(st), rr)[0] and v0.check_slot(np.asarray(go), rr)[0]):
                     continue
                 r = plan(g, st, go, "cbs", d_min_m=d_min, time_limit_s=60)
-                if not r.solved or v0.validate(r.paths) is None:
+                if not r.solved or (v0.validate(r.paths) is None) != a.passing:
                     continue
-                log(f"instance k={k} R={R} seed={sc}: CBS plan rejected")
+                log(f"instance k={k} R={R} seed={sc}: CBS plan {'passes' if a.passing else 'rejected'}")
                 for vname, meth, br in variants:
                     v = RrmSlotValidator(g, ch, rate, cfg.rrm, node_gains=G)
                     t = time.perf_counter()
@@ -134,6 +136,8 @@ def main():
                             log(f"  !! {vname} returned an unverified plan")
                     rows.setdefault((k, vname), []).append((ok, dt, res.sum_of_costs / max(r.sum_of_costs, 1) if ok else None))
                     log(f"  {vname}: {'rescued' if ok else res.reason} {dt:.2f}s")
+    if a.passing:
+        print("Instances whose CBS plan passes the RRM validator: wireless planning time\n")
     print("| robots | variant | instances | rescued | share | median s (rescued) | max s | median SoC / CBS SoC |")
     print("|---|---|---|---|---|---|---|---|")
     for k in robots:

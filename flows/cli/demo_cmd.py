@@ -169,12 +169,9 @@ def _demo_sets(sets: list[str], bandwidth_mhz: float) -> list[str]:
     - ``planner.time_limit_s = 20``: keeps the one-shot rows of the demo short (at 60 s three rows
       alone took 3 minutes); a row that times out says so, and the closed-loop trials relax the
       fleet instead (``[eval]``).
-    - ``planner.branching = "window"``: the paper's single-slot culprit constraint lets the robot
-      wait one slot and meet the same interference again (docs/planning.md); forbidding the
-      culprit's position over t* +- k slots finds the same kind of plan in seconds, not minutes.
     """
     given = {x.split("=", 1)[0].strip() for x in sets}
-    demo = {"rrm.bandwidth_hz": f"{bandwidth_mhz * 1e6:g}", "planner.branching": '"window"',
+    demo = {"rrm.bandwidth_hz": f"{bandwidth_mhz * 1e6:g}",
             "scene.profile": '"highbay"', "radio.max_depth": "8", "planner.time_limit_s": "20"}
     return sets + [f"{k}={v}" for k, v in demo.items() if k not in given]
 

@@ -19,8 +19,9 @@ class PlannerConfig(Section):
     time_limit_s: float = Field(60.0, gt=0)
     node_limit: int = Field(200_000, gt=0, description="high-level CT node limit (expanded nodes)")
     branching: str = Field(
-        "paper", description="wireless conflict branching, a name in lucid_core.planning.branching.BRANCHING_RULES: "
-                             "paper = culprit constraint only (docs/planning.md)"
+        "staged", description="wireless conflict branching, a name in lucid_core.planning.branching.BRANCHING_RULES: "
+                              "staged (default, chosen by the rescue benchmark) stages the robots that break the radio "
+                              "after the others; paper = the paper's culprit constraint only (docs/planning.md)"
     )
     wireless_window: int = Field(
         2, ge=0, description="slots k either side of a Type-II failure for window/run/penalty branching"
