@@ -40,7 +40,6 @@ def compare(
 ) -> None:
     """Run every trial, store them in the lake's ``trials`` table, print the table (mean over seeds)."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-    from rich.table import Table
 
     from lucid_core.eval.compare import run_comparison
 
