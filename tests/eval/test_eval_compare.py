@@ -117,3 +117,24 @@ def test_trials_go_to_the_lake(env, cfg):
     lake = Lake.from_config(cfg)
     row = lake.get("trials", trial_id=res["trials"][0].trial_id)
     assert row["design"] == "separated" and row["robots"] == 4 and json.loads(row["metrics_json"])["requested"] == 4
+
+
+@pytest.mark.parametrize("extra,field", [
+    ([], "twin"),                                  # no such radio map in the (empty) lake
+    (["--rates", "3,x"], "rates"),
+    (["--robots", "8,many"], "robots"),
+])
+def test_cli_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, extra, field):
+    from typer.testing import CliRunner
+
+    from flows.cli.main import app
+    from lucid_core.lake import Lake
+
+    lake = tmp_path / "lake"
+    res = CliRunner().invoke(app, ["eval", "compare", "--twin", "abcdef123456", *extra,
+                                   "--set", f'pipeline.lake_root="{lake}"'])
+    text = res.output  # stdout and stderr as a terminal shows them
+    assert res.exit_code == 2, text
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    assert lines == [lines[0]] and lines[0].startswith(f"error: {field}:"), text
+    assert not Lake(str(lake)).exists("trials")
