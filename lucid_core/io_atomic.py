@@ -168,18 +168,8 @@ def commit(tmp: Path, target: Path, attempts: int = 100) -> None:
 def atomic_write_bytes(path: Path | str, data: bytes) -> Path:
     """Write one file atomically (temporary sibling, fsync, rename); returns the path."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = _hidden(path, _TMP_TAG)
-    try:
-        with open(tmp, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
+    with atomic_file(path) as fh:
+        fh.write(data)
     return path
 
 

@@ -142,6 +142,16 @@ def _positive(name: str, value: float, what: str) -> float:
     return v
 
 
+def _end_radii(params: dict, kind: str, default: float) -> tuple[float, float]:
+    """(bottom, top) radius, metres in the prim frame: ``radius`` for Cylinder / Capsule, the
+    ``radiusBottom`` / ``radiusTop`` pair for their ``_1`` variants (each checked positive)."""
+    if not kind.endswith("_1"):
+        r = _positive("radius", params.get("radius", default), kind)
+        return r, r
+    return (_positive("radiusBottom", params.get("radiusBottom", default), kind),
+            _positive("radiusTop", params.get("radiusTop", default), kind))
+
+
 def tessellate(kind: str, params: dict, segments: int) -> tuple[np.ndarray, np.ndarray]:
     """(points float64 [V,3], faces int64 [F,3]) of the implicit gprim ``kind`` with schema
     attributes ``params`` (size/radius/height/width/length/axis, stage units) and ``segments``
@@ -175,11 +185,7 @@ def tessellate(kind: str, params: dict, segments: int) -> tuple[np.ndarray, np.n
         return v @ _axis_perm(axis).T, f
     if kind in ("Cylinder", "Cylinder_1"):
         h = _positive("height", params.get("height", 2.0), kind) / 2.0
-        if kind == "Cylinder":
-            rb = rt = _positive("radius", params.get("radius", 1.0), kind)
-        else:
-            rb = _positive("radiusBottom", params.get("radiusBottom", 1.0), kind)
-            rt = _positive("radiusTop", params.get("radiusTop", 1.0), kind)
+        rb, rt = _end_radii(params, kind, 1.0)
         v, f = _revolve([(rb, -h), (rt, h)], n, True, True)
         return v @ _axis_perm(axis).T, f
     if kind == "Cone":
@@ -189,11 +195,7 @@ def tessellate(kind: str, params: dict, segments: int) -> tuple[np.ndarray, np.n
         return v @ _axis_perm(axis).T, f
     if kind in ("Capsule", "Capsule_1"):
         h = _positive("height", params.get("height", 1.0), kind) / 2.0
-        if kind == "Capsule":
-            rb = rt = _positive("radius", params.get("radius", 0.5), kind)
-        else:
-            rb = _positive("radiusBottom", params.get("radiusBottom", 0.5), kind)
-            rt = _positive("radiusTop", params.get("radiusTop", 0.5), kind)
+        rb, rt = _end_radii(params, kind, 0.5)
         prof = _hemi(rb, -h, n, top=False) + _hemi(rt, h, n, top=True)
         v, f = _revolve(prof, n, False, False)
         return v @ _axis_perm(axis).T, f

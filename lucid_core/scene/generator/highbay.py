@@ -35,9 +35,10 @@ from lucid_core.errors import LucidInputError
 from lucid_core.scene.generator import assets as A
 from lucid_core.scene.generator import catalogue as C
 from lucid_core.scene.generator import geometry as g
-from lucid_core.scene.generator.layout import MIN_AISLE_M
+from lucid_core.scene.generator.layout import MIN_AISLE_M, layout_overrides
 from lucid_core.scene.generator.profiles import register_profile
-from lucid_core.scene.generator.warehouse import (GT_NAME, STAGE_NAME, Placement, write_stage,
+from lucid_core.scene.generator.warehouse import (GT_NAME, STAGE_NAME, Placement, place_floor_slabs,
+                                                  place_outer_walls, wall_local, write_stage,
                                                   write_used_assets)
 
 WALL_T = 0.25          # precast/tilt-up wall panel thickness (m), as the standard profile's walls
@@ -199,25 +200,7 @@ def make_highbay_layout(size: str, overrides: str | dict | None = None) -> Highb
     if size not in PRESETS:
         raise LucidInputError("size", f"highbay sizes are {sorted(PRESETS)}, got {size!r}")
     base = asdict(PRESETS[size])
-    ov: dict = {}
-    if isinstance(overrides, dict):
-        ov = overrides
-    elif overrides not in (None, "", "rows"):
-        text = str(overrides)
-        p = Path(text)
-        if not text.lstrip().startswith("{") and p.exists():
-            text = p.read_text()
-        try:
-            ov = json.loads(text)
-        except json.JSONDecodeError as e:
-            raise LucidInputError("layout", f"not a JSON object or JSON file: {e.msg}") from None
-        if not isinstance(ov, dict):
-            raise LucidInputError("layout", "JSON overrides must be an object")
-    names = {f.name for f in fields(HighbayLayout)}
-    for k in ov:
-        if k not in names:
-            raise LucidInputError(f"layout.{k}", f"unknown highbay layout key; known: {sorted(names)}")
-    base.update(ov)
+    base.update(layout_overrides(overrides, HighbayLayout, "highbay layout"))
     lay = HighbayLayout(**base)
     lay.validate()
     return lay
@@ -283,45 +266,14 @@ def _geo(lay: HighbayLayout) -> dict:
 
 
 # ---------------------------------------------------------------- placements
-def _wall_local(t, rz):
-    c, s = np.cos(np.deg2rad(rz)), np.sin(np.deg2rad(rz))
-    return lambda x, y, z: (t[0] + c * x - s * y, t[1] + s * x + c * y, t[2] + z)
-
-
 def _place_structure(lay: HighbayLayout, lib: C.Library, P: list[Placement]) -> dict:
     """Slab, outer walls (docks in the west wall), fire wall with openings, roof, rafters, lights."""
     W, D, H = lay.width, lay.depth, lay.height
-    slab = lib.one("floor")
-    tw, td = slab.size[0] + 0.01, slab.size[1] + 0.01
-    for i in range(int(round(W / tw))):
-        for j in range(int(round(D / td))):
-            P.append(Placement(f"/World/Structure/Floor/Slab_{i:02d}_{j:02d}", slab, (i * tw, j * td, 0.0), role="floor"))
+    place_floor_slabs(lib, W, D, P)
     nW, nD = int(round(W / PANEL_W)), int(round(D / PANEL_W))
-    glass, dock = lib.one("clerestory_glass"), lib.one("wall_dock")
-    for side, n, place in (
-        ("South", nW, lambda i: ((i * PANEL_W, -WALL_T, 0.0), 0.0)),
-        ("North", nW, lambda i: (((i + 1) * PANEL_W, D + WALL_T, 0.0), 180.0)),
-        ("West", nD, lambda i: ((-WALL_T, (i + 1) * PANEL_W, 0.0), -90.0)),
-        ("East", nD, lambda i: ((W + WALL_T, i * PANEL_W, 0.0), 90.0)),
-    ):
-        for i in range(n):
-            t, rz = place(i)
-            if side == "West" and i % 2 == 1:
-                spec = dock
-            elif side in ("North", "South", "East") and i % 2 == 0:
-                spec = lib.one("wall_window")
-            else:
-                spec = lib.one("wall_solid")
-            P.append(Placement(f"/World/Structure/Walls/{side}_{i:02d}", spec, t, rz, role="wall"))
-            loc = _wall_local(t, rz)
-            if spec is dock:
-                o = spec.meta["opening"]
-                P.append(Placement(f"/World/Structure/Doors/Dock_{side}_{i:02d}", lib.one("dock_door"),
-                                   loc(o[0], 0.05, 0.0), rz, "door"))
-            if spec is lib.one("wall_window"):
-                o = spec.meta["opening"]
-                P.append(Placement(f"/World/Structure/Windows/Clerestory_{side}_{i:02d}", glass, loc(o[0], 0.12, o[1]),
-                                   rz, "glass"))
+    glass = lib.one("clerestory_glass")
+    place_outer_walls(lib, W, D, P, panel_w=PANEL_W, wall_t=WALL_T, dock_side="West",
+                      window_sides=("North", "South", "East"), glass=glass)
     pil = lib.one("pilaster")
     for i in range(1, nW):
         P.append(Placement(f"/World/Structure/Columns/South_{i:02d}", pil, (i * PANEL_W - 0.2, 0.0, 0.0), role="pillar"))

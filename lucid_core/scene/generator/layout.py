@@ -80,19 +80,14 @@ PRESETS = {
 }
 
 
-def make_layout(size: str, overrides: str | dict | None = None) -> Layout:
-    """The preset of ``size`` with ``overrides``: a dict, inline JSON, a JSON file path, or one of
-    the preset names ``rows`` (default) / ``columns``. Unknown keys are errors."""
-    if size not in PRESETS:
-        raise LucidInputError("size", f"must be one of {sorted(PRESETS)}, got {size!r}")
-    base = asdict(PRESETS[size])
-    ov: dict = {}
+def layout_overrides(overrides: str | dict | None, cls, what: str) -> dict:
+    """Field overrides of the layout dataclass ``cls``: a dict, inline JSON or a JSON file path
+    (None, "" and the default preset name ``rows`` mean none). Not an object, or a key that is not
+    a field of ``cls``: ``LucidInputError`` naming ``layout`` (``what`` names the layout kind)."""
     if isinstance(overrides, dict):
         ov = overrides
     elif overrides in (None, "", "rows"):
         ov = {}
-    elif overrides == "columns":
-        raise LucidInputError("layout", "the 'columns' preset is not implemented; use rows or a JSON override")
     else:
         text = str(overrides)
         p = Path(text)
@@ -104,11 +99,22 @@ def make_layout(size: str, overrides: str | dict | None = None) -> Layout:
             raise LucidInputError("layout", f"not a preset, JSON object or JSON file: {e.msg}") from None
         if not isinstance(ov, dict):
             raise LucidInputError("layout", "JSON overrides must be an object")
-    names = {f.name for f in fields(Layout)}
+    names = {f.name for f in fields(cls)}
     for k in ov:
         if k not in names:
-            raise LucidInputError(f"layout.{k}", f"unknown layout key; known: {sorted(names)}")
-    base.update(ov)
+            raise LucidInputError(f"layout.{k}", f"unknown {what} key; known: {sorted(names)}")
+    return dict(ov)
+
+
+def make_layout(size: str, overrides: str | dict | None = None) -> Layout:
+    """The preset of ``size`` with ``overrides``: a dict, inline JSON, a JSON file path, or one of
+    the preset names ``rows`` (default) / ``columns``. Unknown keys are errors."""
+    if size not in PRESETS:
+        raise LucidInputError("size", f"must be one of {sorted(PRESETS)}, got {size!r}")
+    base = asdict(PRESETS[size])
+    if overrides == "columns":
+        raise LucidInputError("layout", "the 'columns' preset is not implemented; use rows or a JSON override")
+    base.update(layout_overrides(overrides, Layout, "layout"))
     for k in ("office", "boxes_per_pallet"):
         base[k] = tuple(base[k])
     lay = Layout(**base)

@@ -36,42 +36,62 @@ class Placement:
     extra: dict = field(default_factory=dict)
 
 
-def _place_structure(lay: Layout, lib: C.Library, P: list[Placement]) -> None:
-    W, D, H = lay.width, lay.depth, lay.height
+def wall_local(t, rz):
+    """Wall-panel frame -> world: the panel at ``t`` (m) turned by ``rz`` degrees about z."""
+    c, s = np.cos(np.deg2rad(rz)), np.sin(np.deg2rad(rz))
+    return lambda x, y, z: (t[0] + c * x - s * y, t[1] + s * x + c * y, t[2] + z)
+
+
+def place_floor_slabs(lib: C.Library, W: float, D: float, P: list[Placement]) -> None:
+    """Tile the W x D m floor with the catalogue's slab (1 cm joints)."""
     slab = lib.one("floor")
     tw, td = slab.size[0] + 0.01, slab.size[1] + 0.01
     for i in range(int(round(W / tw))):
         for j in range(int(round(D / td))):
             P.append(Placement(f"/World/Structure/Floor/Slab_{i:02d}_{j:02d}", slab, (i * tw, j * td, 0.0), role="floor"))
-    pw = lib.one("wall_solid").size[0]
-    glass = lib.one("clerestory_glass")
-    k = 0
-    # south (dock) wall: every other panel has a dock opening with a sectional door
+
+
+def place_outer_walls(lib: C.Library, W: float, D: float, P: list[Placement], *, panel_w: float, wall_t: float,
+                      dock_side: str, window_sides: tuple[str, ...], glass) -> None:
+    """The four outer walls of panels ``panel_w`` m wide, ``wall_t`` m outside the W x D floor:
+    every other panel of ``dock_side`` a dock panel with its sectional door, every other panel of
+    ``window_sides`` a clerestory window panel with its glass, the rest solid."""
+    dock, window = lib.one("wall_dock"), lib.one("wall_window")
+    nW, nD = int(round(W / panel_w)), int(round(D / panel_w))
     for side, n, place in (
-        ("South", int(round(W / pw)), lambda i: ((i * pw, -0.25, 0.0), 0.0)),
-        ("North", int(round(W / pw)), lambda i: (((i + 1) * pw, D + 0.25, 0.0), 180.0)),
-        ("West", int(round(D / pw)), lambda i: ((-0.25, (i + 1) * pw, 0.0), -90.0)),
-        ("East", int(round(D / pw)), lambda i: ((W + 0.25, i * pw, 0.0), 90.0)),
+        ("South", nW, lambda i: ((i * panel_w, -wall_t, 0.0), 0.0)),
+        ("North", nW, lambda i: (((i + 1) * panel_w, D + wall_t, 0.0), 180.0)),
+        ("West", nD, lambda i: ((-wall_t, (i + 1) * panel_w, 0.0), -90.0)),
+        ("East", nD, lambda i: ((W + wall_t, i * panel_w, 0.0), 90.0)),
     ):
         for i in range(n):
             t, rz = place(i)
-            if side == "South" and i % 2 == 1:
-                spec = lib.one("wall_dock")
-            elif side in ("North", "East") and i % 2 == 0:
-                spec = lib.one("wall_window")
+            if side == dock_side and i % 2 == 1:
+                spec = dock
+            elif side in window_sides and i % 2 == 0:
+                spec = window
             else:
                 spec = lib.one("wall_solid")
-            base = f"/World/Structure/Walls/{side}_{i:02d}"
-            P.append(Placement(base, spec, t, rz, role="wall"))
-            c, s = np.cos(np.deg2rad(rz)), np.sin(np.deg2rad(rz))
-            loc = lambda x, y, z: (t[0] + c * x - s * y, t[1] + s * x + c * y, t[2] + z)  # noqa: E731
-            if "opening" in spec.meta and spec is lib.one("wall_dock"):
+            P.append(Placement(f"/World/Structure/Walls/{side}_{i:02d}", spec, t, rz, role="wall"))
+            loc = wall_local(t, rz)
+            if spec is dock and "opening" in spec.meta:
                 o = spec.meta["opening"]
-                P.append(Placement(f"/World/Structure/Doors/Dock_{side}_{i:02d}", lib.one("dock_door"), loc(o[0], 0.05, 0.0), rz, "door"))
-            if "opening" in spec.meta and spec is lib.one("wall_window"):
+                P.append(Placement(f"/World/Structure/Doors/Dock_{side}_{i:02d}", lib.one("dock_door"),
+                                   loc(o[0], 0.05, 0.0), rz, "door"))
+            if spec is window and "opening" in spec.meta:
                 o = spec.meta["opening"]
-                P.append(Placement(f"/World/Structure/Windows/Clerestory_{side}_{i:02d}", glass, loc(o[0], 0.12, o[1]), rz, "glass"))
-            k += 1
+                P.append(Placement(f"/World/Structure/Windows/Clerestory_{side}_{i:02d}", glass, loc(o[0], 0.12, o[1]),
+                                   rz, "glass"))
+
+
+def _place_structure(lay: Layout, lib: C.Library, P: list[Placement]) -> None:
+    W, D, H = lay.width, lay.depth, lay.height
+    place_floor_slabs(lib, W, D, P)
+    pw = lib.one("wall_solid").size[0]
+    glass = lib.one("clerestory_glass")
+    # south (dock) wall: every other panel has a dock opening with a sectional door
+    place_outer_walls(lib, W, D, P, panel_w=pw, wall_t=0.25, dock_side="South", window_sides=("North", "East"),
+                      glass=glass)
     # pilasters at panel joints along the long walls (inside face)
     pil = lib.one("pilaster")
     for i in range(1, int(round(W / pw))):
