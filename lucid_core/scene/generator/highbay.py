@@ -38,7 +38,8 @@ from lucid_core.scene.generator import geometry as g
 from lucid_core.scene.generator.layout import MIN_AISLE_M, layout_overrides
 from lucid_core.scene.generator.profiles import register_profile
 from lucid_core.scene.generator.warehouse import (GT_NAME, STAGE_NAME, Placement, place_floor_slabs,
-                                                  place_outer_walls, wall_local, write_stage,
+                                                  place_outer_walls, place_pilasters, place_roof, wall_local,
+                                                  write_stage,
                                                   write_used_assets)
 
 WALL_T = 0.25          # precast/tilt-up wall panel thickness (m), as the standard profile's walls
@@ -270,14 +271,11 @@ def _place_structure(lay: HighbayLayout, lib: C.Library, P: list[Placement]) -> 
     """Slab, outer walls (docks in the west wall), fire wall with openings, roof, rafters, lights."""
     W, D, H = lay.width, lay.depth, lay.height
     place_floor_slabs(lib, W, D, P)
-    nW, nD = int(round(W / PANEL_W)), int(round(D / PANEL_W))
+    nD = int(round(D / PANEL_W))
     glass = lib.one("clerestory_glass")
     place_outer_walls(lib, W, D, P, panel_w=PANEL_W, wall_t=WALL_T, dock_side="West",
                       window_sides=("North", "South", "East"), glass=glass)
-    pil = lib.one("pilaster")
-    for i in range(1, nW):
-        P.append(Placement(f"/World/Structure/Columns/South_{i:02d}", pil, (i * PANEL_W - 0.2, 0.0, 0.0), role="pillar"))
-        P.append(Placement(f"/World/Structure/Columns/North_{i:02d}", pil, (i * PANEL_W - 0.2, D - 0.4, 0.0), role="pillar"))
+    place_pilasters(lib, W, D, PANEL_W, P)
     # fire wall along y at x = dispatch_depth (panels rotated as the west wall, interior face east)
     fw = {"kind": "fire_wall", "material": "concrete", "x_m": [lay.dispatch_depth, lay.dispatch_depth + WALL_T],
           "y_m": [0.0, D], "height_m": H, "openings": []}
@@ -295,14 +293,7 @@ def _place_structure(lay: HighbayLayout, lib: C.Library, P: list[Placement]) -> 
                                (lay.dispatch_depth + WALL_T + 0.45, y0 - 0.15, o[3] + 0.05), 90.0, "door",
                                extra={"fire_shutter": True}))
     fw["openings"].sort(key=lambda o: o["y_m"][0])
-    roof = lib.one("roof")
-    L, Wd = roof.size[0], roof.size[1]
-    for i in range(int(round(W / L))):
-        for j in range(int(round(D / Wd))):
-            P.append(Placement(f"/World/Structure/Roof/Deck_{i:02d}_{j:02d}", roof, (i * L, j * Wd, H), role="roof"))
-    raf = lib.one("rafter")
-    for i, x in enumerate(np.arange(PANEL_W, W, PANEL_W)):
-        P.append(Placement(f"/World/Structure/Roof/Rafter_{i:02d}", raf, (float(x), 0.0, H - RAFTER_DEPTH), role="rafter"))
+    place_roof(lib, W, D, H, P, rafter_spacing=PANEL_W, rafter_depth=RAFTER_DEPTH)
     light = lib.one("light")  # pendant high-bay luminaires over the aisles, hung from the rafters
     for a, y in enumerate(lay.aisle_y()):
         for i, x in enumerate(np.arange(lay.rack_x0 + 3.0, lay.rack_x1, 6.0)):

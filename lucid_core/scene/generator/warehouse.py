@@ -84,6 +84,29 @@ def place_outer_walls(lib: C.Library, W: float, D: float, P: list[Placement], *,
                                    rz, "glass"))
 
 
+def place_pilasters(lib: C.Library, W: float, D: float, panel_w: float, P: list[Placement]) -> None:
+    """Pilasters at the panel joints of the two long walls (inside face)."""
+    pil = lib.one("pilaster")
+    for i in range(1, int(round(W / panel_w))):
+        P.append(Placement(f"/World/Structure/Columns/South_{i:02d}", pil, (i * panel_w - 0.2, 0.0, 0.0), role="pillar"))
+        P.append(Placement(f"/World/Structure/Columns/North_{i:02d}", pil, (i * panel_w - 0.2, D - 0.4, 0.0),
+                           role="pillar"))
+
+
+def place_roof(lib: C.Library, W: float, D: float, H: float, P: list[Placement], *, rafter_spacing: float,
+               rafter_depth: float) -> None:
+    """Roof deck sheets tiling W x D at height H (m), then rafters every ``rafter_spacing`` m whose
+    underside is ``rafter_depth`` m below the deck."""
+    roof = lib.one("roof")
+    L, Wd = roof.size[0], roof.size[1]
+    for i in range(int(round(W / L))):
+        for j in range(int(round(D / Wd))):
+            P.append(Placement(f"/World/Structure/Roof/Deck_{i:02d}_{j:02d}", roof, (i * L, j * Wd, H), role="roof"))
+    raf = lib.one("rafter")
+    for i, x in enumerate(np.arange(rafter_spacing, W, rafter_spacing)):
+        P.append(Placement(f"/World/Structure/Roof/Rafter_{i:02d}", raf, (float(x), 0.0, H - rafter_depth), role="rafter"))
+
+
 def _place_structure(lay: Layout, lib: C.Library, P: list[Placement]) -> None:
     W, D, H = lay.width, lay.depth, lay.height
     place_floor_slabs(lib, W, D, P)
@@ -93,19 +116,9 @@ def _place_structure(lay: Layout, lib: C.Library, P: list[Placement]) -> None:
     place_outer_walls(lib, W, D, P, panel_w=pw, wall_t=0.25, dock_side="South", window_sides=("North", "East"),
                       glass=glass)
     # pilasters at panel joints along the long walls (inside face)
-    pil = lib.one("pilaster")
-    for i in range(1, int(round(W / pw))):
-        P.append(Placement(f"/World/Structure/Columns/South_{i:02d}", pil, (i * pw - 0.2, 0.0, 0.0), role="pillar"))
-        P.append(Placement(f"/World/Structure/Columns/North_{i:02d}", pil, (i * pw - 0.2, D - 0.4, 0.0), role="pillar"))
+    place_pilasters(lib, W, D, pw, P)
     # roof deck sheets and rafters
-    roof = lib.one("roof")
-    L, Wd = roof.size[0], roof.size[1]
-    for i in range(int(round(W / L))):
-        for j in range(int(round(D / Wd))):
-            P.append(Placement(f"/World/Structure/Roof/Deck_{i:02d}_{j:02d}", roof, (i * L, j * Wd, H), role="roof"))
-    raf = lib.one("rafter")
-    for i, x in enumerate(np.arange(pw, W, pw)):
-        P.append(Placement(f"/World/Structure/Roof/Rafter_{i:02d}", raf, (float(x), 0.0, H - 0.5), role="rafter"))
+    place_roof(lib, W, D, H, P, rafter_spacing=pw, rafter_depth=0.5)
     # lights over the aisles
     light = lib.one("light")
     for r in range(lay.rows + 1):
