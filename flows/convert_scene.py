@@ -14,7 +14,8 @@ USD_SUFFIXES = (".usd", ".usda", ".usdc", ".usdz")
 
 
 @flow(name="convert_scene", log_prints=True)
-def convert_scene(scene: str, config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
+def convert_scene(scene: str, name: Optional[str] = None, config: Optional[str] = None,
+                  sets: Optional[list[str]] = None) -> dict:
     """Convert one USD stage into a wireless-ready twin; returns ``{scene_id, twin_id, twin_uri}``.
 
     Cached on the scene file's content hash and the ``scene`` config section: an unchanged scene
@@ -26,12 +27,13 @@ def convert_scene(scene: str, config: Optional[str] = None, sets: Optional[list[
 
     cfg = flow_config(config, sets)
     scene_content_hash(scene)  # a missing scene fails the run here, with a clear message
-    out = run_cached(convert_usd, cfg, scene, valid=twin_files_exist)
+    out = run_cached(convert_usd, cfg, scene, name=name, valid=twin_files_exist)
     upsert_rows(cfg, "scenes", [out["scene_row"]])
     upsert_rows(cfg, "assets", out["asset_rows"])
     upsert_rows(cfg, "twins", [out["twin_row"]])
     get_run_logger().info("scene %s -> twin %s", out["scene_id"][:12], out["twin_id"][:12])
-    return {"scene_id": out["scene_id"], "twin_id": out["twin_id"], "twin_uri": out["twin_row"]["twin_uri"]}
+    return {"scene_id": out["scene_id"], "twin_id": out["twin_id"], "name": out["twin_row"]["name"],
+            "twin_uri": out["twin_row"]["twin_uri"]}
 
 
 @flow(name="convert_inbox", log_prints=True)
@@ -43,7 +45,7 @@ def convert_inbox(config: Optional[str] = None, sets: Optional[list[str]] = None
     inbox.mkdir(parents=True, exist_ok=True)
     files = sorted(p for p in inbox.iterdir() if p.suffix.lower() in USD_SUFFIXES)
     get_run_logger().info("inbox %s: %d USD file(s)", inbox, len(files))
-    return [convert_scene(str(p), config, sets) for p in files]
+    return [convert_scene(str(p), config=config, sets=sets) for p in files]
 
 
 @flow(name="generate_scene", log_prints=True)

@@ -1,4 +1,5 @@
-"""Evaluation tasks: one operating point on one environment -> an ``evaluations`` row."""
+"""Evaluation task: one operating point on one environment -> an ``evaluations`` row
+(``lucid_core.stages.evaluate_point`` with a content-hash cache key)."""
 
 from __future__ import annotations
 
@@ -19,23 +20,12 @@ def _eval_key(p: dict) -> Any:
 def evaluate_point(cfg: Any, radio_map_id: str, robots: int, rate_mbps: float, planner: str, seed: int,
                    starts: Optional[list[int]] = None, goals: Optional[list[int]] = None,
                    source: str = "", intent_id: Optional[str] = None) -> dict:
-    """Sample (or take) starts and goals, solve P[env, cfg(u)], store (A, B, P) beside the table.
+    """``lucid_core.stages.evaluate_point``; returns ``{"row", "metrics"}``. Nothing is committed
+    here (the flow upserts the rows once every evaluation it needs has succeeded).
 
-    Returns ``{"row": <evaluations row>, "metrics": <EvalMetrics dict>}``; nothing is committed to
-    the lake here (the flow upserts the rows once every evaluation it needs has succeeded).
+    ``radio_map_id`` must be a full id: it is part of the cache key (flows resolve names first).
     """
-    from lucid_core.eval import metrics
-    from lucid_core.lake import evaluation_record
-    from lucid_core.problem import OperatingPoint, evaluate, sample_starts_goals
-    from tasks.twin import load_environment
+    from lucid_core.stages import evaluate_point as evaluate
 
-    env = load_environment(cfg, radio_map_id)
-    if starts is None or goals is None:
-        starts, goals = sample_starts_goals(env.graph, int(robots), seed=int(seed), d_min_m=cfg.nav.d_min_m)
-    op = OperatingPoint.from_config(cfg, starts, goals, rate_mbps=rate_mbps)
-    op.validate(graph=env.graph, n_bs=int(env.channel.n_bs))
-    ev = evaluate(env, op, planner=planner, planner_cfg=cfg.planner, rrm_cfg=cfg.rrm)
-    lake = lake_of(cfg)
-    solver = {"planner": cfg.planner, "rrm": cfg.rrm, "seed": seed}
-    row = evaluation_record(lake, ev, op, env, source=source, intent_id=intent_id, solver=solver)
-    return {"row": row, "metrics": metrics(ev, op).to_dict()}
+    return evaluate(cfg, lake_of(cfg), radio_map_id, robots, rate_mbps, planner, seed, starts=starts, goals=goals,
+                    source=source, intent_id=intent_id)

@@ -1,45 +1,35 @@
-"""SimBridge tasks: generate a warehouse, convert a USD stage into a wireless-ready twin.
+"""SimBridge tasks: generate a warehouse, convert a USD stage into a wireless-ready twin; thin
+wrappers over ``lucid_core.stages.generate_scene`` / ``convert_scene`` with content-hash caching.
 
-Cache keys: generation on (size, seed); conversion on the USD file's SHA-256 (plus the bytes of
-every asset layer next to it, so editing a referenced asset invalidates the key), the ``scene``
-config section and the carrier frequency. Outputs live under ``data/``.
+Cache keys: generation on (profile, size, seed, layout, detail, folder); conversion on the USD
+file's SHA-256 (plus the bytes of every asset layer next to it, so editing a referenced asset
+invalidates the key), the ``scene`` config section, the carrier frequency and the name. Outputs
+live under ``data/``.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
-from lucid_core.errors import LucidInputError
-from lucid_core.lake import content_hash, conversion_records, file_hash
+from lucid_core.lake import content_hash, file_hash
+from lucid_core.stages import scene_content_hash  # noqa: F401  (flows import it from here)
 from tasks._common import data_path, lucid_task
 
 
 def _gen_key(p: dict) -> Any:
-    return [p["cfg"].scene.profile, p["size"], p["seed"], str(Path(p["out_dir"]).resolve())]
+    s = p["cfg"].scene
+    return [s.profile, p["size"], p["seed"], s.layout, s.detail, str(Path(p["out_dir"]).resolve())]
 
 
-@lucid_task(name="generate-warehouse", key=_gen_key, code=("lucid_core.scene.generator",))
+@lucid_task(name="generate-warehouse", key=_gen_key, code=("lucid_core.scene.generator", "lucid_core.stages"))
 def generate_scene(cfg: Any, size: str, seed: int, out_dir: str) -> dict:
-    """Generate the procedural warehouse of profile ``scene.profile`` (``lucid_core.scene.generator``);
-    returns the stage path."""
-    from lucid_core.scene.generator import STAGE_NAME, generate_warehouse
+    """``lucid_core.stages.generate_scene`` into ``out_dir`` (its own cache folder, so replaced
+    whole); returns the stage path, the placement and face counts."""
+    from lucid_core.stages import generate_scene as generate
 
-    gt = generate_warehouse(Path(out_dir), size=size, seed=int(seed), profile=cfg.scene.profile,
-                            force=True)  # its own cache folder
-    return {"stage": str(Path(out_dir) / STAGE_NAME), "placements": gt["placements"], "faces": gt.get("faces")}
-
-
-def scene_content_hash(scene: str) -> str:
-    """SHA-256 over the stage file and every USD layer under its folder (names and bytes)."""
-    p = Path(scene)
-    if not p.is_file():
-        raise LucidInputError("scene", f"no such scene file: {p}")
-    parts = {"stage": file_hash(p)}
-    for q in sorted(p.parent.rglob("*.usd*")):
-        if q != p and q.is_file():
-            parts[str(q.relative_to(p.parent))] = file_hash(q)
-    return content_hash(parts) if len(parts) > 1 else parts["stage"]
+    gt = generate(cfg, out_dir, size=size, seed=int(seed), force=True)
+    return {"stage": gt["stage"], "placements": gt["placements"], "faces": gt.get("faces")}
 
 
 def _convert_key(p: dict) -> Any:
@@ -47,7 +37,7 @@ def _convert_key(p: dict) -> Any:
     # the overrides file's bytes too: editing it must re-tag, though its path stays the same
     ov = cfg.scene.tag_overrides
     ov_hash = file_hash(Path(ov)) if ov and Path(ov).is_file() else None
-    return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz, ov_hash]
+    return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz, ov_hash, p.get("name")]
 
 
 def twin_files_exist(out: dict) -> bool:
@@ -55,24 +45,19 @@ def twin_files_exist(out: dict) -> bool:
     return (Path(out["twin_row"]["twin_uri"]) / "scene.xml").is_file()
 
 
-@lucid_task(name="convert-usd", key=_convert_key, code=("lucid_core.scene", "lucid_core.lake.records"))
-def convert_usd(cfg: Any, scene: str) -> dict:
-    """USD -> ingest -> material tags -> material-preserving decimation -> Mitsuba XML/PLY
-    (``lucid_core.scene.convert.convert_stage``), into ``data/twins/<key>``.
+@lucid_task(name="convert-usd", key=_convert_key, code=("lucid_core.scene", "lucid_core.lake.records",
+                                                        "lucid_core.stages"))
+def convert_usd(cfg: Any, scene: str, name: Optional[str] = None) -> dict:
+    """``lucid_core.stages.convert_scene`` into ``data/twins/<key>``.
 
-    Returns the ``scenes`` row, the ``assets`` rows and the ``twins`` row (not yet committed).
+    Returns the ids, the name, the ``scenes`` row, the ``assets`` rows and the ``twins`` row (not
+    yet committed).
     """
-    from lucid_core.scene.convert import convert_stage
-    from lucid_core.scene.tagging import tag_cache_dir
+    from lucid_core.stages import convert_scene
 
-    scene_id = scene_content_hash(scene)
-    key = content_hash(scene_id, cfg.scene, cfg.radio.frequency_hz, length=24)
-    final = data_path(cfg, "twins") / key
+    key = content_hash(scene_content_hash(scene), cfg.scene, cfg.radio.frequency_hz, length=24)
     # atomic (lucid_core.io_atomic): a crash leaves the old twin folder or none; the folder is
     # this task's own cache entry, so a rerun replaces it whole
-    res = convert_stage(scene, final, cfg, tag_cache_dir=tag_cache_dir(cfg), force=True)
-    rows = conversion_records(scene_id, scene, res, twin_uri=str(final.resolve()),
-                              xml_sha256=file_hash(final / "scene.xml"),
-                              scene_params=cfg.scene.model_dump(mode="json", exclude={"vlm_api_key"}),
-                              frequency_hz=cfg.radio.frequency_hz)
-    return {"scene_id": scene_id, "twin_id": res.twin_id, **rows}
+    conv = convert_scene(cfg, scene, data_path(cfg, "twins") / key, name=name, force=True)
+    return {**conv.summary(), "scene_row": conv.rows["scenes"][0], "asset_rows": conv.rows["assets"],
+            "twin_row": conv.rows["twins"][0]}

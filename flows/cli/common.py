@@ -26,7 +26,7 @@ from lucid_core.errors import LucidInputError
 # soft_wrap: rich would otherwise wrap at 80 columns when stderr is not a terminal, breaking the
 # one-line error promise (and every grep of the log)
 console = Console(stderr=True, soft_wrap=True)
-out = Console()
+out = Console(soft_wrap=True)  # a piped stdout must not wrap ids and paths at 80 columns
 
 #: an error line is cut here (a pasted megabyte must not come back as one)
 MAX_ERROR_CHARS = 2000

@@ -27,13 +27,17 @@ def register(scene_app: typer.Typer) -> None:
         set_: SetOpt = None,
         as_json: JsonOpt = False,
         force: ForceOpt = False,
+        name: Annotated[Optional[str], typer.Option("--name", help="human name of the scene and its twin "
+                                                    "(default: the USD file's stem)")] = None,
     ) -> None:
-        """USD -> material tags -> material-preserving decimation -> Mitsuba XML + binary PLY."""
+        """USD -> material tags -> material-preserving decimation -> Mitsuba XML + binary PLY; registers
+        the scene, its assets and the twin in the lake under a human name."""
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
         from lucid_core.errors import LucidInputError
-        from lucid_core.scene.convert import convert_stage
-        from lucid_core.scene.tagging import tag_cache_dir
+        from lucid_core.lake import Lake
+        from lucid_core.lake.names import short
+        from lucid_core.stages import convert_scene, register, scene_name
 
         sets = ingest_sets(set_, no_payloads, allow_missing)
         if retain is not None:
@@ -48,21 +52,26 @@ def register(scene_app: typer.Typer) -> None:
             raise LucidInputError("SRC", f"no such file: {src}")
         from lucid_core.io_atomic import check_target
 
+        scene_name(src, name)  # a bad --name fails before the expensive part
         check_target(out_dir, force, "--out")
         with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       console=console, transient=True) as prog:
             task = prog.add_task("ingest", total=None)
-            res = convert_stage(src, out_dir, cfg, tag_cache_dir=tag_cache_dir(cfg),
-                                progress=lambda stage, done, total: prog.update(
-                                    task, description=stage, completed=done or 0, total=total), force=force)
+            conv = convert_scene(cfg, src, out_dir, name=name, force=force,
+                                 progress=lambda stage, done, total: prog.update(
+                                     task, description=stage, completed=done or 0, total=total))
+        # the same rows the convert_scene flow writes: `lucid twin build NAME` and the flows find it
+        register(Lake.from_config(cfg), conv.rows)
+        res = conv.result
         warn_missing(res.scene)
         report, dec, ex = res.report, res.decimation, res.export
         before, after = report["before"], report["after"]
         if as_json:
-            print_json({"before": before, "after": after, "twin_id": ex.twin_id, "out": str(out_dir),
+            print_json({"before": before, "after": after, "twin_id": ex.twin_id, "scene_id": conv.scene_id,
+                        "name": conv.name, "out": str(out_dir),
                         "retained_ratio": dec.ratio, "voxel_limited": dec.voxel_limited})
             return
-        out.print(f"[bold]{src.name}[/] -> {out_dir}/scene.xml  (twin {ex.twin_id[:12]})")
+        out.print(f"[bold]{src.name}[/] -> {out_dir}/scene.xml  (twin [bold]{conv.name}[/], id {short(ex.twin_id)})")
         out.print(f"  before: {before['vertices']:>12,} vertices {before['faces']:>12,} faces "
                   f"{before['bytes'] / 1e6:>10.1f} MB (USD)")
         out.print(f"  after:  {after['vertices']:>12,} vertices {after['faces']:>12,} faces "

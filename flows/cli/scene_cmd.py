@@ -39,31 +39,23 @@ def generate(
     force: ForceOpt = False,
 ):
     """Write DIR/warehouse.usda, its asset library (one file per asset) and DIR/ground_truth.json."""
-    from lucid_core.errors import LucidInputError
-    from lucid_core.scene.generator import generate_warehouse, get_profile
+    from lucid_core.stages import generate_scene
 
     cfg = load_cli_config(config, set_)
-    prof = get_profile(profile if profile is not None else cfg.scene.profile,
-                       field="--profile" if profile is not None else "scene.profile")
-    size = size or cfg.scene.size
-    if size not in prof.sizes:
-        raise LucidInputError("--size", f"profile {prof.name!r} has sizes {', '.join(prof.sizes)}, got {size!r}")
-    seed = cfg.scene.seed if seed is None else seed
-    detail = cfg.scene.detail if detail is None else detail
     with _progress() as prog:
-        task = prog.add_task(f"writing {size} {prof.name} warehouse assets", total=None)
-        gt = generate_warehouse(out, size=size, seed=seed, layout=layout if layout is not None else cfg.scene.layout,
-                                progress=lambda d, t: prog.update(task, completed=d, total=t),
-                                detail=None if detail == -1 else detail, profile=prof.name, force=force)
-    summary = {"stage": str(Path(out) / gt["stage"]), "ground_truth": str(Path(out) / "ground_truth.json"),
-               "profile": prof.name, "size": size, "seed": seed, "assets": len(gt["assets"]),
+        task = prog.add_task("writing warehouse assets", total=None)
+        gt = generate_scene(cfg, out, size=size, seed=seed, profile=profile, layout=layout, detail=detail,
+                            progress=lambda d, t: prog.update(task, completed=d, total=t), force=force)
+    size, seed, prof_name = gt["size"], gt["seed"], gt["profile"]
+    summary = {"stage": gt["stage"], "ground_truth": str(Path(out) / "ground_truth.json"),
+               "profile": prof_name, "size": size, "seed": seed, "assets": len(gt["assets"]),
                "placements": gt["placements"]}
     if gt.get("access_points"):
         summary["access_points"] = [a["xyz"] for a in gt["access_points"]]
     if json_out:
         print_json(summary)
     else:
-        console.print(f"wrote {summary['stage']} ({prof.name}): {summary['assets']} asset files, "
+        console.print(f"wrote {summary['stage']} ({prof_name}): {summary['assets']} asset files, "
                       f"{summary['placements']} placements")
         if gt.get("access_points"):
             console.print(f"  {len(gt['access_points'])} access points in the stage metadata (used by `lucid twin build`)")
@@ -195,3 +187,27 @@ def info(
 
     for s in scene.skipped[:10]:
         console.print(escape(f"  skipped {s.prim_path}: {s.reason}"))
+
+
+@app.command("list")
+@handle_errors
+def list_cmd(config: ConfigOpt = None, set_: SetOpt = None, json_out: JsonOpt = False) -> None:
+    """Every converted scene in the lake, newest first: name, id, date, faces, source file and size."""
+    from rich.table import Table
+
+    from flows.cli.twin_cmd import _date, _mb, _num, wide_print
+    from lucid_core.lake import Lake
+    from lucid_core.lake.names import list_scenes, short
+
+    cfg = load_cli_config(config, set_)
+    rows = list_scenes(Lake.from_config(cfg))
+    if json_out:
+        print_json(rows)
+        return
+    tab = Table(title=f"scenes in {cfg.pipeline.lake_root} (their twins: `lucid twin list`)")
+    for c in ("name", "scene id", "created (UTC)", "faces", "assets", "source MB", "source"):
+        tab.add_column(c, justify="right" if c in ("faces", "assets", "source MB") else "left", no_wrap=True)
+    for r in rows:
+        tab.add_row(r.get("name") or "-", short(r["scene_id"]), _date(r.get("created_at")), _num(r.get("n_faces")),
+                    _num(r.get("n_assets")), _mb(r.get("source_bytes")), r.get("source_uri") or "-")
+    wide_print(tab)

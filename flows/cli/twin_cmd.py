@@ -13,142 +13,136 @@ app = typer.Typer(help="digital twin: radio maps (Sionna RT) and navigation grap
                   no_args_is_help=True)
 
 
-def plot_radio_maps(rm, floor_db: float, path: Path) -> list[Path]:
-    """One PNG per BS: path gain (dB) with every BS marked (the served one highlighted)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    db = rm.path_gain_db(floor_db)
-    shown = db[db > floor_db]
-    vmin, vmax = (float(shown.min()), float(shown.max())) if shown.size else (floor_db, floor_db + 1)
-    paths = []
-    for b in range(rm.n_bs):
-        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
-        im = ax.imshow(db[b], origin="lower", extent=rm.extent(), cmap="viridis", vmin=vmin, vmax=vmax)
-        ax.scatter(rm.bs_positions[:, 0], rm.bs_positions[:, 1], marker="^", s=60, c="white", edgecolors="k",
-                   label="BS")
-        ax.scatter(rm.bs_positions[b, 0], rm.bs_positions[b, 1], marker="^", s=120, c="red", edgecolors="k",
-                   label=f"BS {b}")
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
-        ax.set_title(f"path gain, BS {b} at z = {rm.bs_positions[b, 2]:.1f} m (plane z = {rm.z_m:.2f} m)")
-        fig.colorbar(im, ax=ax, label="path gain [dB]")
-        ax.legend(loc="upper right", fontsize=7)
-        p = path / f"path_gain_bs{b}.png"
-        fig.tight_layout()
-        fig.savefig(p)
-        plt.close(fig)
-        paths.append(p)
-    return paths
-
-
-def plot_nav_graph(hm, free, graph, path: Path) -> Path:
-    """PNG: navigable mask with the graph's nodes and edges on top."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection
-
-    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
-    ax.imshow(free, origin="lower", extent=hm.extent(), cmap="gray", vmin=0, vmax=1)
-    import numpy as np
-
-    src = np.repeat(np.arange(graph.n_nodes), np.diff(graph.indptr))
-    segs = [(graph.positions[u], graph.positions[v]) for u, v in zip(src, graph.indices) if u < v]
-    ax.add_collection(LineCollection(segs, colors="tab:blue", linewidths=0.6))
-    ax.scatter(graph.positions[:, 0], graph.positions[:, 1], s=6, c="tab:orange", zorder=3)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_title(f"navigation graph: {graph.n_nodes} nodes, {graph.n_edges} edges (white = navigable)")
-    p = path / "nav_graph.png"
-    fig.tight_layout()
-    fig.savefig(p)
-    plt.close(fig)
-    return p
-
-
 @app.command("build")
 @handle_errors
 def build(
-    twin_dir: Annotated[Path, typer.Argument(help="folder written by `lucid scene convert` (scene.xml, meshes/)")],
+    twin: Annotated[str, typer.Argument(metavar="TWIN", help="twin folder written by `lucid scene convert`, or a twin "
+                                        "name, id or unique id prefix (`lucid twin list`)")],
     bs: Annotated[Optional[str], typer.Option("--bs", help='BS positions "x,y,z;x,y,z" in metres (default: '
                                                "radio.bs_positions, else the scene's own APs, else 4 ceiling APs)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """Ray-trace path-gain maps per BS and build the navigation graph; write figures as PNG."""
-    from lucid_core.io_atomic import atomic_dir, link_tree
-    from lucid_core.scene.mitsuba_export import twin_bbox, twin_hash
+    """Ray-trace path-gain maps per BS, build the navigation graph, write figures as PNG, and register
+    the radio maps in the lake (what `lucid intent --scene NAME=TWIN` and the flows read)."""
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from lucid_core.lake import Lake
+    from lucid_core.lake.names import short
+    from lucid_core.radio.bs_layout import parse_bs
+    from lucid_core.stages import build_twin, register
 
     cfg = load_cli_config(config, set_)
-    twin_id = twin_hash(twin_dir)
-    bbox = twin_bbox(twin_dir)
-    # Atomic build: the products are written into a staged copy of the twin (its other files
-    # hard-linked) that replaces the folder only when every product is there; an interrupted or
-    # failed build leaves the folder as it was. A rebuild replaces the previous build's products
-    # whole: they are derived from this same twin, so no --force is asked for.
-    with atomic_dir(twin_dir, force=True, field="TWIN_DIR") as work:
-        link_tree(twin_dir, work, skip=BUILD_PRODUCTS)
-        summary = _build_into(work, twin_dir, twin_id, bbox, bs, cfg)
+    lake = Lake.from_config(cfg)
+    row = twin_row_for(lake, twin)
+    twin_dir = Path(row["twin_uri"])
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console,
+                  transient=True) as prog:
+        task = prog.add_task("twin", total=None)
+        built = build_twin(cfg, lake, twin_dir, twin_id=row["twin_id"], scene_id=row.get("scene_id"),
+                           bs=parse_bs(bs) if bs else None, progress=lambda d: prog.update(task, description=d))
+    register(lake, built.rows)
+    summary = {**built.summary, "name": row.get("name")}
     if as_json:
         print_json(summary)
         return
-    out.print(f"[bold]twin {twin_id[:12]}[/]: radio maps {tuple(summary['radio_map_shape'])} (key {summary['radio_map_id'][:12]}), "
+    out.print(f"[bold]twin {row.get('name') or short(row['twin_id'])}[/] (id {short(row['twin_id'])}): radio maps "
+              f"{short(built.radio_map_id)} {tuple(summary['radio_map_shape'])}, "
               f"coverage {', '.join(f'{c:.0%}' for c in summary['coverage'])}")
     out.print(f"  {len(summary['bs_positions'])} BSs from {summary['bs_source']}")
     out.print(f"  nav graph: {summary['nav_nodes']} nodes, {summary['nav_edges']} edges; floor at z = {summary['floor_z']:.2f} m")
     out.print(f"  figures: {twin_dir / 'figures'}/")
+    out.print(f"  use it: lucid intent \"...\" --scene wh={row.get('name') or short(row['twin_id'])}")
 
 
-#: what ``lucid twin build`` writes into a twin folder (replaced whole by a rebuild)
-BUILD_PRODUCTS = ("figures", "height_map.npz", "nav_graph.npz", "radio_map.npz", "twin.json")
+def twin_row_for(lake, ref: str) -> dict:
+    """The ``twins`` row of ``ref``: a name, id or prefix, or a twin folder. A folder the lake does
+    not know yet (converted before conversions were registered, or copied in) is registered from
+    its own report.json, named after the folder."""
+    from lucid_core.errors import LucidInputError
+    from lucid_core.lake.names import resolve_twin
+    from lucid_core.scene.mitsuba_export import twin_hash
+
+    p = Path(ref)
+    if not (p / "scene.xml").is_file():
+        if p.is_dir():
+            raise LucidInputError("TWIN", f"no scene.xml in {p}; convert the scene first (`lucid scene convert`)")
+        return resolve_twin(lake, ref, field="TWIN")
+    tid = twin_hash(p)
+    known = lake.get("twins", twin_id=tid) if lake.exists("twins") else None
+    if known is not None and Path(known["twin_uri"] or "").resolve() == p.resolve():
+        return known
+    row = unregistered_twin_row(p, tid, known)
+    lake.upsert("twins", [row])
+    return row
 
 
-def _build_into(work: Path, twin_dir: Path, twin_id: str, bbox, bs, cfg) -> dict:
-    """Write every build product into ``work``; paths in the summary name ``twin_dir``."""
+def unregistered_twin_row(twin_dir: Path, twin_id: str, known: Optional[dict]) -> dict:
+    """A ``twins`` row for a folder: the known row of the same content moved here, else one from
+    the folder's report.json (face counts, materials)."""
     import json
 
-    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+    from lucid_core.lake import dumps, file_hash
 
-    from lucid_core.nav.from_twin import build_nav_graph, navigable_mask, save_nav_graph
-    from lucid_core.nav.heightmap import trace_height_map
-    from lucid_core.radio.bs_layout import bs_layout, choose_bs_positions, parse_bs
-    from lucid_core.radio.solver import solve_radio_maps
+    if known is not None:
+        return {**{k: v for k, v in known.items() if k not in ("row_hash", "created_at")},
+                "twin_uri": str(twin_dir.resolve())}
+    rep = {}
+    if (twin_dir / "report.json").is_file():
+        try:
+            rep = json.loads((twin_dir / "report.json").read_text())
+        except json.JSONDecodeError:
+            rep = {}
+    return {"twin_id": twin_id, "scene_id": None, "name": twin_dir.resolve().name,
+            "twin_uri": str(twin_dir.resolve()), "xml_sha256": file_hash(twin_dir / "scene.xml"),
+            "n_faces_in": (rep.get("before") or {}).get("faces"), "n_faces_out": (rep.get("after") or {}).get("faces"),
+            "materials": sorted(p.stem for p in (twin_dir / "meshes").glob("*.ply")),
+            "params_json": dumps({"registered_from": "folder"})}
 
-    fig_dir = work / "figures"
-    fig_dir.mkdir(parents=True, exist_ok=True)
-    with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console,
-                  transient=True) as prog:
-        task = prog.add_task("height map (Mitsuba downward rays)", total=None)
-        hm = trace_height_map(work / "scene.xml", cfg.radio, cfg.nav, bbox=bbox)
-        hm.save(work / "height_map.npz")
-        prog.update(task, description="navigation graph")
-        graph = build_nav_graph(hm, cfg.nav)
-        save_nav_graph(graph, work / "nav_graph.npz")
-        positions, bs_source = choose_bs_positions(parse_bs(bs) if bs else None, cfg.radio.bs_positions, work)
-        bs_xyz = bs_layout(positions, bbox, height_m=cfg.radio.bs_height_m, floor_z=hm.floor_z, field=bs_source)
-        prog.update(task, description=f"radio maps: {len(bs_xyz)} BS (Sionna RT)")
-        rm = solve_radio_maps(work, bs_xyz, cfg.radio, cache_dir=Path(cfg.pipeline.data_dir) / cfg.radio.cache_subdir,
-                              bbox=bbox, floor_z=hm.floor_z, twin_id=twin_id,
-                              progress=lambda s: prog.update(task, description=s))
-        rm.save(work / "radio_map.npz")
-        prog.update(task, description="figures")
-        figs = plot_radio_maps(rm, cfg.radio.gain_floor_db, fig_dir)
-        figs.append(plot_nav_graph(hm, navigable_mask(hm, cfg.nav.height_threshold_m), graph, fig_dir))
-    summary = {
-        "twin_id": twin_id, "radio_map_id": rm.key, "bs_positions": rm.bs_positions.tolist(), "bs_source": bs_source,
-        "radio_map_shape": list(rm.path_gain.shape), "coverage": rm.coverage().tolist(),
-        "floor_z": hm.floor_z, "nav_nodes": graph.n_nodes, "nav_edges": graph.n_edges,
-        "files": {"radio_map": str(twin_dir / "radio_map.npz"), "nav_graph": str(twin_dir / "nav_graph.npz"),
-                  "height_map": str(twin_dir / "height_map.npz")},
-        "figures": [str(twin_dir / "figures" / p.name) for p in figs],
-    }
-    (work / "twin.json").write_text(json.dumps(summary, indent=2))
-    return summary
+
+@app.command("list")
+@handle_errors
+def list_cmd(config: ConfigOpt = None, set_: SetOpt = None, as_json: JsonOpt = False) -> None:
+    """Every twin in the lake, newest first: name, ids, date, faces, folder size, radio maps."""
+    from rich.table import Table
+
+    from lucid_core.lake import Lake
+    from lucid_core.lake.names import list_twins, short
+
+    cfg = load_cli_config(config, set_)
+    rows = list_twins(Lake.from_config(cfg))
+    if as_json:
+        print_json(rows)
+        return
+    tab = Table(title=f"twins in {cfg.pipeline.lake_root} (any id column is accepted as TWIN)")
+    for c in ("name", "twin id", "created (UTC)", "faces", "size MB", "radio maps", "latest radio map", "nav nodes"):
+        tab.add_column(c, justify="left" if c in ("name", "twin id", "latest radio map", "created (UTC)") else "right",
+                       no_wrap=True)
+    for r in rows:
+        tab.add_row(r.get("name") or "-", short(r["twin_id"]), _date(r.get("created_at")),
+                    _num(r.get("n_faces_out")), _mb(r.get("twin_bytes")), str(r["radio_maps"]),
+                    short(r.get("radio_map_id")) or "-", _num(r.get("n_nodes")))
+    wide_print(tab)
+
+
+def _date(ts) -> str:
+    return ts.strftime("%Y-%m-%d %H:%M") if ts is not None else "-"
+
+
+def _num(v) -> str:
+    return "-" if v is None else f"{v:,}"
+
+
+def _mb(v) -> str:
+    return "-" if v is None else f"{v / 1e6:.1f}"
+
+
+def wide_print(tab) -> None:
+    """Print a table without wrapping it at a piped 80 columns."""
+    from rich.console import Console
+
+    Console(width=max(out.width, 160)).print(tab)
 
 
 def coverage_table(rows: list[tuple[str, dict]]):
@@ -177,14 +171,15 @@ def coverage_table(rows: list[tuple[str, dict]]):
 @app.command("stats")
 @handle_errors
 def stats(
-    twin_dir: Annotated[Path, typer.Argument(help="twin folder after `lucid twin build` (radio_map.npz, nav_graph.npz)")],
+    twin: Annotated[str, typer.Argument(metavar="TWIN", help="twin folder after `lucid twin build` (radio_map.npz, "
+                                        "nav_graph.npz), or a twin name, id or unique id prefix")],
     margin_db: Annotated[float, typer.Option("--margin-db", help="deep shadow: best-server gain this far below "
                                              "the median over the nodes, dB")] = 20.0,
     rate_mbps: Annotated[Optional[float], typer.Option("--rate-mbps", help="noise-limited share at this rate "
                                                        "(default problem.rate_mbps)")] = None,
     robots: Annotated[Optional[int], typer.Option("--robots", help="fleet size for the fair band share "
                                                   "robots / APs (default problem.robots)")] = None,
-    png: Annotated[Optional[Path], typer.Option("--out", help="PNG (default TWIN_DIR/figures/coverage.png)")] = None,
+    png: Annotated[Optional[Path], typer.Option("--out", help="PNG (default the twin folder/figures/coverage.png)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     as_json: JsonOpt = False,
@@ -197,8 +192,14 @@ def stats(
     from lucid_core.radio.coverage_figure import plot_coverage
 
     cfg = load_cli_config(config, set_)
+    twin_dir = Path(twin)
     if not twin_dir.is_dir():
-        raise LucidInputError("TWIN_DIR", f"no such folder: {twin_dir}")
+        from lucid_core.lake import Lake
+        from lucid_core.lake.names import resolve_twin
+
+        if "/" in twin:
+            raise LucidInputError("TWIN", f"no such folder: {twin_dir}")
+        twin_dir = Path(resolve_twin(Lake.from_config(cfg), twin, field="TWIN")["twin_uri"])
     rate = cfg.problem.rate_mbps if rate_mbps is None else rate_mbps
     n_rob = cfg.problem.robots if robots is None else robots
     if not rate > 0:

@@ -2,29 +2,18 @@
 
 from __future__ import annotations
 
+import threading
 from typing import Any
 
 from lucid_core.errors import LucidInputError
 
 
 def resolve_radio_map(lake, ref: str, field: str = "twin") -> dict:
-    """The ``radio_maps`` row named by a full id or a unique id prefix (at least 6 characters).
+    """The ``radio_maps`` row named by ``ref``: a twin name, a twin or radio-map id, a unique id
+    prefix or a twin folder (``lucid_core.lake.names.resolve_radio_map``)."""
+    from lucid_core.lake.names import resolve_radio_map as resolve
 
-    Raises ``LucidInputError(field)`` for an unknown or ambiguous reference."""
-    ref = str(ref or "").strip()
-    if not ref:
-        raise LucidInputError(field, "empty radio map id")
-    row = lake.get("radio_maps", radio_map_id=ref) if lake.exists("radio_maps") else None
-    if row is not None:
-        return row
-    if len(ref) < 6 or not lake.exists("radio_maps"):
-        raise LucidInputError(field, f"no radio map {ref!r} in the lake at {lake.root}; build a twin first")
-    ids = [i for i in lake.read("radio_maps", columns=["radio_map_id"]).column("radio_map_id").to_pylist()
-           if i.startswith(ref)]
-    if len(ids) != 1:
-        what = "no" if not ids else f"{len(ids)}"
-        raise LucidInputError(field, f"{what} radio maps match {ref!r} in the lake at {lake.root}")
-    return lake.get("radio_maps", radio_map_id=ids[0])
+    return resolve(lake, ref, field)
 
 
 def environment_from_row(cfg: Any, lake, row: dict):
@@ -51,3 +40,24 @@ def environment_from_lake(cfg: Any, ref: str, field: str = "twin"):
 
     lake = Lake.from_config(cfg)
     return environment_from_row(cfg, lake, resolve_radio_map(lake, ref, field))
+
+
+_ENV_CACHE: dict[tuple[str, str], Any] = {}
+_ENV_LOCK = threading.Lock()
+
+
+def cached_environment(cfg: Any, lake, ref: str, field: str = "twin"):
+    """``environment_from_row`` of ``resolve_radio_map(lake, ref)``, loaded once per process and
+    radio-map id (the arrays are content-addressed, so a cached environment never goes stale)."""
+    floor = float(cfg.radio.gain_floor_db)
+    with _ENV_LOCK:  # a full id is looked up without reading the lake (a search asks many times)
+        env = _ENV_CACHE.get((lake.root, str(ref), floor))
+    if env is not None:
+        return env
+    row = resolve_radio_map(lake, ref, field)
+    key = (lake.root, row["radio_map_id"], floor)
+    with _ENV_LOCK:
+        env = _ENV_CACHE.get(key)
+        if env is None:
+            env = _ENV_CACHE[key] = environment_from_row(cfg, lake, row)
+        return env

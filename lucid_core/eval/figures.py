@@ -1,4 +1,6 @@
-"""Figures of an evaluation: the radio map (best-server path gain, dB) with robot trajectories."""
+"""LUCID's figures: a twin's radio maps and nav graph, an evaluation's radio map (best-server path
+gain, dB) with robot trajectories, and the design comparison. Each function writes one PNG (or one
+per BS) with matplotlib's Agg backend and returns its path."""
 
 from __future__ import annotations
 
@@ -6,6 +8,62 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+
+
+def plot_radio_maps(rm, floor_db: float, out_dir: Path) -> list[Path]:
+    """One PNG per BS (``path_gain_bs<b>.png``): path gain in dB (cells at or below ``floor_db``
+    blank), every BS marked and the one shown highlighted."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    db = rm.path_gain_db(floor_db)
+    shown = db[db > floor_db]
+    vmin, vmax = (float(shown.min()), float(shown.max())) if shown.size else (floor_db, floor_db + 1)
+    paths = []
+    for b in range(rm.n_bs):
+        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+        im = ax.imshow(db[b], origin="lower", extent=rm.extent(), cmap="viridis", vmin=vmin, vmax=vmax)
+        ax.scatter(rm.bs_positions[:, 0], rm.bs_positions[:, 1], marker="^", s=60, c="white", edgecolors="k",
+                   label="BS")
+        ax.scatter(rm.bs_positions[b, 0], rm.bs_positions[b, 1], marker="^", s=120, c="red", edgecolors="k",
+                   label=f"BS {b}")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title(f"path gain, BS {b} at z = {rm.bs_positions[b, 2]:.1f} m (plane z = {rm.z_m:.2f} m)")
+        fig.colorbar(im, ax=ax, label="path gain [dB]")
+        ax.legend(loc="upper right", fontsize=7)
+        p = Path(out_dir) / f"path_gain_bs{b}.png"
+        fig.tight_layout()
+        fig.savefig(p)
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def plot_nav_graph(hm, free: np.ndarray, graph, out_dir: Path) -> Path:
+    """``nav_graph.png``: the navigable mask (white) with the graph's nodes and edges on top."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+
+    fig, ax = plt.subplots(figsize=(7, 4.5), dpi=110)
+    ax.imshow(free, origin="lower", extent=hm.extent(), cmap="gray", vmin=0, vmax=1)
+    src = np.repeat(np.arange(graph.n_nodes), np.diff(graph.indptr))
+    segs = [(graph.positions[u], graph.positions[v]) for u, v in zip(src, graph.indices) if u < v]
+    ax.add_collection(LineCollection(segs, colors="tab:blue", linewidths=0.6))
+    ax.scatter(graph.positions[:, 0], graph.positions[:, 1], s=6, c="tab:orange", zorder=3)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"navigation graph: {graph.n_nodes} nodes, {graph.n_edges} edges (white = navigable)")
+    p = Path(out_dir) / "nav_graph.png"
+    fig.tight_layout()
+    fig.savefig(p)
+    plt.close(fig)
+    return p
 
 
 def plot_radio_map_paths(

@@ -56,18 +56,19 @@ def evaluation_record(lake: Lake, ev: Any, op: Any, env: Any, *, source: str = "
 
 
 def conversion_records(scene_id: str, source: Any, res: Any, *, twin_uri: str, xml_sha256: str,
-                       scene_params: dict, frequency_hz: float) -> dict:
+                       scene_params: dict, frequency_hz: float, name: str | None = None) -> dict:
     """The ``scenes`` row, the ``assets`` rows and the ``twins`` row of one conversion.
 
     ``res``: a ``lucid_core.scene.convert.ConvertResult`` (read by attribute, so the lake does not
     import the scene package); ``source``: the USD stage path; ``twin_uri``: where the twin folder
     lives now; ``scene_params``: the ``scene`` config section as JSON-ready dict, secrets removed;
-    ``frequency_hz``: carrier (Hz). Returns ``{"scene_row", "asset_rows", "twin_row"}``.
+    ``frequency_hz``: carrier (Hz); ``name``: the human name of the scene and its twin (default the
+    stage file's stem). Returns ``{"scene_row", "asset_rows", "twin_row"}``.
     """
     sc, tags, dec, ex = res.scene, res.tags, res.decimation, res.export
     counts = sc.counts.to_dict()
     scene_row = {
-        "scene_id": scene_id, "source_uri": str(Path(source).resolve()), "name": Path(source).parent.name,
+        "scene_id": scene_id, "source_uri": str(Path(source).resolve()), "name": name or Path(source).stem,
         "n_prims": counts.get("prims"), "n_meshes": counts.get("meshes"), "n_vertices": counts.get("vertices"),
         "n_faces": counts.get("faces"), "n_assets": len(sc.assets),
         "bbox_min_m": [float(v) for v in sc.bbox[0]], "bbox_max_m": [float(v) for v in sc.bbox[1]],
@@ -83,7 +84,7 @@ def conversion_records(scene_id: str, source: Any, res: Any, *, twin_uri: str, x
         for t in sorted(tags.values(), key=lambda t: t.asset)
     ]
     twin_row = {
-        "twin_id": ex.twin_id, "scene_id": scene_id, "twin_uri": twin_uri, "xml_sha256": xml_sha256,
+        "twin_id": ex.twin_id, "scene_id": scene_id, "name": name or Path(source).stem, "twin_uri": twin_uri, "xml_sha256": xml_sha256,
         "n_faces_in": int(dec.input_faces), "n_faces_out": int(dec.output_faces), "materials": sorted(dec.meshes),
         "params_json": dumps({"scene": scene_params, "frequency_hz": frequency_hz, "voxel_m": dec.voxel_m}),
     }

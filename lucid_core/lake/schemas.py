@@ -59,6 +59,7 @@ SCHEMAS: dict[str, pa.Schema] = {
     "twins": _schema(
         _f("twin_id", _S, False),
         _f("scene_id", _S),
+        _f("name", _S),           # a human name: the scene file's stem, or --name (lucid_core.lake.names)
         _f("twin_uri", _S),
         _f("xml_sha256", _S),
         _f("n_faces_in", _I64),

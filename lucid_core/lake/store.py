@@ -243,8 +243,15 @@ def _scan(dt, table: str, columns: list[str] | None) -> pa.Table:
     """
     schema = SCHEMAS[table]
     names = list(columns) if columns is not None else list(schema.names)
-    t = dt.to_pyarrow_table(columns=names, engine="datafusion")
-    t = t.cast(pa.schema([schema.field(n) for n in names]))
+    # a table written before a column was added to its schema reads that column as nulls (the
+    # next upsert adds it: merges run with merge_schema=True)
+    stored = set(dt.schema().to_arrow().names)
+    present = [n for n in names if n in stored]
+    t = dt.to_pyarrow_table(columns=present, engine="datafusion")
+    for n in names:
+        if n not in stored:
+            t = t.append_column(n, pa.nulls(t.num_rows, schema.field(n).type))
+    t = t.select(names).cast(pa.schema([schema.field(n) for n in names]))
     keys = [k for k in KEYS[table] if k in names]
     if keys and t.num_rows > 1:
         t = t.sort_by([(k, "ascending") for k in keys])

@@ -103,6 +103,9 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
         report = {
             "source": str(Path(src).resolve()), "before": before, "after": after,
             "decimation": dec.summary(), "export": ex.to_dict(), "twin_id": ex.twin_id,
+            # the USD stage's bounding box (m): the radio map and nav graph cover it, whichever
+            # path builds the twin (the decimated meshes' box in "export" can differ by a voxel)
+            "scene_bbox": [[float(v) for v in scene.bbox[0]], [float(v) for v in scene.bbox[1]]],
             "ingest": ingest_report(scene, cfg),
             "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
             "needs_review": sorted(k for k, t in tags.items() if t.needs_review),

@@ -181,12 +181,14 @@ def export_scene(meshes: Mapping[str, "object"], out_dir: Path, *, frequency_hz:
 
 
 def twin_bbox(twin_dir: Path) -> np.ndarray:
-    """[2, 3] bounding box (m) of a twin: from ``report.json`` when it has one, else from the PLYs."""
+    """[2, 3] bounding box (m) of a twin: the USD stage's box recorded in ``report.json``
+    (``scene_bbox``), else the exported meshes' box there, else the box of the PLYs."""
     twin_dir = Path(twin_dir)
     rep = twin_dir / "report.json"
     if rep.exists():
         try:
-            bb = json.loads(rep.read_text()).get("export", {}).get("bbox")
+            report = json.loads(rep.read_text())
+            bb = report.get("scene_bbox") or report.get("export", {}).get("bbox")
             if bb:
                 return np.asarray(bb, dtype=np.float64)
         except (json.JSONDecodeError, AttributeError):

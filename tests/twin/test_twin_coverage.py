@@ -88,7 +88,7 @@ def test_twin_stats_cli_on_a_hand_made_twin(tmp_path):
     assert s["noise_limited_share"] == 0.25 and (tmp_path / "figures" / "coverage.png").stat().st_size > 10_000
     assert json.loads((tmp_path / "coverage.json").read_text())["nodes"] == 4
     r = CliRunner().invoke(app, ["twin", "stats", str(tmp_path / "missing")])
-    assert r.exit_code == 2 and "error: TWIN_DIR:" in r.output
+    assert r.exit_code == 2 and "error: TWIN:" in r.output
     r = CliRunner().invoke(app, ["twin", "stats", str(tmp_path), "--rate-mbps", "0"])
     assert r.exit_code == 2 and "error: --rate-mbps:" in r.output
 
