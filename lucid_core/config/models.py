@@ -1,6 +1,8 @@
 """``LucidConfig``: the one config object that flows through LUCID."""
 
-from pydantic import Field
+from pathlib import PurePosixPath
+
+from pydantic import Field, model_validator
 
 from lucid_core.config.agent import AgentConfig
 from lucid_core.config.base import Section
@@ -26,3 +28,22 @@ class LucidConfig(Section):
     surrogate: SurrogateConfig = Field(default_factory=SurrogateConfig)
     pipeline: PipelineConfig = Field(default_factory=PipelineConfig)
     eval: EvalConfig = Field(default_factory=EvalConfig)
+
+    @model_validator(mode="after")
+    def _derive_paths(self) -> "LucidConfig":
+        """Every data path left unset derives from ``pipeline.data_dir`` (one place to move the data:
+        ``--set pipeline.data_dir=...`` moves the lake, caches, inbox and MLflow store with it)."""
+        root = self.pipeline.data_dir
+
+        def under(*parts: str) -> str:
+            return str(PurePosixPath(root, *parts))
+
+        derived = [(self.pipeline, "lake_root", under("lake")), (self.pipeline, "inbox_dir", under("inbox")),
+                   (self.radio, "drjit_cache_dir", under("drjit_cache")),
+                   (self.scene, "tag_cache_dir", under("cache", "tags")),
+                   (self.surrogate, "tracking_uri", "sqlite:///" + under("mlflow.db")),
+                   (self.surrogate, "artifact_root", under("mlartifacts"))]
+        for section, key, value in derived:
+            if getattr(section, key) in (None, ""):
+                setattr(section, key, value)
+        return self

@@ -1,17 +1,21 @@
 """Lake, data folders and Prefect pipeline settings."""
 
+from typing import Optional
+
 from pydantic import Field
 
 from lucid_core.config.base import Section
 
 
 class PipelineConfig(Section):
-    data_dir: str = "data"
-    lake_root: str = Field("data/lake", description="local path or object-store URI of the Delta Lake")
+    data_dir: str = Field("data", description="the data folder: every path left unset below derives from it")
+    lake_root: Optional[str] = Field(None, description="local path or object-store URI of the Delta Lake "
+                                     "(unset: <data_dir>/lake)")
     lake_storage_options: dict[str, str] = Field(
         default_factory=dict, description="delta-rs storage options for an object-store lake (keys, region, ...)"
     )
-    inbox_dir: str = "data/inbox"
+    inbox_dir: Optional[str] = Field(None, description="USD files dropped here are converted by the batch "
+                                     "schedule (unset: <data_dir>/inbox)")
     convert_cron: str = "*/30 * * * *"
     retrain_cron: str = "0 2 * * *"
     server_host: str = "127.0.0.1"

@@ -1,5 +1,7 @@
 """Radio twin parameters: BS layout, carrier, Sionna RT radio-map solver. Metres, Hz, dBm."""
 
+from typing import Optional
+
 from pydantic import Field
 
 from lucid_core.config.base import Section
@@ -23,7 +25,8 @@ class RadioConfig(Section):
         "/usr/lib/x86_64-linux-gnu/libLLVM.so.19.1",
         description="libLLVM that Dr.Jit's LLVM backend loads (set as DRJIT_LIBLLVM_PATH before import)",
     )
-    drjit_cache_dir: str = Field("data/drjit_cache", description="Dr.Jit kernel cache (DRJIT_CACHE_DIR)")
+    drjit_cache_dir: Optional[str] = Field(None, description="Dr.Jit kernel cache (DRJIT_CACHE_DIR; unset: "
+                                           "<pipeline.data_dir>/drjit_cache)")
     variant: str = Field(
         "llvm_ad_mono_polarized",
         description="Mitsuba variant; cuda_ad_mono_polarized on a GPU host, auto = CUDA if present else LLVM",

@@ -1,6 +1,6 @@
 """Scene generation, ingestion, tagging and decimation parameters."""
 
-from typing import Literal
+from typing import Literal, Optional
 
 from pydantic import Field
 
@@ -23,8 +23,8 @@ class SceneConfig(Section):
     vlm_api_key: str = ""
     low_confidence: float = Field(0.5, ge=0, le=1, description="tags below this confidence are flagged")
     layout: str = Field("rows", description="generator layout: 'rows', inline JSON or a JSON file of Layout overrides")
-    tag_cache_dir: str = Field("", description="material-tag cache, keyed by asset content hash; "
-                               "empty: <pipeline.data_dir>/cache/tags (see lucid_core.scene.tagging.tag_cache_dir)")
+    tag_cache_dir: Optional[str] = Field(None, description="material-tag cache, keyed by asset content hash "
+                                         "(unset: <pipeline.data_dir>/cache/tags)")
     vlm_max_transport_failures: int = Field(2, ge=1, description="consecutive timeouts/errors before the VLM endpoint counts as down")
     retain: float = Field(0.1, gt=0, le=1, description="decimation face ratio target")
     # Why a ceiling: on a coarse scene (the small generated warehouse: every face belongs to a box)

@@ -1,6 +1,6 @@
 """FastConfigNet training and screening parameters; MLflow location; sample generation."""
 
-from typing import Literal
+from typing import Literal, Optional
 
 from pydantic import Field
 
@@ -9,8 +9,10 @@ from lucid_core.config.base import Section
 
 class SurrogateConfig(Section):
     # --- MLflow -------------------------------------------------------------------------------
-    tracking_uri: str = Field("sqlite:///data/mlflow.db", description="MLflow tracking URI (SQLite file by default)")
-    artifact_root: str = Field("data/mlartifacts", description="artifact location of a new experiment (local path or URI)")
+    tracking_uri: Optional[str] = Field(None, description="MLflow tracking URI (unset: the SQLite file "
+                                        "<pipeline.data_dir>/mlflow.db)")
+    artifact_root: Optional[str] = Field(None, description="artifact location of a new experiment, local path or "
+                                         "URI (unset: <pipeline.data_dir>/mlartifacts)")
     experiment_name: str = "fastconfignet"
     model_name: str = "fastconfignet"
     alias: str = Field("champion", description="registry alias screening loads: models:/<model_name>@<alias>")

@@ -291,4 +291,6 @@ def json_default(o: Any) -> Any:
         return o.tolist()
     if hasattr(o, "model_dump"):
         return o.model_dump(mode="json")
+    if isinstance(o, datetime):  # created_at of a row: ISO 8601, UTC
+        return o.isoformat()
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")

@@ -11,7 +11,7 @@ def tag_cache_dir(cfg) -> Path:
     """The material-tag cache folder of ``cfg``: ``scene.tag_cache_dir``, or, when that is empty,
     ``<pipeline.data_dir>/cache/tags``. The one rule every caller (``lucid scene tag``,
     ``lucid scene convert``, the convert task) uses, so they share one cache. Creates nothing."""
-    return Path(cfg.scene.tag_cache_dir) if cfg.scene.tag_cache_dir else Path(cfg.pipeline.data_dir) / "cache" / "tags"
+    return Path(cfg.scene.tag_cache_dir or Path(cfg.pipeline.data_dir, "cache", "tags"))
 
 
 def make_tagger(cfg, backend: str | None = None):
