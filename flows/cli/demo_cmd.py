@@ -63,65 +63,18 @@ def register(root: typer.Typer) -> None:
 
 def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path, json_out: bool) -> None:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-    from rich.table import Table
-
-    from flows._states import run_flow
-    from flows.build_twin import build_twin
-    from flows.convert_scene import convert_scene, generate_scene
-    from flows.evaluate_config import evaluate_config
 
     t_all = time.perf_counter()
-    cfg_path = str(config) if config else None
-    sets = list(sets or [])
-    notes: list[tuple[str, str, float]] = []
+    runner = _Stages(str(config) if config else None, list(sets or []))
     cols = [SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn()]
-    n_eval = len(planner_list) * len(rate_list)
     with Progress(*cols, console=console, transient=False) as prog:
-        stages = prog.add_task("demo", total=4 + n_eval)
-
-        def stage(name, fl, **kw):
-            prog.update(stages, description=f"{name}")
-            t = time.perf_counter()
-            res, states, _ = run_flow(fl, config=cfg_path, sets=sets, **kw)
-            notes.append((name, _cache_note(states), time.perf_counter() - t))
-            prog.advance(stages)
-            return res, states
-
-        gen, _ = stage("generate warehouse", generate_scene, out_dir=str(out_dir / "scene"))
-        conv, _ = stage("convert scene (tags, decimation, XML/PLY)", convert_scene, scene=gen["stage"])
-        twin, _ = stage("build twin (Sionna RT radio maps, nav graph)", build_twin, twin_id=conv["twin_id"])
-        prog.update(stages, description="compile RRM kernels (numba; cached on disk after the first run)")
-        t = time.perf_counter()
-        _warm_rrm()  # so the runtime column measures the solvers, not the JIT compiler
-        notes.append(("compile RRM kernels", "done", time.perf_counter() - t))
-        results, ev_states = [], None
-        t_ev = time.perf_counter()
-        from collections import Counter
-
-        ev_states = Counter()
-        for r in rate_list:
-            for p in planner_list:
-                prog.update(stages, description=f"evaluate {PLANNER_LABEL.get(p, p)} @ {r:g} Mbit/s")
-                res, states, _ = run_flow(evaluate_config, config=cfg_path, sets=sets,
-                                          radio_map_id=twin["radio_map_id"], robots=robots, rate_mbps=r,
-                                          planner=p, seed=cfg.problem.seed, source="demo")
-                ev_states.update(states)
-                results.append(res)
-                prog.advance(stages)
-        notes.append((f"evaluate {n_eval} operating points", _cache_note(ev_states), time.perf_counter() - t_ev))
-        # closed-loop execution of both designs (the paper's comparison), one seed per rate
-        prog.update(stages, description="execute both designs slot by slot (goal ratio, job throughput)")
-        from flows.compare_designs import compare_designs
-
-        t = time.perf_counter()
-        closed, cstates, _ = run_flow(compare_designs, config=cfg_path, sets=sets, radio_map_id=twin["radio_map_id"],
-                                      robots=[robots], rates_mbps=rate_list, seeds=1,
-                                      first_seed=cfg.problem.seed)  # the same starts and goals as the rows
-        notes.append(("closed-loop trials (both designs)", _cache_note(cstates), time.perf_counter() - t))
-        prog.advance(stages)
-        loop = {(r["design"], r["rate_mbps"]): r for r in closed}
-
-    pngs = _figures(cfg, twin, results, out_dir)
+        runner.bar = (prog, prog.add_task("demo", total=4 + len(planner_list) * len(rate_list)))
+        twin = _build(runner, out_dir)
+        runner.timed("compile RRM kernels (numba; cached on disk after the first run)", "compile RRM kernels",
+                     _warm_rrm)  # so the runtime column measures the solvers, not the JIT compiler
+        results = _evaluate_points(runner, cfg, twin, robots, rate_list, planner_list)
+        loop = _closed_loop(runner, cfg, twin, robots, rate_list)
+    pngs = _figures(cfg, results, out_dir)
     for m in results:  # the execution model's view of the same design at the same rate
         r = loop.get((DESIGN_OF.get(m["planner"], ""), float(m["rate_mbps"])))
         m["goal_reaching_ratio"] = None if r is None else r["goal_reaching_ratio_requested"]
@@ -129,12 +82,102 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
     wall = time.perf_counter() - t_all
     if json_out:
         print_json({"radio_map_id": twin["radio_map_id"], "results": results, "pngs": [str(p) for p in pngs],
-                    "wall_s": wall, "stages": [{"stage": a, "cache": b, "s": c} for a, b, c in notes]})
+                    "wall_s": wall, "stages": [{"stage": a, "cache": b, "s": c} for a, b, c in runner.notes]})
         return
-    for name, note, s in notes:
-        console.print(f" {name:<44} {note} [dim]{s:.1f}s[/]")
+    for name, note, sec in runner.notes:
+        console.print(f" {name:<44} {note} [dim]{sec:.1f}s[/]")
+    _print_table(cfg, twin, robots, results)
+    console.print("goal ratio: robots at their goals / requested, and job thr.: QoS-weighted job throughput "
+                  "(Mbit/s x jobs / min), both from closed-loop execution (docs/evaluation.md)")
+    console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
+                  f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
+
+
+class _Stages:
+    """Runs the demo's flows with one config, advancing the progress bar and noting cache use."""
+
+    def __init__(self, config: Optional[str], sets: list[str]):
+        self.config, self.sets = config, sets
+        self.notes: list[tuple[str, str, float]] = []
+        self.bar = None
+
+    def describe(self, text: str) -> None:
+        prog, task = self.bar
+        prog.update(task, description=text)
+
+    def flow(self, fl, note: Optional[str] = None, advance: bool = True, **kw):
+        """Run flow ``fl``; returns (result, task-state Counter)."""
+        from flows._states import run_flow
+
+        t = time.perf_counter()
+        res, states, _ = run_flow(fl, config=self.config, sets=self.sets, **kw)
+        if note:
+            self.notes.append((note, _cache_note(states), time.perf_counter() - t))
+        if advance:
+            self.bar[0].advance(self.bar[1])
+        return res, states
+
+    def timed(self, description: str, note: str, fn) -> None:
+        self.describe(description)
+        t = time.perf_counter()
+        fn()
+        self.notes.append((note, "done", time.perf_counter() - t))
+
+
+def _build(runner: _Stages, out_dir: Path) -> dict:
+    """generate -> convert -> build twin; returns the build_twin flow's result plus the twin's name."""
+    from flows.build_twin import build_twin
+    from flows.convert_scene import convert_scene, generate_scene
+
+    def run(label: str, fl, **kw):
+        runner.describe(label)
+        return runner.flow(fl, label, **kw)[0]
+
+    gen = run("generate warehouse", generate_scene, out_dir=str(out_dir / "scene"))
+    conv = run("convert scene (tags, decimation, XML/PLY)", convert_scene, scene=gen["stage"])
+    twin = run("build twin (Sionna RT radio maps, nav graph)", build_twin, twin_id=conv["twin_id"])
+    return {**twin, "name": conv.get("name")}
+
+
+def _evaluate_points(runner: _Stages, cfg, twin: dict, robots: int, rate_list, planner_list) -> list[dict]:
+    """One evaluate_config flow per (rate, planner), on the same starts and goals (problem.seed)."""
+    from collections import Counter
+
+    from flows.evaluate_config import evaluate_config
+
+    results, states = [], Counter()
+    t = time.perf_counter()
+    for r in rate_list:
+        for p in planner_list:
+            runner.describe(f"evaluate {PLANNER_LABEL.get(p, p)} @ {r:g} Mbit/s")
+            res, st = runner.flow(evaluate_config, radio_map_id=twin["radio_map_id"], robots=robots, rate_mbps=r,
+                                  planner=p, seed=cfg.problem.seed, source="demo")
+            states.update(st)
+            results.append(res)
+    runner.notes.append((f"evaluate {len(results)} operating points", _cache_note(states), time.perf_counter() - t))
+    return results
+
+
+def _closed_loop(runner: _Stages, cfg, twin: dict, robots: int, rate_list) -> dict:
+    """Closed-loop execution of both designs (the paper's comparison), one seed per rate, on the
+    same starts and goals as the one-shot rows; (design, rate) -> trial row."""
+    from flows.compare_designs import compare_designs
+
+    runner.describe("execute both designs slot by slot (goal ratio, job throughput)")
+    closed, _ = runner.flow(compare_designs, "closed-loop trials (both designs)", radio_map_id=twin["radio_map_id"],
+                            robots=[robots], rates_mbps=rate_list, seeds=1, first_seed=cfg.problem.seed)
+    return {(r["design"], r["rate_mbps"]): r for r in closed}
+
+
+def _print_table(cfg, twin: dict, robots: int, results: list[dict]) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    from lucid_core.lake.names import short
+
     tab = Table(title=f"{robots} robots, {len(twin.get('bs_positions_m', [])) or 4} BSs, "
-                      f"{cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS, {cfg.planner.branching} branching, twin {twin['radio_map_id'][:12]}")
+                      f"{cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS, {cfg.planner.branching} branching, "
+                      f"twin {twin.get('name') or short(twin['twin_id'])} (radio map {short(twin['radio_map_id'])})")
     for c in ("planner", "Mbit/s", "verified", "RRM-infeasible slots", "tx dBm", "distance m", "runtime s",
               "goal ratio", "job thr."):
         tab.add_column(c, justify="right" if c != "planner" else "left", no_wrap=True)
@@ -148,13 +191,7 @@ def _run_demo(cfg, config, sets, robots, rate_list, planner_list, out_dir: Path,
                     f"{m['runtime_s']:.2f}",
                     "-" if m["goal_reaching_ratio"] is None else f"{m['goal_reaching_ratio']:.2f}",
                     "-" if m["qos_job_throughput"] is None else f"{m['qos_job_throughput']:.1f}")
-    from rich.console import Console
-
     Console(width=max(out.width, 180)).print(tab)  # the table is wider than a piped 80 columns
-    console.print("goal ratio: robots at their goals / requested, and job thr.: QoS-weighted job throughput "
-                  "(Mbit/s x jobs / min), both from closed-loop execution (docs/evaluation.md)")
-    console.print(f"lake: {cfg.pipeline.lake_root} | figures: {', '.join(str(p) for p in pngs[:2])}"
-                  f"{' ...' if len(pngs) > 2 else ''} ({len(pngs)} PNGs) | wall time {wall:.1f} s")
 
 
 def _demo_sets(sets: list[str], bandwidth_mhz: float) -> list[str]:
@@ -195,30 +232,17 @@ def _warm_rrm() -> None:
         solve_slot(g, np.full(4, 1e6), bandwidth_hz=20e6, rho_max=1e-8, noise_psd=2e-20, method=method)
 
 
-def _figures(cfg, twin: dict, results: list[dict], out_dir: Path) -> list[Path]:
-    """One PNG per evaluation: best-server radio map with the robots' trajectories."""
-    import numpy as np
-
-    from lucid_core.eval.figures import plot_radio_map_paths
+def _figures(cfg, results: list[dict], out_dir: Path) -> list[Path]:
+    """One PNG per evaluation: best-server radio map with the robots' trajectories
+    (``lucid_core.eval.figures.plot_evaluation``, read from the lake)."""
+    from lucid_core.eval.figures import plot_evaluation
     from lucid_core.lake import Lake
 
     lake = Lake.from_config(cfg)
-    rm = lake.get("radio_maps", radio_map_id=twin["radio_map_id"])
-    arr = lake.read_arrays(rm["tensor_uri"], rm["tensor_sha256"])
-    nav = lake.read_arrays(rm["nav_graph_uri"], rm["nav_graph_sha256"])
-    gain_db = arr["gain_db"]
-    extent = arr["extent_m"].tolist()
-    bs = np.asarray(rm["bs_positions_m"], float)[:, :2] if rm["bs_positions_m"] else None
     pngs = []
     for m in results:
-        row = lake.get("evaluations", evaluation_id=m["evaluation_id"])
-        feas = None
-        if row["rrm_uri"]:
-            feas = lake.read_arrays(row["rrm_uri"], row["rrm_sha256"])["slot_feasible"]
-        name = f"{m['planner']}_{m['rate_mbps']:g}mbps.png"
         verdict = "verified" if m["verified"] else m["outcome"]
-        pngs.append(plot_radio_map_paths(out_dir / name, gain_db, extent, nav["positions"], row["paths"] or [],
-                                         bs_xy=bs, slot_feasible=feas,
-                                         title=f"{PLANNER_LABEL.get(m['planner'], m['planner'])}, "
-                                               f"{m['robots']} robots @ {m['rate_mbps']:g} Mbit/s: {verdict}"))
+        pngs.append(plot_evaluation(lake, m["evaluation_id"], out_dir / f"{m['planner']}_{m['rate_mbps']:g}mbps.png",
+                                    title=f"{PLANNER_LABEL.get(m['planner'], m['planner'])}, "
+                                          f"{m['robots']} robots @ {m['rate_mbps']:g} Mbit/s: {verdict}"))
     return pngs

@@ -162,3 +162,26 @@ def plot_comparison(out_path: str | Path, rows: list[dict], title: str = "") -> 
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def plot_evaluation(lake, evaluation_id: str, path: str | Path, title: str | None = None) -> Path:
+    """``plot_radio_map_paths`` of one ``evaluations`` row, read from the lake: the best-server
+    radio map of its radio-map set, the robots' trajectories, the BSs and (when the RRM variables
+    were stored) the slots the validator rejected. Raises ``LucidInputError`` for an unknown id."""
+    from lucid_core.errors import LucidInputError
+
+    row = lake.get("evaluations", evaluation_id=evaluation_id) if lake.exists("evaluations") else None
+    if row is None:
+        raise LucidInputError("evaluation_id", f"no evaluation {evaluation_id!r} in the lake at {lake.root}")
+    rm = lake.get("radio_maps", radio_map_id=row["radio_map_id"])
+    if rm is None:
+        raise LucidInputError("evaluation_id", f"evaluation {evaluation_id[:12]}: its radio map "
+                              f"{row['radio_map_id']!r} is not in the lake")
+    arr = lake.read_arrays(rm["tensor_uri"], rm["tensor_sha256"])
+    nav = lake.read_arrays(rm["nav_graph_uri"], rm["nav_graph_sha256"])
+    bs = np.asarray(rm["bs_positions_m"], float)[:, :2] if rm["bs_positions_m"] else None
+    feas = lake.read_arrays(row["rrm_uri"], row["rrm_sha256"])["slot_feasible"] if row["rrm_uri"] else None
+    return plot_radio_map_paths(Path(path), arr["gain_db"], arr["extent_m"].tolist(), nav["positions"],
+                                row["paths"] or [], bs_xy=bs, slot_feasible=feas,
+                                title=title or f"{row['planner']}, {row['n_robots']} robots @ "
+                                               f"{row['rate_mbps']:g} Mbit/s: {row['outcome']}")
