@@ -11,3 +11,14 @@ def flow_config(config: Optional[str] = None, sets: Optional[list[str]] = None):
     from lucid_core.config import load_config
 
     return load_config(config, list(sets or []))
+
+
+def radio_map_id_of(cfg, ref: str, field: str = "radio_map_id") -> str:
+    """The full ``radio_maps`` id of ``ref`` (a twin name, an id or a unique id prefix;
+    ``synthetic:...`` passes through). Flows resolve once, up front: task cache keys hold full ids."""
+    from lucid_core.lake import Lake
+    from lucid_core.lake.names import resolve_radio_map
+
+    if str(ref).startswith("synthetic:"):
+        return str(ref)
+    return resolve_radio_map(Lake.from_config(cfg), ref, field)["radio_map_id"]
