@@ -112,7 +112,9 @@ def table_row(rows: list[dict]) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--backend", action="append", choices=["embedded", "openai", "anthropic"])
+    from lucid_core.agent.backends import BACKENDS
+
+    ap.add_argument("--backend", action="append", choices=list(BACKENDS))
     ap.add_argument("--endpoint")
     ap.add_argument("--model")
     ap.add_argument("--api-key", default="")

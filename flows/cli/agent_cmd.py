@@ -35,9 +35,10 @@ from flows.cli.common import (
     print_json,
     quote_request,
 )
+from lucid_core.agent.backends import BACKENDS
 from lucid_core.io_text import read_user_text
 
-BackendOpt = Annotated[Optional[str], typer.Option("--backend", "-b", help="embedded | openai | anthropic")]
+BackendOpt = Annotated[Optional[str], typer.Option("--backend", "-b", help=" | ".join(BACKENDS) + " (default agent.backend)")]
 StateOpt = Annotated[Optional[Path], typer.Option("--state", help="STATE.json: robots, rate_mbps, scene")]
 SceneOpt = Annotated[Optional[list[str]], typer.Option(
     "--scene", help="NAME=SPEC, SPEC = radio-map id | grid:PATH.map | synthetic:CAPACITY_MBPS (repeatable)")]
@@ -56,17 +57,17 @@ def register(root: typer.Typer) -> None:
 
 
 def _config(config: Optional[Path], sets: Optional[list[str]], backend: Optional[str]):
-    from lucid_core.errors import LucidInputError
+    from lucid_core.agent.backends import get_backend
 
     s = list(sets or [])
     if backend:
-        if backend not in ("embedded", "openai", "anthropic"):
-            raise LucidInputError("--backend", f"unknown backend {backend!r}; one of embedded, openai, anthropic")
+        get_backend(backend, "--backend")
         s.append(f"agent.backend={backend}")
     cfg = load_cli_config(config, s)
-    if not cfg.agent.api_key:
+    env_var = get_backend(cfg.agent.backend).api_key_env
+    if not cfg.agent.api_key and env_var:
         # the app shell, not lucid_core, reads the environment
-        key = os.environ.get("ANTHROPIC_API_KEY" if cfg.agent.backend == "anthropic" else "OPENAI_API_KEY", "")
+        key = os.environ.get(env_var, "")
         if key:
             cfg.agent.api_key = key
     return cfg
@@ -223,13 +224,7 @@ def _setup(config, sets, backend, state_path, scenes, nodes):
     if known is not None and st.scene not in known:
         known = [*known, st.scene]
     lim = limits_from_config(cfg, node_count, known)
-    try:
-        parser = make_parser(cfg.agent)
-    except ValueError as e:
-        from lucid_core.errors import LucidInputError
-
-        raise LucidInputError("agent.backend", str(e)) from None
-    return cfg, sc, st, lim, parser
+    return cfg, sc, st, lim, make_parser(cfg.agent)
 
 
 # ---------------------------------------------------------------------------------------------

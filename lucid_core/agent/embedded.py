@@ -479,6 +479,11 @@ class EmbeddedParser:
 
     name = "embedded"
 
+    @classmethod
+    def from_config(cls, cfg_agent: Any = None) -> "EmbeddedParser":
+        """The registry's constructor; the embedded parser has no settings."""
+        return cls()
+
     def parse(self, text: str, state: OperatingState, repair: RepairRequest | None = None) -> dict[str, Any]:
         """Raw ``ParsedIntent`` dict for ``text`` read against ``state``. Deterministic; a repair
         re-ask gets the same answer (the guards then reject it with their reason)."""

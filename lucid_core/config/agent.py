@@ -6,13 +6,14 @@ node count of the navigation graph in use (see ``lucid_core.agent.guards.limits_
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from lucid_core.config.base import Section
 
 
 class AgentConfig(Section):
-    backend: Literal["embedded", "openai", "anthropic"] = "embedded"
+    backend: str = Field("embedded", description="intent backend, a name in lucid_core.agent.backends.BACKENDS: "
+                                                 "embedded (offline, default) | openai | anthropic")
     endpoint: str = Field(
         "http://127.0.0.1:8000/v1",
         description="base URL: OpenAI-compatible '.../v1' (vLLM, Ollama, llama.cpp, hosted) or Anthropic",
@@ -35,3 +36,12 @@ class AgentConfig(Section):
         0.0, ge=0, description="rate cap for the guards, Mbit/s; 0 = derive from B, rho_max and the "
         "best free-space link (robot right under a ceiling AP)"
     )
+
+    @field_validator("backend")
+    @classmethod
+    def _known_backend(cls, v: str) -> str:
+        from lucid_core.agent.backends import BACKENDS  # lazy: the registry imports no backend module
+
+        if v not in BACKENDS:
+            raise ValueError(f"unknown backend {v!r}; choose one of {', '.join(BACKENDS)}")
+        return v
