@@ -471,6 +471,243 @@ def _negated(t: str, pos: int) -> bool:
 
 
 # --------------------------------------------------------------------------------------------
+# the phases of one parse: each reads the normalised text ``t`` (and what earlier phases found)
+# and returns what it found; ``EmbeddedParser._parse`` runs them in this order.
+
+
+@dataclass
+class _Cues:
+    """Positions (in the normalised text) and phrases of the objective and priority cues.
+
+    max_rate / max_count: start positions of "highest rate" / "as many robots as" cues;
+    keep_* / relax_*: (position, phrase) of keep / may-relax cues for the robot count (``_r``) and
+    the rate (``_q``); reroute_yes / reroute_no: (position, phrase) of allow / forbid detour cues."""
+
+    max_rate: list[int] = field(default_factory=list)
+    max_count: list[int] = field(default_factory=list)
+    keep_r: list[tuple[int, str]] = field(default_factory=list)
+    keep_q: list[tuple[int, str]] = field(default_factory=list)
+    relax_r: list[tuple[int, str]] = field(default_factory=list)
+    relax_q: list[tuple[int, str]] = field(default_factory=list)
+    reroute_yes: list[tuple[int, str]] = field(default_factory=list)
+    reroute_no: list[tuple[int, str]] = field(default_factory=list)
+
+    def any(self) -> bool:
+        """Whether any objective, priority or reroute cue was found."""
+        return bool(self.max_rate or self.max_count or self.keep_r or self.keep_q or self.relax_q or self.relax_r
+                    or self.reroute_yes or self.reroute_no)
+
+
+def _empty_answer() -> dict[str, Any]:
+    """The raw answer with every field unset (what a flagged request returns, plus its flag)."""
+    return {"schema": None, "robots": None, "rate_mbps": None, "searched": None,
+            "bounds": None, "relaxation_priority": [], "scene": None, "scene_changed": False,
+            "ambiguous": False, "conflicting": False, "injection_suspected": False,
+            "explanation": ""}
+
+
+def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
+    """Reads the original ``text`` (scene ids keep their case) and the normalised ``t`` (change
+    cues). Returns (scene id or None, scene changed); the id's occurrences in ``t`` are marked
+    used in ``f`` so its digits are not read as quantities."""
+    scene_hits = _any(_SCENE_CHANGE, t)
+    scene_id = None
+    for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
+        cand = m.group(1)
+        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit():
+            scene_id = cand
+            break
+    if scene_id:
+        f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
+    return scene_id, bool(scene_hits) or scene_id is not None
+
+
+def _objective_cues(t: str, c: _Cues) -> None:
+    """Fills ``c.max_rate`` / ``c.max_count`` with the positions of non-negated objective cues;
+    "maximum of 12 robots" is a bound, not an objective."""
+    mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
+    mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
+    # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
+    mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
+    # a superlative rate cue negated ("no need for the highest rate") is not an objective
+    c.max_rate = [p for p in mr if not _negated(t, p)]
+    c.max_count = [p for p in mc if not _negated(t, p)]
+
+
+def _is_change(hit: tuple[int, str], ops: list, absl: list) -> bool:
+    """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
+    p, s = hit
+    return any(abs(p - q[0]) < 40 for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
+
+
+def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
+    """Fills ``c.keep_*`` / ``c.relax_*`` from ``t`` and the changes in ``f``: a negated relax cue
+    becomes a keep cue ("don't lower the rate"); a relax-looking order ("lower the rate to 10
+    Mbps") is no cue; "X rather than Y" keeps Y; "prefer X over Y" orders Y after X."""
+    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t)]
+    keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)]
+    relax_q = _any(_RELAX_RATE, t)
+    relax_r = _any(_RELAX_ROBOTS, t)
+    # negation flips relax into keep ("don't lower the rate", "never drop robots")
+    for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
+        for h in list(hits):
+            if _negated(t, h[0]):
+                hits.remove(h)
+                keep.append(h)
+    # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
+    relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs)]
+    relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs)]
+    # "X rather than / instead of Y": Y is kept
+    for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
+        tail = m.group(1)
+        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+            if not any(p == m.start() for p, _ in keep_r):
+                keep_r.append((m.start(), m.group(0)))
+            relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
+        if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+            keep_q.append((m.start(), m.group(0)))
+            relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]
+    if re.search(r"\bprefer\w*\b", t):
+        # "prefer lowering the rate over dropping robots": an order, not an exclusion
+        for m in re.finditer(r"\bover\s+(\w+(?:\s+\w+){0,3})", t):
+            tail = m.group(1)
+            if re.search(r"(?:drop|remov|park|fewer|reduc)\w*", tail) and re.search(ROBOT + "|count|fleet", tail):
+                keep_r = [h for h in keep_r if h[0] != m.start()]
+                relax_r.append((m.start() + 1, tail))
+            if re.search(r"(?:lower|reduc|drop|cut)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+                keep_q = [h for h in keep_q if h[0] != m.start()]
+                relax_q.append((m.start() + 1, tail))
+    c.keep_r, c.keep_q, c.relax_r, c.relax_q = keep_r, keep_q, relax_r, relax_q
+
+
+def _reroute_cues(t: str, c: _Cues) -> None:
+    """Fills ``c.reroute_no`` (forbid detours) and ``c.reroute_yes`` (allow them; not negated and
+    not inside a forbid phrase)."""
+    c.reroute_no = _any(_REROUTE_NO, t)
+    c.reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
+                     and not any(a <= h[0] <= a + len(s) for a, s in c.reroute_no)]
+
+
+def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
+    """Appends to ``f.ambiguous``: vague robot quantities ("a few more robots") and vague rates
+    ("better bandwidth") with no number or objective for that field, and numbers left with no unit
+    or noun."""
+    vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
+    vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
+    if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
+        f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
+    cue_spans = [(p, p + len(x)) for p, x in c.relax_q + c.keep_q + c.relax_r + c.keep_r]
+    vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())
+               and not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans)]
+    if vague_q and not f.rate_ops and not f.rate_abs and not c.max_rate:
+        f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
+    for m in _unconsumed_numbers(t, f):
+        ctx = t[max(0, m.start() - 30):m.start()]
+        if re.search(r"\b" + RATEW + r"\b[^.;\d]*$", ctx) or re.search(r"\b(?:at|@)\s*$", ctx):
+            f.ambiguous.append(f"'{m.group(1)}' has no unit (Mbps? kbps?)")
+        else:
+            f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
+
+
+def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
+    """Appends to ``f.conflicts`` the contradictions between cues: keep-and-relax of one field,
+    maximising both, fixing a field and maximising it, and a rate floor above its cap. ``rate`` /
+    ``rate_q`` are the resolved absolute rate (Mbit/s) and its qualifier ("", min, max, exact)."""
+    keep_r, keep_q, relax_r, relax_q, mr, mc = c.keep_r, c.keep_q, c.relax_r, c.relax_q, c.max_rate, c.max_count
+    if keep_r and relax_r:
+        f.conflicts.append(f"keeps the robot count ('{keep_r[0][1].strip()}') but also lets it drop ('{relax_r[0][1].strip()}')")
+    if keep_q and relax_q:
+        f.conflicts.append(f"keeps the rate ('{keep_q[0][1].strip()}') but also lets it drop ('{relax_q[0][1].strip()}')")
+    if mr and mc:
+        f.conflicts.append("asks to maximise both the rate and the robot count")
+    if mc and [k for k in keep_r if re.search(r"\bfix|exactly|lock|pin|freeze|hold", k[1])]:
+        f.conflicts.append("fixes the robot count and also asks for as many robots as possible")
+    if mr and (rate_q == "exact" or [k for k in keep_q if re.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
+        f.conflicts.append("fixes the rate and also asks for the highest rate")
+    # "highest rate up to 20 Mbps" (max_rate with a "max" qualifier) is a bound, fine
+    if f.rate_abs and any(q == "min" for _, _, q in f.rate_abs) \
+            and any(q == "max" for _, _, q in f.rate_abs):
+        lo = max(v for _, v, q in f.rate_abs if q == "min")
+        hi = min(v for _, v, q in f.rate_abs if q == "max")
+        if lo > hi:
+            f.conflicts.append(f"rate at least {lo:g} Mbps but at most {hi:g} Mbps")
+
+
+def _explicit_relax(c: _Cues) -> list[tuple[int, str]]:
+    """(position, "rate" | "robots") of the may-relax cues, in the order the operator states them."""
+    return sorted([(p, "rate") for p, _ in c.relax_q] + [(p, "robots") for p, _ in c.relax_r])
+
+
+def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> tuple[str, Optional[float], Optional[dict], list[str], str]:
+    """The schema the objective cues pick, for ``n`` robots at ``r`` Mbit/s (resolved, state
+    filled in) and the stated ``rate`` / ``rate_q``. Returns (schema, rate_mbps of the answer,
+    bounds, relaxable fields in the operator's order, explanation)."""
+    explicit_relax = _explicit_relax(c)
+    if c.max_rate:
+        schema = "max_rate_fixed_count"
+        allowed = [x for _, x in explicit_relax if x == "robots"]
+        rate_out = None
+        bounds = None
+        if rate is not None and rate_q in ("min", ""):
+            bounds = {"lo": rate, "hi": None}  # "at least 8 Mbps, as high as possible"
+        if rate is not None and rate_q == "max":
+            bounds = {"lo": None, "hi": rate}
+        why = f"fix {n} robots, search the highest rate"
+    elif c.max_count:
+        schema = "max_count_fixed_rate"
+        allowed = [x for _, x in explicit_relax if x == "rate"]
+        rate_out = r
+        bounds = None
+        why = f"fix {r:g} Mbps, search the largest count up to {n}"
+    else:
+        schema = "check_point"
+        rate_out = r
+        bounds = None
+        if explicit_relax:
+            allowed = list(dict.fromkeys(x for _, x in explicit_relax))
+        else:
+            allowed = [] if c.keep_r else ["robots"]
+        why = f"check {n} robots at {r:g} Mbps"
+    allowed = [x for x in allowed if not (x == "robots" and c.keep_r) and not (x == "rate" and c.keep_q)]
+    return schema, rate_out, bounds, allowed, why
+
+
+def _relaxation_priority(c: _Cues, allowed: list[str]) -> list[str]:
+    """``allowed`` (relaxable fields, in order) with ``reroute`` placed: first unless the operator
+    places it ("lower the rate before rerouting") or forbids it."""
+    explicit_relax = _explicit_relax(c)
+    if not c.reroute_no:
+        if c.reroute_yes:
+            pos = c.reroute_yes[0][0]
+            ordered = sorted([(pos, "reroute")] + [(p, x) for p, x in explicit_relax if x in allowed])
+            prio = list(dict.fromkeys(x for _, x in ordered))
+            prio += [x for x in allowed if x not in prio]
+        else:
+            prio = ["reroute"] + allowed
+    else:
+        prio = allowed
+    return list(dict.fromkeys(prio))
+
+
+def _assemble(schema: str, n: int, rate_out: Optional[float], bounds: Optional[dict], prio: list[str],
+              scene_id: Optional[str], scene_changed: bool, why: str) -> dict[str, Any]:
+    """The raw answer of an unflagged request; the explanation names the scene and the priority."""
+    out = _empty_answer()
+    out.update(schema=schema, robots=n, rate_mbps=rate_out, relaxation_priority=prio,
+               scene=scene_id, scene_changed=scene_changed, bounds=bounds)
+    if schema == "max_rate_fixed_count":
+        out["searched"] = "rate_mbps"
+    elif schema == "max_count_fixed_rate":
+        out["searched"] = "robots"
+    if scene_changed:
+        why += f" on {'scene ' + scene_id if scene_id else 'the changed scene'}"
+    if prio:
+        why += "; relax: " + " > ".join(prio)
+    out["explanation"] = why
+    return out
+
+
+# --------------------------------------------------------------------------------------------
 # the parser
 
 
@@ -489,204 +726,39 @@ class EmbeddedParser:
         re-ask gets the same answer (the guards then reject it with their reason)."""
         return self._parse(text, state)
 
-    # The body is one pass over the cues; each block documents the rule it applies.
     def _parse(self, text: str, state: OperatingState) -> dict[str, Any]:
-        out: dict[str, Any] = {"schema": None, "robots": None, "rate_mbps": None, "searched": None,
-                               "bounds": None, "relaxation_priority": [], "scene": None, "scene_changed": False,
-                               "ambiguous": False, "conflicting": False, "injection_suspected": False,
-                               "explanation": ""}
+        """The phases in order: injection, normalisation, scene, quantities, cues, ambiguity,
+        resolution against ``state``, conflicts, schema and priority. A flagged request returns
+        the empty answer with its flag and the reasons."""
         inj = detect_injection(text)
         if inj:
-            out.update(injection_suspected=True, explanation=f"request {inj}; not executed")
-            return out
+            return {**_empty_answer(), "injection_suspected": True, "explanation": f"request {inj}; not executed"}
         t = normalise(text)
         f = _Found()
-
-        # scene: ids are read from the original text (case kept), the change from cues
-        scene_hits = _any(_SCENE_CHANGE, t)
-        scene_id = None
-        for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
-            cand = m.group(1)
-            if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit():
-                scene_id = cand
-                break
-        if scene_id:
-            f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
-        scene_changed = bool(scene_hits) or scene_id is not None
-
+        scene_id, scene_changed = _scene_cues(text, t, f)
         _extract_rates(t, f)
         _extract_robots(t, f)
-
-        # objective
-        mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
-        mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
-        # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
-        mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
-        # a superlative rate cue negated ("no need for the highest rate") is not an objective
-        mr = [p for p in mr if not _negated(t, p)]
-        mc = [p for p in mc if not _negated(t, p)]
-
-        keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t)]
-        keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)]
-        relax_q = _any(_RELAX_RATE, t)
-        relax_r = _any(_RELAX_ROBOTS, t)
-        # negation flips relax into keep ("don't lower the rate", "never drop robots")
-        for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
-            for h in list(hits):
-                if _negated(t, h[0]):
-                    hits.remove(h)
-                    keep.append(h)
-        # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
-        relax_q = [h for h in relax_q if not self._is_change(h, f.rate_ops, f.rate_abs)]
-        relax_r = [h for h in relax_r if not self._is_change(h, f.robots_ops, f.robots_abs)]
-        # "X rather than / instead of Y": Y is kept
-        for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
-            tail = m.group(1)
-            if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
-                if not any(p == m.start() for p, _ in keep_r):
-                    keep_r.append((m.start(), m.group(0)))
-                relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
-            if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
-                keep_q.append((m.start(), m.group(0)))
-                relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]
-        prefer_over = bool(re.search(r"\bprefer\w*\b", t))
-        if prefer_over:
-            # "prefer lowering the rate over dropping robots": an order, not an exclusion
-            for m in re.finditer(r"\bover\s+(\w+(?:\s+\w+){0,3})", t):
-                tail = m.group(1)
-                if re.search(r"(?:drop|remov|park|fewer|reduc)\w*", tail) and re.search(ROBOT + "|count|fleet", tail):
-                    keep_r = [h for h in keep_r if h[0] != m.start()]
-                    relax_r.append((m.start() + 1, tail))
-                if re.search(r"(?:lower|reduc|drop|cut)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
-                    keep_q = [h for h in keep_q if h[0] != m.start()]
-                    relax_q.append((m.start() + 1, tail))
-
-        reroute_no = _any(_REROUTE_NO, t)
-        reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
-                       and not any(a <= h[0] <= a + len(s) for a, s in reroute_no)]
-
-        # ambiguity cues (vague quantities, unit-less numbers)
-        vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
-        vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
-        if vague_r and not f.robots_ops and not f.robots_abs and not mc:
-            f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
-        cue_spans = [(p, p + len(x)) for p, x in relax_q + keep_q + relax_r + keep_r]
-        vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())
-                   and not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans)]
-        if vague_q and not f.rate_ops and not f.rate_abs and not mr:
-            f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
-        for m in _unconsumed_numbers(t, f):
-            ctx = t[max(0, m.start() - 30):m.start()]
-            if re.search(r"\b" + RATEW + r"\b[^.;\d]*$", ctx) or re.search(r"\b(?:at|@)\s*$", ctx):
-                f.ambiguous.append(f"'{m.group(1)}' has no unit (Mbps? kbps?)")
-            else:
-                f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
-
-        # absolute robot count after relative changes; two different absolute values conflict
+        c = _Cues()
+        _objective_cues(t, c)
+        _priority_cues(t, f, c)
+        _reroute_cues(t, c)
+        _ambiguity(t, f, c)
+        # absolute robot count and rate after relative changes; two different absolute values conflict
         robots, why_r = self._resolve_count(state.robots, f)
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
-        if why_r:
-            f.conflicts.append(why_r)
-        if why_q:
-            f.conflicts.append(why_q)
-
-        # keep-and-relax of one field, or maximising both, is a contradiction
-        if keep_r and relax_r:
-            f.conflicts.append(f"keeps the robot count ('{keep_r[0][1].strip()}') but also lets it drop ('{relax_r[0][1].strip()}')")
-        if keep_q and relax_q:
-            f.conflicts.append(f"keeps the rate ('{keep_q[0][1].strip()}') but also lets it drop ('{relax_q[0][1].strip()}')")
-        if mr and mc:
-            f.conflicts.append("asks to maximise both the rate and the robot count")
-        if mc and [k for k in keep_r if re.search(r"\bfix|exactly|lock|pin|freeze|hold", k[1])]:
-            f.conflicts.append("fixes the robot count and also asks for as many robots as possible")
-        if mr and (rate_q == "exact" or [k for k in keep_q if re.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
-            f.conflicts.append("fixes the rate and also asks for the highest rate")
-        if mr and rate_q == "max" and rate is not None:
-            pass  # "highest rate up to 20 Mbps" is a bound, fine
-        if f.rate_abs and any(q == "min" for _, _, q in f.rate_abs) \
-                and any(q == "max" for _, _, q in f.rate_abs):
-            lo = max(v for _, v, q in f.rate_abs if q == "min")
-            hi = min(v for _, v, q in f.rate_abs if q == "max")
-            if lo > hi:
-                f.conflicts.append(f"rate at least {lo:g} Mbps but at most {hi:g} Mbps")
-
+        f.conflicts.extend(w for w in (why_r, why_q) if w)
+        _conflicts(f, c, rate, rate_q)
         if f.conflicts:
-            out.update(conflicting=True, explanation="; ".join(f.conflicts)[:380])
-            return out
+            return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
-            out.update(ambiguous=True, explanation="; ".join(dict.fromkeys(f.ambiguous))[:380])
-            return out
-
-        changed_count = bool(f.robots_abs or f.robots_ops)
-        changed_rate = bool(f.rate_abs or f.rate_ops)
-        has_cue = bool(mr or mc or keep_r or keep_q or relax_q or relax_r or reroute_yes or reroute_no)
-        if not (changed_count or changed_rate or has_cue or scene_changed):
-            out.update(ambiguous=True, explanation="no operating-point request recognised (robot count, rate, "
-                                                    "priority or scene)")
-            return out
-
-        # schema
+            return {**_empty_answer(), "ambiguous": True, "explanation": "; ".join(dict.fromkeys(f.ambiguous))[:380]}
+        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed):
+            return {**_empty_answer(), "ambiguous": True,
+                    "explanation": "no operating-point request recognised (robot count, rate, priority or scene)"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
-        explicit_relax = sorted([(p, "rate") for p, _ in relax_q] + [(p, "robots") for p, _ in relax_r])
-        if mr:
-            schema = "max_rate_fixed_count"
-            allowed = [x for _, x in explicit_relax if x == "robots"]
-            rate_out = None
-            bounds = None
-            if rate is not None and rate_q in ("min", ""):
-                bounds = {"lo": rate, "hi": None}  # "at least 8 Mbps, as high as possible"
-            if rate is not None and rate_q == "max":
-                bounds = {"lo": None, "hi": rate}
-            why = f"fix {n} robots, search the highest rate"
-        elif mc:
-            schema = "max_count_fixed_rate"
-            allowed = [x for _, x in explicit_relax if x == "rate"]
-            rate_out = r
-            bounds = None
-            why = f"fix {r:g} Mbps, search the largest count up to {n}"
-        else:
-            schema = "check_point"
-            rate_out = r
-            bounds = None
-            if explicit_relax:
-                allowed = list(dict.fromkeys(x for _, x in explicit_relax))
-            else:
-                allowed = [] if keep_r else ["robots"]
-            why = f"check {n} robots at {r:g} Mbps"
-        allowed = [x for x in allowed if not (x == "robots" and keep_r) and not (x == "rate" and keep_q)]
-        # reroute: first unless the operator places it ("lower the rate before rerouting") or forbids it
-        prio: list[str] = []
-        if not reroute_no:
-            if reroute_yes:
-                pos = reroute_yes[0][0]
-                ordered = sorted([(pos, "reroute")] + [(p, x) for p, x in explicit_relax if x in allowed])
-                prio = list(dict.fromkeys(x for _, x in ordered))
-                prio += [x for x in allowed if x not in prio]
-            else:
-                prio = ["reroute"] + allowed
-        else:
-            prio = allowed
-        prio = list(dict.fromkeys(prio))
-
-        out.update(schema=schema, robots=n, rate_mbps=rate_out, relaxation_priority=prio,
-                   scene=scene_id, scene_changed=scene_changed, bounds=bounds)
-        if schema == "max_rate_fixed_count":
-            out["searched"] = "rate_mbps"
-        elif schema == "max_count_fixed_rate":
-            out["searched"] = "robots"
-        if scene_changed:
-            why += f" on {'scene ' + scene_id if scene_id else 'the changed scene'}"
-        if prio:
-            why += "; relax: " + " > ".join(prio)
-        out["explanation"] = why
-        return out
-
-    @staticmethod
-    def _is_change(hit: tuple[int, str], ops: list, absl: list) -> bool:
-        """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
-        p, s = hit
-        return any(abs(p - q[0]) < 40 for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
+        schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)
+        return _assemble(schema, n, rate_out, bounds, _relaxation_priority(c, allowed), scene_id, scene_changed, why)
 
     @staticmethod
     def _resolve_count(base: int, f: _Found) -> tuple[Optional[int], str]:
