@@ -5,11 +5,8 @@
 ``lucid agent`` reads requests one per line and carries the operating state between them.
 
 Where the search evaluates points (``--scene NAME=SPEC``, repeatable; the first is the start):
-  SPEC = a radio-map id of a built twin (``lucid twin build``), evaluated by
-         ``lucid_core.problem.evaluate`` with wireless CBS + the RRM validator;
-  SPEC = ``grid:PATH.map`` a MovingAI map with the analytic channel (``lucid_core.channel``);
-  SPEC = ``synthetic:CAPACITY_MBPS`` a stand-in: feasible iff robots * rate <= capacity
-         (for trying the agent without a twin; printed as synthetic).
+``lucid_core.agent.scenes.SceneSet`` (SPEC = a built twin's radio map, ``grid:PATH.map[@r0:r1,c0:c1]``
+or ``synthetic:CAPACITY_MBPS``). This module only reads the options and prints.
 """
 
 from __future__ import annotations
@@ -18,7 +15,7 @@ import json
 import os
 import sys
 from pathlib import Path
-from typing import Annotated, Any, Callable, Optional
+from typing import Annotated, Any, Optional
 
 import typer
 from rich.markup import escape
@@ -38,7 +35,8 @@ from flows.cli.common import (
 from lucid_core.agent.backends import BACKENDS
 from lucid_core.io_text import read_user_text
 
-BackendOpt = Annotated[Optional[str], typer.Option("--backend", "-b", help=" | ".join(BACKENDS) + " (default agent.backend)")]
+BackendOpt = Annotated[Optional[str], typer.Option(
+    "--backend", "-b", help=" | ".join(BACKENDS) + " (default agent.backend)")]
 StateOpt = Annotated[Optional[Path], typer.Option("--state", help="STATE.json: robots, rate_mbps, scene")]
 SceneOpt = Annotated[Optional[list[str]], typer.Option(
     "--scene", help="NAME=SPEC, SPEC = radio-map id | grid:PATH.map | synthetic:CAPACITY_MBPS (repeatable)")]
@@ -82,142 +80,12 @@ def _load_state(path: Optional[Path], cfg: Any, default_scene: str):
     return OperatingState.from_data(read_json_file(path, "--state"), "--state")
 
 
-class _Scenes:
-    """Scene name -> point evaluator, built lazily (twins and maps load on first use)."""
-
-    def __init__(self, cfg: Any, specs: list[str]):
-        from lucid_core.errors import LucidInputError
-
-        self.cfg = cfg
-        self.specs: dict[str, str] = {}
-        for i, s in enumerate(specs):
-            if "=" not in s:
-                raise LucidInputError("--scene", f"expected NAME=SPEC, got {s!r}", i)
-            name, spec = s.split("=", 1)
-            if not name.strip() or not spec.strip():
-                raise LucidInputError("--scene", f"empty name or spec in {s!r}", i)
-            self.specs[name.strip()] = spec.strip()
-        self._env: dict[str, Any] = {}
-        self._sg: dict[tuple[str, int], Any] = {}
-
-    @property
-    def names(self) -> list[str]:
-        return list(self.specs)
-
-    def node_count(self) -> Optional[int]:
-        counts = [self._load(n)[1] for n in self.specs if not self.specs[n].startswith("synthetic:")]
-        return min(counts) if counts else None
-
-    def _load(self, name: str) -> tuple[Any, Optional[int]]:
-        from lucid_core.errors import LucidInputError
-
-        if name in self._env:
-            return self._env[name]
-        if name not in self.specs:
-            raise LucidInputError("scene", f"unknown scene {name!r}; known: {self.names}")
-        spec = self.specs[name]
-        if spec.startswith("synthetic:"):
-            try:
-                cap = float(spec.split(":", 1)[1])
-            except ValueError:
-                raise LucidInputError("--scene", f"{name}: synthetic capacity must be a number, got {spec!r}") from None
-            env = ("synthetic", cap)
-            nodes = None
-        elif spec.startswith("grid:"):
-            env = ("env", _grid_environment(self.cfg, spec[5:]))
-            nodes = int(len(env[1].graph.positions))
-        else:
-            try:
-                from tasks.twin import load_environment
-            except ImportError:
-                raise LucidInputError("--scene", f"{name}: twins are not available in this checkout "
-                                      "(tasks.twin missing); use grid: or synthetic:") from None
-            env = ("env", load_environment(self.cfg, spec))
-            nodes = int(len(env[1].graph.positions))
-        self._env[name] = (env, nodes)
-        return self._env[name]
-
-    def evaluator(self) -> Callable[[str, int, float, bool], Any]:
-        def evaluate_point(scene: str, n: int, r: float, reroute: bool) -> Any:
-            (kind, env), _ = self._load(scene)
-            if kind == "synthetic":
-                return _Synthetic(n, r, env)
-            from lucid_core.problem import OperatingPoint, evaluate, sample_starts_goals
-
-            # starts/goals sampled once for the largest count and shared by prefix, so a
-            # smaller fleet is a subset of a larger one (feasibility stays monotone in the count)
-            key = (scene, 0)
-            if key not in self._sg or len(self._sg[key][0]) < n:
-                self._sg[key] = sample_starts_goals(env.graph, n, seed=self.cfg.problem.seed,
-                                                    d_min_m=self.cfg.nav.d_min_m)
-            starts, goals = self._sg[key]
-            op = OperatingPoint.from_config(self.cfg, starts[:n], goals[:n], rate_mbps=r)
-            planner = self.cfg.planner.method if reroute else "cbs"
-            return evaluate(env, op, planner=planner, planner_cfg=self.cfg.planner, rrm_cfg=self.cfg.rrm)
-
-        return evaluate_point
-
-    def prime(self, n_max: int) -> None:
-        """Sample starts/goals for the largest count up front (prefix-shared afterwards)."""
-        from lucid_core.problem import sample_starts_goals
-
-        for name in self.specs:
-            (kind, env), nodes = self._load(name)
-            if kind == "env":
-                m = min(n_max, (nodes or 2) // 2)
-                self._sg[(name, 0)] = sample_starts_goals(env.graph, m, seed=self.cfg.problem.seed,
-                                                          d_min_m=self.cfg.nav.d_min_m)
-
-
-class _Synthetic:
-    """Stand-in evaluation: feasible iff robots * rate <= capacity (Mbit/s)."""
-
-    def __init__(self, n: int, r: float, cap: float):
-        self.feasible = n * r <= cap + 1e-9
-        self.failure_mode = None if self.feasible else "capacity"
-        self.culprit = None if self.feasible else n - 1
-        self.slot = None if self.feasible else 0
-        self.outcome = "verified" if self.feasible else "synthetic_infeasible"
-
-
-def _grid_environment(cfg: Any, spec: str):
-    """MovingAI map (optionally cropped: ``PATH@r0:r1,c0:c1``) + the analytic channel with four
-    ceiling APs at the quarter points; obstacles of the map are the walls."""
-    import numpy as np
-
-    from lucid_core.channel import AnalyticChannel
-    from lucid_core.errors import LucidInputError
-    from lucid_core.nav import NavGraph, load_movingai_map
-    from lucid_core.problem import Environment
-
-    path, _, crop = spec.partition("@")
-    if not Path(path).is_file():
-        raise LucidInputError("--scene", f"grid map not found: {path}")
-    free = load_movingai_map(path).free
-    if crop:
-        try:
-            rr, cc = crop.split(",")
-            r0, r1 = (int(x) for x in rr.split(":"))
-            c0, c1 = (int(x) for x in cc.split(":"))
-        except ValueError:
-            raise LucidInputError("--scene", f"crop must be r0:r1,c0:c1, got {crop!r}") from None
-        free = free[r0:r1, c0:c1]
-    if free.size == 0 or not free.any():
-        raise LucidInputError("--scene", f"{spec}: no free cells")
-    cell = cfg.nav.cell_size_m
-    g = NavGraph.from_grid(free, cell)
-    h, w = free.shape
-    bs = np.array([[w * fx * cell, h * fy * cell] for fy in (0.25, 0.75) for fx in (0.25, 0.75)])
-    ch = AnalyticChannel(bs, frequency_hz=cfg.radio.frequency_hz, blocked=~free, cell_size=cell,
-                         dz_m=cfg.radio.bs_height_m - cfg.radio.robot_antenna_height_m)
-    return Environment(graph=g, channel=ch, env_id=f"grid:{Path(path).name}@{crop}")
-
-
 def _setup(config, sets, backend, state_path, scenes, nodes):
     from lucid_core.agent import limits_from_config, make_parser
+    from lucid_core.agent.scenes import SceneSet
 
     cfg = _config(config, sets, backend)
-    sc = _Scenes(cfg, scenes or [])
+    sc = SceneSet.from_args(cfg, scenes or [], "--scene")
     st = _load_state(state_path, cfg, sc.names[0] if sc.names else "default")
     node_count = nodes if nodes is not None else sc.node_count()
     known = sc.names if sc.names else None
@@ -364,7 +232,7 @@ def intent_cmd(
     if json_out:
         print_json(_short_turn(turn))
     else:
-        _print_turn(turn, any(s.startswith("synthetic:") for s in sc.specs.values()))
+        _print_turn(turn, sc.any_synthetic)
     if turn.verdict.status != "accepted":
         raise typer.Exit(1)
 
@@ -393,7 +261,7 @@ def agent_cmd(
     if not parse_only:
         sc.prime(lim.max_robots)
     evaluator = None if parse_only else sc.evaluator()
-    synthetic = any(s.startswith("synthetic:") for s in sc.specs.values())
+    synthetic = sc.any_synthetic
     src = read_user_text(input_, "--input").splitlines() if input_ is not None else sys.stdin
     for line in src:
         text = line.rstrip("\n")

@@ -56,37 +56,27 @@ def solve(
     """Plan K agents of a MovingAI scenario and print the result."""
     import numpy as np
 
-    from lucid_core.channel import AnalyticChannel, grid_bs_layout
     from lucid_core.errors import LucidInputError
-    from lucid_core.nav import NavGraph, load_movingai_map, load_movingai_scen, scenario_nodes
+    from lucid_core.eval.environment import grid_environment
+    from lucid_core.nav import load_movingai_scen, scenario_nodes
     from lucid_core.planning import RrmSlotValidator, plan
 
     cfg = load_cli_config(config, set_)
     pc = cfg.planner
     method = method or pc.method
     cs = cell_size if cell_size is not None else cfg.nav.cell_size_m
-    if not cs > 0:
-        raise LucidInputError("cell-size", f"must be > 0 m, got {cs}")
     if agents < 1:
         raise LucidInputError("agents", f"must be >= 1, got {agents}")
-    grid = load_movingai_map(map_path)
-    sc = load_movingai_scen(scen, agents)
-    graph = NavGraph.from_grid(grid.free, cs)
-    starts, goals = scenario_nodes(graph, sc)
+    bs_m = (np.asarray(parse_bs(bs)) + 0.5) * cs if bs else None  # cell centres, metres
+    env = grid_environment(cfg, map_path, bs=bs_m, cell_size_m=cs, field="--map")
+    graph = env.graph
+    starts, goals = scenario_nodes(graph, load_movingai_scen(scen, agents))
     validator = None
     if method in ("wcbs", "wecbs"):
-        if bs:
-            cells = np.asarray(parse_bs(bs))
-            bs_m = (cells + 0.5) * cs
-        else:
-            bs_m = grid_bs_layout(grid.width * cs, grid.height * cs, pc.analytic_n_bs)
         rate = (rate_mbps if rate_mbps is not None else cfg.problem.rate_mbps) * 1e6
         if not rate > 0:
             raise LucidInputError("rate-mbps", f"must be > 0, got {rate / 1e6}")
-        channel = AnalyticChannel(bs_m, exponent=pc.analytic_exponent, ref_loss_db=pc.analytic_ref_loss_db,
-                                  wall_loss_db=pc.analytic_wall_loss_db, blocked=~grid.free, cell_size=cs,
-                                  dz_m=pc.analytic_dz_m)
-        validator = RrmSlotValidator(graph, channel, rate, cfg.rrm)
+        validator = RrmSlotValidator(graph, env.channel, rate, cfg.rrm)
     with console.status(f"planning {agents} agents with {method}"):
         res = plan(graph, starts, goals, method, w=w if w is not None else pc.w, validator=validator,
                    d_min_m=d_min if d_min is not None else cfg.nav.d_min_m,

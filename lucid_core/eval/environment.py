@@ -1,4 +1,5 @@
-"""The ``Environment`` of a radio map in the lake: nav graph + ray-traced channel, by id or prefix."""
+"""The ``Environment`` a point is evaluated in: a radio map in the lake (nav graph + ray-traced
+channel, by id or prefix), or a MovingAI grid with the analytic channel (``grid_environment``)."""
 
 from __future__ import annotations
 
@@ -51,3 +52,65 @@ def environment_from_lake(cfg: Any, ref: str, field: str = "twin"):
 
     lake = Lake.from_config(cfg)
     return environment_from_row(cfg, lake, resolve_radio_map(lake, ref, field))
+
+
+Crop = tuple[int, int, int, int]
+
+
+def parse_grid_spec(spec: str, field: str = "scene") -> tuple[str, Crop | None]:
+    """``"PATH.map"`` or ``"PATH.map@r0:r1,c0:c1"`` -> (path, crop rows r0:r1 and columns c0:c1 or None).
+
+    Raises ``LucidInputError(field)`` for a malformed crop."""
+    path, _, crop = str(spec).partition("@")
+    if not crop:
+        return path, None
+    try:
+        rr, cc = crop.split(",")
+        r0, r1 = (int(x) for x in rr.split(":"))
+        c0, c1 = (int(x) for x in cc.split(":"))
+    except ValueError:
+        raise LucidInputError(field, f"crop must be r0:r1,c0:c1, got {crop!r}") from None
+    return path, (r0, r1, c0, c1)
+
+
+def grid_environment(cfg: Any, map_path, crop: Crop | None = None, bs=None, cell_size_m: float | None = None,
+                     field: str = "map"):
+    """The ``Environment`` of a MovingAI map: the 4-connected nav graph of its free cells and the
+    analytic channel (``lucid_core.channel.AnalyticChannel``) whose walls are the map's obstacles.
+
+    crop: (r0, r1, c0, c1) keeps rows r0:r1 and columns c0:c1 (Python slices) of the map.
+    bs: [B, 2] BS positions in metres (x along columns, y along rows, origin at the map corner);
+    None = ``grid_bs_layout`` of the (cropped) floor with ``planner.analytic_n_bs`` BSs (for 4 BSs on
+    a near-square floor: the quarter points). cell_size_m: metres per cell (default ``nav.cell_size_m``).
+    The channel's exponent, reference loss, wall loss and antenna height difference are the
+    ``planner.analytic_*`` values, the one analytic channel of the config (docs/planning.md).
+    Raises ``LucidInputError(field)`` for a missing map, a bad cell size or no free cell.
+    """
+    from pathlib import Path
+
+    import numpy as np
+
+    from lucid_core.channel import AnalyticChannel, grid_bs_layout
+    from lucid_core.nav import NavGraph, load_movingai_map
+    from lucid_core.problem import Environment
+
+    path = Path(map_path)
+    if not path.is_file():
+        raise LucidInputError(field, f"grid map not found: {path}")
+    cs = float(cfg.nav.cell_size_m if cell_size_m is None else cell_size_m)
+    if not cs > 0:
+        raise LucidInputError("cell-size", f"must be > 0 m, got {cs}")
+    free = load_movingai_map(path).free
+    if crop is not None:
+        r0, r1, c0, c1 = crop
+        free = free[r0:r1, c0:c1]
+    tag = "" if crop is None else "@{}:{},{}:{}".format(*crop)
+    if free.size == 0 or not free.any():
+        raise LucidInputError(field, f"{path}{tag}: no free cells")
+    h, w = free.shape
+    pc = cfg.planner
+    bs_m = grid_bs_layout(w * cs, h * cs, pc.analytic_n_bs) if bs is None else np.asarray(bs, dtype=np.float64)
+    channel = AnalyticChannel(bs_m, frequency_hz=cfg.radio.frequency_hz, exponent=pc.analytic_exponent,
+                              ref_loss_db=pc.analytic_ref_loss_db, wall_loss_db=pc.analytic_wall_loss_db,
+                              blocked=~free, cell_size=cs, dz_m=pc.analytic_dz_m)
+    return Environment(graph=NavGraph.from_grid(free, cs), channel=channel, env_id=f"grid:{path.name}{tag}")
