@@ -220,17 +220,24 @@ def _extract_rates(t: str, f: _Found) -> None:
             f.rate_abs.append((m.start(), val, q))
 
 
-def _extract_robots(t: str, f: _Found) -> None:
-    # "from 10 to 15 robots"
+def _robots_range(t: str, f: _Found) -> None:
+    """Rule: "from 10 to 15 robots": the target count."""
     for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + ROBOT + r"\s+)?to\s+" + NUM + r"\s*" + ROBOT + r"?\b", t):
         if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.start()]):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(2)))))
         f.take(m)
+
+
+def _robots_scaled(t: str, f: _Found) -> None:
+    """Rule: "double the fleet", "halve the robot count": a factor."""
     for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
         f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
         f.take(m)
-    # "increase the fleet by 3", "reduce the robot count by 2", "... to 12"
+
+
+def _robots_changed_by_or_to(t: str, f: _Found) -> None:
+    """Rule: "increase the fleet by 3", "reduce the robot count by 2", "scale the fleet to 12"."""
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|scale|ramp|take|bring|move)\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
                          + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
         v = float(m.group(4))
@@ -246,14 +253,20 @@ def _extract_robots(t: str, f: _Found) -> None:
                 continue
             f.robots_ops.append((m.start(), "add", sign * v))
         f.take(m)
-    # "set the robot count to 12", "fleet of 12", "count = 12"
+
+
+def _robots_set_to(t: str, f: _Found) -> None:
+    """Rule: "set the robot count to 12", "fleet of 12", "count = 12": an absolute count."""
     for m in re.finditer(r"\b" + COUNTW + r"\s*(?:to|of|=|:|at|is|back\s+to|equal\s+to|should\s+be|must\s+be|becomes)\s+"
                          + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
         if f.is_used(m.start(1)):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(1)))))
         f.take(m)
-    # relative additions with a number
+
+
+def _robots_added(t: str, f: _Found) -> None:
+    """Rule: "add 5 robots", "deploy another 3": an addition with a number."""
     for m in re.finditer(r"\b(?:" + _ADD + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)?|" + _ADD_WEAK
                          + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)(?=\d))" + NUM
                          + r"\s+(?:more\s+|extra\s+|additional\s+|new\s+|further\s+)?" + ROBOT + r"?\b(?!\s*" + UNIT + ")", t):
@@ -265,6 +278,10 @@ def _extract_robots(t: str, f: _Found) -> None:
                 continue
         f.robots_ops.append((m.start(), "add", float(m.group(1))))
         f.take(m)
+
+
+def _robots_more_fewer(t: str, f: _Found) -> None:
+    """Rule: "5 more", "3 fewer robots": a signed change."""
     for m in re.finditer(NUM + r"\s+(more|extra|additional|further|fewer|less)\b(?:\s+" + ROBOT + r")?", t):
         if f.is_used(m.start(1)):
             continue
@@ -275,11 +292,19 @@ def _extract_robots(t: str, f: _Found) -> None:
         sign = -1 if m.group(2) in ("fewer", "less") else 1
         f.robots_ops.append((m.start(), "add", sign * float(m.group(1))))
         f.take(m)
+
+
+def _robots_another(t: str, f: _Found) -> None:
+    """Rule: "another 4": an addition."""
     for m in re.finditer(r"\banother\s+" + NUM + r"\b(?!\s*" + UNIT + ")", t):
         if f.is_used(m.start(1)):
             continue
         f.robots_ops.append((m.start(), "add", float(m.group(1))))
         f.take(m)
+
+
+def _robots_removed(t: str, f: _Found) -> None:
+    """Rule: "remove 2 robots", "park 3 of them": a removal (not when conditional: a relax cue)."""
     for m in re.finditer(r"\b" + _REMOVE + r"\s+(?:off\s+)?" + NUM + r"\s*(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")?\b", t):
         if f.is_used(m.start(1)):
             continue
@@ -291,22 +316,34 @@ def _extract_robots(t: str, f: _Found) -> None:
             continue
         f.robots_ops.append((m.start(), "add", -float(m.group(1))))
         f.take(m)
-    # "take 5 robots out of service"
+
+
+def _robots_taken_out(t: str, f: _Found) -> None:
+    """Rule: "take 5 robots out of service": a removal."""
     for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:out|off)\b", t):
         if not f.is_used(m.start(1)):
             f.robots_ops.append((m.start(), "add", -float(m.group(1))))
             f.take(m)
-    # "add 5 to the 10 we have": the 10 restates the current count
+
+
+def _robots_restated(t: str, f: _Found) -> None:
+    """Rule: "add 5 to the 10 we have": the 10 restates the current count (consumed, no change)."""
     for m in re.finditer(r"\b(?:to|on\s+top\s+of)\s+(?:the|our)\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:we\s+have|we've\s+got|already|existing|in\s+service|currently)", t):
         f.take(m)
-    # one robot without a number: "add a robot", "one more robot", "another robot", "remove a robot"
+
+
+def _robots_single(t: str, f: _Found) -> None:
+    """Rule: one robot without a number: "add a robot", "one more robot", "remove a robot"."""
     for m in re.finditer(r"\b(?:(" + _ADD + "|" + _ADD_WEAK + r")\s+(?:another|one\s+more|an?\s+(?:extra|additional|new))|(" + _ADD + r")\s+(?:a|an|one)|another|1\s+more|(" + _REMOVE + r")\s+(?:a|an|one)|1\s+fewer)\s+(?:more\s+|extra\s+|new\s+)?(?:robot|amr|ue|agv|vehicle|bot)\b", t):
         if f.is_used(m.start()):
             continue
         neg = m.group(3) is not None or "fewer" in m.group(0)
         f.robots_ops.append((m.start(), "add", -1.0 if neg else 1.0))
         f.take(m)
-    # absolute counts: "12 robots", "all 15 amrs", "12 active robots"
+
+
+def _robots_absolute(t: str, f: _Found) -> None:
+    """Rule: "12 robots", "all 15 amrs": an absolute count (labels like "robot 7" excepted)."""
     for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+(?:active\s+|total\s+|operating\s+|working\s+|of\s+the\s+|of\s+our\s+)?" + ROBOT + r"\b", t):
         if f.is_used(m.start(1)):
             continue
@@ -317,6 +354,18 @@ def _extract_robots(t: str, f: _Found) -> None:
         if v != int(v):
             f.ambiguous.append(f"fractional robot count {m.group(1)}")
         f.take(m)
+
+
+# the robot-count rules in the order they claim text (a span taken by one is skipped by the later ones)
+_ROBOT_RULES = (_robots_range, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
+                _robots_more_fewer, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
+                _robots_single, _robots_absolute)
+
+
+def _extract_robots(t: str, f: _Found) -> None:
+    """Robot counts and changes in ``t`` into ``f.robots_abs`` / ``f.robots_ops`` (``_ROBOT_RULES`` in order)."""
+    for rule in _ROBOT_RULES:
+        rule(t, f)
 
 
 def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
