@@ -9,8 +9,10 @@ A spec is one of
     ``lucid_core.eval.environment.environment_from_lake`` (which resolves ids, id prefixes and names).
 
 Points of a grid or twin scene are evaluated by ``lucid_core.problem.evaluate`` (wireless planner
-``planner.method`` when rerouting is allowed, plain CBS otherwise, and the RRM validator).
-Environments load on first use.
+``planner.method`` when rerouting is allowed, plain CBS otherwise, and the RRM validator). An
+evaluation on a twin is registered in the lake's ``evaluations`` table exactly as the
+``evaluate_config`` flow registers one (``lucid_core.lake.evaluation_record``), so the surrogate
+learns from the CLI's searches too. Environments load on first use.
 """
 
 from __future__ import annotations
@@ -47,8 +49,9 @@ class SceneSet:
     cfg: the ``LucidConfig``; specs: {scene name: spec}; field: the input field named in errors
     about a spec (the CLI's ``--scene``)."""
 
-    def __init__(self, cfg: Any, specs: Mapping[str, str], field: str = "--scene"):
+    def __init__(self, cfg: Any, specs: Mapping[str, str], field: str = "--scene", source: str = "cli"):
         self.cfg = cfg
+        self.source = source  # the evaluations rows' ``source``
         self.specs: dict[str, str] = dict(specs)
         self.field = field
         self._loaded: dict[str, tuple[Any, Optional[int]]] = {}   # name -> (capacity or Environment, nodes)
@@ -136,6 +139,17 @@ class SceneSet:
             starts, goals = self._starts_goals(scene, env, n)
             op = OperatingPoint.from_config(cfg, starts[:n], goals[:n], rate_mbps=r)
             planner = cfg.planner.method if reroute else "cbs"
-            return evaluate(env, op, planner=planner, planner_cfg=cfg.planner, rrm_cfg=cfg.rrm)
+            ev = evaluate(env, op, planner=planner, planner_cfg=cfg.planner, rrm_cfg=cfg.rrm)
+            if getattr(env, "radio_map_id", None):
+                self._register(ev, op, env)
+            return ev
 
         return evaluate_point
+
+    def _register(self, ev: Any, op: Any, env: Any) -> None:
+        """Commit one twin evaluation to the configured lake (an upsert: a repeat writes nothing)."""
+        from lucid_core.lake import Lake, evaluation_record
+
+        lake = Lake.from_config(self.cfg)
+        solver = {"planner": self.cfg.planner, "rrm": self.cfg.rrm, "seed": self.cfg.problem.seed}
+        lake.upsert("evaluations", [evaluation_record(lake, ev, op, env, source=self.source, solver=solver)])

@@ -50,6 +50,8 @@ def test_readme_chain_generate_convert_build_intent(tmp_path, monkeypatch):
     lake = Lake.from_config(load_config(None, []))
     assert lake.root == str(tmp_path / "data" / "lake")
     assert lake.count("scenes") == 1 and lake.count("twins") == 1 and lake.count("radio_maps") == 1
+    evs = lake.read("evaluations", columns=["radio_map_id", "source"]).to_pylist()
+    assert len(evs) >= 2 and {e["radio_map_id"][:12] for e in evs} == {rm_short}  # every searched point
 
 
 def test_unknown_and_ambiguous_names_list_the_candidates(tmp_path, monkeypatch):
