@@ -7,19 +7,30 @@ from typing import Optional
 from prefect import flow, get_run_logger
 
 from flows._config import flow_config
+from flows._errors import fails_cleanly
 
 
 @flow(name="build_twin", log_prints=True)
+@fails_cleanly
 def build_twin(twin_id: str, config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
-    """Radio maps for every BS of ``radio.bs_positions`` (empty: the scene's own APs, else 4 ceiling
-    APs) and the nav graph
-    of twin ``twin_id`` (from the ``twins`` table). Returns ``{radio_map_id, n_nodes, ...}``.
-    Cached on the twin's content hash, BS layout and radio/nav parameters: never traced twice."""
+    """Sionna RT radio maps for every BS and the nav graph of a converted twin; returns
+    ``{radio_map_id, n_nodes, ...}``. BSs: ``radio.bs_positions``, else the scene's own APs, else
+    4 ceiling APs. Cached on the twin's content hash, BS layout and radio/nav parameters: never
+    traced twice. Publishes a markdown summary (ids, BSs, nav graph size).
+
+    Args:
+        twin_id: twin name, id or unique id prefix (see `lucid twin list`).
+        config: path of a LUCID TOML config (internal: set by `lucid serve`).
+        sets: config overrides `section.key=value` (internal: set by `lucid serve`).
+    """
     from lucid_core.errors import LucidInputError
     from tasks._common import lake_of, run_cached
     from tasks.lake import upsert_rows
     from tasks.twin import build_radio_maps, radio_files_exist
 
+    from flows._artifacts import publish_markdown, summary_markdown
+
+    log = get_run_logger()
     cfg = flow_config(config, sets)
     lake = lake_of(cfg)
     twin = lake.get("twins", twin_id=twin_id)
@@ -29,9 +40,15 @@ def build_twin(twin_id: str, config: Optional[str] = None, sets: Optional[list[s
     if scene is None or not scene["bbox_min_m"]:
         raise LucidInputError("twin_id", f"twin {twin_id[:12]} has no scene bounding box in the lake")
     bbox = [list(scene["bbox_min_m"]), list(scene["bbox_max_m"])]
+    log.info("twin %s: radio maps and nav graph (%s)", twin_id, twin["twin_uri"])
     row = run_cached(build_radio_maps, cfg, twin_id, twin["twin_uri"], bbox, scene_id=twin["scene_id"],
                      valid=radio_files_exist)
     upsert_rows(cfg, "radio_maps", [row])
-    get_run_logger().info("twin %s -> radio maps %s (%d BSs, %d nav nodes)", twin_id[:12], row["radio_map_id"][:12],
-                          len(row["bs_positions_m"]), row["n_nodes"])
+    log.info("twin %s -> radio maps %s (%d BSs, %d nav nodes)", twin_id[:12], row["radio_map_id"][:12],
+             len(row["bs_positions_m"]), row["n_nodes"])
+    publish_markdown("build-twin", summary_markdown("Twin built", {
+        "twin_id": twin_id, "scene_id": twin["scene_id"] or "", "scene name": scene.get("name") or "",
+        "radio_map_id": row["radio_map_id"], "BSs": len(row["bs_positions_m"]), "nav nodes": row["n_nodes"],
+        "nav edges": row["n_edges"], "radio-map shape [B, ny, nx]": str(row["shape"])}),
+        f"radio maps {row['radio_map_id'][:12]} of twin {twin_id[:12]}")
     return {k: row[k] for k in ("radio_map_id", "twin_id", "scene_id", "bs_positions_m", "n_nodes", "n_edges", "shape")}

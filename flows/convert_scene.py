@@ -9,35 +9,59 @@ from typing import Optional
 from prefect import flow, get_run_logger
 
 from flows._config import flow_config
+from flows._errors import fails_cleanly
 
 USD_SUFFIXES = (".usd", ".usda", ".usdc", ".usdz")
 
 
 @flow(name="convert_scene", log_prints=True)
+@fails_cleanly
 def convert_scene(scene: str, config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
     """Convert one USD stage into a wireless-ready twin; returns ``{scene_id, twin_id, twin_uri}``.
 
     Cached on the scene file's content hash and the ``scene`` config section: an unchanged scene
-    is never converted twice. Lake rows are written only after the twin files exist.
+    is never converted twice. Lake rows are written only after the twin files exist. Publishes a
+    markdown summary (ids, name, counts).
+
+    Args:
+        scene: path of the USD stage (.usd, .usda, .usdc, .usdz) on the machine that runs the flow.
+        config: path of a LUCID TOML config (internal: set by `lucid serve`).
+        sets: config overrides `section.key=value` (internal: set by `lucid serve`).
     """
     from tasks.lake import upsert_rows
     from tasks._common import run_cached
     from tasks.scene import convert_usd, scene_content_hash, twin_files_exist
 
+    from flows._artifacts import publish_markdown, summary_markdown
+
+    log = get_run_logger()
     cfg = flow_config(config, sets)
     scene_content_hash(scene)  # a missing scene fails the run here, with a clear message
+    log.info("convert: %s (tags, decimation, Mitsuba XML/PLY)", scene)
     out = run_cached(convert_usd, cfg, scene, valid=twin_files_exist)
     upsert_rows(cfg, "scenes", [out["scene_row"]])
     upsert_rows(cfg, "assets", out["asset_rows"])
     upsert_rows(cfg, "twins", [out["twin_row"]])
-    get_run_logger().info("scene %s -> twin %s", out["scene_id"][:12], out["twin_id"][:12])
+    log.info("scene %s -> twin %s (%s)", out["scene_id"][:12], out["twin_id"][:12], out["twin_row"]["twin_uri"])
+    sr, tr = out["scene_row"], out["twin_row"]
+    publish_markdown("convert-scene", summary_markdown("Scene converted", {
+        "scene": scene, "name": sr.get("name") or "", "scene_id": out["scene_id"], "twin_id": out["twin_id"],
+        "twin folder": tr["twin_uri"], "assets": len(out["asset_rows"]), "faces in": tr.get("n_faces_in"),
+        "faces out": tr.get("n_faces_out"), "materials": ", ".join(tr.get("materials") or [])}),
+        f"twin {out['twin_id'][:12]} of {Path(scene).name}")
     return {"scene_id": out["scene_id"], "twin_id": out["twin_id"], "twin_uri": out["twin_row"]["twin_uri"]}
 
 
 @flow(name="convert_inbox", log_prints=True)
+@fails_cleanly
 def convert_inbox(config: Optional[str] = None, sets: Optional[list[str]] = None) -> list[dict]:
     """Convert every USD file in ``pipeline.inbox_dir`` (cached per file content, so re-running the
-    schedule on an unchanged inbox converts nothing)."""
+    schedule on an unchanged inbox converts nothing).
+
+    Args:
+        config: path of a LUCID TOML config (internal: set by `lucid serve`).
+        sets: config overrides `section.key=value` (internal: set by `lucid serve`).
+    """
     cfg = flow_config(config, sets)
     inbox = Path(cfg.pipeline.inbox_dir)
     inbox.mkdir(parents=True, exist_ok=True)
@@ -47,9 +71,18 @@ def convert_inbox(config: Optional[str] = None, sets: Optional[list[str]] = None
 
 
 @flow(name="generate_scene", log_prints=True)
+@fails_cleanly
 def generate_scene(out_dir: str, size: Optional[str] = None, seed: Optional[int] = None,
                    config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
-    """Generate the procedural warehouse into ``out_dir`` (cached on size and seed)."""
+    """Generate the procedural warehouse into ``out_dir`` (cached on size and seed).
+
+    Args:
+        out_dir: folder the USD stage is written to.
+        size: warehouse size: small, medium or paper; empty: `scene.size`.
+        seed: seed of the procedural layout; empty: `scene.seed`.
+        config: path of a LUCID TOML config (internal: set by `lucid serve`).
+        sets: config overrides `section.key=value` (internal: set by `lucid serve`).
+    """
     from tasks._common import run_cached
     from tasks.scene import generate_scene as generate_task
 

@@ -15,9 +15,11 @@ from prefect import flow, get_run_logger
 from prefect.task_runners import ThreadPoolTaskRunner
 
 from flows._config import flow_config
+from flows._errors import fails_cleanly
 
 
 @flow(name="generate_samples", log_prints=True, task_runner=ThreadPoolTaskRunner(max_workers=2))
+@fails_cleanly
 def generate_samples(
     radio_map_ids: list[str],
     n: Optional[int] = None,
@@ -26,12 +28,24 @@ def generate_samples(
     config: Optional[str] = None,
     sets: Optional[list[str]] = None,
 ) -> dict:
-    """Evaluate ``n`` (default ``surrogate.gen_samples``) points per twin; returns the counts, the
-    feasible share and the failure modes written to ``evaluations``."""
+    """Evaluate ``n`` seeded candidate points per twin (training data of the surrogate); returns the
+    counts, the feasible share and the failure modes written to ``evaluations``.
+
+    Publishes the summary (one row per outcome) and every evaluated point as table artifacts.
+
+    Args:
+        radio_map_ids: the twins' radio maps: twin names, radio-map ids or unique id prefixes (see `lucid twin list`).
+        n: points per twin; empty: `surrogate.gen_samples`.
+        seed: seed of the sampled points (twin k uses seed + 1000 k).
+        planner: planner that labels the points: cbs, ecbs, wcbs, wecbs; empty: `surrogate.gen_planner`.
+        config: path of a LUCID TOML config (internal: set by `lucid serve`).
+        sets: config overrides `section.key=value` (internal: set by `lucid serve`).
+    """
     from lucid_core.surrogate.samples import TIMEOUT
     from tasks.evaluate import evaluate_point
     from tasks.lake import upsert_rows
     from tasks.surrogate import draw_sample_points
+    from flows._artifacts import publish_points, publish_table
 
     cfg = flow_config(config, sets)
     # Labelling runs under the short gen_time_limit_s: a point the planner cannot settle quickly
@@ -40,13 +54,18 @@ def generate_samples(
     cfg = cfg.model_copy(update={"planner": cfg.planner.model_copy(update={"time_limit_s": tl})})
     n = cfg.surrogate.gen_samples if n is None else int(n)
     planner = planner or cfg.surrogate.gen_planner
+    log = get_run_logger()
+    log.info("generate_samples: %d point(s) per twin on %d twin(s), labelled by %s (time limit %g s)", n,
+             len(radio_map_ids), planner, tl)
     futures = []
     for k, rid in enumerate(radio_map_ids):
         for p in draw_sample_points(cfg, rid, n, seed + 1000 * k):
             futures.append(evaluate_point.submit(
                 cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner, seed=p["seed"],
                 starts=p["starts"], goals=p["goals"], source="generate_samples"))
-    rows = [f.result()["row"] for f in futures]
+    outs = [f.result() for f in futures]
+    rows = [o["row"] for o in outs]
+    log.info("generate_samples: %d points evaluated", len(rows))
     for r in rows:  # the row has no planner reason: a failed plan that used the whole limit timed out
         if not r["feasible"] and r["outcome"] == "planner_failed" and (r.get("runtime_s") or 0.0) >= tl:
             r["failure_mode"] = TIMEOUT
@@ -56,5 +75,11 @@ def generate_samples(
     modes = Counter(r["failure_mode"] or ("feasible" if r["feasible"] else r["outcome"]) for r in rows)
     out = {"samples": len(rows), "feasible": sum(bool(r["feasible"]) for r in rows),
            "twins": len(radio_map_ids), "outcomes": dict(modes)}
-    get_run_logger().info("generate_samples: %s", out)
+    log.info("generate_samples: %s", out)
+    publish_table("generate-samples", [{"outcome": k, "points": v, "share": v / max(len(rows), 1)}
+                                       for k, v in sorted(modes.items())],
+                  f"{len(rows)} samples on {len(radio_map_ids)} twin(s): {out['feasible']} feasible")
+    publish_points("generate-samples-points", [dict(o["metrics"], evaluation_id=r["evaluation_id"],
+                                                    failure_mode=r["failure_mode"]) for o, r in zip(outs, rows)],
+                   f"every evaluated point of the {len(rows)} samples")
     return out

@@ -11,11 +11,18 @@ from typing import Optional
 from prefect import flow, get_run_logger
 
 from flows._config import flow_config
+from flows._errors import fails_cleanly
 
 
 @flow(name="retrain_surrogate", log_prints=True)
+@fails_cleanly
 def retrain_surrogate(config: Optional[str] = None, sets: Optional[list[str]] = None) -> dict:
-    """Retrain on every usable lake row; ``decision`` is "promoted", "kept" or "skipped"."""
+    """Retrain on every usable lake row; ``decision`` is "promoted", "kept" or "skipped".
+
+    Args:
+        config: path of a LUCID TOML config (internal: set by `lucid serve`).
+        sets: config overrides `section.key=value` (internal: set by `lucid serve`).
+    """
     from tasks.surrogate import retrain_model
 
     cfg = flow_config(config, sets)

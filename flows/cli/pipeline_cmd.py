@@ -19,12 +19,31 @@ import typer
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
 
 
-def set_pipeline_env(cfg) -> None:
-    """Prefect settings of the app shell: results under the data folder, quick startup."""
+def set_pipeline_env(cfg, own_home: bool = True) -> None:
+    """Prefect settings of the app shell (each only where the user has not set it): results under
+    the data folder, quick startup, INFO logs to the API but only warnings on the console.
+
+    ``own_home``: without ``PREFECT_API_URL`` (``lucid run``, ``lucid demo``), Prefect starts a
+    temporary server on the database under ``PREFECT_HOME``; by default that is
+    ``~/.prefect/prefect.db``, the one a long-running ``prefect server`` / ``lucid server`` shows,
+    which would mix these short runs into the operator's history. They get their own home,
+    ``<pipeline.data_dir>/.prefect/home``. ``lucid server`` passes ``own_home=False``: its history
+    is the operator's. Must run before Prefect is imported (it reads its settings at import).
+    """
+    if own_home and not os.environ.get("PREFECT_API_URL"):
+        os.environ.setdefault("PREFECT_HOME", str(prefect_home(cfg)))
     os.environ.setdefault("PREFECT_LOCAL_STORAGE_PATH", str(Path(cfg.pipeline.data_dir, ".prefect", "results").resolve()))
     os.environ.setdefault("PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS", "60")
     os.environ.setdefault("PREFECT_SERVER_ANALYTICS_ENABLED", "false")
-    os.environ.setdefault("PREFECT_LOGGING_LEVEL", "WARNING")
+    # The flows' INFO stage logs reach the API (the UI's Logs tab) only if the "prefect" logger
+    # lets INFO through; the console handler keeps the terminal of `lucid run`/`demo` quiet.
+    os.environ.setdefault("PREFECT_LOGGING_LEVEL", "INFO")
+    os.environ.setdefault("PREFECT_LOGGING_HANDLERS_CONSOLE_LEVEL", "WARNING")
+
+
+def prefect_home(cfg) -> Path:
+    """The ``PREFECT_HOME`` of runs without a server: ``<pipeline.data_dir>/.prefect/home``."""
+    return Path(cfg.pipeline.data_dir, ".prefect", "home").resolve()
 
 
 def api_url(cfg) -> str:
@@ -52,7 +71,7 @@ def register(root: typer.Typer) -> None:
     def server(config: ConfigOpt = None, sets: SetOpt = None) -> None:
         """Start the Prefect server and UI on 127.0.0.1 (pipeline.server_host/server_port)."""
         cfg = load_cli_config(config, sets)
-        set_pipeline_env(cfg)
+        set_pipeline_env(cfg, own_home=False)
         exe = Path(sys.executable).with_name("prefect")
         cmd = [str(exe) if exe.exists() else "prefect", "server", "start",
                "--host", cfg.pipeline.server_host, "--port", str(cfg.pipeline.server_port)]
@@ -75,8 +94,8 @@ def register(root: typer.Typer) -> None:
         from lucid_core.errors import LucidInputError
 
         cfg = load_cli_config(config, sets)
-        set_pipeline_env(cfg)
         url = os.environ.setdefault("PREFECT_API_URL", api_url(cfg))
+        set_pipeline_env(cfg)
         try:
             httpx.get(f"{url}/health", timeout=5.0).raise_for_status()
         except httpx.HTTPError:
@@ -94,7 +113,8 @@ def register(root: typer.Typer) -> None:
         sets: SetOpt = None,
         json_out: JsonOpt = False,
     ) -> None:
-        """Run one flow now (against PREFECT_API_URL if set, else a temporary local server)."""
+        """Run one flow now (against PREFECT_API_URL if set, else a temporary local server whose
+        history is kept under <pipeline.data_dir>/.prefect/home)."""
         from flows.registry import load_flow
 
         cfg = load_cli_config(config, sets)

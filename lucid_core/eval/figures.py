@@ -104,3 +104,30 @@ def plot_comparison(out_path: str | Path, rows: list[dict], title: str = "") -> 
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def plot_evaluation(lake, evaluation_id: str, path: str | Path, title: str | None = None) -> Path:
+    """Write the PNG of one archived evaluation: the best-server radio map of its ``radio_maps``
+    row with the robots' trajectories, BSs and RRM-infeasible slots (``plot_radio_map_paths``).
+
+    Everything comes from lake rows and their array files (checked against their SHA-256): the
+    ``evaluations`` row ``evaluation_id`` and the ``radio_maps`` row it names. ``title`` defaults
+    to "PLANNER, N robots @ R Mbit/s: OUTCOME". ``LucidInputError`` when either row is missing.
+    """
+    from lucid_core.errors import LucidInputError
+
+    row = lake.get("evaluations", evaluation_id=evaluation_id)
+    if row is None:
+        raise LucidInputError("evaluation_id", f"no evaluation {evaluation_id!r} in the lake at {lake.root}")
+    rm = lake.get("radio_maps", radio_map_id=row["radio_map_id"]) if row["radio_map_id"] else None
+    if rm is None:
+        raise LucidInputError("evaluation_id", f"evaluation {evaluation_id[:12]} names no radio map in the lake "
+                              f"({row['radio_map_id']!r})")
+    arr = lake.read_arrays(rm["tensor_uri"], rm["tensor_sha256"])
+    nav = lake.read_arrays(rm["nav_graph_uri"], rm["nav_graph_sha256"])
+    bs = np.asarray(rm["bs_positions_m"], float)[:, :2] if rm["bs_positions_m"] else None
+    feas = lake.read_arrays(row["rrm_uri"], row["rrm_sha256"])["slot_feasible"] if row["rrm_uri"] else None
+    if title is None:
+        title = f"{row['planner']}, {row['n_robots']} robots @ {row['rate_mbps']:g} Mbit/s: {row['outcome']}"
+    return plot_radio_map_paths(path, arr["gain_db"], arr["extent_m"].tolist(), nav["positions"], row["paths"] or [],
+                                bs_xy=bs, slot_feasible=feas, title=title)
