@@ -30,8 +30,10 @@ def set_pipeline_env(cfg, own_home: bool = True) -> None:
     ``<pipeline.data_dir>/.prefect/home``. ``lucid server`` passes ``own_home=False``: its history
     is the operator's. Must run before Prefect is imported (it reads its settings at import).
     """
-    if own_home and not os.environ.get("PREFECT_API_URL"):
-        os.environ.setdefault("PREFECT_HOME", str(prefect_home(cfg)))
+    if own_home and not os.environ.get("PREFECT_API_URL") and not os.environ.get("PREFECT_HOME"):
+        home = prefect_home(cfg)
+        home.mkdir(parents=True, exist_ok=True)  # Prefect creates only the last folder itself
+        os.environ["PREFECT_HOME"] = str(home)
     os.environ.setdefault("PREFECT_LOCAL_STORAGE_PATH", str(Path(cfg.pipeline.data_dir, ".prefect", "results").resolve()))
     os.environ.setdefault("PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS", "60")
     os.environ.setdefault("PREFECT_SERVER_ANALYTICS_ENABLED", "false")
