@@ -102,9 +102,11 @@ def publish_evaluation_figure(cfg: Any, evaluation_id: str, title: Optional[str]
 
     log = _logger()
     try:
-        png = plot_evaluation(Lake.from_config(cfg), evaluation_id,
-                              Path(cfg.pipeline.data_dir, "figures", "evaluations", f"{evaluation_id}.png").resolve(),
-                              title=title)
+        png = Path(cfg.pipeline.data_dir, "figures", "evaluations", f"{evaluation_id}.png").resolve()
+        # The id is a content hash of the evaluation's inputs: a figure already drawn for it (a
+        # cached rerun, the demo's second run) is the same figure, so it is not drawn again.
+        if title is not None or not png.is_file():
+            png = plot_evaluation(Lake.from_config(cfg), evaluation_id, png, title=title)
         md = (f"### Radio map with trajectories\n\nevaluation `{evaluation_id}`\n\n"
               f"![radio map with trajectories](data:image/png;base64,{_thumbnail_b64(png)})\n\n"
               f"full size: [{png}]({png.as_uri()}) (on the machine that ran the flow)\n")
