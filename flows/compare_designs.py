@@ -10,7 +10,7 @@ from prefect import flow, get_run_logger
 from pydantic import Field
 from typing_extensions import Annotated
 
-from flows._config import flow_config
+from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
@@ -39,6 +39,7 @@ def compare_designs(
 
     log = get_run_logger()
     cfg = flow_config(config, sets)
+    radio_map_id = radio_map_id_of(cfg, radio_map_id)  # a name or prefix -> the full id
     check_request(load_environment(cfg, radio_map_id), designs, robots, rates_mbps, seeds, cfg.nav.d_min_m)
     log.info("compare_designs: %s x robots %s x rates %s x %d seed(s) on radio map %s", designs, robots, rates_mbps,
              seeds, radio_map_id)

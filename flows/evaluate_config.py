@@ -6,7 +6,7 @@ from typing import Optional
 
 from prefect import flow, get_run_logger
 
-from flows._config import flow_config
+from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
@@ -49,6 +49,7 @@ def evaluate_config(
 
     log = get_run_logger()
     cfg = flow_config(config, sets)
+    radio_map_id = radio_map_id_of(cfg, radio_map_id)  # a name or prefix -> the full id
     n = cfg.problem.robots if robots is None else int(robots)
     r = cfg.problem.rate_mbps if rate_mbps is None else float(rate_mbps)
     p = planner or cfg.planner.method

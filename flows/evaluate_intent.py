@@ -7,7 +7,7 @@ from typing import Optional
 
 from prefect import flow, get_run_logger
 
-from flows._config import flow_config
+from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
@@ -44,6 +44,7 @@ def evaluate_intent(
 
     log = get_run_logger()
     cfg = flow_config(config, list(sets or []) + ([f"agent.backend={backend}"] if backend else []))
+    radio_map_id = radio_map_id_of(cfg, radio_map_id)  # a name or prefix -> the full id
     log.info("intent: parsing %r with the %s backend", request, cfg.agent.backend)
     it = interpret_intent(cfg, request, radio_map_id, state)
     upsert_rows(cfg, "intents", [it["row"]])

@@ -14,7 +14,7 @@ from typing import Optional
 from prefect import flow, get_run_logger
 from prefect.task_runners import ThreadPoolTaskRunner
 
-from flows._config import flow_config
+from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
@@ -48,6 +48,7 @@ def generate_samples(
     from flows._artifacts import publish_points, publish_table
 
     cfg = flow_config(config, sets)
+    radio_map_ids = [radio_map_id_of(cfg, r, f"radio_map_ids[{k}]") for k, r in enumerate(radio_map_ids)]
     # Labelling runs under the short gen_time_limit_s: a point the planner cannot settle quickly
     # is recorded as a time-out (no training label), not waited on for minutes.
     tl = min(cfg.planner.time_limit_s, cfg.surrogate.gen_time_limit_s)

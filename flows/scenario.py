@@ -7,7 +7,7 @@ from typing import Optional
 
 from prefect import flow, get_run_logger
 
-from flows._config import flow_config
+from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
@@ -44,6 +44,7 @@ def scenario(
 
     log = get_run_logger()
     cfg = flow_config(config, sets)
+    radio_map_id = radio_map_id_of(cfg, radio_map_id)  # a name or prefix -> the full id
     s = cfg.problem.seed if seed is None else int(seed)
     log.info("scenario: %d planner(s) x %d robot count(s) x %d rate(s) on radio map %s, seed %d",
              len(planners), len(robots), len(rates_mbps), radio_map_id, s)
