@@ -22,10 +22,11 @@ from pathlib import Path
 from typing import Optional
 
 from lucid_core.errors import LucidInputError
+from lucid_core.scene.material_specs import LiveSet, LiveTable, fallbacks, non_taggable, synonyms
 
-# Not a physical material of a warehouse; sionna-rt defines it for free space. It stays in the
-# catalogue but is never offered to a tagger.
-NON_TAGGABLE = frozenset({"vacuum"})
+# Materials no asset is made of (``vacuum``: sionna-rt defines it for free space). They stay in the
+# catalogue but are never offered to a tagger; ``MaterialSpec.taggable`` sets it.
+NON_TAGGABLE = LiveSet(non_taggable)
 
 
 @dataclass(frozen=True)
@@ -93,62 +94,15 @@ def itu_catalogue(frequency_hz: float, *, taggable_only: bool = True) -> list[st
         raise LucidInputError("radio.frequency_hz", f"must be > 0, got {frequency_hz}")
     ids = [m.id for m in _all_materials().values() if m.valid_at(frequency_hz)]
     if taggable_only:
-        ids = [i for i in ids if i not in NON_TAGGABLE]
+        skip = non_taggable()
+        ids = [i for i in ids if i not in skip]
     return ids
 
 
-# Free-form words a model (or a person) uses for a material -> ITU id. The right-hand sides that
-# are not valid at the frequency are re-mapped by ``_FALLBACK`` below.
-SYNONYMS: dict[str, str] = {
-    # metals
-    "metal": "metal", "metallic": "metal", "steel": "metal", "iron": "metal", "aluminum": "metal",
-    "aluminium": "metal", "alu": "metal", "galvanized": "metal", "galvanised": "metal",
-    "stainless": "metal", "copper": "metal", "tin": "metal", "chrome": "metal", "sheet metal": "metal",
-    "corrugated steel": "metal", "brass": "metal", "zinc": "metal",
-    # masonry / mineral
-    "concrete": "concrete", "cement": "concrete", "reinforced concrete": "concrete", "screed": "concrete",
-    "brick": "brick", "bricks": "brick", "masonry": "brick", "clay brick": "brick",
-    "marble": "marble", "stone": "marble", "granite": "marble",
-    "asphalt": "asphalt_concrete", "asphalt concrete": "asphalt_concrete", "tarmac": "asphalt_concrete",
-    "bitumen": "asphalt_concrete",
-    # boards
-    "plasterboard": "plasterboard", "plaster board": "plasterboard", "drywall": "plasterboard",
-    "gypsum": "plasterboard", "gypsum board": "plasterboard", "plaster": "plasterboard",
-    "sheetrock": "plasterboard",
-    "ceiling board": "ceiling_board", "ceiling tile": "ceiling_board", "ceiling panel": "ceiling_board",
-    "acoustic tile": "ceiling_board", "mineral fibre": "ceiling_board", "mineral fiber": "ceiling_board",
-    "chipboard": "chipboard", "particle board": "chipboard", "particleboard": "chipboard", "mdf": "chipboard",
-    "fibreboard": "chipboard", "fiberboard": "chipboard", "osb": "chipboard",
-    # Cardboard is cellulose fibre board; ITU has no paper class, chipboard (pressed wood fibre,
-    # eta_r 2.58) is the nearest.
-    "cardboard": "chipboard", "carton": "chipboard", "paperboard": "chipboard", "paper": "chipboard",
-    "corrugated cardboard": "chipboard", "kraft": "chipboard",
-    "plywood": "plywood", "ply wood": "plywood",
-    # wood
-    "wood": "wood", "wooden": "wood", "timber": "wood", "lumber": "wood", "pine": "wood", "oak": "wood",
-    "hardwood": "wood", "softwood": "wood", "spruce": "wood", "birch": "wood",
-    "floorboard": "floorboard", "floor board": "floorboard", "parquet": "floorboard",
-    # glass
-    "glass": "glass", "glazing": "glass", "window glass": "glass", "safety glass": "glass",
-    "tempered glass": "glass", "float glass": "glass",
-    # polymers: PVC is the one polymer with an ITU class valid at 5.8 GHz (vinyl tile)
-    "vinyl": "vinyl_tile", "vinyl tile": "vinyl_tile", "pvc": "vinyl_tile", "linoleum": "vinyl_tile",
-    "plastic": "vinyl_tile", "polymer": "vinyl_tile", "polyethylene": "vinyl_tile", "hdpe": "vinyl_tile",
-    "polypropylene": "vinyl_tile", "abs": "vinyl_tile", "rubber": "vinyl_tile", "nylon": "vinyl_tile",
-    "acrylic": "clear_acrylic", "clear acrylic": "clear_acrylic", "plexiglass": "clear_acrylic",
-    "perspex": "clear_acrylic", "polycarbonate": "clear_acrylic",
-    "carpet": "carpet_tile", "carpet tile": "carpet_tile", "rug": "carpet_tile", "textile": "carpet_tile",
-    "fabric": "carpet_tile",
-    # ground
-    "dry ground": "very_dry_ground", "very dry ground": "very_dry_ground", "sand": "very_dry_ground",
-    "ground": "medium_dry_ground", "soil": "medium_dry_ground", "earth": "medium_dry_ground",
-    "dirt": "medium_dry_ground", "medium dry ground": "medium_dry_ground", "gravel": "medium_dry_ground",
-    "wet ground": "wet_ground", "mud": "wet_ground", "wet soil": "wet_ground",
-    "vacuum": "vacuum", "air": "vacuum",
-}
-
-# Physically nearest class valid below 100 GHz for ids sionna-rt leaves undefined there.
-_FALLBACK = {"floorboard": "wood", "clear_acrylic": "glass"}
+# The canonicaliser's vocabulary and fallbacks come from the material registry (one record per
+# material); these names stay importable and always show the registry's current state.
+SYNONYMS = LiveTable(synonyms)
+_FALLBACK = LiveTable(fallbacks)
 
 _WORD = re.compile(r"[a-z]+")
 
@@ -175,6 +129,7 @@ def canonicalize(text: str, frequency_hz: float = 5.8e9) -> Optional[str]:
     if not isinstance(text, str):
         return None
     valid = set(itu_catalogue(frequency_hz, taggable_only=False))
+    syn, fallback = synonyms(), fallbacks()
     s = text.strip().lower()
     if not s or len(s) > 400:
         return None
@@ -189,7 +144,7 @@ def canonicalize(text: str, frequency_hz: float = 5.8e9) -> Optional[str]:
         if mid is None:
             return None
         if mid not in valid:
-            mid = _FALLBACK.get(mid)
+            mid = fallback.get(mid)
         return mid if mid in valid else None
 
     # 1) the whole answer is an id / synonym
@@ -197,12 +152,12 @@ def canonicalize(text: str, frequency_hz: float = 5.8e9) -> Optional[str]:
     for cand in (whole, whole.replace(" ", "_")):
         if cand.replace(" ", "_") in _all_materials():
             return resolve(cand.replace(" ", "_"))
-        if cand in SYNONYMS:
-            return resolve(SYNONYMS[cand])
+        if cand in syn:
+            return resolve(syn[cand])
     # 2) phrases inside a sentence: longest n-grams first; exactly one distinct material allowed
     found: list[str] = []
     used = [False] * len(words)
-    vocab = {k: v for k, v in SYNONYMS.items()}
+    vocab = dict(syn)
     vocab.update({m.replace("_", " "): m for m in _all_materials()})
     for n in (3, 2, 1):
         for i in range(len(words) - n + 1):

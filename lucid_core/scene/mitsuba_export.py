@@ -25,28 +25,12 @@ import numpy as np
 
 from lucid_core.errors import LucidInputError
 from lucid_core.lake.hashing import content_hash, file_hash
+from lucid_core.scene.material_specs import LiveTable
+from lucid_core.scene.material_specs import thickness_m as material_thickness_m
 
-# Slab thickness per ITU material, metres: typical warehouse builds (concrete floor/walls, steel
-# racks and cladding, wooden pallets, glazing, plasterboard partitions, chipboard/plywood boxes).
-MATERIAL_THICKNESS_M: dict[str, float] = {
-    "concrete": 0.20,
-    "brick": 0.10,
-    "plasterboard": 0.0125,
-    "wood": 0.05,
-    "glass": 0.006,
-    "ceiling_board": 0.015,
-    "chipboard": 0.018,
-    "plywood": 0.018,
-    "marble": 0.03,
-    "metal": 0.002,
-    "floorboard": 0.02,
-    "vinyl_tile": 0.003,
-    "carpet_tile": 0.008,
-    "asphalt_concrete": 0.05,
-    "very_dry_ground": 1.0,
-    "medium_dry_ground": 1.0,
-    "wet_ground": 1.0,
-}
+# Slab thickness per ITU material, metres: ``MaterialSpec.thickness_m`` of the material registry
+# (this name stays importable and always shows its current state).
+MATERIAL_THICKNESS_M = LiveTable(material_thickness_m)
 DEFAULT_THICKNESS_M = 0.1
 
 @dataclass
@@ -142,7 +126,7 @@ def export_scene(meshes: Mapping[str, "object"], out_dir: Path, *, frequency_hz:
     out_dir = Path(out_dir)
     if not meshes:
         raise LucidInputError("meshes", "nothing to export: no material group has faces")
-    thick = dict(MATERIAL_THICKNESS_M)
+    thick = dict(material_thickness_m())
     thick.update(thickness_m or {})
     plys: dict[str, Path] = {}
     counts: dict[str, dict[str, int]] = {}

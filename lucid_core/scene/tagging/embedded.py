@@ -17,6 +17,7 @@ from typing import Optional
 
 import numpy as np
 
+from lucid_core.scene import material_specs
 from lucid_core.scene.materials import itu_catalogue
 from lucid_core.scene.tagging import rules
 from lucid_core.scene.tagging.base import AssetQuery, TagResult, path_sentence, path_tokens
@@ -45,17 +46,26 @@ def get_embedder():
 _DESC_CACHE: dict[tuple, np.ndarray] = {}
 
 
+def description_texts(candidates: tuple[str, ...]) -> tuple[list[str], list[int]]:
+    """Every description of the candidates (``MaterialSpec.descriptions``; the id with spaces for
+    a material without any) and the candidate index each belongs to."""
+    texts, owner = [], []
+    table = material_specs.descriptions()
+    for i, m in enumerate(candidates):
+        for d in table.get(m, [m.replace("_", " ")]):
+            texts.append(d)
+            owner.append(i)
+    return texts, owner
+
+
 def _desc_embeddings(candidates: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
     """Embeddings of every description and the candidate index each belongs to."""
-    if candidates not in _DESC_CACHE:
-        texts, owner = [], []
-        for i, m in enumerate(candidates):
-            for d in rules.DESCRIPTIONS.get(m, [m.replace("_", " ")]):
-                texts.append(d)
-                owner.append(i)
+    key = (candidates, material_specs.registry_version())  # a registered material changes them
+    if key not in _DESC_CACHE:
+        texts, owner = description_texts(candidates)
         E = get_embedder().encode(texts, normalize_embeddings=True, convert_to_numpy=True, batch_size=64)
-        _DESC_CACHE[candidates] = (E, np.array(owner))
-    return _DESC_CACHE[candidates]
+        _DESC_CACHE[key] = (E, np.array(owner))
+    return _DESC_CACHE[key]
 
 
 def _z(x: np.ndarray) -> np.ndarray:
@@ -75,7 +85,9 @@ class EmbeddedTagger:
         self.candidates = tuple(itu_catalogue(frequency_hz))
 
     def cache_id(self) -> str:
-        return f"{VERSION}|{self.frequency_hz:g}|{','.join(self.candidates)}|img={self.use_image}"
+        # the registry digest: a changed synonym, keyword or description must re-tag
+        return (f"{VERSION}|{self.frequency_hz:g}|{','.join(self.candidates)}|img={self.use_image}"
+                f"|specs={material_specs.digest()}")
 
     def tag(self, q: AssetQuery) -> TagResult:
         return self.tag_many([q])[0]
@@ -109,8 +121,9 @@ class EmbeddedTagger:
             return np.zeros(len(cands))
         rgb = np.array([st["r"], st["g"], st["b"]])
         v = np.zeros(len(cands))
+        table = material_specs.colour_prototypes()
         for j, m in enumerate(cands):
-            protos = rules.COLOR_PROTOTYPES.get(m)
+            protos = table.get(m)
             v[j] = -min(float(np.sum((rgb - np.array(p)) ** 2)) for p in protos) if protos else -0.5
         return v
 

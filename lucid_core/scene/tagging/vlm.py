@@ -24,6 +24,7 @@ import json
 import re
 from typing import Optional
 
+from lucid_core.scene import material_specs
 from lucid_core.scene.materials import canonicalize, itu_catalogue
 from lucid_core.scene.tagging.base import AssetQuery, TagResult
 from lucid_core.scene.tagging.embedded import EmbeddedTagger
@@ -86,7 +87,8 @@ class VlmTagger:
         self.down_reason: Optional[str] = None
 
     def cache_id(self) -> str:
-        return f"vlm-v1|{self.model}|{self.frequency_hz:g}|{','.join(self.candidates)}"
+        # the registry digest: answers are canonicalised with the registry's synonyms
+        return f"vlm-v1|{self.model}|{self.frequency_hz:g}|{','.join(self.candidates)}|specs={material_specs.digest()}"
 
     def _ask(self, client, messages: list[dict]) -> str:
         """One chat completion; returns the text or raises ``RuntimeError`` (transport) /
