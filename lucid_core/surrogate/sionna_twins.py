@@ -119,7 +119,9 @@ def converter_version() -> str:
 
     root = Path(scene_pkg.__file__).parent
     h = hashlib.sha256()
-    for name in ("convert.py", "decimate.py", "mitsuba_export.py", "usd_io.py", "materials.py"):
+    names = ["convert.py", "mitsuba_export.py", "usd_io.py", "materials.py", "material_specs.py"]
+    names += sorted(f"decimate/{p.name}" for p in (root / "decimate").glob("*.py"))
+    for name in names:
         h.update((root / name).read_bytes())
     return h.hexdigest()[:8]
 

@@ -82,11 +82,11 @@ def test_running_merges_are_geometric(monkeypatch):
     # 400 small instances welded (every vertex its own cluster, so the running result only grows):
     # merging the running clusters every time their total passed the compaction size re-merged the
     # whole result on every chunk (quadratic; 8 min a pass on a 7.5 M-face scene at 80 %)
-    import lucid_core.scene.decimate as D
+    import lucid_core.scene.decimate.clusters as D
 
     calls = []
-    real = D._merge_clusters
-    monkeypatch.setattr(D, "_merge_clusters", lambda parts: calls.append(len(parts)) or real(parts))
+    real = D.merge_clusters
+    monkeypatch.setattr(D, "merge_clusters", lambda parts: calls.append(len(parts)) or real(parts))
     ch = [("wood", *grid_box((i * 2.0, 0, 0), (i * 2.0 + 1, 1, 1), 2)) for i in range(400)]
     bbox = np.array([[-1.0, -1.0, -1.0], [801.0, 2.0, 2.0]])
     out = D.cluster_at_voxel(ch, 1e-3, bbox=bbox, chunk_faces=100)["wood"]
