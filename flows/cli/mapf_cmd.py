@@ -13,6 +13,7 @@ from typing import Annotated, Optional
 import typer
 
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
+from lucid_core.planning.branching import rule_names
 
 app = typer.Typer(help="Multi-robot path planning (CBS, ECBS, wireless CBS/ECBS).", no_args_is_help=True)
 
@@ -48,7 +49,7 @@ def solve(
     d_min: Annotated[Optional[float], typer.Option("--d-min", help="safe distance, m (default nav.d_min_m)")] = None,
     bs: Annotated[Optional[str], typer.Option("--bs", help="BS cells 'x,y;x,y' (wcbs/wecbs)")] = None,
     rate_mbps: Annotated[Optional[float], typer.Option("--rate-mbps", help="uplink rate per robot, Mbit/s")] = None,
-    branching: Annotated[Optional[str], typer.Option("--branching", help="paper | culprit_pair | window | window_pair | run | penalty")] = None,
+    branching: Annotated[Optional[str], typer.Option("--branching", help=f"wireless branching rule: {rule_names()} (default planner.branching)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,

@@ -13,6 +13,15 @@ from pydantic import Field, field_validator
 from lucid_core.config.base import Section
 
 
+def _branching_schema(schema: dict) -> None:
+    """The rule names, read from the registry when a schema is asked for (the registry is the one
+    list; importing it lazily keeps lucid_core.config free of the planner at import time)."""
+    from lucid_core.planning.branching import BRANCHING_RULES
+
+    schema["enum"] = list(BRANCHING_RULES)
+    schema["description"] = schema.get("description", "") + "; one of " + ", ".join(BRANCHING_RULES)
+
+
 class PlannerConfig(Section):
     method: Literal["cbs", "ecbs", "wcbs", "wecbs"] = "wcbs"
     w: float = Field(1.5, ge=1.0, description="ECBS suboptimality bound")
@@ -21,7 +30,8 @@ class PlannerConfig(Section):
     branching: str = Field(
         "staged", description="wireless conflict branching, a name in lucid_core.planning.branching.BRANCHING_RULES: "
                               "staged (default, chosen by the rescue benchmark) stages the robots that break the radio "
-                              "after the others; paper = the paper's culprit constraint only (docs/planning.md)"
+                              "after the others; paper = the paper's culprit constraint only (docs/planning.md)",
+        json_schema_extra=_branching_schema,
     )
     wireless_window: int = Field(
         2, ge=0, description="slots k either side of a Type-II failure for window/run/penalty branching"

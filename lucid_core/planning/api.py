@@ -65,9 +65,9 @@ def plan(graph, starts: list[int], goals: list[int], method: str = "cbs", *, w: 
     graph: ``NavGraph``; starts/goals: node ids; method: cbs | ecbs | wcbs | wecbs; w: ECBS
     suboptimality (>= 1); validator: required by wcbs/wecbs; d_min_m: safe distance in metres
     (None: vertex and swap conflicts only); time_limit_s: wall clock; node_limit: expanded CT
-    nodes; branching: wireless conflict branching, "paper" (culprit point constraint, default),
-    "culprit_pair", "window", "window_pair", "run", "penalty" or "reserve" (any name in
-    ``planning.branching.BRANCHING_RULES``; docs/planning.md);
+    nodes; branching: wireless conflict branching, a name in ``planning.branching.BRANCHING_RULES``
+    ("paper", the culprit point constraint, by default; docs/planning.md); a validator that lacks
+    an ability the rule needs (``planning.validator_protocol``) is refused before any search;
     wireless_window: k slots either side of t* for window / run / penalty. See ``PlanResult``.
     """
     if method not in METHODS:

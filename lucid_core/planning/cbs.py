@@ -32,6 +32,7 @@ from lucid_core.planning.conflicts import Conflict, ConflictModel, pad_paths
 from lucid_core.planning.constraints import AgentConstraints, Constraint
 from lucid_core.planning.lowlevel import space_time_astar
 from lucid_core.planning.types import PlanResult, WirelessValidator
+from lucid_core.planning.validator_protocol import check_validator, has_ability
 
 
 class CTNode:
@@ -79,10 +80,25 @@ class CBS:
         self.validator = validator
         self.time_limit_s = time_limit_s
         self.node_limit = node_limit
+        if branching not in BRANCHING_RULES:
+            from lucid_core.errors import LucidInputError
+
+            raise LucidInputError("branching", f"unknown branching {branching!r}; choose one of "
+                                  f"{', '.join(BRANCHING_RULES)}")
         self.branching = branching
+        self.rule = BRANCHING_RULES[branching]
+        # checked once here, so a validator without what the rule needs fails before any search
+        check_validator(self.rule, validator)
+        self._abilities = {a for a in self.rule.needs + self.rule.uses
+                           if validator is not None and has_ability(validator, a)}
+        self.repairs_tried: set[str] = set()  # repairs run at most once per search
         self.window = int(window)
         self.ids = count()
         self.expanded = self.generated = self.validator_calls = self.rejections = 0
+
+    def can(self, ability: str) -> bool:
+        """Whether the validator offers ``ability``, one the rule declared in needs or uses."""
+        return ability in self._abilities
 
     # ---------------------------------------------------------------- low level
     def horizon(self, a: int, cons: AgentConstraints) -> int:
@@ -155,12 +171,12 @@ class CBS:
         robot each, from the registered rule (``planning.branching``)."""
         if fail.slot <= 0:
             return []  # the start configuration itself is infeasible: no constraint can help
-        return BRANCHING_RULES[self.branching].children(self, node, fail)
+        return self.rule.children(self, node, fail)
 
     def try_repair(self, node: CTNode, fail) -> PlanResult | None:
         """The rule's repair (if any): a complete plan, returned only once the validator has
         accepted every slot and the conflict model finds no Type-I conflict."""
-        repair = BRANCHING_RULES[self.branching].repair
+        repair = self.rule.repair
         if repair is None:
             return None
         paths = repair(self, node, fail)
@@ -175,7 +191,7 @@ class CBS:
                           lower_bound=min(node.lb, cost))
 
     def learn_failure(self, node: CTNode, fail) -> None:
-        """Hook for ``branching="penalty"`` (ECBS): remember a Type-II failure. CBS: nothing."""
+        """Hook for a rule's ``learn`` (ECBS focal penalties): remember a Type-II failure. CBS: nothing."""
 
     # ---------------------------------------------------------------- search
     def solve(self) -> PlanResult:

@@ -22,23 +22,19 @@ class ECBS(CBS):
         self.w = float(w)
         self.adjw = [nb + [v] for v, nb in enumerate(self.adj)]
         self.occ = Occupancy(self.n, len(self.starts), conflict_model.near)
-        # branching="penalty": space-time keys (t * N + v) -> weight, per robot, learned from the
+        # rule.learn (branching="penalty"): space-time keys (t * N + v) -> weight, per robot, learned from the
         # Type-II failures seen so far anywhere in the CT (a heuristic: it only reorders FOCAL)
         self.wpen: list[dict[int, int]] = [{} for _ in self.starts]
-        # branching="shadow": a static per-node penalty on the weakest best-server nodes, counted
-        # like a conflict by the focal low level, so paths within the bound w avoid shadows and
-        # cell edges from the root on (a radio-aware low level; the CT and the bound are unchanged)
-        self.node_pen = shadow_penalty(self.validator) if self.branching == "shadow" else None
+        # rule.node_penalty (branching="shadow"): a static per-node penalty on the weakest
+        # best-server nodes, counted like a conflict by the focal low level, so paths within the
+        # bound w avoid shadows and cell edges from the root on (a radio-aware low level; the CT
+        # and the bound are unchanged)
+        np_fn = self.rule.node_penalty
+        self.node_pen = np_fn(self.validator) if np_fn is not None and self.validator is not None else None
 
     def learn_failure(self, node: CTNode, fail) -> None:
-        if self.branching != "penalty":
-            return
-        a, t = fail.culprit, fail.slot
-        v = int(node.P[a, min(t, node.P.shape[1] - 1)])
-        end = self.validator.failed_run(node.P.tolist(), fail) if hasattr(self.validator, "failed_run") else t
-        pen, n = self.wpen[a], self.n
-        for s in range(max(1, t - self.window), end + self.window + 1):
-            pen[s * n + v] = pen.get(s * n + v, 0) + self.penalty_weight
+        if self.rule.learn is not None:
+            self.rule.learn(self, node, fail)
 
     penalty_weight = 1
 
@@ -73,19 +69,3 @@ class ECBS(CBS):
         self.occ.sync(node.paths)
         self.occ.set_path(a, None)
         return self._focal(a, cons)
-
-
-SHADOW_QUANTILE = 0.10
-"""The nodes whose best-server gain is in the lowest 10 % of the graph count as shadow nodes."""
-
-
-def shadow_penalty(validator) -> list[int] | None:
-    """1 for every nav node in the weakest ``SHADOW_QUANTILE`` of best-server gains, else 0 (None
-    without a validator that knows its node gains)."""
-    import numpy as np
-
-    G = getattr(validator, "node_gains", None)
-    if G is None:
-        return None
-    best = np.asarray(G, float).max(axis=1)
-    return (best <= np.quantile(best, SHADOW_QUANTILE)).astype(int).tolist()

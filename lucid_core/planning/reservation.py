@@ -95,8 +95,7 @@ class RadioReservations:
             # one slot at a time, the seed-only Alg. 1 inside ``feasible`` is cheaper than the
             # vectorised numpy certificate (0.6 ms against 2.4 ms at 16 robots); batches go
             # through ``prefetch`` instead
-            check = getattr(self.v, "feasible", None)
-            hit = bool(check(nodes, self.rates)) if check else bool(self.v.check_slot(nodes, self.rates)[0])
+            hit = bool(self.v.feasible(nodes, self.rates))
             self.infeasible += not hit
             self.cache[key] = hit
         return hit
@@ -107,7 +106,7 @@ class RadioReservations:
         if not todo or not self.k:
             return
         slots = np.concatenate([self.P[:, todo].T, np.full((len(todo), 1), v)], axis=1)
-        ok = self.v.certify(slots, self.rates) if hasattr(self.v, "certify") else np.zeros(len(todo), bool)
+        ok = self.v.certify(slots, self.rates)
         for t, good in zip(todo, ok.tolist()):
             if good:
                 self.cache[t * self.n + v] = True
@@ -243,8 +242,8 @@ def plan_with_reservations(graph, starts, goals, heuristics, validator, *, near=
                            max_restarts: int = 50, rates_bps=None, robot_time_s: float = 0.5) -> tuple[list[list[int]] | None, dict]:
     """Prioritised, radio-checked plan of every robot, or None; and search statistics.
 
-    heuristics: per-robot BFS distance lists; validator: ``RrmSlotValidator`` (``check_slot``,
-    ``certify``, ``validate``); near: d_min neighbour lists (None = vertex/swap only); order:
+    heuristics: per-robot BFS distance lists; validator: ``RrmSlotValidator`` (or any validator with
+    ``validator_protocol.RESERVATION_ABILITIES`` and ``validate``); near: d_min neighbour lists (None = vertex/swap only); order:
     the first priority order (default: longest shortest path first). On a robot without a path,
     it moves to the front and the plan restarts (at most ``max_restarts`` times, within the time
     limit; one robot's search gets at most ``robot_time_s``). The plan returned passed ``validator.validate`` at every slot.
@@ -252,7 +251,7 @@ def plan_with_reservations(graph, starts, goals, heuristics, validator, *, near=
     t0 = time.perf_counter()
     deadline = t0 + time_limit_s
     A = len(starts)
-    rates = np.asarray(rates_bps if rates_bps is not None else validator._rates_for(A), float)
+    rates = np.asarray(rates_bps if rates_bps is not None else validator.rates_for(A), float)
     if rates.size == 1:
         rates = np.full(A, float(rates[0]))
     adj = graph.adjacency()
@@ -290,20 +289,8 @@ def plan_with_reservations(graph, starts, goals, heuristics, validator, *, near=
 
 
 def infeasible_slots(P: np.ndarray, validator, rates: np.ndarray) -> list[int]:
-    """Slots t of the padded plan P [I, T] that the RRM validator rejects (certificate first)."""
-    cols = P.T
-    keys = [tuple(c) for c in cols.tolist()]
-    todo = {}
-    for t, k in enumerate(keys):
-        if k not in validator.cache:
-            todo.setdefault(k, t)
-    if todo:
-        ts = list(todo.values())
-        for t, ok in zip(ts, validator.certify(cols[ts], rates).tolist()):
-            if ok:
-                validator.cache[keys[t]] = (True, None, None)
-    check = getattr(validator, "feasible", None) or (lambda nodes, r: validator.check_slot(nodes, r)[0])
-    return [t for t in range(cols.shape[0]) if not check(cols[t], rates)]
+    """Slots t of the padded plan P [I, T] that the RRM validator rejects (``feasible_slots``)."""
+    return np.flatnonzero(~validator.feasible_slots(P.T, rates)).tolist()
 
 
 def removal_group(nodes: np.ndarray, validator, rates: np.ndarray, max_group: int) -> list[int]:
@@ -342,7 +329,7 @@ def lns_repair(graph, paths, heuristics, validator, *, near=None, time_limit_s: 
     rng = np.random.default_rng(seed)
     P = pad_paths(paths)
     A = P.shape[0]
-    rates = np.asarray(rates_bps if rates_bps is not None else validator._rates_for(A), float)
+    rates = np.asarray(rates_bps if rates_bps is not None else validator.rates_for(A), float)
     if rates.size == 1:
         rates = np.full(A, float(rates[0]))
     adj = graph.adjacency()
@@ -406,7 +393,7 @@ def staged_repair(graph, paths, heuristics, validator, *, near=None, time_limit_
     deadline = t0 + time_limit_s
     P = pad_paths(paths)
     A = P.shape[0]
-    rates = np.asarray(rates_bps if rates_bps is not None else validator._rates_for(A), float)
+    rates = np.asarray(rates_bps if rates_bps is not None else validator.rates_for(A), float)
     if rates.size == 1:
         rates = np.full(A, float(rates[0]))
     S: list[int] = []
