@@ -48,7 +48,8 @@ class RrmSlotValidator:
         self.last_failure: WirelessFailure | None = None  # the latest rejection (for a failed plan's diagnosis)
 
     # ------------------------------------------------------------------ helpers
-    def _rates_for(self, n_robots: int) -> np.ndarray:
+    def rates_for(self, n_robots: int) -> np.ndarray:
+        """R_i bit/s for ``n_robots`` robots (the scalar rate repeated, or the per-robot rates)."""
         if self.rates.size == 1:
             return np.full(n_robots, float(self.rates[0]))
         if self.rates.size != n_robots:
@@ -69,37 +70,18 @@ class RrmSlotValidator:
     def certify(self, slots: np.ndarray, rates: np.ndarray) -> np.ndarray:
         """bool [S]: True where the strongest-link equal-split allocation is feasible.
 
-        slots: node ids [S, I]. Vectorised over slots (batched linear solves).
+        slots: node ids [S, I]. Vectorised over slots (``rrm.least_power_batch``, one batched solve).
         """
+        from lucid_core.rrm.power import least_power_batch
+
         c = self.rrm
         G = self.node_gains[slots]                            # [S, I, B]
-        S_, I, B = G.shape
+        B = G.shape[2]
         a = G.argmax(axis=2)                                  # [S, I] serving BS
-        onehot = a[..., None] == np.arange(B)[None, None, :]  # [S, I, B]
-        load = onehot.sum(axis=1)                             # [S, B] robots per BS
-        beta = c.bandwidth_hz / np.take_along_axis(load, a, axis=1)  # [S, I] Hz
-        with np.errstate(over="ignore"):
-            tau = np.exp2(rates[None, :] / beta) - 1.0        # [S, I]
-        g_serv = np.take_along_axis(G, a[..., None], axis=2)[..., 0]
-        # sigma_ij = |h_{j, b_i}|^2 if j is served by another BS than i, else 0
-        sig = np.take_along_axis(G.transpose(0, 2, 1), a[:, :, None].repeat(I, 2), axis=1)  # [S, i, j] = G[j, b_i]
-        same = a[:, :, None] == a[:, None, :]
-        sig = np.where(same, 0.0, sig)
-        t_i = tau / g_serv                                    # [S, I] (Hz/W scale: 1/|h|^2)
-        M = t_i[:, :, None] * sig
-        rhs = t_i * c.noise_psd
-        ok = np.isfinite(rhs).all(axis=1) & np.isfinite(M).all(axis=(1, 2))
-        out = np.zeros(S_, dtype=bool)
-        if not ok.any():
-            return out
-        A = np.eye(I)[None] - M[ok]
-        try:
-            rho = np.linalg.solve(A, rhs[ok][..., None])[..., 0]
-        except np.linalg.LinAlgError:
-            return out  # singular somewhere: leave every slot to the full validator
-        good = (rho > 0).all(axis=1) & (rho <= c.rho_max * (1 - 1e-9)).all(axis=1)
-        out[np.flatnonzero(ok)[good]] = True
-        return out
+        load = (a[..., None] == np.arange(B)).sum(axis=1)     # [S, B] robots per BS
+        beta = c.bandwidth_hz / np.take_along_axis(load, a, axis=1)  # [S, I] Hz, equal split
+        rho = least_power_batch(G, rates, a, beta, c.noise_psd)  # [S, I], inf rows: no PSD
+        return (rho <= c.rho_max * (1 - 1e-9)).all(axis=1)
 
     def _kernel_feasible(self, nodes: np.ndarray, rates: np.ndarray, k_init: int, l_max: int) -> bool:
         """Alg. 1's verdict (the compiled search of ``solve_slot``) without the diagnosis that an
@@ -143,6 +125,22 @@ class RrmSlotValidator:
                 self.verdicts[key] = False
         return ok
 
+    def feasible_slots(self, slots: np.ndarray, rates: np.ndarray) -> np.ndarray:
+        """bool [S]: the verdict of each slot [S, I]: one certificate over the slots not yet
+        cached (a repeated slot once), then ``feasible`` for the rest (same cache)."""
+        slots = np.asarray(slots)
+        keys = [tuple(c) for c in slots.tolist()]
+        todo: dict[tuple, int] = {}
+        for t, k in enumerate(keys):
+            if k not in self.cache:
+                todo.setdefault(k, t)
+        if todo:
+            ts = list(todo.values())
+            for t, ok in zip(ts, self.certify(slots[ts], rates).tolist()):
+                if ok:
+                    self.cache[keys[t]] = (True, None, None)
+        return np.array([self.feasible(slots[t], rates) for t in range(len(keys))], dtype=bool)
+
     def check_slot(self, nodes: np.ndarray, rates: np.ndarray) -> tuple[bool, str | None, int | None]:
         """(feasible, failure mode, culprit) of one slot, cached by node ids."""
         key = tuple(int(v) for v in nodes)
@@ -176,7 +174,7 @@ class RrmSlotValidator:
         self.validate_calls += 1
         P = np.asarray(paths, dtype=np.int64)                 # [I, T]
         I, T = P.shape
-        rates = self._rates_for(I)
+        rates = self.rates_for(I)
         slots = P.T                                           # [T, I]
         keys = [tuple(row) for row in slots.tolist()]
         todo = [t for t, k in enumerate(keys) if k not in self.cache]
@@ -201,13 +199,13 @@ class RrmSlotValidator:
     def explain_second(self, paths: list[list[int]], fail: WirelessFailure) -> int | None:
         """``second_culprit`` of a failure returned by ``validate`` (used by culprit-pair branching)."""
         P = np.asarray(paths, dtype=np.int64)
-        return self.second_culprit(P[:, fail.slot], self._rates_for(P.shape[0]), fail.culprit)
+        return self.second_culprit(P[:, fail.slot], self.rates_for(P.shape[0]), fail.culprit)
 
     def failed_run(self, paths: list[list[int]], fail: WirelessFailure, max_len: int = 64) -> int:
         """Last slot t_end >= t* such that every slot in [t*, t_end] is radio-infeasible with the
         culprit at its t* node (the run the ``run`` branching forbids); at most ``max_len`` slots."""
         P = np.asarray(paths, dtype=np.int64)
-        rates = self._rates_for(P.shape[0])
+        rates = self.rates_for(P.shape[0])
         t, a = fail.slot, fail.culprit
         v = P[a, t]
         end = t
@@ -220,7 +218,7 @@ class RrmSlotValidator:
     def allocate(self, paths: list[list[int]]) -> list:
         """Full Alg. 1 allocation ``RrmResult`` for every slot of an accepted plan (A, B, P)."""
         P = np.asarray(paths, dtype=np.int64)
-        rates = self._rates_for(P.shape[0])
+        rates = self.rates_for(P.shape[0])
         memo: dict[tuple, object] = {}
         out = []
         for row in P.T:

@@ -8,7 +8,7 @@ from lucid_core.rrm.bandwidth import allocate_bandwidth, optimal_beta
 from lucid_core.rrm.diagnostics import Diagnosis, diagnose
 from lucid_core.rrm.instance import RrmInstance, parse_instance, parse_instances
 from lucid_core.rrm.oracle import oracle
-from lucid_core.rrm.power import coupling, least_power, spectral_radius
+from lucid_core.rrm.power import coupling, least_power, least_power_batch, spectral_radius
 from lucid_core.rrm.result import RrmResult
 
 __all__ = [
@@ -19,6 +19,7 @@ __all__ = [
     "coupling",
     "diagnose",
     "least_power",
+    "least_power_batch",
     "optimal_beta",
     "oracle",
     "parse_instance",

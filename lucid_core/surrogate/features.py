@@ -391,28 +391,17 @@ def _least_power_ratio(g: np.ndarray, a: np.ndarray, w: np.ndarray, onehot: np.n
     """Per slot: max_i rho*_i / rho_max of the validator's power control (eq. 6, ``rrm.power``)
     for the best-BS association and each BS's band split in proportion to the noise-limited
     needs ``w`` ``[I, T]``; ``inf`` where no finite nonnegative PSD exists (rho(TS) >= 1, an
-    interference burst). Batched over the slots; one I x I solve each."""
+    interference burst). Batched over the slots (``rrm.least_power_batch``, the planner's
+    certificate uses the same function)."""
+    from lucid_core.rrm.power import least_power_batch
+
     I, T, B = g.shape
     W = cand.bandwidth_hz
     per_bs = np.einsum("it,itb->tb", w, onehot)  # [T, B]
     share = w / np.take_along_axis(per_bs.T[None].repeat(I, 0).transpose(0, 2, 1), a[..., None], 2)[..., 0]
     beta = np.maximum(W * share, 1.0)  # Hz, [I, T]
-    with np.errstate(over="ignore"):
-        tau = np.expm1(np.minimum(cand.rates_bps[:, None] / beta * np.log(2.0), 700.0))
-    gT = g.transpose(1, 0, 2)  # [T, I, B]
-    aT = a.T  # [T, I]
-    own = np.take_along_axis(gT, aT[..., None], 2)[..., 0]  # [T, I]
-    tt = tau.T / own  # [T, I]
-    # S[t, i, j] = |h_{j, b_i}|^2 for robots j of another BS than i
-    Smat = gT[np.arange(T)[:, None, None], np.arange(I)[None, None, :], aT[:, :, None]]
-    Smat = np.where(aT[:, :, None] == aT[:, None, :], 0.0, Smat)
-    M = tt[:, :, None] * Smat
-    try:
-        rho = np.linalg.solve(np.eye(I)[None] - M, (tt * cand.noise_psd)[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        return np.full(T, np.inf)
-    ok = np.all(np.isfinite(rho) & (rho >= 0), axis=1)
-    return np.where(ok, rho.max(1) / cand.rho_max, np.inf)
+    rho = least_power_batch(g.transpose(1, 0, 2), cand.rates_bps[None, :], a.T, beta.T, cand.noise_psd)  # [T, I]
+    return rho.max(axis=1) / cand.rho_max  # inf where no finite PSD vector exists
 
 
 def featurize(env: SurrogateEnv, cand: Candidate) -> FeatureSample:
