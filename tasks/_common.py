@@ -5,13 +5,20 @@
 The default cache policy of Prefect 3 never hits across flow runs; an explicit key does, so an
 unchanged scene is never converted, and an unchanged twin never ray-traced, twice. Results are
 persisted (Prefect's local result storage, under ``data/`` when run through the ``lucid`` CLI).
+
+The code part of the key covers only what the task depends on: the first-party modules its own
+module imports, transitively (``module_closure``: static, ast over every import statement,
+function-local ones included, and the parent packages an import runs). An edit elsewhere in
+``lucid_core`` leaves the key, and the cached result, alone. ``code=`` names packages instead.
 """
 
 from __future__ import annotations
 
+import ast
 import functools
 import importlib.util
 import inspect
+import sys
 from pathlib import Path
 from typing import Any, Callable
 
@@ -46,22 +53,97 @@ def code_hash(packages: tuple[str, ...]) -> str:
     return content_hash(*parts, length=16)
 
 
+FIRST_PARTY = ("lucid_core", "tasks")
+"""Packages whose modules join a task's code hash when its module imports them (the rest is
+third-party, pinned by the lock file)."""
+
+def _module_file(mod: str, root: Path) -> Path | None:
+    """The source file of module ``mod`` under ``root`` (the folder holding the top packages)."""
+    base = root.joinpath(*mod.split("."))
+    if (base / "__init__.py").is_file():
+        return base / "__init__.py"
+    return base.with_suffix(".py") if base.with_suffix(".py").is_file() else None
+
+
+def _imported(path: Path, mod: str) -> set[str]:
+    """Every module name an import statement anywhere in ``path`` may load (``from a import b``
+    gives both ``a`` and ``a.b``: b may be a submodule; names that are no file drop out later)."""
+    tree = ast.parse(path.read_bytes(), filename=str(path))
+    pkg = mod if path.name == "__init__.py" else mod.rpartition(".")[0]
+    out: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: from the package, one level up per extra dot
+                base = pkg
+                for _ in range(node.level - 1):
+                    base = base.rpartition(".")[0]
+                base = f"{base}.{node.module}" if node.module else base
+            else:
+                base = node.module or ""
+            out.add(base)
+            out.update(f"{base}.{a.name}" for a in node.names if a.name != "*")
+    # importing a.b.c runs a/__init__.py and a/b/__init__.py first
+    return {".".join(m.split(".")[:k]) for m in out for k in range(1, m.count(".") + 2)}
+
+
+def module_closure(start: Path, start_mod: str, root: Path,
+                   first_party: tuple[str, ...] = FIRST_PARTY) -> dict[str, Path]:
+    """Module name -> source file of ``start`` (module ``start_mod``) and of every first-party
+    module it imports, transitively. Static: nothing is imported, so a module's import-time code
+    and an import inside a function count the same."""
+    seen: dict[str, Path] = {start_mod: start}
+    todo = [(start_mod, start)]
+    while todo:
+        mod, path = todo.pop()
+        for name in sorted(_imported(path, mod)):
+            if name in seen or name.split(".")[0] not in first_party:
+                continue
+            f = _module_file(name, root)
+            if f is not None:
+                seen[name] = f
+                todo.append((name, f))
+    return seen
+
+
+def files_hash(files: dict[str, Path]) -> str:
+    """SHA-256 over (module name, source bytes) of ``files`` (``module_closure``'s answer)."""
+    return content_hash(*((m, files[m].read_bytes().hex()) for m in sorted(files)), length=16)
+
+
+@functools.lru_cache(maxsize=None)
+def closure_hash(module: str) -> str:
+    """``files_hash`` of the ``module_closure`` of an imported module (cached per process, as
+    ``code_hash``: the sources do not change under a running worker)."""
+    m = sys.modules[module]
+    src = inspect.getsourcefile(m) if getattr(m, "__file__", None) else None
+    if src is None:  # no source file (an interactive session): the whole package, as before
+        return code_hash(("lucid_core",))
+    start = Path(src)
+    spec = importlib.util.find_spec("lucid_core")
+    root = Path(spec.origin).parent.parent  # the folder that holds lucid_core/ and tasks/
+    return files_hash(module_closure(start, module, root))
+
+
 def lucid_task(*, name: str, key: Callable[[dict], Any] | None = None, retries: int = 0,
                retry_delay_s: float = 2.0, cache: bool = True,
-               code: tuple[str, ...] = ("lucid_core",), **task_kw: Any):
+               code: tuple[str, ...] | None = None, **task_kw: Any):
     """Decorator: a Prefect task with a content-hash cache key (``key(params)`` picks the inputs).
 
     ``key`` returns the JSON-like value whose hash identifies the work (e.g. a file hash and a
     config section); by default every parameter is hashed. ``code``: the packages whose source
-    joins the key (narrow it for expensive stages). ``cache=False``: never cached.
+    joins the key; by default (None) the task's module and the first-party modules it imports,
+    transitively (``module_closure``). ``cache=False``: never cached.
     """
 
     def deco(fn: Callable) -> Any:
         src = _source_hash(fn)
+        mod = fn.__module__
 
         def cache_key(_ctx: Any, params: dict) -> str:
-            return f"{name}-" + content_hash(name, src, code_hash(tuple(code)),
-                                             key(params) if key else params, length=40)
+            ch = code_hash(tuple(code)) if code is not None else closure_hash(mod)
+            return f"{name}-" + content_hash(name, src, ch, key(params) if key else params, length=40)
 
         opts: dict[str, Any] = dict(name=name, retries=retries, retry_delay_seconds=retry_delay_s,
                                     persist_result=True, **task_kw)
