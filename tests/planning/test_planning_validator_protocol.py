@@ -5,10 +5,8 @@ import numpy as np
 import pytest
 from plan_check import check_plan
 
-from lucid_core.channel import AnalyticChannel
 from lucid_core.config.rrm import RrmConfig
 from lucid_core.errors import LucidInputError
-from lucid_core.nav import NavGraph, load_movingai_map, load_movingai_scen, scenario_nodes
 from lucid_core.planning import RrmSlotValidator, WirelessValidator, plan
 from lucid_core.planning.branching import BRANCHING_RULES, BranchingRule
 from lucid_core.planning.validator_protocol import ABILITIES, DiagnosingValidator, has_ability
@@ -24,15 +22,6 @@ class OnlyValidate:
     def validate(self, paths):
         self.calls += 1
         return self._inner.validate(paths)
-
-
-@pytest.fixture(scope="module")
-def world(assets):
-    m = load_movingai_map(assets / "warehouse_small.map")
-    g = NavGraph.from_grid(m.free, 1.0)
-    ch = AnalyticChannel(np.array([[6.0, 6.5], [18.0, 6.5]]), blocked=~m.free, cell_size=1.0, wall_loss_db=3.0)
-    starts, goals = scenario_nodes(g, load_movingai_scen(assets / "warehouse_small.scen", 5))
-    return g, ch, starts, goals
 
 
 def test_rrm_validator_has_every_ability(world):

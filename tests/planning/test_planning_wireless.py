@@ -6,18 +6,9 @@ from plan_check import check_plan
 
 from lucid_core.channel import AnalyticChannel, ChannelModel, free_space_loss_db, grid_bs_layout
 from lucid_core.config.rrm import RrmConfig
-from lucid_core.nav import NavGraph, load_movingai_map, load_movingai_scen, scenario_nodes
+from lucid_core.nav import load_movingai_scen, scenario_nodes
 from lucid_core.planning import RrmSlotValidator, WirelessFailure, plan
 from lucid_core.rrm import solve_slot
-
-
-@pytest.fixture(scope="module")
-def world(assets):
-    m = load_movingai_map(assets / "warehouse_small.map")
-    g = NavGraph.from_grid(m.free, 1.0)
-    ch = AnalyticChannel(np.array([[6.0, 6.5], [18.0, 6.5]]), blocked=~m.free, cell_size=1.0, wall_loss_db=3.0)
-    starts, goals = scenario_nodes(g, load_movingai_scen(assets / "warehouse_small.scen", 5))
-    return g, ch, starts, goals
 
 
 def every_slot_feasible(g, ch, paths, rate, cfg) -> bool:
