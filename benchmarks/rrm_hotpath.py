@@ -43,7 +43,9 @@ def main() -> None:
     batched(rng)
 
 
-def _best_of(fn, reps: int = 5) -> float:
+def _best_of(fn, reps: int = 300) -> float:
+    """Fastest of ``reps`` single calls (s): on a shared machine the minimum is the call that no
+    other process interrupted."""
     best = np.inf
     for _ in range(reps):
         t0 = time.perf_counter()
