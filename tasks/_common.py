@@ -19,6 +19,7 @@ import functools
 import importlib.util
 import inspect
 import sys
+import threading
 from pathlib import Path
 from typing import Any, Callable
 
@@ -112,10 +113,20 @@ def files_hash(files: dict[str, Path]) -> str:
     return content_hash(*((m, files[m].read_bytes().hex()) for m in sorted(files)), length=16)
 
 
-@functools.lru_cache(maxsize=None)
+_CLOSURE_LOCK = threading.Lock()
+
+
 def closure_hash(module: str) -> str:
     """``files_hash`` of the ``module_closure`` of an imported module (cached per process, as
-    ``code_hash``: the sources do not change under a running worker)."""
+    ``code_hash``: the sources do not change under a running worker). Serialised: tasks submitted
+    together compute their keys in threads, and ``ast.parse`` is not thread-safe in CPython 3.11
+    ("AST constructor recursion depth mismatch"), which made Prefect skip caching a result."""
+    with _CLOSURE_LOCK:
+        return _closure_hash(module)
+
+
+@functools.lru_cache(maxsize=None)
+def _closure_hash(module: str) -> str:
     m = sys.modules[module]
     src = inspect.getsourcefile(m) if getattr(m, "__file__", None) else None
     if src is None:  # no source file (an interactive session): the whole package, as before
