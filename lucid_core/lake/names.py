@@ -38,6 +38,7 @@ class _Kind:
 _SCENES = _Kind("scenes", "scene_id", "scene", "see `lucid scene list`")
 _TWINS = _Kind("twins", "twin_id", "twin", "see `lucid twin list`")
 _RADIO = _Kind("radio_maps", "radio_map_id", "radio map", "see `lucid twin list`")
+_TWIN_OR_RADIO = _Kind("twins", "twin_id", "twin or radio map", "see `lucid twin list`")
 
 
 def short(id_: str | None) -> str:
@@ -63,7 +64,7 @@ def _label(r: dict, kind: _Kind) -> str:
 def _unknown(kind: _Kind, ref: str, field: str, lake: Any, rows: list[dict]) -> LucidInputError:
     names = sorted({r["name"] for r in rows if r.get("name")})
     known = f"; known names: {', '.join(names[:_SHOW])}{' ...' if len(names) > _SHOW else ''}" if names else ""
-    empty = "" if rows else f"; the lake at {lake.root} has no {kind.what}s yet"
+    empty = "" if rows else f"; the lake at {lake.root} has none yet"
     return LucidInputError(field, f"no {kind.what} named {ref!r}{known}{empty} ({kind.hint})")
 
 
@@ -153,7 +154,7 @@ def resolve_radio_map(lake: Any, ref: str, field: str = "twin") -> dict:
         if len(tw_hits) == 1:
             twin = lake.get("twins", twin_id=tw_hits[0]["twin_id"])
     if twin is None:
-        raise _unknown(_TWINS, ref, field, lake, twins)
+        raise _unknown(_TWIN_OR_RADIO, ref, field, lake, twins)
     rm = latest_radio_map(lake, twin["twin_id"])
     if rm is None:
         label = twin.get("name") or short(twin["twin_id"])

@@ -104,8 +104,8 @@ def test_bad_parameter_fails_with_one_line_once(prefect_harness, tmp_path):
     sets = [f"pipeline.lake_root={tmp_path / 'lake'}", f"pipeline.data_dir={tmp_path / 'data'}"]
     state = evaluate_config(radio_map_id="no-such-map", robots=2, sets=sets, return_state=True)
     assert state.is_failed()
-    assert state.message.startswith("radio_map_id: no radio map 'no-such-map'")
-    with pytest.raises(LucidInputError, match="no radio map 'no-such-map'"):
+    assert state.message.startswith("radio_map_id: no twin or radio map named 'no-such-map'")
+    with pytest.raises(LucidInputError, match="no twin or radio map named 'no-such-map'"):
         state.result()
     logs, arts = _read_back_settled(state.state_details.flow_run_id, want_logs=2)
     errors = [lg.message for lg in logs if lg.level >= 40]

@@ -94,7 +94,7 @@ def test_operator_console_over_rest(tmp_path):
         # A bad parameter from the UI: the one-line reason once at ERROR, no traceback at ERROR.
         bad = _create_flow_run(api, dep["id"], {"parameters": {"radio_map_id": "no-such-map", "robots": 2}})
         st = _final_state(api, bad["id"])
-        assert st["type"] == "FAILED" and st["message"].startswith("radio_map_id: no radio map 'no-such-map'"), st
+        assert st["type"] == "FAILED" and st["message"].startswith("radio_map_id: no twin or radio map named 'no-such-map'"), st
         errors = [lg["message"] for lg in _settled_logs(api, bad["id"]) if lg["level"] >= 40]
         assert errors == [st["message"]], errors
     finally:
