@@ -25,7 +25,7 @@ def evaluate_point(cfg: Any, radio_map_id: str, robots: int, rate_mbps: float, p
 
     ``radio_map_id`` must be a full id: it is part of the cache key (flows resolve names first).
     """
-    from lucid_core.stages import evaluate_point as evaluate
+    from lucid_core.stages.evaluate import evaluate_point as evaluate
 
     return evaluate(cfg, lake_of(cfg), radio_map_id, robots, rate_mbps, planner, seed, starts=starts, goals=goals,
                     source=source, intent_id=intent_id)

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any, Optional
 
 from lucid_core.lake import content_hash, file_hash
-from lucid_core.stages import scene_content_hash  # noqa: F401  (flows import it from here)
+from lucid_core.stages.convert import scene_content_hash  # noqa: F401  (flows import it from here)
 from tasks._common import data_path, lucid_task
 
 
@@ -22,11 +22,11 @@ def _gen_key(p: dict) -> Any:
     return [s.profile, p["size"], p["seed"], s.layout, s.detail, str(Path(p["out_dir"]).resolve())]
 
 
-@lucid_task(name="generate-warehouse", key=_gen_key, code=("lucid_core.scene.generator", "lucid_core.stages"))
+@lucid_task(name="generate-warehouse", key=_gen_key)
 def generate_scene(cfg: Any, size: str, seed: int, out_dir: str) -> dict:
     """``lucid_core.stages.generate_scene`` into ``out_dir`` (its own cache folder, so replaced
     whole); returns the stage path, the placement and face counts."""
-    from lucid_core.stages import generate_scene as generate
+    from lucid_core.stages.generate import generate_scene as generate
 
     gt = generate(cfg, out_dir, size=size, seed=int(seed), force=True)
     return {"stage": gt["stage"], "placements": gt["placements"], "faces": gt.get("faces")}
@@ -45,15 +45,14 @@ def twin_files_exist(out: dict) -> bool:
     return (Path(out["twin_row"]["twin_uri"]) / "scene.xml").is_file()
 
 
-@lucid_task(name="convert-usd", key=_convert_key, code=("lucid_core.scene", "lucid_core.lake.records",
-                                                        "lucid_core.stages"))
+@lucid_task(name="convert-usd", key=_convert_key)
 def convert_usd(cfg: Any, scene: str, name: Optional[str] = None) -> dict:
     """``lucid_core.stages.convert_scene`` into ``data/twins/<key>``.
 
     Returns the ids, the name, the ``scenes`` row, the ``assets`` rows and the ``twins`` row (not
     yet committed).
     """
-    from lucid_core.stages import convert_scene
+    from lucid_core.stages.convert import convert_scene
 
     key = content_hash(scene_content_hash(scene), cfg.scene, cfg.radio.frequency_hz, length=24)
     # atomic (lucid_core.io_atomic): a crash leaves the old twin folder or none; the folder is

@@ -23,8 +23,7 @@ def _twin_key(p: dict) -> Any:
             twin_access_points(p["twin_uri"]), str(Path(cfg.pipeline.data_dir).resolve())]
 
 
-@lucid_task(name="build-radio-maps-nav", key=_twin_key, retries=1, retry_delay_s=1.0,
-            code=("lucid_core.radio", "lucid_core.nav", "lucid_core.stages"))
+@lucid_task(name="build-radio-maps-nav", key=_twin_key, retries=1, retry_delay_s=1.0)
 def build_radio_maps(cfg: Any, twin_id: str, twin_uri: str, scene_id: Optional[str] = None) -> dict:
     """``lucid_core.stages.build_twin`` on the twin folder ``twin_uri``; returns the ``radio_maps``
     row (not yet committed).
@@ -32,7 +31,7 @@ def build_radio_maps(cfg: Any, twin_id: str, twin_uri: str, scene_id: Optional[s
     Retried once: Dr.Jit's first JIT compile can fail transiently when another process is writing
     the same kernel cache.
     """
-    from lucid_core.stages import build_twin
+    from lucid_core.stages.twin import build_twin
 
     return build_twin(cfg, lake_of(cfg), twin_uri, twin_id=twin_id, scene_id=scene_id).row
 

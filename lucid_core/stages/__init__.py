@@ -11,11 +11,19 @@ call these functions and add only I/O (progress bars, caching, the lake commit t
 ``register``), so an artifact made by one path is usable by the other.
 """
 
-from lucid_core.stages.convert import ConvertedScene, convert_scene, scene_content_hash, scene_name
-from lucid_core.stages.evaluate import evaluate_point
-from lucid_core.stages.generate import generate_scene
-from lucid_core.stages.register import register
-from lucid_core.stages.twin import BUILD_PRODUCTS, BuiltTwin, build_twin
+import importlib
 
-__all__ = ["BUILD_PRODUCTS", "BuiltTwin", "ConvertedScene", "build_twin", "convert_scene", "evaluate_point",
-           "generate_scene", "register", "scene_content_hash", "scene_name"]
+# name -> module; loaded on first use (PEP 562), so importing one stage (a task's cache key hashes
+# the modules it imports) does not import the others and their scene/radio dependencies
+_EXPORTS = {
+    "ConvertedScene": "convert", "convert_scene": "convert", "scene_content_hash": "convert", "scene_name": "convert",
+    "evaluate_point": "evaluate", "generate_scene": "generate", "register": "register",
+    "BUILD_PRODUCTS": "twin", "BuiltTwin": "twin", "build_twin": "twin",
+}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'lucid_core.stages' has no attribute {name!r}")
+    return getattr(importlib.import_module(f"lucid_core.stages.{_EXPORTS[name]}"), name)

@@ -52,7 +52,11 @@ def test_evaluate_key_ignores_the_agent_and_follows_the_rrm(tree):
     c = module_closure(task, "tasks.evaluate", tree)
     files = {p.relative_to(tree).as_posix() for p in c.values()}
     assert "lucid_core/rrm/power.py" in files and "lucid_core/planning/wireless.py" in files
-    assert not any(f.startswith(("lucid_core/agent/", "lucid_core/surrogate/")) for f in files)
+    # the config's agent.backend check reads the backend registry (lucid_core.agent.backends), but
+    # no parser, guard or surrogate module is in the closure
+    assert not any(f.startswith("lucid_core/surrogate/") for f in files)
+    assert not any(f.startswith("lucid_core/agent/") and f not in ("lucid_core/agent/__init__.py",
+                                                                   "lucid_core/agent/backends.py") for f in files)
     before = files_hash(c)
     outside = tree / "lucid_core" / "agent" / "base.py"
     outside.write_bytes(outside.read_bytes() + b"\n# an edit\n")
