@@ -31,11 +31,11 @@ def build(
     from lucid_core.lake import Lake
     from lucid_core.lake.names import short
     from lucid_core.radio.bs_layout import parse_bs
-    from lucid_core.stages import build_twin, register
+    from lucid_core.stages import build_twin, register, twin_for
 
     cfg = load_cli_config(config, set_)
     lake = Lake.from_config(cfg)
-    row = twin_row_for(lake, twin)
+    row = twin_for(lake, twin, field="TWIN")
     twin_dir = Path(row["twin_uri"])
     with Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(), console=console,
                   transient=True) as prog:
@@ -54,51 +54,6 @@ def build(
     out.print(f"  nav graph: {summary['nav_nodes']} nodes, {summary['nav_edges']} edges; floor at z = {summary['floor_z']:.2f} m")
     out.print(f"  figures: {twin_dir / 'figures'}/")
     out.print(f"  use it: lucid intent \"...\" --scene wh={row.get('name') or short(row['twin_id'])}")
-
-
-def twin_row_for(lake, ref: str) -> dict:
-    """The ``twins`` row of ``ref``: a name, id or prefix, or a twin folder. A folder the lake does
-    not know yet (converted before conversions were registered, or copied in) is registered from
-    its own report.json, named after the folder."""
-    from lucid_core.errors import LucidInputError
-    from lucid_core.lake.names import resolve_twin
-    from lucid_core.scene.mitsuba_export import twin_hash
-
-    p = Path(ref)
-    if not (p / "scene.xml").is_file():
-        if p.is_dir():
-            raise LucidInputError("TWIN", f"no scene.xml in {p}; convert the scene first (`lucid scene convert`)")
-        return resolve_twin(lake, ref, field="TWIN")
-    tid = twin_hash(p)
-    known = lake.get("twins", twin_id=tid) if lake.exists("twins") else None
-    if known is not None and Path(known["twin_uri"] or "").resolve() == p.resolve():
-        return known
-    row = unregistered_twin_row(p, tid, known)
-    lake.upsert("twins", [row])
-    return row
-
-
-def unregistered_twin_row(twin_dir: Path, twin_id: str, known: Optional[dict]) -> dict:
-    """A ``twins`` row for a folder: the known row of the same content moved here, else one from
-    the folder's report.json (face counts, materials)."""
-    import json
-
-    from lucid_core.lake import dumps, file_hash
-
-    if known is not None:
-        return {**{k: v for k, v in known.items() if k not in ("row_hash", "created_at")},
-                "twin_uri": str(twin_dir.resolve())}
-    rep = {}
-    if (twin_dir / "report.json").is_file():
-        try:
-            rep = json.loads((twin_dir / "report.json").read_text())
-        except json.JSONDecodeError:
-            rep = {}
-    return {"twin_id": twin_id, "scene_id": None, "name": twin_dir.resolve().name,
-            "twin_uri": str(twin_dir.resolve()), "xml_sha256": file_hash(twin_dir / "scene.xml"),
-            "n_faces_in": (rep.get("before") or {}).get("faces"), "n_faces_out": (rep.get("after") or {}).get("faces"),
-            "materials": sorted(p.stem for p in (twin_dir / "meshes").glob("*.ply")),
-            "params_json": dumps({"registered_from": "folder"})}
 
 
 @app.command("list")

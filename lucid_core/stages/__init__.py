@@ -3,6 +3,7 @@
     generate_scene  procedural USD warehouse            -> a stage file
     convert_scene   USD -> tags -> decimation -> XML/PLY -> ``scenes``, ``assets``, ``twins`` rows
     build_twin      twin -> nav graph + radio maps + figures -> a ``radio_maps`` row
+                    (``twin_for``: the twin a name, id, prefix or folder means)
     evaluate_point  one cfg(u) on a radio map -> an ``evaluations`` row
 
 Search and comparison are ``lucid_core.problem.search.search`` and
@@ -18,7 +19,7 @@ import importlib
 _EXPORTS = {
     "ConvertedScene": "convert", "convert_scene": "convert", "scene_content_hash": "convert", "scene_name": "convert",
     "evaluate_point": "evaluate", "generate_scene": "generate", "register": "register",
-    "BUILD_PRODUCTS": "twin", "BuiltTwin": "twin", "build_twin": "twin",
+    "BUILD_PRODUCTS": "twin", "BuiltTwin": "twin", "build_twin": "twin", "twin_for": "twin",
 }
 __all__ = sorted(_EXPORTS)
 

@@ -125,3 +125,47 @@ def _build_into(cfg, lake, work: Path, twin_dir: Path, twin_id: str, scene_id, b
     }
     (work / "twin.json").write_text(json.dumps(summary, indent=2))
     return BuiltTwin(row, summary)
+
+
+def twin_for(lake: Any, ref: str, field: str = "twin") -> dict:
+    """The ``twins`` row of ``ref``: a name, id or prefix, or a twin folder. A folder the lake does
+    not know yet (converted before conversions were registered, or copied in) is registered from
+    its own report.json, named after its source stage (or the folder when the report names none)."""
+    from lucid_core.errors import LucidInputError
+    from lucid_core.lake.names import resolve_twin
+    from lucid_core.scene.mitsuba_export import twin_hash
+
+    p = Path(ref)
+    if not (p / "scene.xml").is_file():
+        if p.is_dir():
+            raise LucidInputError(field, f"no scene.xml in {p}; convert the scene first (`lucid scene convert`)")
+        return resolve_twin(lake, ref, field=field)
+    tid = twin_hash(p)
+    known = lake.get("twins", twin_id=tid) if lake.exists("twins") else None
+    if known is not None and Path(known["twin_uri"] or "").resolve() == p.resolve():
+        return known
+    row = _folder_twin_row(p, tid, known)
+    lake.upsert("twins", [row])
+    return row
+
+
+def _folder_twin_row(twin_dir: Path, twin_id: str, known: Optional[dict]) -> dict:
+    """A ``twins`` row for a folder: the known row of the same content moved here, else one from
+    the folder's report.json (face counts, materials)."""
+    from lucid_core.lake import dumps, file_hash
+
+    if known is not None:
+        return {**{k: v for k, v in known.items() if k not in ("row_hash", "created_at")},
+                "twin_uri": str(twin_dir.resolve())}
+    rep = {}
+    if (twin_dir / "report.json").is_file():
+        try:
+            rep = json.loads((twin_dir / "report.json").read_text())
+        except json.JSONDecodeError:
+            rep = {}
+    name = Path(rep["source"]).stem if rep.get("source") else twin_dir.resolve().name
+    return {"twin_id": twin_id, "scene_id": None, "name": name,
+            "twin_uri": str(twin_dir.resolve()), "xml_sha256": file_hash(twin_dir / "scene.xml"),
+            "n_faces_in": (rep.get("before") or {}).get("faces"), "n_faces_out": (rep.get("after") or {}).get("faces"),
+            "materials": sorted(p.stem for p in (twin_dir / "meshes").glob("*.ply")),
+            "params_json": dumps({"registered_from": "folder"})}

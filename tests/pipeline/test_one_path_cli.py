@@ -72,3 +72,22 @@ def test_unknown_and_ambiguous_names_list_the_candidates(tmp_path, monkeypatch):
     # a unique prefix and a name resolve; a twin without radio maps says how to build them
     res = runner.invoke(app, ["intent", "Run 4 robots at 3 Mbps", "--scene", "wh=abc2"])
     assert res.exit_code == 2 and "twin south" in res.output and "lucid twin build south" in res.output, res.output
+
+
+def test_a_folder_the_lake_does_not_know_is_registered_once(tmp_path):
+    import json as _json
+
+    from lucid_core.lake import Lake
+    from lucid_core.stages import twin_for
+
+    folder = tmp_path / "copied_twin"
+    (folder / "meshes").mkdir(parents=True)
+    (folder / "scene.xml").write_text('<scene version="2.1.0"></scene>\n')
+    (folder / "report.json").write_text(_json.dumps({"source": "/elsewhere/north_hall.usda",
+                                                     "before": {"faces": 10}, "after": {"faces": 4}}))
+    lake = Lake(str(tmp_path / "lake"))
+    row = twin_for(lake, str(folder))
+    assert row["name"] == "north_hall" and row["n_faces_out"] == 4 and row["twin_uri"] == str(folder.resolve())
+    assert twin_for(lake, str(folder))["twin_id"] == row["twin_id"] and lake.count("twins") == 1
+    assert twin_for(lake, "north_hall")["twin_id"] == row["twin_id"]  # now by name
+    assert twin_for(lake, row["twin_id"][:5])["twin_id"] == row["twin_id"]  # and by any unique prefix
