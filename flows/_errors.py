@@ -70,4 +70,12 @@ def fails_cleanly(fn: F) -> F:
             log.debug("traceback of the input error above", exc_info=True)
             return Failed(message=str(e), data=e)
 
+    # Prefect builds the run form's model from the wrapper's annotations; under ``from __future__
+    # import annotations`` they are strings, which pydantic would resolve in *this* module's
+    # globals (no ``Annotated``, no ``Field``). Resolve them where the flow was written.
+    import inspect
+    import typing
+
+    wrapper.__annotations__ = typing.get_type_hints(fn, include_extras=True)
+    wrapper.__signature__ = inspect.signature(fn, eval_str=True)  # type: ignore[attr-defined]
     return wrapper  # type: ignore[return-value]
