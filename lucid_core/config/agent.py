@@ -8,7 +8,7 @@ from typing import Literal
 
 from pydantic import Field, field_validator
 
-from lucid_core.config.base import Section
+from lucid_core.config.base import Section, registered_name
 
 
 class AgentConfig(Section):
@@ -42,6 +42,4 @@ class AgentConfig(Section):
     def _known_backend(cls, v: str) -> str:
         from lucid_core.agent.backends import BACKENDS  # lazy: the registry imports no backend module
 
-        if v not in BACKENDS:
-            raise ValueError(f"unknown backend {v!r}; choose one of {', '.join(BACKENDS)}")
-        return v
+        return registered_name(v, BACKENDS, "backend")

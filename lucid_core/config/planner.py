@@ -10,7 +10,7 @@ from typing import Literal
 
 from pydantic import Field, field_validator
 
-from lucid_core.config.base import Section
+from lucid_core.config.base import Section, registered_name
 
 
 def _branching_schema(schema: dict) -> None:
@@ -41,9 +41,7 @@ class PlannerConfig(Section):
     def _known_branching(cls, v: str) -> str:
         from lucid_core.planning.branching import BRANCHING_RULES
 
-        if v not in BRANCHING_RULES:
-            raise ValueError(f"unknown branching {v!r}; choose one of {', '.join(BRANCHING_RULES)}")
-        return v
+        return registered_name(v, BRANCHING_RULES, "branching")
 
     analytic_exponent: float = Field(3.0, gt=0, description="path-loss exponent n of the analytic channel")
     analytic_ref_loss_db: float = Field(47.7, description="path loss at 1 m, dB (free space at 5.8 GHz)")
