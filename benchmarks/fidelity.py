@@ -145,7 +145,7 @@ def fidelity(args, cfg) -> list[dict]:
     out = Path(args.out)
     src = out / (f"warehouse_{args.size}" if args.detail is None else f"warehouse_{args.size}_detail{args.detail}")
     if not (src / "warehouse.usda").exists():
-        generate_warehouse(src, size=args.size, seed=0, detail=args.detail)
+        generate_warehouse(src, size=args.size, seed=0, detail=args.detail, force=True)
     scene = ingest_stage(src / "warehouse.usda")
     tags = tag_scene(scene, make_tagger(cfg), cache_dir=out / "tag_cache")
     src_bytes = usd_bytes(scene)
@@ -153,7 +153,7 @@ def fidelity(args, cfg) -> list[dict]:
     bs = bs_layout([], bbox, height_m=cfg.radio.bs_height_m, floor_z=0.0)
     z = cfg.radio.robot_antenna_height_m
     rows, maps = [], {}
-    ratios = [round(0.1 * k, 1) for k in range(1, 11)]
+    ratios = sorted(set(args.ratios) | {1.0})
     twins = {}
     for r in ratios:
         dec = decimate(world_mesh_source(scene, tags), retain=r, normal_bins_per_axis=cfg.scene.normal_bins,
@@ -459,8 +459,11 @@ def throughput(args) -> list[tuple]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", default="small")
-    ap.add_argument("--detail", type=int, default=None, choices=[0, 1, 2],
-                    help="asset level of detail (default: the size's own; medium = 1)")
+    ap.add_argument("--detail", default=None, choices=["base", "render", "0", "1", "2"],
+                    help="generator detail level: base | render (render tessellation on the same solids), or a "
+                         "base level of detail 0-2 (default: base, the size's own; medium = 1)")
+    ap.add_argument("--ratios", type=lambda t: [float(x) for x in t.split(",") if x], default=[0.1, 0.2, 0.3, 0.5, 1.0],
+                    help="retained ratios of the study (100%% is always added)")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--samples", type=int, default=200_000)
     ap.add_argument("--throughput-faces", type=int, default=10_000_000)

@@ -31,8 +31,8 @@ def generate(
                                                    "(default scene.profile)")] = None,
     seed: Annotated[Optional[int], typer.Option("--seed", help="random seed (default scene.seed)")] = None,
     layout: Annotated[Optional[str], typer.Option("--layout", help="'rows', inline JSON or a JSON file of Layout overrides")] = None,
-    detail: Annotated[Optional[int], typer.Option("--detail", help="asset level of detail 0-2 (default scene.detail; "
-                                                  "-1 = the size's own)")] = None,
+    detail: Annotated[Optional[str], typer.Option("--detail", help="base | render (render tessellation on the same "
+                                                  "solids), or a base level of detail 0-2 (default scene.detail)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
@@ -49,12 +49,16 @@ def generate(
     if size not in prof.sizes:
         raise LucidInputError("--size", f"profile {prof.name!r} has sizes {', '.join(prof.sizes)}, got {size!r}")
     seed = cfg.scene.seed if seed is None else seed
+    from lucid_core.scene.generator.detail import parse_detail
+
+    parse_detail(detail if detail is not None else cfg.scene.detail,
+                 field="--detail" if detail is not None else "scene.detail")
     detail = cfg.scene.detail if detail is None else detail
     with _progress() as prog:
         task = prog.add_task(f"writing {size} {prof.name} warehouse assets", total=None)
         gt = generate_warehouse(out, size=size, seed=seed, layout=layout if layout is not None else cfg.scene.layout,
                                 progress=lambda d, t: prog.update(task, completed=d, total=t),
-                                detail=None if detail == -1 else detail, profile=prof.name, force=force)
+                                detail=detail, profile=prof.name, force=force)
     summary = {"stage": str(Path(out) / gt["stage"]), "ground_truth": str(Path(out) / "ground_truth.json"),
                "profile": prof.name, "size": size, "seed": seed, "assets": len(gt["assets"]),
                "placements": gt["placements"]}

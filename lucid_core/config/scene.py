@@ -2,7 +2,7 @@
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from lucid_core.config.base import Section
 
@@ -14,8 +14,17 @@ class SceneConfig(Section):
                          "'highbay' (10 m racks under a 12 m roof, fire wall, APs over the aisles; sizes small, medium)")
     size: Literal["small", "medium", "paper"] = Field("small", description="generated warehouse size")
     seed: int = 0
-    detail: int = Field(-1, ge=-1, le=2, description="generated assets' level of detail 0-2 (tessellation, "
-                        "chamfers, nail heads, bolts); -1 = the size's own (small 0, medium 1, paper 2)")
+    # a free string checked by the generator's registry (lucid_core.scene.generator.detail), like profile
+    detail: str = Field("base", description="generated assets' detail: 'base' (the radio geometry, the size's "
+                        "own tessellation) or 'render' (the same solids with the render tessellation real assets "
+                        "carry: rounded/chamfered edges, many-segment cylinders, subdivided panels); '0'-'2' = "
+                        "an explicit base level of detail (tessellation, nail heads, bolts), '-1' = the size's own")
+
+    @field_validator("detail", mode="before")
+    @classmethod
+    def _detail_text(cls, v):
+        # earlier configs wrote the level of detail as an int (-1..2)
+        return str(v) if isinstance(v, int) and not isinstance(v, bool) else v
     tagger: Literal["embedded", "vlm"] = "embedded"
     vlm_endpoint: str = Field("http://127.0.0.1:8000/v1", description="OpenAI-compatible base URL")
     vlm_model: str = "Qwen/Qwen2-VL-7B-Instruct"

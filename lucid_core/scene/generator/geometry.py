@@ -8,9 +8,39 @@ triangulation is exercised on real polygon data.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 from dataclasses import dataclass, field
 
 import numpy as np
+
+# ---------------------------------------------------------------- render detail (issue 18)
+# The render-detail asset level: every primitive built while ``render_detail(True)`` is active adds
+# the tessellation real render assets carry (rounded and chamfered edges, many-segment cylinders,
+# subdivided flat panels) on the *same* solid, so the radio geometry (bounding box, surface area per
+# material) stays that of the base level within 1 %. A context variable rather than one more
+# argument threaded through ~40 asset builders: the builders stay the base level's, and a render
+# asset is by construction the base asset re-tessellated.
+_RENDER: contextvars.ContextVar[bool] = contextvars.ContextVar("lucid_render_detail", default=False)
+RENDER_PANEL_M = 0.5  # largest flat-panel cell of a render asset (m)
+RENDER_BEVEL_M = 0.003  # edge radius / chamfer leg a render asset gets where the base has a sharp edge (m)
+RENDER_MAX_AREA_LOSS = 0.005  # a bevel added on a sharp edge may remove at most 0.5 % of the part's area
+RENDER_ROUND_MIN_SEGMENTS = 24  # base cylinders with fewer segments are prisms: kept on their polygon
+
+
+@contextlib.contextmanager
+def render_detail(on: bool = True):
+    """Context: primitives built inside carry render tessellation (``on``) or are the base level."""
+    token = _RENDER.set(bool(on))
+    try:
+        yield
+    finally:
+        _RENDER.reset(token)
+
+
+def rendering() -> bool:
+    """True inside ``render_detail(True)``."""
+    return _RENDER.get()
 
 
 @dataclass
@@ -83,7 +113,10 @@ def _quads(corners: np.ndarray, normals: np.ndarray) -> Mesh:
 
 
 def box(lo, hi) -> Mesh:
-    """Axis-aligned box [lo, hi] (m) as 6 quads with split vertices."""
+    """Axis-aligned box [lo, hi] (m) as 6 quads with split vertices. Render detail: the four edges
+    along the longest axis rounded, faces subdivided (``render_box``)."""
+    if _RENDER.get():
+        return render_box(lo, hi, 0.0, "round")
     (x0, y0, z0), (x1, y1, z1) = lo, hi
     c = np.array(
         [
@@ -106,6 +139,8 @@ def boxes(los: np.ndarray, his: np.ndarray) -> Mesh:
     his = np.asarray(his, float).reshape(-1, 3)
     if los.shape[0] == 0:
         return Mesh()
+    if _RENDER.get():
+        return merge([box(a, b) for a, b in zip(los, his)])
     tmpl = box((0, 0, 0), (1, 1, 1))
     p = tmpl.points[None, :, :] * (his - los)[:, None, :] + los[:, None, :]
     k = los.shape[0]
@@ -128,6 +163,8 @@ def chamfer_box(lo, hi, c: float) -> Mesh:
     hi = np.asarray(hi, float)
     size = hi - lo
     c = float(min(c, 0.45 * size.min()))
+    if _RENDER.get():  # the same chamfered solid (or a sharp one newly chamfered), subdivided
+        return render_box(lo, hi, c if c >= 1e-4 else 0.0, "chamfer")
     if c < 1e-4:
         return box(lo, hi)
     key = (tuple(np.round(size, 5)), round(c, 5))
@@ -191,6 +228,8 @@ def cylinder(p0, p1, r: float, n: int = 16, caps: bool = True) -> Mesh:
     L = np.linalg.norm(ax)
     if L < 1e-9:
         return Mesh()
+    if _RENDER.get():
+        return render_cylinder(p0, p1, r, n, caps)
     ax /= L
     a = np.cross(ax, [1.0, 0, 0] if abs(ax[0]) < 0.9 else [0, 1.0, 0])
     a /= np.linalg.norm(a)
@@ -231,6 +270,9 @@ def grid_sheet(origin, u, v, nu: int, nv: int, keep: np.ndarray | None = None, t
     n /= np.linalg.norm(n)
     if keep is None:
         keep = np.ones((nu, nv), bool)
+    if _RENDER.get():  # each cell split 2 x 2: the same sheet, 4x the faces
+        keep = np.kron(np.asarray(keep, bool), np.ones((2, 2), bool))
+        nu, nv = 2 * nu, 2 * nv
     ii, jj = np.nonzero(keep)
     if ii.size == 0:
         return Mesh()
@@ -286,3 +328,163 @@ def panel_with_openings(w: float, h: float, t: float, openings: list[tuple[float
             lo.append((a, 0, run[0]))
             hi.append((b, t, run[1]))
     return boxes(np.array(lo), np.array(hi))
+
+
+# ---------------------------------------------------------------- render-detail primitives
+def mesh_area(m: Mesh) -> float:
+    """Surface area (m^2) of a mesh of convex polygons (fan triangulation)."""
+    if m.counts.size == 0:
+        return 0.0
+    P = m.points.astype(np.float64)
+    starts = np.concatenate([[0], np.cumsum(m.counts)[:-1]])
+    total = 0.0
+    for k in np.unique(m.counts):  # vectorised per polygon size
+        sel = starts[m.counts == k]
+        idx = m.indices[sel[:, None] + np.arange(k)[None, :]]
+        v0 = P[idx[:, 0]]
+        for j in range(1, k - 1):
+            total += 0.5 * np.linalg.norm(np.cross(P[idx[:, j]] - v0, P[idx[:, j + 1]] - v0), axis=1).sum()
+    return float(total)
+
+
+_RENDER_BOX_CACHE: dict = {}
+
+
+def render_box(lo, hi, c: float, style: str) -> Mesh:
+    """The box [lo, hi] (m) as a render asset models it, bounding box unchanged.
+
+    ``style = "chamfer"``: all 12 edges chamfered by the leg ``c`` (m) (``c`` > 0: the same solid as
+    ``chamfer_box(lo, hi, c)``; ``c`` = 0: a new chamfer of ``RENDER_BEVEL_M``). ``style = "round"``:
+    the 4 edges along the longest axis rounded with radius ``RENDER_BEVEL_M`` (2 segments per quarter
+    arc), ends flat. A new bevel is halved until it removes at most ``RENDER_MAX_AREA_LOSS`` of the
+    box's area and is at most a fifth of the smallest bevelled extent. Every flat face is split into
+    cells of at most ``RENDER_PANEL_M``. Vertex normals are the render's smooth ones."""
+    lo = np.asarray(lo, float)
+    hi = np.asarray(hi, float)
+    size = hi - lo
+    key = (tuple(np.round(size, 5)), round(float(c), 5), style)
+    if key not in _RENDER_BOX_CACHE:
+        _RENDER_BOX_CACHE[key] = _render_box_unit(size, float(c), style)
+    m = _RENDER_BOX_CACHE[key]
+    return Mesh(m.points + lo.astype(np.float32), m.counts.copy(), m.indices.copy(), m.normals.copy())
+
+
+def _render_box_unit(size: np.ndarray, c: float, style: str) -> Mesh:
+    if style == "chamfer":
+        axes = (0, 1, 2)
+    else:
+        axes = tuple(int(a) for a in np.argsort(size, kind="stable")[:2])  # the two shorter axes
+    if c > 0:
+        return _rounded_grid(size, min(c, 0.45 * size.min()), axes, 1)
+    rho = min(RENDER_BEVEL_M, 0.2 * min(size[a] for a in axes))
+    full = 2 * (size[0] * size[1] + size[1] * size[2] + size[2] * size[0])
+    while rho >= 1e-4:
+        m = _rounded_grid(size, rho, axes, 1 if style == "chamfer" else 2)
+        if mesh_area(m) >= (1 - RENDER_MAX_AREA_LOSS) * full:
+            return m
+        rho /= 2
+    return _rounded_grid(size, 0.0, axes, 2)
+
+
+def _rounded_grid(size: np.ndarray, rho: float, axes: tuple[int, ...], p: int) -> Mesh:
+    """Box [0, size] whose edges between the ``axes`` are bevelled by ``rho``: each face is a grid
+    whose outer cells (width ``rho``) are mapped onto the bevel: q -> c + (q - c) |q - c|_inf / |q - c|_p
+    with c = q clamped to the inner box. p = 2 gives round edges (the box Minkowski-summed with a
+    ball), p = 1 chamfers (with an octahedron). Shared edges map to the same points: watertight."""
+    margin = np.array([rho if a in axes else 0.0 for a in range(3)])
+    coords = []
+    for a in range(3):
+        inner = size[a] - 2 * margin[a]
+        n = max(1, int(np.ceil(inner / RENDER_PANEL_M - 1e-9)))
+        xs = list(np.linspace(margin[a], size[a] - margin[a], n + 1))
+        if margin[a] > 0:
+            xs = [0.0] + xs + [float(size[a])]
+        coords.append(np.array(xs))
+    P, N, Q = [], [], []
+    off = 0
+    for n_ax in range(3):
+        u, v = (n_ax + 1) % 3, (n_ax + 2) % 3
+        for side in (0, 1):
+            U, V = np.meshgrid(coords[u], coords[v], indexing="ij")
+            q = np.zeros(U.shape + (3,))
+            q[..., u], q[..., v] = U, V
+            q[..., n_ax] = side * size[n_ax]
+            cc = np.clip(q, margin, size - margin)
+            d = q - cc
+            linf = np.abs(d).max(-1)
+            lp = np.linalg.norm(d, ord=p, axis=-1)
+            f = np.where(lp > 0, linf / np.where(lp > 0, lp, 1.0), 1.0)
+            pts = cc + d * f[..., None]
+            outward = np.zeros(3)
+            outward[n_ax] = 1.0 if side else -1.0
+            if margin[n_ax] > 0:
+                l2 = np.linalg.norm(d, axis=-1, keepdims=True)
+                nrm = d / np.where(l2 > 0, l2, 1.0)
+            else:  # a flat end of a round-edged bar
+                nrm = np.broadcast_to(outward, pts.shape)
+            nu, nv = U.shape
+            i, j = np.meshgrid(np.arange(nu - 1), np.arange(nv - 1), indexing="ij")
+            base = (i * nv + j).ravel()
+            quad = np.stack([base, base + nv, base + nv + 1, base + 1], 1)  # CCW about +e_n (u x v = n)
+            if not side:
+                quad = quad[:, ::-1]
+            P.append(pts.reshape(-1, 3))
+            N.append(np.asarray(nrm).reshape(-1, 3))
+            Q.append(quad + off)
+            off += nu * nv
+    Qa = np.concatenate(Q)
+    return Mesh(np.concatenate(P).astype(np.float32), np.full(len(Qa), 4, np.int32),
+                Qa.reshape(-1).astype(np.int32), np.concatenate(N).astype(np.float32))
+
+
+def render_cylinder(p0, p1, r: float, n: int, caps: bool = True) -> Mesh:
+    """The ``n``-segment cylinder of ``cylinder`` as a render asset: 4n segments (at most 128, at
+    least n), rings every ``RENDER_PANEL_M`` along the axis, caps fanned from the centre.
+
+    A base part of at least ``RENDER_ROUND_MIN_SEGMENTS`` segments is a round part: its render
+    vertices lie on a circle of the radius that keeps the lateral area (r n sin(pi/n) / (n' sin(pi/n')),
+    within 0.3 % of r; cap area +0.6 % at 24 segments). A coarser base part is a prism (4-12 sides at
+    the small level): rounding it would move its surface by up to r (1 - cos(pi/n)), 1.7 % of r at
+    12 sides and 29 % at 4, so its render vertices stay on its polygon (each side split in four)."""
+    p0 = np.asarray(p0, float)
+    p1 = np.asarray(p1, float)
+    ax = p1 - p0
+    L = np.linalg.norm(ax)
+    ax /= L
+    a = np.cross(ax, [1.0, 0, 0] if abs(ax[0]) < 0.9 else [0, 1.0, 0])
+    a /= np.linalg.norm(a)
+    b = np.cross(ax, a)
+    n2 = max(n, min(4 * n, 128))
+    if n >= RENDER_ROUND_MIN_SEGMENTS:
+        r2 = r * n * np.sin(np.pi / n) / (n2 * np.sin(np.pi / n2))
+        t = np.linspace(0, 2 * np.pi, n2, endpoint=False)
+        xy = r2 * np.stack([np.cos(t), np.sin(t)], 1)
+    else:
+        t = np.linspace(0, 2 * np.pi, n, endpoint=False)
+        corner = r * np.stack([np.cos(t), np.sin(t)], 1)
+        m = n2 // n
+        n2 = m * n
+        f = (np.arange(m) / m)[None, :, None]
+        xy = (corner[:, None, :] * (1 - f) + np.roll(corner, -1, 0)[:, None, :] * f).reshape(-1, 2)
+    ring = xy[:, :1] * a + xy[:, 1:] * b  # [n2, 3]
+    radial = ring / np.linalg.norm(ring, axis=1, keepdims=True)
+    nl = max(1, int(np.ceil(L / RENDER_PANEL_M - 1e-9)))
+    s = np.linspace(0, L, nl + 1)
+    side_pts = (p0[None, None, :] + s[:, None, None] * ax[None, None, :] + ring[None, :, :]).reshape(-1, 3)
+    side_nrm = np.tile(radial, (nl + 1, 1))
+    k = np.arange(nl)[:, None]
+    j = np.arange(n2)[None, :]
+    jn = (j + 1) % n2
+    quads = np.stack([k * n2 + j, k * n2 + jn, (k + 1) * n2 + jn, (k + 1) * n2 + j], -1).reshape(-1, 4)
+    parts = [Mesh(side_pts.astype(np.float32), np.full(len(quads), 4, np.int32),
+                  quads.reshape(-1).astype(np.int32), side_nrm.astype(np.float32))]
+    if caps:
+        for c0, sign in ((p0, -1.0), (p1, 1.0)):
+            pts = np.concatenate([c0[None], c0 + ring])
+            jj = np.arange(n2)
+            tri = np.stack([np.zeros(n2, int), 1 + jj, 1 + (jj + 1) % n2], 1)
+            if sign < 0:
+                tri = tri[:, ::-1]
+            parts.append(Mesh(pts.astype(np.float32), np.full(n2, 3, np.int32), tri.reshape(-1).astype(np.int32),
+                              np.repeat(sign * ax[None], n2 + 1, 0).astype(np.float32)))
+    return merge(parts)

@@ -35,6 +35,8 @@ from lucid_core.errors import LucidInputError
 from lucid_core.scene.generator import assets as A
 from lucid_core.scene.generator import catalogue as C
 from lucid_core.scene.generator import geometry as g
+from lucid_core.scene.generator.detail import detail_name, parse_detail
+from lucid_core.scene.generator.geometry import render_detail
 from lucid_core.scene.generator.layout import MIN_AISLE_M, layout_overrides
 from lucid_core.scene.generator.profiles import register_profile
 from lucid_core.scene.generator.warehouse import (GT_NAME, STAGE_NAME, Placement, place_floor_slabs,
@@ -440,7 +442,7 @@ def access_points(lay: HighbayLayout) -> list[dict]:
                   description="high-bay DC: 10 m selective racks under a 12 m roof, goods of 7 ITU classes, "
                               "fire wall between storage and dispatch, 1 AP per 3 aisles over the aisles")
 def generate_highbay(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
-                     progress=None, detail: int | None = None) -> dict:
+                     progress=None, detail: int | str | None = None) -> dict:
     """Write a high-bay warehouse (stage, assets, ``ground_truth.json``) under ``out_dir``;
     deterministic per (size, seed, layout, detail). Returns the ground truth."""
     from pxr import Gf, Vt
@@ -449,9 +451,11 @@ def generate_highbay(out_dir: Path, size: str = "small", seed: int = 0, layout: 
     rng = np.random.default_rng(seed)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    lod = C.LOD[size] if detail is None else int(detail)
-    lib = C.build_library(size, rng, _geo(lay), detail=detail)
-    _goods_library(lib, lay, rng, lod)
+    lod, render = parse_detail(detail)
+    lod_v = C.LOD[size] if lod is None else lod
+    with render_detail(render):  # render tessellation consumes no random numbers: same placements
+        lib = C.build_library(size, rng, _geo(lay), detail=lod)
+        _goods_library(lib, lay, rng, lod_v)
     P: list[Placement] = []
     fire_wall = _place_structure(lay, lib, P)
     rows_meta, counts = _place_racks(lay, lib, P, rng)
@@ -466,7 +470,8 @@ def generate_highbay(out_dir: Path, size: str = "small", seed: int = 0, layout: 
         "profile": "highbay",
         "size": size,
         "seed": int(seed),
-        "detail": lod,
+        "detail": lod_v,
+        "detail_level": detail_name(render),
         "assets": {s.path: s.material for s in specs},
         "layout": {
             "building": {"width": W, "depth": D, "height": H},

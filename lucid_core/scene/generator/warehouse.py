@@ -19,6 +19,8 @@ import numpy as np
 from lucid_core.errors import LucidInputError
 from lucid_core.scene.generator import catalogue as C
 from lucid_core.scene.generator.assets import AssetSpec
+from lucid_core.scene.generator.detail import detail_name, parse_detail
+from lucid_core.scene.generator.geometry import render_detail
 from lucid_core.scene.generator.layout import MIN_AISLE_M, Layout, make_layout
 from lucid_core.scene.generator.profiles import register_profile
 
@@ -400,12 +402,14 @@ def _set_xform(ps, t, rz: float) -> None:
 
 
 def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
-                       progress=None, detail: int | None = None, profile: str | None = None,
+                       progress=None, detail: int | str | None = None, profile: str | None = None,
                        force: bool = False) -> dict:
     """Generate a warehouse of generator profile ``profile`` (None = ``standard``, see
     ``profiles.py``) under ``out_dir``; returns the ground-truth dict also written to
     ``out_dir/ground_truth.json``. Deterministic per (profile, size, seed, layout, detail).
-    ``detail``: asset level of detail 0-2 (None = the size's own: small 0, medium 1, paper 2).
+    ``detail``: ``"base"`` or ``"render"`` (``detail.py``: render tessellation on the same solids),
+    or an asset level of detail 0-2 (None / -1 = the size's own: small 0, medium 1, paper 2); an
+    unknown value raises ``LucidInputError("scene.detail")``.
     ``progress``: optional callable(done, total) for asset writing. A size the profile does not
     define raises ``LucidInputError`` naming ``size``.
 
@@ -415,6 +419,7 @@ def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout
     from lucid_core.scene.generator.profiles import get_profile
 
     prof = get_profile(profile)
+    parse_detail(detail)  # an unknown level is refused before the folder is touched
     if size not in prof.sizes:
         raise LucidInputError("size", f"profile {prof.name!r} has sizes {', '.join(prof.sizes)}, got {size!r}")
     if prof.name == "standard":
@@ -427,12 +432,14 @@ def generate_warehouse(out_dir: Path, size: str = "small", seed: int = 0, layout
                   description="the original procedural warehouse: 8-12 m hall, 3-4 m racks, office, staging, "
                               "4 automatic ceiling APs")
 def _generate_standard(out_dir: Path, size: str = "small", seed: int = 0, layout: str | dict | None = None,
-                       progress=None, detail: int | None = None) -> dict:
+                       progress=None, detail: int | str | None = None) -> dict:
     lay = make_layout(size, layout)
     rng = np.random.default_rng(seed)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    lib = C.build_library(size, rng, _geo(lay), detail=detail)
+    lod, render = parse_detail(detail)
+    with render_detail(render):  # render tessellation consumes no random numbers: same placements
+        lib = C.build_library(size, rng, _geo(lay), detail=lod)
     P: list[Placement] = []
     rows_meta: list = []
     _place_structure(lay, lib, P)
@@ -441,14 +448,18 @@ def _generate_standard(out_dir: Path, size: str = "small", seed: int = 0, layout
     staging = _place_staging(lay, lib, P, rng, office)
     specs, seen = write_used_assets(out_dir, lib, P, progress)
     used = {p.spec.path for p in P}
-    faces = sum(s.mesh.n_triangles * sum(1 for p in P if p.spec is s) for s in specs) if len(P) < 5000 else None
+    uses: dict[int, int] = {}
+    for p in P:  # one pass (the paper size has ~17 k placements)
+        uses[id(p.spec)] = uses.get(id(p.spec), 0) + 1
+    faces = sum(s.mesh.n_triangles * uses.get(id(s), 0) for s in specs)
     meta = {"size": size, "seed": int(seed)}
     gt = {
         "stage": STAGE_NAME,
         "profile": "standard",
         "size": size,
         "seed": int(seed),
-        "detail": int(C.LOD[size] if detail is None else detail),
+        "detail": int(C.LOD[size] if lod is None else lod),
+        "detail_level": detail_name(render),
         "assets": {s.path: s.material for s in specs},
         "layout": {
             "building": {"width": lay.width, "depth": lay.depth, "height": lay.height},
