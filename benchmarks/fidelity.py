@@ -176,6 +176,8 @@ def fidelity(args, cfg) -> list[dict]:
         # raised by 2 % per k: a fully different direction set at the same density) and its own seed.
         n = lattice_samples(args.samples, k)
         rm, t = trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=k, samples_per_tx=n)
+        if k == 0 and n == cfg.radio.samples_per_tx and cfg.radio.seed == 0:
+            rm.save(d / "radio_map_set0.npz")  # = the twin's operating-point map: benchmarks/decision_fidelity.py
         return rm.path_gain, t
 
     # Reference: the 100 % mesh averaged (linear path gain) over ray sets S..2S-1 that no test map uses;

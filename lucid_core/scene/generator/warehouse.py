@@ -469,8 +469,8 @@ def _generate_standard(out_dir: Path, size: str = "small", seed: int = 0, layout
         "placements": len(P),
         "unused_assets": sorted(set(seen) - used),
     }
-    if faces is not None:
-        gt["faces"] = int(faces)
+    gt["faces"] = int(faces)  # triangles of the scene, every placement counted
+    gt["asset_triangles"] = int(sum(s.mesh.n_triangles for s in specs))  # of the distinct asset files
     write_stage(out_dir / STAGE_NAME, P, meta)
     (out_dir / GT_NAME).write_text(json.dumps(gt, indent=1))
     return gt
