@@ -157,7 +157,7 @@ def fidelity(args, cfg) -> list[dict]:
     twins = {}
     for r in ratios:
         dec = decimate(world_mesh_source(scene, tags), retain=r, normal_bins_per_axis=cfg.scene.normal_bins,
-                       positions=args.positions)
+                       positions=args.positions, max_voxel_m=args.max_voxel_m)
         d = out / f"twin_{int(r * 100):03d}"
         shutil.rmtree(d, ignore_errors=True)
         ex = export_scene(dec.meshes, d, frequency_hz=cfg.radio.frequency_hz)
@@ -474,6 +474,9 @@ def main() -> None:
     ap.add_argument("--skip-fidelity", action="store_true")
     ap.add_argument("--skip-throughput", action="store_true")
     ap.add_argument("--plot-only", action="store_true", help="redraw fidelity.png from --out/fidelity.csv")
+    ap.add_argument("--max-voxel-m", type=float, default=None,
+                    help="voxel ceiling of the ratio search (default none: the pure ratio contract; the twin's "
+                         "own default is scene.max_voxel_m = 0.5)")
     ap.add_argument("--positions", default="quadric", choices=["quadric", "mean"],
                     help="cluster representatives of the decimator (lucid_core.scene.decimate)")
     ap.add_argument("--timing-samples", type=int, default=0,
