@@ -224,7 +224,7 @@ def study(d: Path, cfg, args) -> tuple[list[dict], list[dict], list[dict]]:
     return points, rates_rows, summary
 
 
-def _share_kept(ref_pos: np.ndarray, pos: np.ndarray, tol: float = 1e-6) -> float:
+def _share_kept(ref_pos: np.ndarray, pos: np.ndarray) -> float:
     """Share of the reference nodes that are also nodes of the other graph (same lattice)."""
     a = {tuple(np.round(p[:2], 3)) for p in ref_pos}
     b = {tuple(np.round(p[:2], 3)) for p in pos}

@@ -34,8 +34,8 @@ def main() -> None:
     from lucid_core.scene.generator import generate_warehouse
     from lucid_core.scene.usd_io import ingest_stage  # noqa: F401  (pxr import outside the timings)
 
-    print(f"| size | level | scene triangles | x base | asset-file triangles | placements | asset MB | "
-          f"generate s | peak RSS MB |")
+    print("| size | level | scene triangles | x base | asset-file triangles | placements | asset MB | "
+          "generate s | peak RSS MB |")
     print("|---|---|---|---|---|---|---|---|---|")
     base_faces = {}
     for size in a.sizes.split(","):
