@@ -444,7 +444,7 @@ def render_cylinder(p0, p1, r: float, n: int, caps: bool = True) -> Mesh:
     A base part of at least ``RENDER_ROUND_MIN_SEGMENTS`` segments is a round part: its render
     vertices lie on a circle of the radius that keeps the lateral area (r n sin(pi/n) / (n' sin(pi/n')),
     within 0.3 % of r; cap area +0.6 % at 24 segments). A coarser base part is a prism (4-12 sides at
-    the small level): rounding it would move its surface by up to r (1 - cos(pi/n)), 1.7 % of r at
+    the small level): rounding it would move its surface by up to r (1 - cos(pi/n)), 3.4 % of r at
     12 sides and 29 % at 4, so its render vertices stay on its polygon (each side split in four)."""
     p0 = np.asarray(p0, float)
     p1 = np.asarray(p1, float)
