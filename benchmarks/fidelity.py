@@ -145,7 +145,7 @@ def fidelity(args, cfg) -> list[dict]:
     out = Path(args.out)
     src = out / (f"warehouse_{args.size}" if args.detail is None else f"warehouse_{args.size}_detail{args.detail}")
     if not (src / "warehouse.usda").exists():
-        generate_warehouse(src, size=args.size, seed=0, detail=args.detail)
+        generate_warehouse(src, size=args.size, seed=0, detail=args.detail, force=True)
     scene = ingest_stage(src / "warehouse.usda")
     tags = tag_scene(scene, make_tagger(cfg), cache_dir=out / "tag_cache")
     src_bytes = usd_bytes(scene)
@@ -153,11 +153,11 @@ def fidelity(args, cfg) -> list[dict]:
     bs = bs_layout([], bbox, height_m=cfg.radio.bs_height_m, floor_z=0.0)
     z = cfg.radio.robot_antenna_height_m
     rows, maps = [], {}
-    ratios = [round(0.1 * k, 1) for k in range(1, 11)]
+    ratios = sorted(set(args.ratios) | {1.0})
     twins = {}
     for r in ratios:
         dec = decimate(world_mesh_source(scene, tags), retain=r, normal_bins_per_axis=cfg.scene.normal_bins,
-                       positions=args.positions)
+                       positions=args.positions, max_voxel_m=args.max_voxel_m)
         d = out / f"twin_{int(r * 100):03d}"
         shutil.rmtree(d, ignore_errors=True)
         ex = export_scene(dec.meshes, d, frequency_hz=cfg.radio.frequency_hz)
@@ -176,6 +176,8 @@ def fidelity(args, cfg) -> list[dict]:
         # raised by 2 % per k: a fully different direction set at the same density) and its own seed.
         n = lattice_samples(args.samples, k)
         rm, t = trace_radio_map(d / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=k, samples_per_tx=n)
+        if k == 0 and n == cfg.radio.samples_per_tx and cfg.radio.seed == 0:
+            rm.save(d / "radio_map_set0.npz")  # = the twin's operating-point map: benchmarks/decision_fidelity.py
         return rm.path_gain, t
 
     # Reference: the 100 % mesh averaged (linear path gain) over ray sets S..2S-1 that no test map uses;
@@ -459,8 +461,11 @@ def throughput(args) -> list[tuple]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", default="small")
-    ap.add_argument("--detail", type=int, default=None, choices=[0, 1, 2],
-                    help="asset level of detail (default: the size's own; medium = 1)")
+    ap.add_argument("--detail", default=None, choices=["base", "render", "0", "1", "2"],
+                    help="generator detail level: base | render (render tessellation on the same solids), or a "
+                         "base level of detail 0-2 (default: base, the size's own; medium = 1)")
+    ap.add_argument("--ratios", type=lambda t: [float(x) for x in t.split(",") if x], default=[0.1, 0.2, 0.3, 0.5, 1.0],
+                    help="retained ratios of the study (100%% is always added)")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--samples", type=int, default=200_000)
     ap.add_argument("--throughput-faces", type=int, default=10_000_000)
@@ -469,6 +474,9 @@ def main() -> None:
     ap.add_argument("--skip-fidelity", action="store_true")
     ap.add_argument("--skip-throughput", action="store_true")
     ap.add_argument("--plot-only", action="store_true", help="redraw fidelity.png from --out/fidelity.csv")
+    ap.add_argument("--max-voxel-m", type=float, default=None,
+                    help="voxel ceiling of the ratio search (default none: the pure ratio contract; the twin's "
+                         "own default is scene.max_voxel_m = 0.5)")
     ap.add_argument("--positions", default="quadric", choices=["quadric", "mean"],
                     help="cluster representatives of the decimator (lucid_core.scene.decimate)")
     ap.add_argument("--timing-samples", type=int, default=0,

@@ -31,8 +31,8 @@ def generate(
                                                    "(default scene.profile)")] = None,
     seed: Annotated[Optional[int], typer.Option("--seed", help="random seed (default scene.seed)")] = None,
     layout: Annotated[Optional[str], typer.Option("--layout", help="'rows', inline JSON or a JSON file of Layout overrides")] = None,
-    detail: Annotated[Optional[int], typer.Option("--detail", help="asset level of detail 0-2 (default scene.detail; "
-                                                  "-1 = the size's own)")] = None,
+    detail: Annotated[Optional[str], typer.Option("--detail", help="base | render (render tessellation on the same "
+                                                  "solids), or a base level of detail 0-2 (default scene.detail)")] = None,
     config: ConfigOpt = None,
     set_: SetOpt = None,
     json_out: JsonOpt = False,
