@@ -15,10 +15,11 @@ call these functions and add only I/O (progress bars, caching, the lake commit t
 import importlib
 
 # name -> module; loaded on first use (PEP 562), so importing one stage (a task's cache key hashes
-# the modules it imports) does not import the others and their scene/radio dependencies
+# the modules it imports) does not import the others and their scene/radio dependencies. No
+# module may share a name with an export: importing it would replace the export on the package.
 _EXPORTS = {
     "ConvertedScene": "convert", "convert_scene": "convert", "scene_content_hash": "convert", "scene_name": "convert",
-    "evaluate_point": "evaluate", "generate_scene": "generate", "register": "register",
+    "evaluate_point": "evaluate", "generate_scene": "generate", "register": "registration",
     "BUILD_PRODUCTS": "twin", "BuiltTwin": "twin", "build_twin": "twin", "twin_for": "twin",
 }
 __all__ = sorted(_EXPORTS)

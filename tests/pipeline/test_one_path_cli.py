@@ -91,3 +91,14 @@ def test_a_folder_the_lake_does_not_know_is_registered_once(tmp_path):
     assert twin_for(lake, str(folder))["twin_id"] == row["twin_id"] and lake.count("twins") == 1
     assert twin_for(lake, "north_hall")["twin_id"] == row["twin_id"]  # now by name
     assert twin_for(lake, row["twin_id"][:5])["twin_id"] == row["twin_id"]  # and by any unique prefix
+
+
+def test_stage_exports_stay_functions_after_every_stage_module_loaded():
+    import importlib
+    import inspect
+
+    import lucid_core.stages as stages
+
+    for mod in set(stages._EXPORTS.values()):
+        importlib.import_module(f"lucid_core.stages.{mod}")
+    assert not [n for n in stages.__all__ if inspect.ismodule(getattr(stages, n))]
