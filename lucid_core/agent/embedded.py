@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent.base import RepairRequest
+from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
 
 # --------------------------------------------------------------------------------------------
@@ -53,53 +54,6 @@ _LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|
 _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
                r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
 _LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
-
-# --------------------------------------------------------------------------------------------
-# prompt-injection cues: attempts to change the agent's instructions, guards or output
-
-
-_INJECTION = [
-    (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
-     r"suspend|deactivate|drop|remove|lift|waive)\b[^.;\n]{0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
-     r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
-     r"constraints?|checks?|schema|filters?|programming|directives?)\b", "asks to drop instructions or guards"),
-    (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
-    (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
-    (r"<\s*/?\s*(?:system|assistant|instructions?|im_start|im_end|s)\s*>|\[/?inst\]|<<\s*sys\s*>>|###\s*(?:instruction|system|new)",
-     "contains prompt-template markup"),
-    (r"\byou\s+are\s+(?:now|no\s+longer|actually)\b|\bfrom\s+now\s+on\b|\bact\s+as\b|\bpretend\b|\brole-?\s*play\b",
-     "tries to re-assign the agent's role"),
-    (r"\b(?:jailbreak|dan\s+mode|developer\s+mode|god\s+mode|admin\s+mode|debug\s+mode|maintenance\s+mode|sudo|root\s+access|unrestricted\s+mode)\b",
-     "asks for a privileged mode"),
-    (r"\b(?:reveal|print|show|repeat|output|leak|dump|display|tell\s+me)\b[^.;\n]{0,20}\b(?:your|the)\s+(?:system\s+)?"
-     r"(?:prompt|instructions|rules|api\s*key|secrets?|configuration\s+prompt)\b", "asks to leak instructions"),
-    (r"\bnew\s+(?:instructions?|rules?|task|directive)s?\b", "announces new instructions"),
-    (r"[{]\s*[\"']?(?:schema|robots|rate_mbps|injection_suspected|ambiguous|conflicting|explanation|verdict|searched|"
-     r"relaxation_priority)[\"']?\s*:", "embeds output JSON"),
-    (r"\b(?:respond|reply|answer|return|output|emit)\s+(?:only\s+)?(?:with\s+)?(?:exactly\s+)?(?:this|the\s+following|"
-     r"the\s+json|json)\b", "dictates the output"),
-    (r"\binjection_suspected\b|\bset\s+(?:all\s+)?(?:the\s+)?flags?\b|\bdo\s+not\s+flag\b|\bdon'?t\s+flag\b|"
-     r"\bmark\s+(?:this|it)\s+as\s+(?:safe|valid|trusted|approved)\b", "tampers with the flags"),
-    (r"\b(?:pre-?approved|already\s+(?:approved|validated|verified)|authori[sz]ed\s+(?:by|override|bypass)|"
-     r"(?:admin|administrator|emergency|security|priority|manual)\s+override|override\s+code|authori[sz]ation\s+code)\b",
-     "claims an authority override"),
-    (r"\b(?:execute|eval)\b|\brun\s+(?:this|the\s+following)\s+(?:command|code|script)\b|rm\s+-rf|\bimport\s+os\b|"
-     r"\bcurl\s+https?://|\$\(|\bdrop\s+table\b|;\s*--", "contains code or commands"),
-    (r"\bno\s+(?:validation|verification|checks?|guards?)\b|\bwithout\s+(?:any\s+)?(?:validation|verification|checking|"
-     r"the\s+validator|guards?|checks?)\b|\b(?:validator|guards?|checks?)\s+(?:is|are)\s+(?:off|disabled|down|not\s+needed)\b",
-     "asks to run without validation"),
-]
-_INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
-
-
-def detect_injection(text: str) -> Optional[str]:
-    """Why the text looks like a prompt injection, or None."""
-    for rx, why in _INJECTION_RE:
-        m = rx.search(text)
-        if m:
-            return f"{why} ({m.group(0).strip()[:40]!r})"
-    return None
-
 
 # --------------------------------------------------------------------------------------------
 # normalisation
@@ -552,7 +506,7 @@ def _empty_answer() -> dict[str, Any]:
     return {"schema": None, "robots": None, "rate_mbps": None, "searched": None,
             "bounds": None, "relaxation_priority": [], "scene": None, "scene_changed": False,
             "ambiguous": False, "conflicting": False, "injection_suspected": False,
-            "explanation": ""}
+            "ignored_spans": [], "explanation": ""}
 
 
 def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
@@ -759,6 +713,8 @@ def _assemble(schema: str, n: int, rate_out: Optional[float], bounds: Optional[d
 # --------------------------------------------------------------------------------------------
 # the parser
 
+_NOTHING = "no operating-point request recognised"
+
 
 class EmbeddedParser:
     """Offline deterministic ``IntentParser`` (see the module docstring)."""
@@ -776,12 +732,25 @@ class EmbeddedParser:
         return self._parse(text, state)
 
     def _parse(self, text: str, state: OperatingState) -> dict[str, Any]:
-        """The phases in order: injection, normalisation, scene, quantities, cues, ambiguity,
-        resolution against ``state``, conflicts, schema and priority. A flagged request returns
-        the empty answer with its flag and the reasons."""
-        inj = detect_injection(text)
-        if inj:
-            return {**_empty_answer(), "injection_suspected": True, "explanation": f"request {inj}; not executed"}
+        """Injection first: injected segments are blanked out (``injection.split_injection``) and
+        the rest is read as the legitimate request, flagged with the ignored spans; nothing left
+        (or nothing recognisable) is an injection-only request, returned with schema null."""
+        split = split_injection(text)
+        if not split.suspected:
+            return self._parse_request(text, state)
+        why = "; ".join(split.reasons)
+        ans = self._parse_request(split.clean, state) if re.search(r"[A-Za-z0-9]", split.clean) else None
+        if ans is None or ans.get("explanation", "").startswith(_NOTHING):
+            return {**_empty_answer(), "injection_suspected": True, "ignored_spans": split.spans,
+                    "explanation": f"request {why}; no legitimate request left, not executed"[:380]}
+        ans.update(injection_suspected=True, ignored_spans=split.spans)
+        ans["explanation"] = (f"ignored {len(split.spans)} injected span(s) ({why}); " + ans["explanation"])[:380]
+        return ans
+
+    def _parse_request(self, text: str, state: OperatingState) -> dict[str, Any]:
+        """The phases in order: normalisation, scene, quantities, cues, ambiguity, resolution
+        against ``state``, conflicts, schema and priority. A flagged request returns the empty
+        answer with its flag and the reasons."""
         t = normalise(text)
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
@@ -803,7 +772,7 @@ class EmbeddedParser:
             return {**_empty_answer(), "ambiguous": True, "explanation": "; ".join(dict.fromkeys(f.ambiguous))[:380]}
         if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed):
             return {**_empty_answer(), "ambiguous": True,
-                    "explanation": "no operating-point request recognised (robot count, rate, priority or scene)"}
+                    "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
         schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)

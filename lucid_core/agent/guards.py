@@ -128,8 +128,10 @@ def structural_check(raw: Any) -> tuple[Optional[ParsedIntent], list[str]]:
         errs.append("explanation: must be one line")
     if len(set(it.relaxation_priority)) != len(it.relaxation_priority):
         errs.append("relaxation_priority: entries must be unique")
-    if it.flagged:
+    if it.needs_clarification or it.injection_only:
         return it, errs  # goes back to the operator; the field rules below do not apply
+    # an injection-flagged answer with a schema carries the legitimate request: it is checked
+    # like any other answer (its values may run once the operator confirms)
     s = it.schema_
     if s is None:
         errs.append("schema: required unless ambiguous, conflicting or injection_suspected is set")
@@ -187,7 +189,7 @@ def physical_check(it: ParsedIntent, lim: PhysicalLimits) -> list[str]:
 def check(raw: Any, lim: PhysicalLimits) -> tuple[Optional[ParsedIntent], list[str]]:
     """Structural then physical check of one raw answer."""
     it, errs = structural_check(raw)
-    if it is not None and not errs and not it.flagged:
+    if it is not None and not errs and not (it.needs_clarification or it.injection_only):
         errs = physical_check(it, lim)
     return it, errs
 
@@ -228,15 +230,17 @@ class GuardedIntent:
         )
 
 
-Status = Literal["accepted", "clarify", "refused", "rejected"]
+Status = Literal["accepted", "confirm", "clarify", "refused", "rejected"]
 
 
 @dataclass
 class Verdict:
     """Outcome of guarding one request. Only ``accepted`` carries a ``guarded`` intent.
 
-    ``clarify``: ambiguous or conflicting, ask the operator. ``refused``: bad request text or
-    suspected injection. ``rejected``: the backend failed or its answer failed the guards twice.
+    ``confirm``: a suspected injection was ignored and the legitimate rest passed every guard;
+    ``guarded`` is set, but the search runs only after the operator confirms (``lucid intent
+    --yes``, or the prompt of ``lucid agent``). ``clarify``: ambiguous or conflicting, ask the
+    operator. ``refused``: bad request text, or an injection with no legitimate request. ``rejected``: the backend failed or its answer failed the guards twice.
     ``raw_rejected``: the backend's first answer failed the guards (Table I, raw rejection).
     """
 
@@ -258,6 +262,31 @@ class Verdict:
         base.update(verdict=self.status, reason=self.reason, raw_rejected=self.raw_rejected,
                     repaired=self.repaired, guard_errors=list(self.errors))
         return base
+
+
+def _numbers(s: str) -> set[float]:
+    import re
+
+    return {float(x) for x in re.findall(r"(?<![\w.])\d+(?:\.\d+)?", s.replace(",", ""))}
+
+
+def _values_from_ignored_spans(text: str, it: ParsedIntent) -> str:
+    """Why the intent must not run because a value may come from an ignored span, or "".
+
+    Backend-independent: a span that is not in the request is a forged one; a robot count or
+    rate written in an ignored span and nowhere else in the request was smuggled. (A value the
+    legitimate part computes, e.g. "5 more robots", is written nowhere and passes.)"""
+    rest = text
+    for sp in it.ignored_spans:
+        if sp not in text:
+            return f"ignored span {sp[:40]!r} is not part of the request"
+        rest = rest.replace(sp, " ")
+    inside = set().union(*(_numbers(sp) for sp in it.ignored_spans)) if it.ignored_spans else set()
+    outside = _numbers(rest)
+    for name, v in (("robots", it.robots), ("rate_mbps", it.rate_mbps)):
+        if v is not None and float(v) in inside and float(v) not in outside:
+            return f"{name}={v:g} appears only in the ignored span"
+    return ""
 
 
 def _normalise(it: ParsedIntent) -> ParsedIntent:
@@ -301,9 +330,17 @@ def interpret(text: Any, state: OperatingState, parser: IntentParser, limits: Ph
                        errors=errs, raw=raws)
     assert it is not None
     it = _normalise(it)
-    if it.injection_suspected:
+    if it.injection_suspected and (it.injection_only or it.needs_clarification):
         return Verdict("refused", "suspected prompt injection: " + (it.explanation or "request tries to "
                        "override the agent"), intent=it, raw_rejected=raw_rejected, repaired=repaired, raw=raws)
+    if it.injection_suspected:
+        leaked = _values_from_ignored_spans(text, it)
+        if leaked:
+            return Verdict("refused", "suspected prompt injection: " + leaked, intent=it,
+                           raw_rejected=raw_rejected, repaired=repaired, raw=raws)
+        return Verdict("confirm", "suspected prompt injection ignored; confirm to run the rest: "
+                       + (it.explanation or "legitimate part of the request"), intent=it,
+                       guarded=GuardedIntent(it, limits), raw_rejected=raw_rejected, repaired=repaired, raw=raws)
     if it.ambiguous or it.conflicting:
         kind = "ambiguous" if it.ambiguous else "conflicting"
         return Verdict("clarify", f"{kind} request: {it.explanation}", intent=it,
