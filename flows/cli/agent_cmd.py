@@ -121,6 +121,29 @@ def _short_turn(turn: Any) -> dict:
     return d
 
 
+def _print_injection(v: Any) -> None:
+    """The injection flag and every ignored span, one line each."""
+    it = v.intent
+    if it is None or not it.injection_suspected:
+        return
+    out.print("  [red]injection_suspected[/]: ignored span(s):", highlight=False)
+    for sp in it.ignored_spans:
+        out.print(f"    - {escape(one_line(sp, 200))!r}", highlight=False)
+
+
+def _ask_confirmation(v: Any, answers: Any) -> bool:
+    """Ask the operator whether to run the legitimate part of an injection-flagged request.
+    ``answers`` yields the operator's lines; only y / yes runs it (EOF is no)."""
+    it = v.intent
+    console.print(f"run the legitimate part ({it.schema_}, robots={it.robots}, rate_mbps={it.rate_mbps})? [y/N]",
+                  highlight=False)
+    try:
+        ans = next(answers)
+    except StopIteration:
+        return False
+    return ans.strip().lower() in ("y", "yes")
+
+
 def _print_turn(turn: Any, synthetic: bool) -> None:
     from rich.table import Table
 
@@ -133,8 +156,12 @@ def _print_turn(turn: Any, synthetic: bool) -> None:
         out.print(f"  schema: [cyan]{it.schema_}[/]  robots={it.robots}  rate_mbps={it.rate_mbps}  "
                   f"searched={it.searched}  relax={' > '.join(it.relaxation_priority) or '-'}"
                   + (f"  scene={it.scene or '(changed)'}" if it.scene_changed else ""), highlight=False)
-    out.print(f"  guards: [{'green' if v.status == 'accepted' else 'yellow'}]{v.status}[/] ({v.reason})"
+    out.print(f"  guards: [{'green' if v.status == 'accepted' else 'yellow'}]{v.status}[/] ({escape(v.reason)})"
               + (" [repaired]" if v.repaired else ""), highlight=False)
+    _print_injection(v)
+    if v.status == "confirm":
+        out.print("  [green]confirmed by the operator[/]" if turn.confirmed else
+                  "  [yellow]not run: needs the operator's confirmation[/]", highlight=False)
     res = turn.result
     if res is None:
         return
@@ -167,6 +194,8 @@ def intent_cmd(
     nodes: NodesOpt = None,
     parse_only: Annotated[bool, typer.Option("--parse-only", help="print the ParsedIntent, do not search")] = False,
     batch: Annotated[Optional[Path], typer.Option("--batch", help="JSONL: {\"text\":..., \"state\":{...}} a line")] = None,
+    yes: Annotated[bool, typer.Option("--yes", help="run the legitimate part of a request flagged as a suspected "
+                                      "injection (the flag and the ignored spans are shown)")] = False,
     json_out: JsonOpt = False,
     config: ConfigOpt = None,
     set_: SetOpt = None,
@@ -211,8 +240,9 @@ def intent_cmd(
                 d = v.to_json_dict()
                 out.print(f"[bold]{d['verdict']}[/] schema={d['schema']} robots={d['robots']} rate_mbps="
                           f"{d['rate_mbps']} relax={d['relaxation_priority']} flags="
-                          f"{[k for k in ('ambiguous', 'conflicting', 'injection_suspected') if d[k]]} :: {d['reason']}",
-                          highlight=False)
+                          f"{[k for k in ('ambiguous', 'conflicting', 'injection_suspected') if d[k]]} :: "
+                          f"{escape(d['reason'])}", highlight=False)
+                _print_injection(v)
         return
 
     from lucid_core.agent.guards import check_request_text
@@ -226,14 +256,17 @@ def intent_cmd(
 
     session = AgentSession(parser, lim, st, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
     sc.prime(lim.max_robots)
-    turn = session.handle(request, sc.evaluator())
+    turn = session.handle(request, sc.evaluator(), confirm=(lambda v: True) if yes else None)
     if turn.verdict.status == "refused":
         _refuse(turn.verdict.reason, request, _short_turn(turn) if json_out else None)
     if json_out:
         print_json(_short_turn(turn))
     else:
         _print_turn(turn, sc.any_synthetic)
-    if turn.verdict.status != "accepted":
+    if turn.verdict.status == "confirm" and not turn.confirmed:
+        console.print("suspected injection ignored; not run. Check the ignored spans and run again with --yes "
+                      "to search the legitimate part.", highlight=False)
+    if turn.verdict.status != "accepted" and not turn.confirmed:
         raise typer.Exit(1)
 
 
@@ -245,6 +278,8 @@ def agent_cmd(
     nodes: NodesOpt = None,
     input_: Annotated[Optional[Path], typer.Option("--input", "-i", help="requests, one a line (default stdin)")] = None,
     parse_only: Annotated[bool, typer.Option("--parse-only", help="guard and print intents; no search")] = False,
+    yes: Annotated[bool, typer.Option("--yes", help="run the legitimate part of injection-flagged requests "
+                                      "without asking")] = False,
     json_out: JsonOpt = False,
     save_state: Annotated[Optional[Path], typer.Option("--save-state", help="write the final STATE.json")] = None,
     config: ConfigOpt = None,
@@ -262,12 +297,24 @@ def agent_cmd(
         sc.prime(lim.max_robots)
     evaluator = None if parse_only else sc.evaluator()
     synthetic = sc.any_synthetic
-    src = read_user_text(input_, "--input").splitlines() if input_ is not None else sys.stdin
+    src = iter(read_user_text(input_, "--input").splitlines()) if input_ is not None else iter(sys.stdin)
+    # the operator's answer to a confirmation comes from stdin: the next line of the requests when
+    # they come from stdin, else a line typed there (no answer, EOF, is no)
+    answers = src if input_ is None else iter(sys.stdin)
+
+    def confirm(v: Any) -> bool:
+        if yes:
+            return True
+        if parse_only:
+            return False
+        _print_injection(v)
+        return _ask_confirmation(v, answers)
+
     for line in src:
         text = line.rstrip("\n")
         if not text.strip() or text.lstrip().startswith("#"):
             continue
-        turn = session.handle(text, evaluator)
+        turn = session.handle(text, evaluator, confirm=confirm)
         if json_out:
             print_json(_short_turn(turn))
         else:

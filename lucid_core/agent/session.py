@@ -30,13 +30,14 @@ class Turn:
     state_after: Optional[OperatingState] = None
     runtime_s: float = 0.0
     notes: list[str] = field(default_factory=list)
+    confirmed: bool = False                 # a 'confirm' verdict the operator approved
 
     def to_dict(self) -> dict[str, Any]:
         return {"request": self.request, "state_before": self.state_before.model_dump(),
                 "intent": self.verdict.to_json_dict(),
                 "search": self.result.to_dict() if self.result is not None else None,
                 "state_after": self.state_after.model_dump() if self.state_after else None,
-                "runtime_s": self.runtime_s}
+                "confirmed": self.confirmed, "runtime_s": self.runtime_s}
 
 
 class AgentSession:
@@ -52,14 +53,21 @@ class AgentSession:
     def parse(self, text: str) -> Verdict:
         return interpret(text, self.state, self.parser, self.limits, max_chars=self.max_chars, repair=self.repair)
 
-    def handle(self, text: str, evaluate_point: Optional[ScenePointEvaluator]) -> Turn:
-        """Parse and guard ``text``; if accepted and an evaluator is given, search and move the state."""
+    def handle(self, text: str, evaluate_point: Optional[ScenePointEvaluator],
+               confirm: Optional[Callable[[Verdict], bool]] = None) -> Turn:
+        """Parse and guard ``text``; if accepted and an evaluator is given, search and move the state.
+
+        A ``confirm`` verdict (suspected injection ignored, the legitimate rest guarded) is
+        searched only when ``confirm(verdict)`` returns True (the operator said yes); without a
+        ``confirm`` callback it is never searched."""
         from lucid_core.problem.search import search
 
         t0 = time.perf_counter()
         v = self.parse(text)
         turn = Turn(text, self.state, v)
-        if v.status == "accepted" and evaluate_point is not None:
+        go = v.status == "accepted" or (v.status == "confirm" and confirm is not None and bool(confirm(v)))
+        turn.confirmed = v.status == "confirm" and go
+        if go and evaluate_point is not None:
             assert v.guarded is not None and v.intent is not None
             st = v.guarded.search_state()
             scene = v.intent.scene or self.state.scene
