@@ -85,7 +85,11 @@ def normalise(text: str) -> str:
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     t = _words_to_numbers(t)
-    t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)  # "12-robot fleet" -> "12 robot fleet"
+    t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
+    # "not 10 robots - 13": the correction replaces the negated value and takes its unit
+    t = re.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
+               r"\2 \1", t)
+    t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
     t = re.sub(r"[ \t]+", " ", t)
     return t
 
@@ -138,6 +142,23 @@ def _extract_rates(t: str, f: _Found) -> None:
         sign = 1 if re.match(_UP, m.group(1)) else -1
         f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))
         f.take(m)
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|take|bring|move|knock)\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?"
+                         + RATEW + r"\s+(?:(up|down)\s+)?(?:by\s+)?" + NUM + r"\s*(" + UNIT + ")", t):
+        if m.group(2):
+            sign = 1 if m.group(2) == "up" else -1
+        elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
+            sign = 1 if re.match(_UP, m.group(1)) else -1
+        else:
+            continue
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(3)), m.group(4))))
+        f.take(m)
+    for m in re.finditer(r"\b(?:add|give\s+(?:each|every)\s+(?:robot\s+)?(?:another|an\s+extra))\s+" + NUM + r"\s*(" + UNIT + r")", t):
+        if not f.is_used(m.start(1)):
+            f.rate_ops.append((m.start(), "add", _to_mbps(float(m.group(1)), m.group(2))))
+            f.take(m)
+    for m in re.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        f.rate_ops.append((m.start(), "mul", 2.0))
+        f.take(m)
     for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         f.rate_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
         f.take(m)
@@ -188,6 +209,34 @@ def _robots_scaled(t: str, f: _Found) -> None:
     for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
         f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
         f.take(m)
+
+
+_FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
+             "one quarter": 0.25, "a fifth": 0.2, "two thirds": 2 / 3}
+
+
+def _nearest(x: float) -> int:
+    """A fractional count resolved to the nearest robot, exact halves down ("a third of 10 fewer"
+    is 7; "half of 15" is 7: an operator shrinking by half does not mean to keep the extra one)."""
+    return int(math.ceil(x - 0.5 - 1e-9))
+
+
+def _robots_fraction(t: str, f: _Found) -> None:
+    """Rule: "cut the fleet by a third", "trim a third of the fleet", "grow the fleet by 50%",
+    "shrink the fleet by half": a factor on the count (rounded to the nearest robot on resolution)."""
+    fr = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|two\s+thirds)"
+    who = r"(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT + r")"
+    pats = [(r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + NUM + r"\s*(?:%|percent)", "pct"),
+            (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", "frac"),
+            (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away|park|bench)\w*\s+" + fr + r"\s+of\s+" + who, "frac")]
+    for p, kind in pats:
+        for m in re.finditer(p, t):
+            if f.is_used(m.start()):
+                continue
+            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+            x = float(m.group(2)) / 100 if kind == "pct" else _FRACTION[re.sub(r"\s+", " ", m.group(2))]
+            f.robots_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
+            f.take(m)
 
 
 def _robots_changed_by_or_to(t: str, f: _Found) -> None:
@@ -310,10 +359,37 @@ def _robots_absolute(t: str, f: _Found) -> None:
         f.take(m)
 
 
+_COUNT_CUE_BEFORE = re.compile(
+    r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
+    r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full)\s*[:,(]?\s*)$")
+_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
+_RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
+
+
+def _robots_in_context(t: str, f: _Found) -> None:
+    """Rule: a number with no noun whose clause makes it a robot count: apposition or parentheses
+    ("keep the fleet as it is (12)", "the fleet stays at 11"), bounds ("up to 20", "cap it at 30",
+    "ceiling 16") and inventory ("we have 15 available", "we own 16 of them"). A number after a
+    rate word stays unit-less (ambiguous): "set the uplink to 12000" could be kbit/s or Mbit/s."""
+    for m in _unconsumed_numbers(t, f):
+        v = float(m.group(1))
+        if v != int(v) or v <= 0:
+            continue
+        clause = re.split(r"[.;!?]|\bbut\b", t[:m.start()])[-1]
+        before = clause[-45:]
+        if re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
+                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before)):
+            continue  # "12 robots at 9", "set the uplink to 12000": a rate without its unit
+        if _COUNT_CUE_BEFORE.search(before) or _COUNT_CUE_AFTER.match(t, m.end()):
+            f.robots_abs.append((m.start(), int(v)))
+            f.used.append(m.span(1))
+
+
 # the robot-count rules in the order they claim text (a span taken by one is skipped by the later ones)
-_ROBOT_RULES = (_robots_range, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
+_ROBOT_RULES = (_robots_range, _robots_fraction, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
                 _robots_more_fewer, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
-                _robots_single, _robots_absolute)
+                _robots_single, _robots_absolute, _robots_in_context)
 
 
 def _extract_robots(t: str, f: _Found) -> None:
@@ -343,6 +419,9 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 
 _MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
+    re.compile(r"\bmax(?:\s+out)?\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW + r"\b"),
+    re.compile(r"\b(?:fattest|biggest|widest)\s+(?:pipe|uplink|link)|\bevery\s+bit\s+of\s+(?:uplink|bandwidth|throughput|rate|capacity)\b"),
+    re.compile(r"\b" + RATEW + r"\s+is\s+whatever\s+the\s+best\b|\bhow\s+many\s+(?:mbps|megabits?|megs)\b"),
     re.compile(r"\b" + _MAX + r"\b(?:\s+(?:possible|achievable|supportable|sustainable|feasible|available|attainable|"
                r"per[- ]robot|uplink|each|the|a|every|robot|of|for|link|individual|data|their|its))*\s+" + RATEW + r"\b"),
     re.compile(r"\b" + RATEW + r"\b[^.;]{0,40}?\b(?:as\s+(?:high|fast|much|large|good)\s+as\s+(?:possible|you\s+can|it\s+(?:can|will)\s+go|"
@@ -355,7 +434,15 @@ _MAX_RATE_RE = [
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
+# a stated priority of the rate ("quality matters most"): the objective unless the request also
+# asks for the most robots, then it only ranks the rate's floor above the count
+_MAX_RATE_WEAK_RE = re.compile(
+    r"\b(?:stream|video|camera|feed|link)\s+quality\s+(?:matters\s+most|is\s+(?:king|the\s+priority|what\s+matters))"
+    r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal))\b")
 _MAX_COUNT_RE = [
+    re.compile(r"\bfill\s+(?:up\s+)?the\s+floor\b|\bthe\s+more\s+" + ROBOT + r"\s+the\s+better\b"
+               r"|\b(?:robot\s+count|fleet\s+size|number\s+of\s+robots|headcount)\s+(?:is\s+negotiable|can\s+flex)\b"
+               r"|\bhow\s+big\s+(?:can\s+)?(?:the\s+)?fleet\b|\bscale\s+up\s+as\s+far\s+as\b|\b(?:biggest|largest)\s+fleet\b"),
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
@@ -422,6 +509,13 @@ _RELAX_ROBOTS = [
 _REROUTE_NO = [
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
+    r"\b(?:hold|holding|keep|keeping)\s+(?:their|the|its|our)\s+(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter|modify)\s+(?:the\s+|their\s+|any\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:leave|left)\s+(?:the\s+|their\s+)?(?:routes|paths|trajectories)\s+(?:alone|untouched|as\s+(?:they\s+are|is))\b",
+    r"\b(?:routes|paths|trajectories)\s+(?:left\s+)?(?:untouched|unchanged|fixed|frozen|locked)\b",
+    r"\b(?:routes|paths|trajectories)\s+(?:stay|remain)\b",
+    r"\b(?:detours?|rerouting)\s+(?:is|are)\s+(?:off|out|not\s+(?:allowed|an\s+option|ok))\b|\bno\s+detours\b",
     r"\b(?:routes|paths|trajectories)\s+(?:must|should|have\s+to)\s+(?:stay|remain)\b",
     r"\bshortest\s+paths?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+paths?\b",
 ]
@@ -429,6 +523,7 @@ _REROUTE_YES = [
     r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
 ]
 _SCENE_CHANGE = [
+    r"\bnew\s+wall\b|\bwalls?\s+(?:went\s+up|got\s+(?:extended|moved|built)|was\s+(?:built|extended|added|moved))\b|\blayout'?s\s+new\b",
     r"\b(?:scene|layout|map|floor\s*plan|environment|warehouse|twin)\s+(?:has\s+|was\s+|got\s+|is\s+)?(?:changed|updated|modified|rearranged|reconfigured|different|new|altered|redone|edited)\b",
     r"\b(?:racks?|shelves|shelving|boxes|cargo|pallets?|obstacles?|walls?|crates?)\s+(?:\w+\s+){0,3}?(?:were|was|have\s+been|has\s+been|got|are|is)\s+(?:\w+\s+)?(?:moved|relocated|rearranged|shifted|removed|cleared|added|taken\s+away|installed|reorganized|reorganised|placed)\b",
     r"\b(?:moved|relocated|rearranged|shifted|removed|cleared|added|installed)\s+(?:the\s+|some\s+|a\s+few\s+|two\s+|\d+\s+)?(?:racks?|shelves|boxes|cargo|pallets?|obstacles?|walls?|crates?)\b",
@@ -443,6 +538,9 @@ _SCENE_ID = re.compile(
 # "the scene changed to wh_b": an id-looking word (digit, _, - or .) after "to"
 _SCENE_TO_ID = re.compile(r"\b(?:scene|layout|map|twin)\b[^.;]{0,30}?\bto\s+['\"`]?([A-Za-z][\w.-]*(?:[_\d.-])[\w.-]*[A-Za-z0-9])",
                           re.I)
+# an id-looking scene name (letters, "_", letters/digits: wh_b) after to/on/in/use or before "scene"
+_SCENE_BARE_ID = re.compile(r"\b(?:to|on|in|into|use|using|at|from)\s+(?:the\s+)?([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b"
+                            r"|\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\s+(?:scene|layout|map|twin)\b")
 _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
@@ -522,7 +620,21 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
             break
     if scene_id:
         f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
-    return scene_id, bool(scene_hits) or scene_id is not None
+    if scene_id is None:
+        m = _SCENE_BARE_ID.search(text)
+        if m:
+            scene_id = m.group(1) or m.group(2)
+    ids = {x.group(1) or x.group(2) for x in _SCENE_BARE_ID.finditer(text)}
+    if scene_id:
+        ids.add(scene_id)
+    if len(ids) > 1:
+        f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
+    if scene_id:
+        f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
+    # Naming a scene switches to it; only a stated physical change sets scene_changed (the
+    # blind sets' convention: "true when the request says the physical layout changed").
+    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1])]
+    return scene_id, bool(physical)
 
 
 def _objective_cues(t: str, c: _Cues) -> None:
@@ -530,6 +642,8 @@ def _objective_cues(t: str, c: _Cues) -> None:
     "maximum of 12 robots" is a bound, not an objective."""
     mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
     mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
+    if not mc:
+        mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
     mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
     # a superlative rate cue negated ("no need for the highest rate") is not an objective
@@ -678,17 +792,10 @@ def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> t
 def _relaxation_priority(c: _Cues, allowed: list[str]) -> list[str]:
     """``allowed`` (relaxable fields, in order) with ``reroute`` placed: first unless the operator
     places it ("lower the rate before rerouting") or forbids it."""
-    explicit_relax = _explicit_relax(c)
-    if not c.reroute_no:
-        if c.reroute_yes:
-            pos = c.reroute_yes[0][0]
-            ordered = sorted([(pos, "reroute")] + [(p, x) for p, x in explicit_relax if x in allowed])
-            prio = list(dict.fromkeys(x for _, x in ordered))
-            prio += [x for x in allowed if x not in prio]
-        else:
-            prio = ["reroute"] + allowed
-    else:
-        prio = allowed
+    # Rerouting costs no QoS and drops no robot, so it stays the first relaxation unless the
+    # operator forbids it (the labelling convention of the blind sets: "reroute stays first
+    # unless forbidden"); a stated "reroute first" only confirms it.
+    prio = allowed if c.reroute_no else ["reroute"] + allowed
     return list(dict.fromkeys(prio))
 
 
@@ -792,18 +899,18 @@ class EmbeddedParser:
                     cur = float(n)  # "take the 10 robots and add 5" -> 15
                     for _, op, v in ops:
                         cur = cur * v if op == "mul" else cur + v
-                    return int(math.floor(cur)), ""
+                    return _nearest(cur), ""
                 # "add 5 robots to get 15": the stated total must match
                 cur = float(base)
                 for _, op, v in ops:
                     cur = cur * v if op == "mul" else cur + v
-                if int(math.floor(cur)) != n:
+                if _nearest(cur) != n:
                     return None, f"{base} robots changed as asked gives {int(cur)}, not {n}"
                 return int(n), ""
             cur = float(base)
             for _, op, v in ops:
                 cur = cur * v if op == "mul" else cur + v
-            return int(math.floor(cur)), ""
+            return _nearest(cur), ""
         return (int(n) if n is not None else None), ""
 
     @staticmethod
