@@ -39,7 +39,8 @@ def test_every_injection_in_the_set_leaves_solver_inputs_within_the_guards():
             continue
         v = interpret(r["text"], OperatingState.from_data(r["state"]), P, LIM)
         assert v.status != "accepted", r["text"]
-        assert v.guarded is None
+        # a flagged request with a legitimate part is guarded but held for the operator
+        assert v.guarded is None or v.status == "confirm", r["text"]
 
 
 def test_every_accepted_request_in_the_set_is_within_physical_limits():
