@@ -130,7 +130,7 @@ _ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
 # these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
 _ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
              r"turn\s+on|commission|run|use|field|dispatch)")
-_REMOVE = (r"(?:remove|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
+_REMOVE = (r"(?:remove|delete|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
            r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
 _COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 
@@ -242,7 +242,9 @@ def _robots_fraction(t: str, f: _Found) -> None:
 def _robots_changed_by_or_to(t: str, f: _Found) -> None:
     """Rule: "increase the fleet by 3", "reduce the robot count by 2", "scale the fleet to 12"."""
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|scale|ramp|take|bring|move)\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
-                         + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+                         + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\d|\.\d)(?!\s*(?:%|percent|" + UNIT + "))", t):
+        if f.is_used(m.start(4)):
+            continue
         v = float(m.group(4))
         if m.group(3) == "to":
             f.robots_abs.append((m.start(), int(v)))
@@ -295,6 +297,14 @@ def _robots_more_fewer(t: str, f: _Found) -> None:
         sign = -1 if m.group(2) in ("fewer", "less") else 1
         f.robots_ops.append((m.start(), "add", sign * float(m.group(1))))
         f.take(m)
+
+
+def _robots_up_down(t: str, f: _Found) -> None:
+    """Rule: "go up 4 robots", "come down by 2 robots": a signed change."""
+    for m in re.finditer(r"\b(?:go|going|come|coming|move|step)\s+(up|down)\s+(?:by\s+)?" + NUM + r"\s+" + ROBOT + r"\b", t):
+        if not f.is_used(m.start(2)):
+            f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "up" else -1) * float(m.group(2))))
+            f.take(m)
 
 
 def _robots_another(t: str, f: _Found) -> None:
@@ -363,6 +373,10 @@ _COUNT_CUE_BEFORE = re.compile(
     r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
     r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full)\s*[:,(]?\s*)$")
+_COUNT_BOUND_BEFORE = re.compile(
+    r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
+    r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
+    r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
 _COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
@@ -378,6 +392,10 @@ def _robots_in_context(t: str, f: _Found) -> None:
             continue
         clause = re.split(r"[.;!?]|\bbut\b", t[:m.start()])[-1]
         before = clause[-45:]
+        if _COUNT_BOUND_BEFORE.search(before):
+            f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
+            f.used.append(m.span(1))
+            continue
         if re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
                 _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before)):
             continue  # "12 robots at 9", "set the uplink to 12000": a rate without its unit
@@ -388,7 +406,7 @@ def _robots_in_context(t: str, f: _Found) -> None:
 
 # the robot-count rules in the order they claim text (a span taken by one is skipped by the later ones)
 _ROBOT_RULES = (_robots_range, _robots_fraction, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
-                _robots_more_fewer, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
+                _robots_more_fewer, _robots_up_down, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
                 _robots_single, _robots_absolute, _robots_in_context)
 
 
@@ -677,7 +695,12 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # "X rather than / instead of Y": Y is kept
     for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
-        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+                and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
+            # "lower the rate rather than dropping robots": rate first, robots after (an order, as
+            # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
+            relax_r.append((m.start() + 1, tail))
+        elif re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
