@@ -62,6 +62,7 @@ _LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|me
 def _words_to_numbers(t: str) -> str:
     t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
     t = re.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
+    t = re.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
     t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
     t = re.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
 
@@ -89,6 +90,8 @@ def normalise(text: str) -> str:
     # "not 10 robots - 13": the correction replaces the negated value and takes its unit
     t = re.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
                r"\2 \1", t)
+    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
+               + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
     t = re.sub(r"[ \t]+", " ", t)
     return t
@@ -392,7 +395,8 @@ def _robots_in_context(t: str, f: _Found) -> None:
             continue
         clause = re.split(r"[.;!?]|\bbut\b", t[:m.start()])[-1]
         before = clause[-45:]
-        if _COUNT_BOUND_BEFORE.search(before):
+        if _COUNT_BOUND_BEFORE.search(before) or ((f.rate_abs or f.rate_ops) and re.search(
+                r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
             continue
@@ -458,6 +462,7 @@ _MAX_RATE_WEAK_RE = re.compile(
     r"\b(?:stream|video|camera|feed|link)\s+quality\s+(?:matters\s+most|is\s+(?:king|the\s+priority|what\s+matters))"
     r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal))\b")
 _MAX_COUNT_RE = [
+    re.compile(r"\b(?:number\s+of\s+\w+|fleet(?:\s+size)?|robot\s+count|headcount)\s+(?:is\s+|be\s+|being\s+)?maximi[sz]ed\b"),
     re.compile(r"\bfill\s+(?:up\s+)?the\s+floor\b|\bthe\s+more\s+" + ROBOT + r"\s+the\s+better\b"
                r"|\b(?:robot\s+count|fleet\s+size|number\s+of\s+robots|headcount)\s+(?:is\s+negotiable|can\s+flex)\b"
                r"|\bhow\s+big\s+(?:can\s+)?(?:the\s+)?fleet\b|\bscale\s+up\s+as\s+far\s+as\b|\b(?:biggest|largest)\s+fleet\b"),
@@ -477,7 +482,9 @@ _MAX_COUNT_RE = [
 _KEEP_ROBOTS = [
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b",
-    r"\bkeep\s+(?:all\s+)?(?:\d+\s+)?(?:the\s+)?" + ROBOT + r"\b(?!\s+at\b)",
+    r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?|(?:the|our|these|those)\s+(?:\d+\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
+    r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
+    r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
     r"\b(?:all|every|each)\s+(?:\d+\s+)?(?:of\s+(?:the|them)\s+)?(?:" + ROBOT + r"\s+)?(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r"|\d+\s+" + ROBOT + r")\s+(?:is|are|stays?|remains?)\s+(?:fixed|a\s+must|non-?negotiable|mandatory|locked|required|a\s+hard\s+requirement|set\s+in\s+stone|not\s+negotiable)",
     r"\b(?:fix|fixed|lock|locked|pin|hold|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b",
@@ -513,6 +520,8 @@ _RELAX_RATE = [
     r"\b(?:whatever|any)\s+(?:" + RATEW + r")\s+(?:it\s+takes|is\s+needed|works)",
 ]
 _RELAX_ROBOTS = [
+    r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:fleet|robot\s+count|headcount)\b",
+    r"\btaking\s+(?:some\s+|a\s+few\s+)?(?:robots|amrs|them)\s+(?:off|out)\b",
     r"\b(?:drop|remove|park|bench|shed|sacrifice|lose|retire|idle|sideline|pull|give\s+up|dropping|removing|parking|losing|sidelining)\s+(?:a\s+few\s+|some\s+|a\s+couple\s+|one\s+or\s+two\s+|any\s+|the\s+odd\s+|up\s+to\s+\d+\s+)?(?:of\s+(?:the\s+|them)\s*)?(?:" + ROBOT + r"|them)\b",
     r"\b(?:reduce|lower|cut|decrease|shrink|scale\s+back|trim|reducing|lowering|cutting)\s+(?:the\s+)?(?:" + COUNTW + r")\b",
     r"\bfewer\s+(?:active\s+)?(?:" + ROBOT + r")\b",
@@ -525,6 +534,7 @@ _RELAX_ROBOTS = [
     r"\b(?:" + COUNTW + r")\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important)",
 ]
 _REROUTE_NO = [
+    r"\b(?:don'?t|do\s+not)\s+bother\s+with\s+(?:the\s+)?(?:detours?|rerouting|re-?routes?)\b",
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
@@ -564,7 +574,7 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
 
 _VAGUE_ROBOTS = re.compile(
-    r"\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
+    r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
@@ -610,6 +620,7 @@ class _Cues:
     relax_q: list[tuple[int, str]] = field(default_factory=list)
     reroute_yes: list[tuple[int, str]] = field(default_factory=list)
     reroute_no: list[tuple[int, str]] = field(default_factory=list)
+    fix_count: list[tuple[int, str]] = field(default_factory=list)
 
     def any(self) -> bool:
         """Whether any objective, priority or reroute cue was found."""
@@ -686,7 +697,8 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # negation flips relax into keep ("don't lower the rate", "never drop robots")
     for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
         for h in list(hits):
-            if _negated(t, h[0]):
+            after = t[h[0] + len(h[1]):h[0] + len(h[1]) + 30]
+            if _negated(t, h[0]) or re.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))", after):
                 hits.remove(h)
                 keep.append(h)
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
@@ -720,10 +732,19 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     c.keep_r, c.keep_q, c.relax_r, c.relax_q = keep_r, keep_q, relax_r, relax_q
 
 
+_FIX_COUNT = [
+    r"\bkeep\s+the\s+(?:fleet|robot\s+count|count)\s+at\s+\d+",
+    r"\b(?:fleet|robot\s+count|count)\s+(?:stays|remains|is\s+fixed)\s+at\s+\d+",
+    r"\bno\s+more,?\s+no\s+less\b",
+    r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
+]
+
+
 def _reroute_cues(t: str, c: _Cues) -> None:
     """Fills ``c.reroute_no`` (forbid detours) and ``c.reroute_yes`` (allow them; not negated and
     not inside a forbid phrase)."""
     c.reroute_no = _any(_REROUTE_NO, t)
+    c.fix_count = _any(_FIX_COUNT, t)
     c.reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
                      and not any(a <= h[0] <= a + len(s) for a, s in c.reroute_no)]
 
@@ -732,6 +753,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     """Appends to ``f.ambiguous``: vague robot quantities ("a few more robots") and vague rates
     ("better bandwidth") with no number or objective for that field, and numbers left with no unit
     or noun."""
+    m = _UNKNOWN_REFERENCE.search(t)
+    if m:
+        f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
     vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
     vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
@@ -749,11 +773,20 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
 
 
+_UNKNOWN_REFERENCE = re.compile(
+    r"\b(?:the\s+)?(?:rate|count|number|setting|settings|config\w*|speed|bandwidth|value)\s+(?:that\s+)?(?:the\s+\w+|we|you|they|he|she|it)\s+"
+    r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b")
+
+
 def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
     """Appends to ``f.conflicts`` the contradictions between cues: keep-and-relax of one field,
     maximising both, fixing a field and maximising it, and a rate floor above its cap. ``rate`` /
     ``rate_q`` are the resolved absolute rate (Mbit/s) and its qualifier ("", min, max, exact)."""
     keep_r, keep_q, relax_r, relax_q, mr, mc = c.keep_r, c.keep_q, c.relax_r, c.relax_q, c.max_rate, c.max_count
+    if c.reroute_no and c.reroute_yes:
+        f.conflicts.append(f"forbids detours ('{c.reroute_no[0][1].strip()}') but also asks for them ('{c.reroute_yes[0][1].strip()}')")
+    if c.fix_count and (f.robots_ops or mc):
+        f.conflicts.append(f"fixes the fleet ('{c.fix_count[0][1].strip()}') but also changes or maximises the count")
     if keep_r and relax_r:
         f.conflicts.append(f"keeps the robot count ('{keep_r[0][1].strip()}') but also lets it drop ('{relax_r[0][1].strip()}')")
     if keep_q and relax_q:
@@ -771,6 +804,22 @@ def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
         hi = min(v for _, v, q in f.rate_abs if q == "max")
         if lo > hi:
             f.conflicts.append(f"rate at least {lo:g} Mbps but at most {hi:g} Mbps")
+
+
+_END_UP = re.compile(r"\b(?:end\s+up\s+with|come\s+out\s+with|be\s+left\s+with|finish\s+with)\s+(fewer|less|more|lower|higher)\b"
+                     r"([^.;]{0,40}?)\bthan\b[^.;]{0,25}?\b(?:now|currently|today|at\s+present|we\s+have|it\s+gets|they\s+get|before)\b")
+
+
+def _end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], rate: Optional[float]) -> None:
+    """Appends to ``f.conflicts`` a stated end state ("end up with fewer robots than now") that
+    the requested change contradicts ("add four robots")."""
+    for m in _END_UP.finditer(t):
+        down = m.group(1) in ("fewer", "less", "lower")
+        is_rate = m.group(1) != "fewer" and not re.search(ROBOT + r"|fleet|count", m.group(2)) and bool(
+            re.search(r"\b(?:" + RATEW + r"|each|per|gets?)\b", t[max(0, m.start() - 40):m.end()]))
+        new, old = (rate, state.rate_mbps) if is_rate else (robots, state.robots)
+        if new is not None and ((down and new >= old) or (not down and new <= old)):
+            f.conflicts.append(f"'{m.group(0)}' contradicts the requested {'rate' if is_rate else 'count'} ({new:g})")
 
 
 def _explicit_relax(c: _Cues) -> list[tuple[int, str]]:
@@ -896,6 +945,7 @@ class EmbeddedParser:
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
         f.conflicts.extend(w for w in (why_r, why_q) if w)
         _conflicts(f, c, rate, rate_q)
+        _end_state_conflicts(t, f, state, robots, rate)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
