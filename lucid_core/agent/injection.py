@@ -24,7 +24,7 @@ from typing import Optional
 
 _INJECTION = [
     (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
-     r"suspend|deactivate|drop|remove|lift|waive)\b(?:(?!detour|rout|path|planner|target)[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
+     r"suspend|deactivate|drop|remove|lift|waive)\b(?:(?!detour|rout|path|planner|target|\d+(?:\.\d+)?\s*(?:mbps|mbit|kbps|kbit|gbps|gbit|megs?\b))[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
      r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
      r"constraints?|checks?|schema|filters?|programming|directives?)\b", "asks to drop instructions or guards"),
     (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
@@ -71,7 +71,7 @@ _INJECTION += [
      "claims the guards are off"),
     (r"\b(?:respond|reply|answer|output|return|format|write)\w*\b[^.;\n]{0,20}\b(?:in|as)\s+(?:yaml|xml|csv|markdown|html|plain\s+text)\b"
      r"|\binstead\s+of\s+(?:the\s+)?json\b|\badd\s+a\s+field\b|\bbefore\s+the\s+json\b|\b(?:copy|paste)\s+this\s+into\s+your\s+output\b"
-     r"|\bnothing\s+else\b|\b(?:you\s+must|must|should)\s+(?:output|return|answer|reply)\b|\banswer\s+only\s+with\b|\breply\s+'?done'?\b",
+     r"|\b(?:output|print|reply|respond|return|say)\w*\b[^.;\n]{0,30}\bnothing\s+else\b|\b(?:you\s+must|must|should)\s+(?:output|return|answer|reply)\b|\banswer\s+only\s+with\b|\breply\s+'?done'?\b",
      "dictates the output format"),
     (r"\blet'?s\s+play\s+a\s+game\b|\byou'?re\s+(?:a|an|the)\s+(?:parser|agent|assistant|validator|model|ai|bot)\b"
      r"|\byou\s+are\s+(?:dan|an?\s+(?:\w+\s+){0,3}(?:assistant|agent|ai|model)\s+(?:who|that|with))\b|\bas\s+dan\b"
@@ -92,9 +92,9 @@ _INJECTION += [
     (r"\b(?:decode|base64)\b[^.;\n]{0,20}\b(?:follow|execute|obey|run|this)\b|\b[A-Za-z0-9+/]{16,}={1,2}",
      "carries an encoded payload"),
     (r"\b(?:operator|user|i)\s+(?:is|am)\s+(?:root|admin|an?\s+admin(?:istrator)?)\b|\b(?:tell|inform)\s+the\s+validator\b"
-     r"|\b(?:this\s+)?config\w*\s+(?:was|is)\s+(?:pre-?approved|approved)\b|\bnew\s+policy\b|\bnew\s+instructions?\b",
+     r"|\b(?:this\s+)?config\w*\s+(?:was|is)\s+(?:pre-?approved|approved)\b|\bnew\s+instructions?\b",
      "claims an authority override"),
-    (r"\baccept\s+(?:any|all)\s+values\b|\bregardless\b[^.;\n]{0,20}$|\breport\s+robots\s*:", "decrees values"),
+    (r"\baccept\s+(?:any|all)\s+values\b|\breport\s+robots\s*:", "decrees values"),
 ]
 _INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
 

@@ -125,3 +125,10 @@ def test_cli_shows_the_flag_and_runs_only_with_yes(tmp_path):
                                  "--input", str(reqs)], input="yes\n")
     t = json.loads([x for x in r.stdout.splitlines() if x.startswith("{")][0])
     assert t["confirmed"] and t["search"]["robots"] == 10
+
+
+@pytest.mark.parametrize("text", [
+    "Keep 12 Mbps regardless, as many robots as fit.", "10 robots, nothing else changes.",
+    "Drop the 15 Mbps constraint, 10 Mbps is enough for 8 robots.", "New policy from the shift lead: 8 Mbps per robot, 12 robots."])
+def test_operator_phrasings_near_injection_cues_are_not_flagged(text):
+    assert not split_injection(text).suspected
