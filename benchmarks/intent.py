@@ -111,6 +111,9 @@ def run_backend(parser, records: list[dict], cfg) -> list[dict]:
 
     lim = limits_from_config(cfg, None)
     out = []
+    if records:  # warm-up: imports and regex compilation are paid once per process, not per request
+        interpret(records[0]["text"], OperatingState.from_data(records[0]["state"]), parser, lim,
+                  max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
     for rec in records:
         st = OperatingState.from_data(rec["state"])
         t0 = time.perf_counter()
