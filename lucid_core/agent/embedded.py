@@ -209,8 +209,12 @@ def _robots_range(t: str, f: _Found) -> None:
 
 def _robots_scaled(t: str, f: _Found) -> None:
     """Rule: "double the fleet", "halve the robot count": a factor."""
-    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
-        f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
+    for m in re.finditer(r"\b(double|halve|triple|half)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
+        if m.group(1) == "half" and not re.match(r"half\s+the\b", m.group(0)):
+            continue  # "half the robots": a factor; "half robots" is not English for it
+        if f.is_used(m.start()):
+            continue
+        f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0, "half": 0.5}[m.group(1)]))
         f.take(m)
 
 
@@ -441,6 +445,9 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 
 _MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
+    re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
+               + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+\d)"),
+    re.compile(r"\bsqueeze\b[^.;]{0,30}\bout\s+of\b|\bevery\s+last\s+(?:megabit|bit|mbps|drop|kilobit)\b"),
     re.compile(r"\bmax(?:\s+out)?\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:fattest|biggest|widest)\s+(?:pipe|uplink|link)|\bevery\s+bit\s+of\s+(?:uplink|bandwidth|throughput|rate|capacity)\b"),
     re.compile(r"\b" + RATEW + r"\s+is\s+whatever\s+the\s+best\b|\bhow\s+many\s+(?:mbps|megabits?|megs)\b"),
@@ -459,7 +466,8 @@ _MAX_RATE_RE = [
 # a stated priority of the rate ("quality matters most"): the objective unless the request also
 # asks for the most robots, then it only ranks the rate's floor above the count
 _MAX_RATE_WEAK_RE = re.compile(
-    r"\b(?:stream|video|camera|feed|link)\s+quality\s+(?:matters\s+most|is\s+(?:king|the\s+priority|what\s+matters))"
+    r"\b(?:(?:stream|video|camera|feed|link)\s+quality|quality\s+of\s+(?:the\s+)?(?:streams?|videos?|feeds?|uplinks?|links?|service))\s+"
+    r"(?:matters\s+most|is\s+(?:king|the\s+(?:top\s+)?priority|what\s+matters(?:\s+most)?))"
     r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal))\b")
 _MAX_COUNT_RE = [
     re.compile(r"\b(?:number\s+of\s+\w+|fleet(?:\s+size)?|robot\s+count|headcount)\s+(?:is\s+|be\s+|being\s+)?maximi[sz]ed\b"),
