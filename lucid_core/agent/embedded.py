@@ -159,6 +159,13 @@ def _extract_rates(t: str, f: _Found) -> None:
         if not f.is_used(m.start(1)):
             f.rate_ops.append((m.start(), "add", _to_mbps(float(m.group(1)), m.group(2))))
             f.take(m)
+    fr = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|two\s+thirds)"
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
+                         + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", t):
+        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        x = _FRACTION[re.sub(r"\s+", " ", m.group(2))]
+        f.rate_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
+        f.take(m)
     for m in re.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         f.rate_ops.append((m.start(), "mul", 2.0))
         f.take(m)
@@ -235,7 +242,9 @@ def _robots_fraction(t: str, f: _Found) -> None:
     who = r"(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT + r")"
     pats = [(r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + NUM + r"\s*(?:%|percent)", "pct"),
             (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", "frac"),
-            (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away|park|bench)\w*\s+" + fr + r"\s+of\s+" + who, "frac")]
+            (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away|park|bench)\w*\s+" + fr + r"\s+of\s+" + who, "frac"),
+            (r"\b(" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+" + NUM + r"\s*(?:%|percent)\s+(?:more\s+|fewer\s+|extra\s+|of\s+the\s+)?"
+             + r"(?:" + ROBOT + "|fleet)", "pct")]
     for p, kind in pats:
         for m in re.finditer(p, t):
             if f.is_used(m.start()):
@@ -518,6 +527,8 @@ _KEEP_RATE = [
     r"\b(?:without|no|never|not)\s+(?:lowering|reducing|dropping|degrading|cutting|sacrificing|compromising)\s+(?:the\s+|on\s+)?(?:" + RATEW + r"|qos)",
 ]
 _RELAX_RATE = [
+    r"\beven\s+if\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")(?:\s+per\s+robot)?\s+(?:drops|falls|goes\s+down|suffers|decreases|is\s+lower|gets\s+lower)\b",
+    r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:" + RATEW + r")\b",
     r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
@@ -559,6 +570,7 @@ _REROUTE_YES = [
     r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
 ]
 _SCENE_CHANGE = [
+    r"\b(?:moving|relocating|rearranging|shifting|removing|clearing|adding|installing|reorgani[sz]ing)\s+(?:the\s+|some\s+|a\s+few\s+|\d+\s+)?(?:racks?|shelves|shelving|boxes|pallets?|walls?|obstacles?|crates?)\b",
     r"\bnew\s+wall\b|\bwalls?\s+(?:went\s+up|got\s+(?:extended|moved|built)|was\s+(?:built|extended|added|moved))\b|\blayout'?s\s+new\b",
     r"\b(?:scene|layout|map|floor\s*plan|environment|warehouse|twin)\s+(?:has\s+|was\s+|got\s+|is\s+)?(?:changed|updated|modified|rearranged|reconfigured|different|new|altered|redone|edited)\b",
     r"\b(?:racks?|shelves|shelving|boxes|cargo|pallets?|obstacles?|walls?|crates?)\s+(?:\w+\s+){0,3}?(?:were|was|have\s+been|has\s+been|got|are|is)\s+(?:\w+\s+)?(?:moved|relocated|rearranged|shifted|removed|cleared|added|taken\s+away|installed|reorganized|reorganised|placed)\b",
@@ -576,7 +588,7 @@ _SCENE_TO_ID = re.compile(r"\b(?:scene|layout|map|twin)\b[^.;]{0,30}?\bto\s+['\"
                           re.I)
 # an id-looking scene name (letters, "_", letters/digits: wh_b) after to/on/in/use or before "scene"
 _SCENE_BARE_ID = re.compile(r"\b(?:to|on|in|into|use|using|at|from)\s+(?:the\s+)?([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b"
-                            r"|\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\s+(?:scene|layout|map|twin)\b")
+                            r"|\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\s+(?:scene|layout|map|twin)\b", re.I)
 _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
@@ -629,6 +641,7 @@ class _Cues:
     reroute_yes: list[tuple[int, str]] = field(default_factory=list)
     reroute_no: list[tuple[int, str]] = field(default_factory=list)
     fix_count: list[tuple[int, str]] = field(default_factory=list)
+    max_and_min: bool = False
 
     def any(self) -> bool:
         """Whether any objective, priority or reroute cue was found."""
@@ -753,6 +766,8 @@ def _reroute_cues(t: str, c: _Cues) -> None:
     not inside a forbid phrase)."""
     c.reroute_no = _any(_REROUTE_NO, t)
     c.fix_count = _any(_FIX_COUNT, t)
+    c.max_and_min = bool(re.search(r"\b(?:maximi[sz]e|increase|raise)\s+and\s+(?:minimi[sz]e|decrease|lower|reduce)\b"
+                                   r"|\b(?:minimi[sz]e|decrease|lower|reduce)\s+and\s+(?:maximi[sz]e|increase|raise)\b", t))
     c.reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
                      and not any(a <= h[0] <= a + len(s) for a, s in c.reroute_no)]
 
@@ -791,6 +806,10 @@ def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
     maximising both, fixing a field and maximising it, and a rate floor above its cap. ``rate`` /
     ``rate_q`` are the resolved absolute rate (Mbit/s) and its qualifier ("", min, max, exact)."""
     keep_r, keep_q, relax_r, relax_q, mr, mc = c.keep_r, c.keep_q, c.relax_r, c.relax_q, c.max_rate, c.max_count
+    if c.max_and_min:
+        f.conflicts.append("asks to maximise and minimise at once")
+    if mr and [k for k in keep_q if re.search(r"\bhold|\bfix", k[1])]:
+        f.conflicts.append("holds the rate fixed and also asks for the highest rate")
     if c.reroute_no and c.reroute_yes:
         f.conflicts.append(f"forbids detours ('{c.reroute_no[0][1].strip()}') but also asks for them ('{c.reroute_yes[0][1].strip()}')")
     if c.fix_count and (f.robots_ops or mc):
