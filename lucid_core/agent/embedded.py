@@ -85,7 +85,11 @@ def normalise(text: str) -> str:
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " "}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
+    # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
+    t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
+    t = re.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
     t = _words_to_numbers(t)
+    t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
     t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
     # "not 10 robots - 13": the correction replaces the negated value and takes its unit
     t = re.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
@@ -454,6 +458,7 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 
 _MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
+    re.compile(r"\b(?:links?|uplinks?|connections?|streams?|uploads?)\s+as\s+(?:fast|quick|good|strong)\s+as\s+(?:possible|you\s+can|it\s+gets|they\s+can)"),
     re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+\d)"),
     re.compile(r"\bsqueeze\b[^.;]{0,30}\bout\s+of\b|\bevery\s+last\s+(?:megabit|bit|mbps|drop|kilobit)\b"),
@@ -479,6 +484,8 @@ _MAX_RATE_WEAK_RE = re.compile(
     r"(?:matters\s+most|is\s+(?:king|the\s+(?:top\s+)?priority|what\s+matters(?:\s+most)?))"
     r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal))\b")
 _MAX_COUNT_RE = [
+    re.compile(r"\b(?:don'?t|do\s+not)\s+care\s+(?:about\s+)?how\s+many\b|\b(?:whatever|any)\s+(?:fleet\s+size|number\s+of\s+robots|robot\s+count|count|number)\s+(?:works|fits|is\s+possible)\b"
+               r"|\b(?:number\s+of\s+robots|robot\s+count|fleet\s+size|headcount)\s+(?:doesn'?t|does\s+not)\s+matter\b"),
     re.compile(r"\b(?:number\s+of\s+\w+|fleet(?:\s+size)?|robot\s+count|headcount)\s+(?:is\s+|be\s+|being\s+)?maximi[sz]ed\b"),
     re.compile(r"\bfill\s+(?:up\s+)?the\s+floor\b|\bthe\s+more\s+" + ROBOT + r"\s+the\s+better\b"
                r"|\b(?:robot\s+count|fleet\s+size|number\s+of\s+robots|headcount)\s+(?:is\s+negotiable|can\s+flex)\b"
@@ -977,7 +984,7 @@ class EmbeddedParser:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
             return {**_empty_answer(), "ambiguous": True, "explanation": "; ".join(dict.fromkeys(f.ambiguous))[:380]}
-        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed):
+        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id):
             return {**_empty_answer(), "ambiguous": True,
                     "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
         n = robots if robots is not None else state.robots
