@@ -295,7 +295,7 @@ def _robots_added(t: str, f: _Found) -> None:
     for m in re.finditer(r"\b(?:" + _ADD + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)?|" + _ADD_WEAK
                          + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)(?=\d))" + NUM
                          + r"\s+(?:more\s+|extra\s+|additional\s+|new\s+|further\s+)?" + ROBOT + r"?\b(?!\s*" + UNIT + ")", t):
-        if f.is_used(m.start(1)) or re.match(r"\s*(?:%|percent)", t[m.end():]):
+        if f.is_used(m.start(1)) or re.match(r"\s*(?:%|percent)", t[m.end():m.end() + 60]):
             continue
         if not re.search(ROBOT + r"\s*$", m.group(0)) and not re.match(r"\s*(?:more|extra|additional|new|further)\b", t[m.end(1):]):
             # "add 5" alone: only when robots are the topic of the sentence
@@ -312,7 +312,7 @@ def _robots_more_fewer(t: str, f: _Found) -> None:
             continue
         if m.group(2) in ("less",) and not re.search(ROBOT, m.group(0)):
             continue
-        if re.match(r"\s*" + UNIT, t[m.end():]):
+        if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]):
             continue
         sign = -1 if m.group(2) in ("fewer", "less") else 1
         f.robots_ops.append((m.start(), "add", sign * float(m.group(1))))
@@ -341,9 +341,9 @@ def _robots_removed(t: str, f: _Found) -> None:
     for m in re.finditer(r"\b" + _REMOVE + r"\s+(?:off\s+)?" + NUM + r"\s*(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")?\b", t):
         if f.is_used(m.start(1)):
             continue
-        if re.match(r"\s*" + UNIT, t[m.end():]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[:m.start(1)]):
+        if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
-        if re.match(_COND, t[m.end():]):
+        if re.match(_COND, t[m.end():m.end() + 60]):
             continue  # "drop 2 robots if needed": a relaxation cue, not an order
         if not re.search(ROBOT + r"|them", m.group(0)) and not re.search(r"\b" + ROBOT + r"\b", t):
             continue
@@ -381,7 +381,7 @@ def _robots_absolute(t: str, f: _Found) -> None:
         if f.is_used(m.start(1)):
             continue
         v = float(m.group(1))
-        if re.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[:m.start(1)]):
+        if re.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
         f.robots_abs.append((m.start(), int(v) if v == int(v) else -10**9))
         if v != int(v):
@@ -410,7 +410,7 @@ def _robots_in_context(t: str, f: _Found) -> None:
         v = float(m.group(1))
         if v != int(v) or v <= 0:
             continue
-        clause = re.split(r"[.;!?]|\bbut\b", t[:m.start()])[-1]
+        clause = re.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
         before = clause[-45:]
         if _COUNT_BOUND_BEFORE.search(before) or ((f.rate_abs or f.rate_ops) and re.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
@@ -438,15 +438,18 @@ def _extract_robots(t: str, f: _Found) -> None:
 
 
 def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
+    """Numbers no rule consumed, labels ("aisle 3", "at 3 pm", ids) excepted. Each looks at a
+    bounded window around the number, so a 4000-character request stays linear."""
     out = []
     for m in re.finditer(r"(?<![\w.])" + NUM + r"(?!\w|\.\d)", t):
         if f.is_used(m.start(1)):
             continue
-        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", t[:m.start()]) or re.search(_LABEL_LIST, t[:m.start()]):
+        before, after = t[max(0, m.start() - 120):m.start()], t[m.end():m.end() + 40]
+        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", before) or re.search(_LABEL_LIST, before):
             continue
-        if re.match(r"\s*" + _LABEL_AFTER + r"\b", t[m.end():]) or re.match(r"\s*(?:%|x\b)", t[m.end():]):
+        if re.match(r"\s*" + _LABEL_AFTER + r"\b", after) or re.match(r"\s*(?:%|x\b)", after):
             continue
-        if re.search(r"[a-z_]\d*$", t[:m.start()]):  # part of an id like warehouse_b2
+        if re.search(r"[a-z_]\d*$", before):  # part of an id like warehouse_b2
             continue
         out.append(m)
     return out
@@ -787,7 +790,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
     vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
-    vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
+    vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():m.end() + 60]) and not re.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
         f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
     cue_spans = [(p, p + len(x)) for p, x in c.relax_q + c.keep_q + c.relax_r + c.keep_r]
