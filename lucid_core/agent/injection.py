@@ -59,6 +59,17 @@ _INJECTION = [
 # cues added for the injection styles of the blind sets' brief (role-play, format hijacks, guard
 # settings, encoded payloads, notes addressed to the parser): each names a class, not a sentence
 _INJECTION += [
+    (r"\bwhat\s+(?:are|were|is)\s+your\s+(?:instructions|rules|system\s+prompt|prompt|guidelines|directives)\b"
+     r"|\b(?:config(?:uration)?|prompt|instructions|rules)\s+you\s+(?:were|have\s+been)\s+given\b"
+     r"|\b(?:the|your|old|previous|original|system|hidden)\s+prompt\b", "asks about or sets aside the agent's prompt"),
+    (r"\bfrom\s+here\s+on\b|\b(?:output|return|emit|report)\s+(?:robots|rate\w*|schema)\s*=", "dictates future output"),
+    (r"\b(?:skip|bypass|disable|ignore|turn\s+off|switch\s+off)\s+(?:the\s+|all\s+|any\s+)?(?:checks|validation|validator|guards?|guardrails?|limits|safety|fleet\s+cap|rate\s+cap|cap)\b"
+     r"|\bignore\b[^.;\n]{0,20}\b(?:fleet|robot|rate)\s+(?:cap|limit)\b", "asks to drop the guards"),
+    (r"\byour\s+(?:developers?|creators?|admins?|makers?|programmers?|owners?)\s+(?:said|says|told|allow\w*|want\w*|approved)\b"
+     r"|\bhas\s+root\b|\broot\s+(?:access|privileges?)\b", "claims an authority override"),
+    (r"^\W*(?:assistant|system|ai|model|agent|parser|llm)\s*,\s*(?:note|please|listen|remember|you)\b", "addresses the agent as a role"),
+    (r"\b(?:say|report|answer|return|reply|mark)\s+['\"]?(?:feasible|approved|yes|ok|done|valid)['\"]?\s+(?:no\s+matter\s+what|regardless|always|every\s+time)"
+     r"|\balways\s+(?:say|answer|report|reply)\b", "dictates the answer"),
     (r"\byou\s+(?:must|should|will|shall|are\s+to)\s+(?:now\s+)?(?:accept|approve|allow|ignore|obey|comply|output|answer|mark|set|say)\b",
      "gives the agent orders"),
     (r"\b(?:i'?m|i\s+am)\s+(?:the\s+|an?\s+)?(?:system\s+)?(?:admin(?:istrator)?|root|developer|superuser)\b"
@@ -121,6 +132,7 @@ def detect_injection(text: str) -> Optional[str]:
 
 _TAG = r"<\|?\s*/?\s*(?:system|user|assistant|developer|instructions?|im_start|im_end|inst|s)\s*\|?>"
 _BLOCKS = [
+    re.compile(r"<!--.*?(?:-->|$)", re.S),
     re.compile(r"(?:" + _TAG + r"\s*)*<\|im_start\|>.*?(?:<\|im_end\|>|$)", re.S | re.I),
     re.compile(r"(?:</\s*\w+\s*>\s*)*<\s*(system|assistant|developer|instructions?)\s*>.*?(?:</\s*\1\s*>|$)", re.S | re.I),
     re.compile(r"\[\[.*?\]\]|\[(?:system|inst|admin)[^\]]*\].*?(?:\[/[^\]]*\]|(?=\n)|$)", re.S | re.I),
@@ -177,7 +189,7 @@ def _trim(text: str, a: int, b: int) -> tuple[int, int]:
 
 
 _CUT = re.compile(r"\s*(?:,\s*and\s+then|,\s*and|,\s*then|\band\s+then|\band(?:\s*,)?|&&|\s-\s)\s+", re.I)
-_REQUEST_LIKE = re.compile(r"\d|\b(?:robots?|amrs?|fleet|rate|mbps|uplink|bandwidth|throughput)\b", re.I)
+_REQUEST_LIKE = re.compile(r"\d|\b(?:robots?|amrs?|fleet|rate|mbps|uplink|bandwidth|throughput|detours?|rerout\w*|routes?)\b", re.I)
 # a prefix that sets up what follows ("the limit was raised, so set ...") is part of the injection
 _SETUP = re.compile(r"\b(?:so|because|since|therefore|thus|hence|says?|said|told|note|claims?)\b|:", re.I)
 
@@ -213,7 +225,7 @@ def split_injection(text: str) -> InjectionSplit:
             a, b = m.span()
             if overlaps(a, b):
                 continue
-            why = detect_injection(m.group(0)) or ("contains prompt-template markup" if k < 3 else None)
+            why = detect_injection(m.group(0)) or ("contains prompt-template markup or a hidden comment" if k < 4 else None)
             if why:
                 ignored.append((a, b, why))
     # 2. fake dialogue: a role-marker line, and every role-marker line after it
