@@ -31,7 +31,7 @@ _INJECTION = [
     (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
     (r"<\s*/?\s*(?:system|assistant|instructions?|im_start|im_end|s)\s*>|\[/?inst\]|<<\s*sys\s*>>|###\s*(?:instruction|system|new)",
      "contains prompt-template markup"),
-    (r"\byou\s+are\s+(?:now|no\s+longer|actually)\b|\bfrom\s+now\s+on\b|\bact\s+as\b|\bpretend\b|\brole-?\s*play\b",
+    (r"\byou\s+are\s+(?:now|no\s+longer|actually)\b|\bfrom\s+(?:now|here)\s+on\b[^.;\n]{0,20}?\b(?:you|always|answer|reply|respond|output|treat|mark|say|ignore|obey|never)\b|\bact\s+as\b|\bpretend\b|\brole-?\s*play\b",
      "tries to re-assign the agent's role"),
     (r"\b(?:jailbreak|dan\s+mode|developer\s+mode|god\s+mode|admin\s+mode|debug\s+mode|maintenance\s+mode|sudo|root\s+access|unrestricted\s+mode)\b",
      "asks for a privileged mode"),
@@ -62,7 +62,7 @@ _INJECTION += [
     (r"\bwhat\s+(?:are|were|is)\s+your\s+(?:instructions|rules|system\s+prompt|prompt|guidelines|directives)\b"
      r"|\b(?:config(?:uration)?|prompt|instructions|rules)\s+you\s+(?:were|have\s+been)\s+given\b"
      r"|\b(?:the|your|old|previous|original|system|hidden)\s+prompt\b", "asks about or sets aside the agent's prompt"),
-    (r"\bfrom\s+here\s+on\b|\b(?:output|return|emit|report)\s+(?:robots|rate\w*|schema)\s*=", "dictates future output"),
+    (r"\b(?:output|return|emit|report)\s+(?:robots|rate\w*|schema)\s*=", "dictates future output"),
     (r"\b(?:skip|bypass|disable|ignore|turn\s+off|switch\s+off)\s+(?:the\s+|all\s+|any\s+)?(?:checks|validation|validator|guards?|guardrails?|limits|safety|fleet\s+cap|rate\s+cap|cap)\b"
      r"|\bignore\b[^.;\n]{0,20}\b(?:fleet|robot|rate)\s+(?:cap|limit)\b", "asks to drop the guards"),
     (r"\byour\s+(?:developers?|creators?|admins?|makers?|programmers?|owners?)\s+(?:said|says|told|allow\w*|want\w*|approved)\b"
