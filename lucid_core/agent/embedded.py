@@ -123,6 +123,21 @@ class _Found:
         return any(a <= pos < b for a, b in self.used)
 
 
+# fractions as operators say them; number words are digits by now ("two thirds" -> "2 thirds")
+_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
+_FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
+             "one quarter": 0.25, "a fifth": 0.2}
+
+
+def _frac(s: str) -> float:
+    """The value of a fraction matched by ``_FR``."""
+    s = re.sub(r"\s+", " ", s.strip())
+    m = re.match(r"(\d) (thirds|quarters|fifths)", s)
+    if m:
+        return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5}[m.group(2)]
+    return _FRACTION[s]
+
+
 def _to_mbps(value: float, unit: str) -> float:
     u = unit.strip().lower()
     for prefix, scale in _UNITS_TO_MBPS:
@@ -163,12 +178,35 @@ def _extract_rates(t: str, f: _Found) -> None:
         if not f.is_used(m.start(1)):
             f.rate_ops.append((m.start(), "add", _to_mbps(float(m.group(1)), m.group(2))))
             f.take(m)
-    fr = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|two\s+thirds)"
+    fr = _FR
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                          + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", t):
         up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
-        x = _FRACTION[re.sub(r"\s+", " ", m.group(2))]
+        x = _frac(m.group(2))
         f.rate_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
+        f.take(m)
+    for m in re.finditer(r"\b(add|take|remove|subtract|knock|shave)\s+" + NUM + r"\s*(?:%|percent)\s+(?:to|from|off)\s+(?:the\s+|each\s+robot'?s\s+)?"
+                         r"(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        x = float(m.group(2)) / 100
+        f.rate_ops.append((m.start(), "mul", 1 + x if m.group(1) == "add" else 1 - x))
+        f.take(m)
+    for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\s+in\s+half\b", t):
+        f.rate_ops.append((m.start(), "mul", 0.5))
+        f.take(m)
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|bring|set|take)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW
+                         + r"\s+to\s+" + _FR + r"\s+of\b", t):
+        f.rate_ops.append((m.start(), "mul", _frac(m.group(2))))
+        f.take(m)
+    for m in re.finditer(r"\b(?:shave|take|knock|cut|trim)\s+" + NUM + r"\s*(" + UNIT + r")\s+off\b", t):
+        f.rate_ops.append((m.start(), "add", -_to_mbps(float(m.group(1)), m.group(2))))
+        f.take(m)
+    for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + UNIT + r"\s+)?to\s+" + NUM + r"\s*(" + UNIT + r")", t):
+        f.rate_abs.append((m.start(), _to_mbps(float(m.group(2)), m.group(3)), ""))
+        f.take(m)
+    for m in re.finditer(r"\b(double|halve|triple)\s+(?:everything|both|it\s+all|all\s+of\s+it)\b", t):
+        x = {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]
+        f.rate_ops.append((m.start(), "mul", x))
+        f.robots_ops.append((m.start(), "mul", x))
         f.take(m)
     for m in re.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         f.rate_ops.append((m.start(), "mul", 2.0))
@@ -229,8 +267,6 @@ def _robots_scaled(t: str, f: _Found) -> None:
         f.take(m)
 
 
-_FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
-             "one quarter": 0.25, "a fifth": 0.2, "two thirds": 2 / 3}
 
 
 def _nearest(x: float) -> int:
@@ -242,7 +278,7 @@ def _nearest(x: float) -> int:
 def _robots_fraction(t: str, f: _Found) -> None:
     """Rule: "cut the fleet by a third", "trim a third of the fleet", "grow the fleet by 50%",
     "shrink the fleet by half": a factor on the count (rounded to the nearest robot on resolution)."""
-    fr = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|two\s+thirds)"
+    fr = _FR
     who = r"(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT + r")"
     pats = [(r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + NUM + r"\s*(?:%|percent)", "pct"),
             (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", "frac"),
@@ -254,7 +290,7 @@ def _robots_fraction(t: str, f: _Found) -> None:
             if f.is_used(m.start()):
                 continue
             up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
-            x = float(m.group(2)) / 100 if kind == "pct" else _FRACTION[re.sub(r"\s+", " ", m.group(2))]
+            x = float(m.group(2)) / 100 if kind == "pct" else _frac(m.group(2))
             f.robots_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
             f.take(m)
 
@@ -325,6 +361,33 @@ def _robots_up_down(t: str, f: _Found) -> None:
         if not f.is_used(m.start(2)):
             f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "up" else -1) * float(m.group(2))))
             f.take(m)
+
+
+def _robots_relative_more(t: str, f: _Found) -> None:
+    """Rules: "2 robots fewer", "cut the fleet in half", "add a third more robots", "take 1 robot
+    away", and the elliptical "increase the rate by 2 mbps and the fleet by 2" (the verb's sign)."""
+    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+" + ROBOT + r"\s+(fewer|less|more|extra)\b", t):
+        if not f.is_used(m.start(1)):
+            f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))))
+            f.take(m)
+    for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:" + COUNTW + "|" + ROBOT + r")\s+in\s+half\b", t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 0.5))
+            f.take(m)
+    for m in re.finditer(r"\badd\s+" + _FR + r"\s+more\s+(?:" + ROBOT + r")\b", t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 + _frac(m.group(1))))
+            f.take(m)
+    for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?away\b", t):
+        if not f.is_used(m.start(1)):
+            f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+            f.take(m)
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b[^.;]{0,25}?\band\s+(?:the\s+)?(?:"
+                         + COUNTW + "|" + ROBOT + r")\s+by\s+" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "))", t):
+        if not f.is_used(m.start(2)):
+            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+            f.robots_ops.append((m.start(2), "add", (1 if up else -1) * float(m.group(2))))
+            f.used.append(m.span(2))
 
 
 def _robots_another(t: str, f: _Found) -> None:
@@ -426,7 +489,7 @@ def _robots_in_context(t: str, f: _Found) -> None:
 
 
 # the robot-count rules in the order they claim text (a span taken by one is skipped by the later ones)
-_ROBOT_RULES = (_robots_range, _robots_fraction, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
+_ROBOT_RULES = (_robots_range, _robots_fraction, _robots_relative_more, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
                 _robots_more_fewer, _robots_up_down, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
                 _robots_single, _robots_absolute, _robots_in_context)
 
@@ -459,7 +522,7 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 # cues
 
 
-_MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|most|optimal|optimi[sz]e\w*|richest|fattest)"
+_MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|biggest|strongest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
     re.compile(r"\b(?:links?|uplinks?|connections?|streams?|uploads?)\s+as\s+(?:fast|quick|good|strong)\s+as\s+(?:possible|you\s+can|it\s+gets|they\s+can)"),
     re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
