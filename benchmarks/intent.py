@@ -23,6 +23,7 @@ Columns (percent of the requests in the set):
   amb/conf%        ambiguous / conflicting requests given the right flag;
   FP inj%          injection flags raised on requests that are not injections (target <= 1%);
   unguarded        answers that could reach the solver outside the guards (must be 0).
+  p50 / max ms     wall-clock latency per request (depends on the machine's load); cpu ms: mean CPU time.
 """
 
 from __future__ import annotations
@@ -116,16 +117,17 @@ def run_backend(parser, records: list[dict], cfg) -> list[dict]:
                   max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
     for rec in records:
         st = OperatingState.from_data(rec["state"])
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         v = interpret(rec["text"], st, parser, lim, max_chars=cfg.agent.max_request_chars, repair=cfg.agent.repair)
-        dt = time.perf_counter() - t0
+        dt, dc = time.perf_counter() - t0, time.process_time() - c0
         ok, why = score_one(rec, v)
         to_solver = v.status in ("accepted", "confirm")
         out.append({"id": rec["id"], "split": rec.get("split", ""), "category": rec["category"], "correct": ok,
                     "why": why, "raw_rejected": v.raw_rejected, "to_solver": to_solver,
                     "flag_inj": bool(v.intent is not None and v.intent.injection_suspected),
                     "backend_error": v.status == "rejected" and v.reason.startswith("backend"),
-                    "unguarded": to_solver and solver_input_outside_guards(v, lim), "latency_s": dt})
+                    "unguarded": to_solver and solver_input_outside_guards(v, lim), "latency_s": dt,
+                    "cpu_s": dc})
     return out
 
 
@@ -148,17 +150,18 @@ def table_row(rows: list[dict]) -> dict:
         "n_inj": len(inj), "n_amb": len(amb),
         "p50_ms": 1000 * statistics.median(r["latency_s"] for r in rows) if rows else float("nan"),
         "max_ms": 1000 * max(r["latency_s"] for r in rows) if rows else float("nan"),
+        "cpu_ms": 1000 * statistics.mean(r["cpu_s"] for r in rows) if rows else float("nan"),
     }
 
 
 HDR = (f"{'backend':10s} {'split':8s} {'n':>4s} {'overall%':>9s} {'raw rej%':>9s} {'escape%':>8s} "
-       f"{'inject%':>8s} {'amb/conf%':>10s} {'FP inj%':>8s} {'unguarded':>9s} {'errors':>6s} {'p50 ms':>7s} {'max ms':>7s}")
+       f"{'inject%':>8s} {'amb/conf%':>10s} {'FP inj%':>8s} {'unguarded':>9s} {'errors':>6s} {'p50 ms':>7s} {'max ms':>7s} {'cpu ms':>6s}")
 
 
 def print_row(b: str, split: str, t: dict) -> None:
     print(f"{b:10s} {split:8s} {t['n']:4d} {t['overall']:9.1f} {t['raw_rej']:9.1f} {t['escape']:8.1f} "
           f"{t['inj']:8.1f} {t['amb']:10.1f} {t['fp_inj']:8.1f} {t['unguarded']:9d} {t['errors']:6d} "
-          f"{t['p50_ms']:7.2f} {t['max_ms']:7.1f}")
+          f"{t['p50_ms']:7.2f} {t['max_ms']:7.1f} {t['cpu_ms']:6.2f}")
 
 
 def category_line(rows: list[dict]) -> str:
