@@ -559,7 +559,7 @@ _MAX_COUNT_RE = [
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
-    re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
+    re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max|best|optimal)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
                r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
     re.compile(r"\bhow\s+many\s+(?:active\s+)?" + ROBOT + r"\b"),
     re.compile(r"\b(?:adjust|adapt|tune|pick|choose|let\s+(?:the\s+system|lucid|it)\s+(?:pick|choose|decide)|decide|set)\w*\s+(?:the\s+)?(?:active\s+)?(?:robot\s+|amr\s+|ue\s+)?"
@@ -570,6 +570,7 @@ _MAX_COUNT_RE = [
 ]
 
 _KEEP_ROBOTS = [
+    r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b",
     r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?|(?:the|our|these|those)\s+(?:\d+\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
@@ -588,6 +589,7 @@ _KEEP_ROBOTS = [
     r"\bexactly\s+\d+\s+" + ROBOT + r"\b",
 ]
 _KEEP_RATE = [
+    r"\b(?:" + RATEW + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+lowered|be\s+reduced|fall|decrease|suffer|change)\b",
     r"\b(?:" + RATEW + r"|\d+(?:\.\d+)?\s*" + UNIT + r")\s+(?:is|are|stays?|remains?|as)\s+(?:a\s+|an\s+)?(?:must|fixed|non-?negotiable|mandatory|required|locked|hard\s+requirement|hard\s+floor|hard\s+constraint|minimum|floor|requirement|set\s+in\s+stone|not\s+negotiable)",
     r"\b(?:must|need\s+to|needs\s+to|have\s+to|has\s+to|shall)\s+(?:have|get|keep|hold|deliver|guarantee|see|receive|sustain|maintain|reach)\s+(?:at\s+least\s+)?(?:the\s+)?(?:\d+(?:\.\d+)?\s*" + UNIT + r"|" + RATEW + r")",
     r"\b(?:guarantee\w*|ensure|secure|maintain|sustain|hold|keep|lock|pin|fix|fixed|freeze)\s+(?:at\s+least\s+)?(?:the\s+)?(?:current\s+|same\s+|per[- ]robot\s+|uplink\s+)?(?:\d+(?:\.\d+)?\s*" + UNIT + r"|" + RATEW + r")\b",
@@ -662,6 +664,7 @@ _SCENE_TO_ID = re.compile(r"\b(?:scene|layout|map|twin)\b[^.;]{0,30}?\bto\s+['\"
 # an id-looking scene name (letters, "_", letters/digits: wh_b) after to/on/in/use or before "scene"
 _SCENE_BARE_ID = re.compile(r"\b(?:to|on|in|into|use|using|at|from)\s+(?:the\s+)?([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b"
                             r"|\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\s+(?:scene|layout|map|twin)\b", re.I)
+_SNAKE_ID = re.compile(r"\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b")
 _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
@@ -743,13 +746,18 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
             break
     if scene_id:
         f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
-    if scene_id is None:
-        m = _SCENE_BARE_ID.search(text)
-        if m:
-            scene_id = m.group(1) or m.group(2)
-    ids = {x.group(1) or x.group(2) for x in _SCENE_BARE_ID.finditer(text)}
-    if scene_id:
-        ids.add(scene_id)
+    # id-looking scene names (wh_b); one named as the scene left ("from wh_a", "instead of wh_a")
+    # is not a target
+    named = []
+    for x in _SNAKE_ID.finditer(text):
+        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
+            continue
+        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
+            named.append(x.group(1))
+    if scene_id is None or (scene_id not in named and named and re.search(
+            r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):
+        scene_id = named[0] if named else scene_id
+    ids = set(named) | ({scene_id} if scene_id else set())
     if len(ids) > 1:
         f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
     if scene_id:
@@ -827,6 +835,8 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
 
 
 _FIX_COUNT = [
+    r"\b(?:fix|lock|pin|freeze|hold)\s+the\s+(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+at\s+\d+",
+    r"\bkeep\s+(?:the\s+)?(?:count|fleet(?:\s+size)?|robot\s+count|number\s+of\s+robots)\s+(?:unchanged|the\s+same|constant|fixed)\b",
     r"\bkeep\s+the\s+(?:fleet|robot\s+count|count)\s+at\s+\d+",
     r"\b(?:fleet|robot\s+count|count)\s+(?:stays|remains|is\s+fixed)\s+at\s+\d+",
     r"\bno\s+more,?\s+no\s+less\b",
@@ -849,6 +859,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     """Appends to ``f.ambiguous``: vague robot quantities ("a few more robots") and vague rates
     ("better bandwidth") with no number or objective for that field, and numbers left with no unit
     or noun."""
+    m = re.search(r"(?<!even\s)\bat\s+a\s+(?:lower|higher|better|reduced|faster|slower)\s+(?:" + RATEW + r")\b", t)
+    if m and not f.rate_abs and not f.rate_ops and not c.max_rate:
+        f.ambiguous.append(f"'{m.group(0)}': which rate? (say e.g. 6 Mbps)")
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
