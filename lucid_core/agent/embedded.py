@@ -570,6 +570,7 @@ _MAX_COUNT_RE = [
 ]
 
 _KEEP_ROBOTS = [
+    r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b",
@@ -803,6 +804,19 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
             if _negated(t, h[0]) or re.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))", after):
                 hits.remove(h)
                 keep.append(h)
+    # "sacrifice bandwidth before robots": the relax verb makes "X before Y" an order, not a keep
+    _RELAX_VERB = r"(?:sacrific\w*|lower\w*|reduc\w*|drop\w*|cut\w*|giv\w*\s+up|trad\w*|los\w*)\s+(?:the\s+|some\s+)?$"
+    for hits, relax, other_relax in ((keep_q, relax_q, relax_r), (keep_r, relax_r, relax_q)):
+        for h in list(hits):
+            if re.search(r"\b(?:over|before|above)\b", h[1]) and re.search(_RELAX_VERB, t[max(0, h[0] - 20):h[0]]):
+                hits.remove(h)
+                relax.append(h)
+                other_relax.append((h[0] + len(h[1]), h[1]))
+    # "... lower the rate first, then the robots": the elliptical next step relaxes that field
+    for m in re.finditer(r"\b(?:then|after\s+that|next|and\s+only\s+then)\s*,?\s+(?:the\s+)?(robots|fleet|robot\s+count|count|rate|bandwidth)\b(?!\s+(?:must|should|stays?|is|are))", t):
+        if not (relax_q or relax_r) or min(p for p, _ in relax_q + relax_r) > m.start():
+            continue
+        (relax_q if m.group(1) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs)]
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs)]
