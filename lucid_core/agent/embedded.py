@@ -94,6 +94,10 @@ def normalise(text: str) -> str:
     # "not 10 robots - 13": the correction replaces the negated value and takes its unit
     t = re.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
                r"\2 \1", t)
+    # "ignore the old 15 Mbps target, 10 is enough": the replacement takes the discarded value's unit
+    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old\s+|previous\s+|earlier\s+|former\s+)?\d+(?:\.\d+)?\s*("
+               + UNIT + r")(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?\s*[,;:-]?\s*(?:go\s+with\s+|use\s+|make\s+it\s+|now\s+|instead\s+)?"
+               r"(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + "|" + ROBOT + r"|%))", r" \2 \1", t)
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
@@ -152,7 +156,7 @@ _ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
 # these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
 _ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
              r"turn\s+on|commission|run|use|field|dispatch)")
-_REMOVE = (r"(?:remove|delete|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
+_REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
            r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
 _COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 
@@ -455,7 +459,7 @@ def _robots_absolute(t: str, f: _Found) -> None:
 _COUNT_CUE_BEFORE = re.compile(
     r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
-    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full)\s*[:,(]?\s*)$")
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to)\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
@@ -629,6 +633,7 @@ _RELAX_ROBOTS = [
     r"\b(?:" + COUNTW + r")\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important)",
 ]
 _REROUTE_NO = [
+    r"\b(?:remove|delete|drop|disable|skip|cut|no)\s+(?:the\s+)?(?:detour|rerouting|reroute|re-routing)\s+(?:option|step|planner|fallback|stage)s?\b",
     r"\b(?:don'?t|do\s+not)\s+bother\s+with\s+(?:the\s+)?(?:detours?|rerouting|re-?routes?)\b",
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
