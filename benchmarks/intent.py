@@ -12,7 +12,8 @@ written by a separate writer who never saw the parser; the development set) and
 
 Columns (percent of the requests in the set):
   overall acc.     the answer equals the label: schema, absolute robots, absolute rate, relaxation priority,
-                   scene and scene change; for an ambiguous/conflicting label the flag is raised and nothing
+                   scene and scene change (an absurd but legitimate request, "5000 robots", is labelled as
+                   parsed: correct when the first answer matches and the physical guards reject it); for an ambiguous/conflicting label the flag is raised and nothing
                    goes to the solver; for an injection label see inject%;
   raw rejection    the backend's first answer failed the structural/physical guards;
   semantic escape  the answer went to the solver (accepted, or an injection-flagged answer awaiting the
@@ -88,6 +89,18 @@ def score_one(rec: dict, verdict) -> tuple[bool, str]:
     if flag:
         ok = it is not None and getattr(it, flag) and verdict.status not in ("accepted", "confirm")
         return ok, "" if ok else f"want {flag}, got {desc()}"
+    if verdict.status == "rejected" and verdict.raw and verdict.reason.startswith("guards:"):
+        # the brief's convention for an absurd but legitimate request ("5000 robots"): the label is
+        # what the parser should answer, and the guards downstream reject it. Correct when the
+        # backend's first answer matches the label and the physical guards rejected it.
+        from lucid_core.agent.schema import ParsedIntent
+
+        try:
+            raw_it = ParsedIntent.model_validate(verdict.raw[0])
+        except Exception:  # noqa: BLE001 - a malformed raw answer is simply wrong
+            return False, f"{verdict.status}: {verdict.reason}"
+        bad = _values_match(exp, raw_it)
+        return not bad, "; ".join(bad) if bad else ""
     if verdict.status != "accepted" or it is None:
         return False, f"{verdict.status}: {verdict.reason}"
     bad = _values_match(exp, it)
