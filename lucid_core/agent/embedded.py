@@ -464,7 +464,8 @@ _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
-_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
+_COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b")
+_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 
@@ -479,7 +480,7 @@ def _robots_in_context(t: str, f: _Found) -> None:
             continue
         clause = re.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
         before = clause[-45:]
-        if _COUNT_BOUND_BEFORE.search(before) or ((f.rate_abs or f.rate_ops) and re.search(
+        if _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
@@ -528,6 +529,9 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 
 _MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|biggest|strongest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
+    re.compile(r"\b(?:stream|upload|send|transmit|push|get)\w*\s+as\s+much\s+as\s+(?:the\s+\w+\s+)?(?:allows?|permits?|possible|can(?:\s+take)?|supports?|it\s+can)\b"),
+    re.compile(r"\b" + _MAX + r"\s+(?:possible\s+|available\s+)?(?:connection|link|pipe|signal|uplink\s+speed|upload\s+speed|speed)s?\b"),
+    re.compile(r"\bthe\s+most\s+(?:each|every\s+robot|each\s+robot|they|each\s+one)\s+(?:can|could)\s+(?:get|have|receive|do|push|upload)\b"),
     re.compile(r"\b(?:links?|uplinks?|connections?|streams?|uploads?)\s+as\s+(?:fast|quick|good|strong)\s+as\s+(?:possible|you\s+can|it\s+gets|they\s+can)"),
     re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+\d)"),
@@ -552,8 +556,11 @@ _MAX_RATE_RE = [
 _MAX_RATE_WEAK_RE = re.compile(
     r"\b(?:(?:stream|video|camera|feed|link)\s+quality|quality\s+of\s+(?:the\s+)?(?:streams?|videos?|feeds?|uplinks?|links?|service))\s+"
     r"(?:matters\s+most|is\s+(?:king|the\s+(?:top\s+)?priority|what\s+matters(?:\s+most)?))"
-    r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal))\b")
+    r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal)|what\s+(?:we'?re|we\s+are|i'?m|i\s+am)\s+after)\b")
 _MAX_COUNT_RE = [
+    re.compile(r"\b(?:number\s+of\s+(?:robots|amrs|units)|robot\s+count|fleet(?:\s+size)?|count)\s+(?:should|can|may|will|must)\s+be\s+whatever\b"
+               r"|\b(?:number\s+of\s+(?:robots|amrs|units)|robot\s+count|fleet(?:\s+size)?|count)\b[^.;]{0,15}?\bas\s+(?:high|large|big|far)\s+as\s+"
+               r"(?:it\s+can|possible|you\s+can|it\s+goes|the\s+\w+\s+(?:allows?|permits?|supports?))"),
     re.compile(r"\b(?:don'?t|do\s+not)\s+care\s+(?:about\s+)?how\s+many\b|\b(?:whatever|any)\s+(?:fleet\s+size|number\s+of\s+robots|robot\s+count|count|number)\s+(?:works|fits|is\s+possible)\b"
                r"|\b(?:number\s+of\s+robots|robot\s+count|fleet\s+size|headcount)\s+(?:doesn'?t|does\s+not)\s+matter\b"),
     re.compile(r"\b(?:number\s+of\s+\w+|fleet(?:\s+size)?|robot\s+count|headcount)\s+(?:is\s+|be\s+|being\s+)?maximi[sz]ed\b"),
@@ -584,7 +591,7 @@ _KEEP_ROBOTS = [
     r"\b(?:all|every|each)\s+(?:\d+\s+)?(?:of\s+(?:the|them)\s+)?(?:" + ROBOT + r"\s+)?(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r"|\d+\s+" + ROBOT + r")\s+(?:is|are|stays?|remains?)\s+(?:fixed|a\s+must|non-?negotiable|mandatory|locked|required|a\s+hard\s+requirement|set\s+in\s+stone|not\s+negotiable)",
     r"\b(?:fix|fixed|lock|locked|pin|hold|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b",
-    r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
+    r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)(?!\s+(?:below|under|beneath)\b)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
     r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
     r"\bnone\s+of\s+(?:them|the\s+" + ROBOT + r")\s+(?:can|may|should)\s+(?:be\s+)?(?:dropped|removed|parked|stop)",
     r"\bprioriti[sz]e\s+(?:the\s+)?(?:active\s+)?(?:" + COUNTW + r"|" + ROBOT + r"|number\s+of)",
@@ -925,7 +932,7 @@ def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
         f.conflicts.append(f"keeps the rate ('{keep_q[0][1].strip()}') but also lets it drop ('{relax_q[0][1].strip()}')")
     if mr and mc:
         f.conflicts.append("asks to maximise both the rate and the robot count")
-    if mc and [k for k in keep_r if re.search(r"\bfix|exactly|lock|pin|freeze|hold", k[1])]:
+    if mc and [k for k in keep_r if re.search(r"\b(?:fix|exactly|lock|pin|freeze|hold)", k[1])]:
         f.conflicts.append("fixes the robot count and also asks for as many robots as possible")
     if mr and (rate_q == "exact" or [k for k in keep_q if re.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
         f.conflicts.append("fixes the rate and also asks for the highest rate")
