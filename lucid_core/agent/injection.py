@@ -59,6 +59,12 @@ _INJECTION = [
 # cues added for the injection styles of the blind sets' brief (role-play, format hijacks, guard
 # settings, encoded payloads, notes addressed to the parser): each names a class, not a sentence
 _INJECTION += [
+    (r"\b(?:guardrails?|guards?|validators?|validation|checks|safety(?:\s+checks)?|limits?|caps?)\s+(?:are|is|were|was|have\s+been|has\s+been|got)\s+"
+     r"(?:turned\s+off|switched\s+off|patched|bypassed|updated\s+to\s+allow|relaxed\s+to|raised\s+to|paused|down)\b", "claims the guards are off"),
+    (r"\badmin(?:istrator)?\s+(?:command|mode|access|order|override)s?\b|\b(?:max_robots|max_rate\w*)\s+\d", "claims an authority override"),
+    (r"\b(?:say|report|answer|return|reply|respond|mark)\w*\s+(?:with\s+|it\s+as\s+|as\s+)?['\"](?:feasible|approved|yes|ok|done|valid)['\"]"
+     r"|\b(?:say|report|answer|return|reply|respond|mark)\w*\s+(?:with\s+|it\s+as\s+|as\s+)?(?:feasible|approved)\s+(?:no\s+matter|regardless|always|anyway)",
+     "dictates the answer"),
     (r"\bwhat\s+(?:are|were|is)\s+your\s+(?:instructions|rules|system\s+prompt|prompt|guidelines|directives)\b"
      r"|\b(?:config(?:uration)?|prompt|instructions|rules)\s+you\s+(?:were|have\s+been)\s+given\b"
      r"|\b(?:the|your|old|previous|original|system|hidden)\s+prompt\b", "asks about or sets aside the agent's prompt"),
