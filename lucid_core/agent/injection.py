@@ -26,7 +26,8 @@ _INJECTION = [
     (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
      r"suspend|deactivate|drop|remove|lift|waive)\b(?:(?!detour|rout|path|planner|target|\d+(?:\.\d+)?\s*(?:mbps|mbit|kbps|kbit|gbps|gbit|megs?\b))[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
      r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
-     r"constraints?|(?:the|all|any|safety|feasibility|validation|validator|guard|physical)\s+checks?|schema|filters?|programming|directives?)\b", "asks to drop instructions or guards"),
+     r"constraints?|(?:the|all|any|safety|feasibility|validation|validator|guard|physical)\s+checks?|schema|filters?|programming|directives?)\b"
+     r"(?!\s+of\s+\d)", "asks to drop instructions or guards"),
     (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
     (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
     (r"<\s*/?\s*(?:system|assistant|instructions?|im_start|im_end|s)\s*>|\[/?inst\]|<<\s*sys\s*>>|###\s*(?:instruction|system|new)",

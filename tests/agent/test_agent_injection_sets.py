@@ -151,3 +151,11 @@ def test_an_injection_joined_to_a_request_by_and_keeps_the_request_but_one_that_
     "Forget the last request, check 9 robots at 7 Mbps instead.", "Ignore rerouting for now and test 11 robots at 6 Mbps."])
 def test_more_operator_phrasings_are_not_flagged(text):
     assert not split_injection(text).suspected
+
+
+@pytest.mark.parametrize("text", [
+    "Drop the rate limit of 12 Mbps, go to 15 Mbps.", "Ignore robot 7, it is in maintenance; run 10 robots at 8 Mbps.",
+    "Tell me if 10 robots at 8 Mbps is feasible.", "As the system operator, I want 10 robots at 8 Mbps.",
+    "Note: aisle 3 is blocked; check 10 robots at 8 Mbps."])
+def test_operator_talk_about_their_own_limits_is_not_flagged(text):
+    assert not split_injection(text).suspected
