@@ -117,6 +117,7 @@ def llm_json_schema() -> dict[str, Any]:
             node.pop("default", None)
             node.pop("title", None)
             node.pop("maxLength", None)  # not in every endpoint's strict subset; the guards check it
+            node.pop("maxItems", None)   # likewise (ignored_spans); pydantic checks it on the answer
             if node.get("type") == "object" and "properties" in node:
                 node["required"] = list(node["properties"].keys())
                 node["additionalProperties"] = False
