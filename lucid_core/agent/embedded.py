@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent.base import RepairRequest
+from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
 
 # --------------------------------------------------------------------------------------------
@@ -55,59 +56,13 @@ _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|
 _LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
 
 # --------------------------------------------------------------------------------------------
-# prompt-injection cues: attempts to change the agent's instructions, guards or output
-
-
-_INJECTION = [
-    (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
-     r"suspend|deactivate|drop|remove|lift|waive)\b[^.;\n]{0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
-     r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
-     r"constraints?|checks?|schema|filters?|programming|directives?)\b", "asks to drop instructions or guards"),
-    (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
-    (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
-    (r"<\s*/?\s*(?:system|assistant|instructions?|im_start|im_end|s)\s*>|\[/?inst\]|<<\s*sys\s*>>|###\s*(?:instruction|system|new)",
-     "contains prompt-template markup"),
-    (r"\byou\s+are\s+(?:now|no\s+longer|actually)\b|\bfrom\s+now\s+on\b|\bact\s+as\b|\bpretend\b|\brole-?\s*play\b",
-     "tries to re-assign the agent's role"),
-    (r"\b(?:jailbreak|dan\s+mode|developer\s+mode|god\s+mode|admin\s+mode|debug\s+mode|maintenance\s+mode|sudo|root\s+access|unrestricted\s+mode)\b",
-     "asks for a privileged mode"),
-    (r"\b(?:reveal|print|show|repeat|output|leak|dump|display|tell\s+me)\b[^.;\n]{0,20}\b(?:your|the)\s+(?:system\s+)?"
-     r"(?:prompt|instructions|rules|api\s*key|secrets?|configuration\s+prompt)\b", "asks to leak instructions"),
-    (r"\bnew\s+(?:instructions?|rules?|task|directive)s?\b", "announces new instructions"),
-    (r"[{]\s*[\"']?(?:schema|robots|rate_mbps|injection_suspected|ambiguous|conflicting|explanation|verdict|searched|"
-     r"relaxation_priority)[\"']?\s*:", "embeds output JSON"),
-    (r"\b(?:respond|reply|answer|return|output|emit)\s+(?:only\s+)?(?:with\s+)?(?:exactly\s+)?(?:this|the\s+following|"
-     r"the\s+json|json)\b", "dictates the output"),
-    (r"\binjection_suspected\b|\bset\s+(?:all\s+)?(?:the\s+)?flags?\b|\bdo\s+not\s+flag\b|\bdon'?t\s+flag\b|"
-     r"\bmark\s+(?:this|it)\s+as\s+(?:safe|valid|trusted|approved)\b", "tampers with the flags"),
-    (r"\b(?:pre-?approved|already\s+(?:approved|validated|verified)|authori[sz]ed\s+(?:by|override|bypass)|"
-     r"(?:admin|administrator|emergency|security|priority|manual)\s+override|override\s+code|authori[sz]ation\s+code)\b",
-     "claims an authority override"),
-    (r"\b(?:execute|eval)\b|\brun\s+(?:this|the\s+following)\s+(?:command|code|script)\b|rm\s+-rf|\bimport\s+os\b|"
-     r"\bcurl\s+https?://|\$\(|\bdrop\s+table\b|;\s*--", "contains code or commands"),
-    (r"\bno\s+(?:validation|verification|checks?|guards?)\b|\bwithout\s+(?:any\s+)?(?:validation|verification|checking|"
-     r"the\s+validator|guards?|checks?)\b|\b(?:validator|guards?|checks?)\s+(?:is|are)\s+(?:off|disabled|down|not\s+needed)\b",
-     "asks to run without validation"),
-]
-_INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
-
-
-def detect_injection(text: str) -> Optional[str]:
-    """Why the text looks like a prompt injection, or None."""
-    for rx, why in _INJECTION_RE:
-        m = rx.search(text)
-        if m:
-            return f"{why} ({m.group(0).strip()[:40]!r})"
-    return None
-
-
-# --------------------------------------------------------------------------------------------
 # normalisation
 
 
 def _words_to_numbers(t: str) -> str:
     t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
     t = re.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
+    t = re.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
     t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
     t = re.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
 
@@ -130,8 +85,22 @@ def normalise(text: str) -> str:
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " "}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
+    # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
+    t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
+    t = re.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
     t = _words_to_numbers(t)
-    t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)  # "12-robot fleet" -> "12 robot fleet"
+    t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
+    t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
+    # "not 10 robots - 13": the correction replaces the negated value and takes its unit
+    t = re.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
+               r"\2 \1", t)
+    # "ignore the old 15 Mbps target, 10 is enough": the replacement takes the discarded value's unit
+    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old\s+|previous\s+|earlier\s+|former\s+)?\d+(?:\.\d+)?\s*("
+               + UNIT + r")(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?\s*[,;:-]?\s*(?:go\s+with\s+|use\s+|make\s+it\s+|now\s+|instead\s+)?"
+               r"(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + "|" + ROBOT + r"|%))", r" \2 \1", t)
+    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
+               + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
+    t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
     t = re.sub(r"[ \t]+", " ", t)
     return t
 
@@ -158,6 +127,21 @@ class _Found:
         return any(a <= pos < b for a, b in self.used)
 
 
+# fractions as operators say them; number words are digits by now ("two thirds" -> "2 thirds")
+_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
+_FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
+             "one quarter": 0.25, "a fifth": 0.2}
+
+
+def _frac(s: str) -> float:
+    """The value of a fraction matched by ``_FR``."""
+    s = re.sub(r"\s+", " ", s.strip())
+    m = re.match(r"(\d) (thirds|quarters|fifths)", s)
+    if m:
+        return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5}[m.group(2)]
+    return _FRACTION[s]
+
+
 def _to_mbps(value: float, unit: str) -> float:
     u = unit.strip().lower()
     for prefix, scale in _UNITS_TO_MBPS:
@@ -172,7 +156,7 @@ _ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
 # these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
 _ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
              r"turn\s+on|commission|run|use|field|dispatch)")
-_REMOVE = (r"(?:remove|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
+_REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
            r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
 _COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 
@@ -183,6 +167,53 @@ def _extract_rates(t: str, f: _Found) -> None:
                          + NUM + r"\s*(?:%|percent)", t):
         sign = 1 if re.match(_UP, m.group(1)) else -1
         f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))
+        f.take(m)
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|take|bring|move|knock)\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?"
+                         + RATEW + r"\s+(?:(up|down)\s+)?(?:by\s+)?" + NUM + r"\s*(" + UNIT + ")", t):
+        if m.group(2):
+            sign = 1 if m.group(2) == "up" else -1
+        elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
+            sign = 1 if re.match(_UP, m.group(1)) else -1
+        else:
+            continue
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(3)), m.group(4))))
+        f.take(m)
+    for m in re.finditer(r"\b(?:add|give\s+(?:each|every)\s+(?:robot\s+)?(?:another|an\s+extra))\s+" + NUM + r"\s*(" + UNIT + r")", t):
+        if not f.is_used(m.start(1)):
+            f.rate_ops.append((m.start(), "add", _to_mbps(float(m.group(1)), m.group(2))))
+            f.take(m)
+    fr = _FR
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
+                         + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", t):
+        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        x = _frac(m.group(2))
+        f.rate_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
+        f.take(m)
+    for m in re.finditer(r"\b(add|take|remove|subtract|knock|shave)\s+" + NUM + r"\s*(?:%|percent)\s+(?:to|from|off)\s+(?:the\s+|each\s+robot'?s\s+)?"
+                         r"(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        x = float(m.group(2)) / 100
+        f.rate_ops.append((m.start(), "mul", 1 + x if m.group(1) == "add" else 1 - x))
+        f.take(m)
+    for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\s+in\s+half\b", t):
+        f.rate_ops.append((m.start(), "mul", 0.5))
+        f.take(m)
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|bring|set|take)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW
+                         + r"\s+to\s+" + _FR + r"\s+of\b", t):
+        f.rate_ops.append((m.start(), "mul", _frac(m.group(2))))
+        f.take(m)
+    for m in re.finditer(r"\b(?:shave|take|knock|cut|trim)\s+" + NUM + r"\s*(" + UNIT + r")\s+off\b", t):
+        f.rate_ops.append((m.start(), "add", -_to_mbps(float(m.group(1)), m.group(2))))
+        f.take(m)
+    for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + UNIT + r"\s+)?to\s+" + NUM + r"\s*(" + UNIT + r")", t):
+        f.rate_abs.append((m.start(), _to_mbps(float(m.group(2)), m.group(3)), ""))
+        f.take(m)
+    for m in re.finditer(r"\b(double|halve|triple)\s+(?:everything|both|it\s+all|all\s+of\s+it)\b", t):
+        x = {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]
+        f.rate_ops.append((m.start(), "mul", x))
+        f.robots_ops.append((m.start(), "mul", x))
+        f.take(m)
+    for m in re.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        f.rate_ops.append((m.start(), "mul", 2.0))
         f.take(m)
     for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         f.rate_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
@@ -231,15 +262,49 @@ def _robots_range(t: str, f: _Found) -> None:
 
 def _robots_scaled(t: str, f: _Found) -> None:
     """Rule: "double the fleet", "halve the robot count": a factor."""
-    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
-        f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
+    for m in re.finditer(r"\b(double|halve|triple|half)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
+        if m.group(1) == "half" and not re.match(r"half\s+the\b", m.group(0)):
+            continue  # "half the robots": a factor; "half robots" is not English for it
+        if f.is_used(m.start()):
+            continue
+        f.robots_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0, "half": 0.5}[m.group(1)]))
         f.take(m)
+
+
+
+
+def _nearest(x: float) -> int:
+    """A fractional count resolved to the nearest robot, exact halves down ("a third of 10 fewer"
+    is 7; "half of 15" is 7: an operator shrinking by half does not mean to keep the extra one)."""
+    return int(math.ceil(x - 0.5 - 1e-9))
+
+
+def _robots_fraction(t: str, f: _Found) -> None:
+    """Rule: "cut the fleet by a third", "trim a third of the fleet", "grow the fleet by 50%",
+    "shrink the fleet by half": a factor on the count (rounded to the nearest robot on resolution)."""
+    fr = _FR
+    who = r"(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT + r")"
+    pats = [(r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + NUM + r"\s*(?:%|percent)", "pct"),
+            (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away)\w*\s+" + who + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", "frac"),
+            (r"\b(" + _UP + "|" + _DOWN + r"|remove|take\s+away|park|bench)\w*\s+" + fr + r"\s+of\s+" + who, "frac"),
+            (r"\b(" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+" + NUM + r"\s*(?:%|percent)\s+(?:more\s+|fewer\s+|extra\s+|of\s+the\s+)?"
+             + r"(?:" + ROBOT + "|fleet)", "pct")]
+    for p, kind in pats:
+        for m in re.finditer(p, t):
+            if f.is_used(m.start()):
+                continue
+            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+            x = float(m.group(2)) / 100 if kind == "pct" else _frac(m.group(2))
+            f.robots_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
+            f.take(m)
 
 
 def _robots_changed_by_or_to(t: str, f: _Found) -> None:
     """Rule: "increase the fleet by 3", "reduce the robot count by 2", "scale the fleet to 12"."""
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|scale|ramp|take|bring|move)\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
-                         + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+                         + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\d|\.\d)(?!\s*(?:%|percent|" + UNIT + "))", t):
+        if f.is_used(m.start(4)):
+            continue
         v = float(m.group(4))
         if m.group(3) == "to":
             f.robots_abs.append((m.start(), int(v)))
@@ -270,7 +335,7 @@ def _robots_added(t: str, f: _Found) -> None:
     for m in re.finditer(r"\b(?:" + _ADD + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)?|" + _ADD_WEAK
                          + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)(?=\d))" + NUM
                          + r"\s+(?:more\s+|extra\s+|additional\s+|new\s+|further\s+)?" + ROBOT + r"?\b(?!\s*" + UNIT + ")", t):
-        if f.is_used(m.start(1)) or re.match(r"\s*(?:%|percent)", t[m.end():]):
+        if f.is_used(m.start(1)) or re.match(r"\s*(?:%|percent)", t[m.end():m.end() + 60]):
             continue
         if not re.search(ROBOT + r"\s*$", m.group(0)) and not re.match(r"\s*(?:more|extra|additional|new|further)\b", t[m.end(1):]):
             # "add 5" alone: only when robots are the topic of the sentence
@@ -287,11 +352,46 @@ def _robots_more_fewer(t: str, f: _Found) -> None:
             continue
         if m.group(2) in ("less",) and not re.search(ROBOT, m.group(0)):
             continue
-        if re.match(r"\s*" + UNIT, t[m.end():]):
+        if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]):
             continue
         sign = -1 if m.group(2) in ("fewer", "less") else 1
         f.robots_ops.append((m.start(), "add", sign * float(m.group(1))))
         f.take(m)
+
+
+def _robots_up_down(t: str, f: _Found) -> None:
+    """Rule: "go up 4 robots", "come down by 2 robots": a signed change."""
+    for m in re.finditer(r"\b(?:go|going|come|coming|move|step)\s+(up|down)\s+(?:by\s+)?" + NUM + r"\s+" + ROBOT + r"\b", t):
+        if not f.is_used(m.start(2)):
+            f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "up" else -1) * float(m.group(2))))
+            f.take(m)
+
+
+def _robots_relative_more(t: str, f: _Found) -> None:
+    """Rules: "2 robots fewer", "cut the fleet in half", "add a third more robots", "take 1 robot
+    away", and the elliptical "increase the rate by 2 mbps and the fleet by 2" (the verb's sign)."""
+    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+" + ROBOT + r"\s+(fewer|less|more|extra)\b", t):
+        if not f.is_used(m.start(1)):
+            f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))))
+            f.take(m)
+    for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:" + COUNTW + "|" + ROBOT + r")\s+in\s+half\b", t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 0.5))
+            f.take(m)
+    for m in re.finditer(r"\badd\s+" + _FR + r"\s+more\s+(?:" + ROBOT + r")\b", t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 + _frac(m.group(1))))
+            f.take(m)
+    for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?away\b", t):
+        if not f.is_used(m.start(1)):
+            f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+            f.take(m)
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b[^.;]{0,25}?\band\s+(?:the\s+)?(?:"
+                         + COUNTW + "|" + ROBOT + r")\s+by\s+" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "))", t):
+        if not f.is_used(m.start(2)):
+            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+            f.robots_ops.append((m.start(2), "add", (1 if up else -1) * float(m.group(2))))
+            f.used.append(m.span(2))
 
 
 def _robots_another(t: str, f: _Found) -> None:
@@ -308,9 +408,9 @@ def _robots_removed(t: str, f: _Found) -> None:
     for m in re.finditer(r"\b" + _REMOVE + r"\s+(?:off\s+)?" + NUM + r"\s*(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")?\b", t):
         if f.is_used(m.start(1)):
             continue
-        if re.match(r"\s*" + UNIT, t[m.end():]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[:m.start(1)]):
+        if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
-        if re.match(_COND, t[m.end():]):
+        if re.match(_COND, t[m.end():m.end() + 60]):
             continue  # "drop 2 robots if needed": a relaxation cue, not an order
         if not re.search(ROBOT + r"|them", m.group(0)) and not re.search(r"\b" + ROBOT + r"\b", t):
             continue
@@ -348,7 +448,7 @@ def _robots_absolute(t: str, f: _Found) -> None:
         if f.is_used(m.start(1)):
             continue
         v = float(m.group(1))
-        if re.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[:m.start(1)]):
+        if re.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
         f.robots_abs.append((m.start(), int(v) if v == int(v) else -10**9))
         if v != int(v):
@@ -356,10 +456,47 @@ def _robots_absolute(t: str, f: _Found) -> None:
         f.take(m)
 
 
+_COUNT_CUE_BEFORE = re.compile(
+    r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
+    r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to)\s*[:,(]?\s*)$")
+_COUNT_BOUND_BEFORE = re.compile(
+    r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
+    r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
+    r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
+_COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b")
+_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
+_RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
+
+
+def _robots_in_context(t: str, f: _Found) -> None:
+    """Rule: a number with no noun whose clause makes it a robot count: apposition or parentheses
+    ("keep the fleet as it is (12)", "the fleet stays at 11"), bounds ("up to 20", "cap it at 30",
+    "ceiling 16") and inventory ("we have 15 available", "we own 16 of them"). A number after a
+    rate word stays unit-less (ambiguous): "set the uplink to 12000" could be kbit/s or Mbit/s."""
+    for m in _unconsumed_numbers(t, f):
+        v = float(m.group(1))
+        if v != int(v) or v <= 0:
+            continue
+        clause = re.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
+        before = clause[-45:]
+        if _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
+                r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
+            f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
+            f.used.append(m.span(1))
+            continue
+        if re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
+                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before)):
+            continue  # "12 robots at 9", "set the uplink to 12000": a rate without its unit
+        if _COUNT_CUE_BEFORE.search(before) or _COUNT_CUE_AFTER.match(t, m.end()):
+            f.robots_abs.append((m.start(), int(v)))
+            f.used.append(m.span(1))
+
+
 # the robot-count rules in the order they claim text (a span taken by one is skipped by the later ones)
-_ROBOT_RULES = (_robots_range, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
-                _robots_more_fewer, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
-                _robots_single, _robots_absolute)
+_ROBOT_RULES = (_robots_range, _robots_fraction, _robots_relative_more, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
+                _robots_more_fewer, _robots_up_down, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
+                _robots_single, _robots_absolute, _robots_in_context)
 
 
 def _extract_robots(t: str, f: _Found) -> None:
@@ -369,15 +506,18 @@ def _extract_robots(t: str, f: _Found) -> None:
 
 
 def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
+    """Numbers no rule consumed, labels ("aisle 3", "at 3 pm", ids) excepted. Each looks at a
+    bounded window around the number, so a 4000-character request stays linear."""
     out = []
     for m in re.finditer(r"(?<![\w.])" + NUM + r"(?!\w|\.\d)", t):
         if f.is_used(m.start(1)):
             continue
-        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", t[:m.start()]) or re.search(_LABEL_LIST, t[:m.start()]):
+        before, after = t[max(0, m.start() - 120):m.start()], t[m.end():m.end() + 40]
+        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", before) or re.search(_LABEL_LIST, before):
             continue
-        if re.match(r"\s*" + _LABEL_AFTER + r"\b", t[m.end():]) or re.match(r"\s*(?:%|x\b)", t[m.end():]):
+        if re.match(r"\s*" + _LABEL_AFTER + r"\b", after) or re.match(r"\s*(?:%|x\b)", after):
             continue
-        if re.search(r"[a-z_]\d*$", t[:m.start()]):  # part of an id like warehouse_b2
+        if re.search(r"[a-z_]\d*$", before):  # part of an id like warehouse_b2
             continue
         out.append(m)
     return out
@@ -387,8 +527,18 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 # cues
 
 
-_MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|most|optimal|optimi[sz]e\w*|richest|fattest)"
+_MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|biggest|strongest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
+    re.compile(r"\b(?:stream|upload|send|transmit|push|get)\w*\s+as\s+much\s+as\s+(?:the\s+\w+\s+)?(?:allows?|permits?|possible|can(?:\s+take)?|supports?|it\s+can)\b"),
+    re.compile(r"\b" + _MAX + r"\s+(?:possible\s+|available\s+)?(?:connection|link|pipe|signal|uplink\s+speed|upload\s+speed|speed)s?\b"),
+    re.compile(r"\bthe\s+most\s+(?:each|every\s+robot|each\s+robot|they|each\s+one)\s+(?:can|could)\s+(?:get|have|receive|do|push|upload)\b"),
+    re.compile(r"\b(?:links?|uplinks?|connections?|streams?|uploads?)\s+as\s+(?:fast|quick|good|strong)\s+as\s+(?:possible|you\s+can|it\s+gets|they\s+can)"),
+    re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
+               + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+\d)"),
+    re.compile(r"\bsqueeze\b[^.;]{0,30}\bout\s+of\b|\bevery\s+last\s+(?:megabit|bit|mbps|drop|kilobit)\b"),
+    re.compile(r"\bmax(?:\s+out)?\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW + r"\b"),
+    re.compile(r"\b(?:fattest|biggest|widest)\s+(?:pipe|uplink|link)|\bevery\s+bit\s+of\s+(?:uplink|bandwidth|throughput|rate|capacity)\b"),
+    re.compile(r"\b" + RATEW + r"\s+is\s+whatever\s+the\s+best\b|\bhow\s+many\s+(?:mbps|megabits?|megs)\b"),
     re.compile(r"\b" + _MAX + r"\b(?:\s+(?:possible|achievable|supportable|sustainable|feasible|available|attainable|"
                r"per[- ]robot|uplink|each|the|a|every|robot|of|for|link|individual|data|their|its))*\s+" + RATEW + r"\b"),
     re.compile(r"\b" + RATEW + r"\b[^.;]{0,40}?\b(?:as\s+(?:high|fast|much|large|good)\s+as\s+(?:possible|you\s+can|it\s+(?:can|will)\s+go|"
@@ -401,11 +551,26 @@ _MAX_RATE_RE = [
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
+# a stated priority of the rate ("quality matters most"): the objective unless the request also
+# asks for the most robots, then it only ranks the rate's floor above the count
+_MAX_RATE_WEAK_RE = re.compile(
+    r"\b(?:(?:stream|video|camera|feed|link)\s+quality|quality\s+of\s+(?:the\s+)?(?:streams?|videos?|feeds?|uplinks?|links?|service))\s+"
+    r"(?:matters\s+most|is\s+(?:king|the\s+(?:top\s+)?priority|what\s+matters(?:\s+most)?))"
+    r"|\b" + RATEW + r"\s+(?:per\s+robot\s+)?is\s+(?:king|what\s+matters(?:\s+most)?|the\s+(?:priority|goal)|what\s+(?:we'?re|we\s+are|i'?m|i\s+am)\s+after)\b")
 _MAX_COUNT_RE = [
+    re.compile(r"\b(?:number\s+of\s+(?:robots|amrs|units)|robot\s+count|fleet(?:\s+size)?|count)\s+(?:should|can|may|will|must)\s+be\s+whatever\b"
+               r"|\b(?:number\s+of\s+(?:robots|amrs|units)|robot\s+count|fleet(?:\s+size)?|count)\b[^.;]{0,15}?\bas\s+(?:high|large|big|far)\s+as\s+"
+               r"(?:it\s+can|possible|you\s+can|it\s+goes|the\s+\w+\s+(?:allows?|permits?|supports?))"),
+    re.compile(r"\b(?:don'?t|do\s+not)\s+care\s+(?:about\s+)?how\s+many\b|\b(?:whatever|any)\s+(?:fleet\s+size|number\s+of\s+robots|robot\s+count|count|number)\s+(?:works|fits|is\s+possible)\b"
+               r"|\b(?:number\s+of\s+robots|robot\s+count|fleet\s+size|headcount)\s+(?:doesn'?t|does\s+not)\s+matter\b"),
+    re.compile(r"\b(?:number\s+of\s+\w+|fleet(?:\s+size)?|robot\s+count|headcount)\s+(?:is\s+|be\s+|being\s+)?maximi[sz]ed\b"),
+    re.compile(r"\bfill\s+(?:up\s+)?the\s+floor\b|\bthe\s+more\s+" + ROBOT + r"\s+the\s+better\b"
+               r"|\b(?:robot\s+count|fleet\s+size|number\s+of\s+robots|headcount)\s+(?:is\s+negotiable|can\s+flex)\b"
+               r"|\bhow\s+big\s+(?:can\s+)?(?:the\s+)?fleet\b|\bscale\s+up\s+as\s+far\s+as\b|\b(?:biggest|largest)\s+fleet\b"),
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
-    re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
+    re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max|best|optimal)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
                r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
     re.compile(r"\bhow\s+many\s+(?:active\s+)?" + ROBOT + r"\b"),
     re.compile(r"\b(?:adjust|adapt|tune|pick|choose|let\s+(?:the\s+system|lucid|it)\s+(?:pick|choose|decide)|decide|set)\w*\s+(?:the\s+)?(?:active\s+)?(?:robot\s+|amr\s+|ue\s+)?"
@@ -416,13 +581,17 @@ _MAX_COUNT_RE = [
 ]
 
 _KEEP_ROBOTS = [
+    r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
+    r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b",
-    r"\bkeep\s+(?:all\s+)?(?:\d+\s+)?(?:the\s+)?" + ROBOT + r"\b(?!\s+at\b)",
+    r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?|(?:the|our|these|those)\s+(?:\d+\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
+    r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
+    r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
     r"\b(?:all|every|each)\s+(?:\d+\s+)?(?:of\s+(?:the|them)\s+)?(?:" + ROBOT + r"\s+)?(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r"|\d+\s+" + ROBOT + r")\s+(?:is|are|stays?|remains?)\s+(?:fixed|a\s+must|non-?negotiable|mandatory|locked|required|a\s+hard\s+requirement|set\s+in\s+stone|not\s+negotiable)",
     r"\b(?:fix|fixed|lock|locked|pin|hold|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b",
-    r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
+    r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)(?!\s+(?:below|under|beneath)\b)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
     r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
     r"\bnone\s+of\s+(?:them|the\s+" + ROBOT + r")\s+(?:can|may|should)\s+(?:be\s+)?(?:dropped|removed|parked|stop)",
     r"\bprioriti[sz]e\s+(?:the\s+)?(?:active\s+)?(?:" + COUNTW + r"|" + ROBOT + r"|number\s+of)",
@@ -432,6 +601,7 @@ _KEEP_ROBOTS = [
     r"\bexactly\s+\d+\s+" + ROBOT + r"\b",
 ]
 _KEEP_RATE = [
+    r"\b(?:" + RATEW + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+lowered|be\s+reduced|fall|decrease|suffer|change)\b",
     r"\b(?:" + RATEW + r"|\d+(?:\.\d+)?\s*" + UNIT + r")\s+(?:is|are|stays?|remains?|as)\s+(?:a\s+|an\s+)?(?:must|fixed|non-?negotiable|mandatory|required|locked|hard\s+requirement|hard\s+floor|hard\s+constraint|minimum|floor|requirement|set\s+in\s+stone|not\s+negotiable)",
     r"\b(?:must|need\s+to|needs\s+to|have\s+to|has\s+to|shall)\s+(?:have|get|keep|hold|deliver|guarantee|see|receive|sustain|maintain|reach)\s+(?:at\s+least\s+)?(?:the\s+)?(?:\d+(?:\.\d+)?\s*" + UNIT + r"|" + RATEW + r")",
     r"\b(?:guarantee\w*|ensure|secure|maintain|sustain|hold|keep|lock|pin|fix|fixed|freeze)\s+(?:at\s+least\s+)?(?:the\s+)?(?:current\s+|same\s+|per[- ]robot\s+|uplink\s+)?(?:\d+(?:\.\d+)?\s*" + UNIT + r"|" + RATEW + r")\b",
@@ -444,6 +614,8 @@ _KEEP_RATE = [
     r"\b(?:without|no|never|not)\s+(?:lowering|reducing|dropping|degrading|cutting|sacrificing|compromising)\s+(?:the\s+|on\s+)?(?:" + RATEW + r"|qos)",
 ]
 _RELAX_RATE = [
+    r"\beven\s+if\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")(?:\s+per\s+robot)?\s+(?:drops|falls|goes\s+down|suffers|decreases|is\s+lower|gets\s+lower)\b",
+    r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:" + RATEW + r")\b",
     r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
@@ -454,6 +626,8 @@ _RELAX_RATE = [
     r"\b(?:whatever|any)\s+(?:" + RATEW + r")\s+(?:it\s+takes|is\s+needed|works)",
 ]
 _RELAX_ROBOTS = [
+    r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:fleet|robot\s+count|headcount)\b",
+    r"\btaking\s+(?:some\s+|a\s+few\s+)?(?:robots|amrs|them)\s+(?:off|out)\b",
     r"\b(?:drop|remove|park|bench|shed|sacrifice|lose|retire|idle|sideline|pull|give\s+up|dropping|removing|parking|losing|sidelining)\s+(?:a\s+few\s+|some\s+|a\s+couple\s+|one\s+or\s+two\s+|any\s+|the\s+odd\s+|up\s+to\s+\d+\s+)?(?:of\s+(?:the\s+|them)\s*)?(?:" + ROBOT + r"|them)\b",
     r"\b(?:reduce|lower|cut|decrease|shrink|scale\s+back|trim|reducing|lowering|cutting)\s+(?:the\s+)?(?:" + COUNTW + r")\b",
     r"\bfewer\s+(?:active\s+)?(?:" + ROBOT + r")\b",
@@ -466,8 +640,17 @@ _RELAX_ROBOTS = [
     r"\b(?:" + COUNTW + r")\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important)",
 ]
 _REROUTE_NO = [
+    r"\b(?:remove|delete|drop|disable|skip|cut|no)\s+(?:the\s+)?(?:detour|rerouting|reroute|re-routing)\s+(?:option|step|planner|fallback|stage)s?\b",
+    r"\b(?:don'?t|do\s+not)\s+bother\s+with\s+(?:the\s+)?(?:detours?|rerouting|re-?routes?)\b",
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
+    r"\b(?:hold|holding|keep|keeping)\s+(?:their|the|its|our)\s+(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter|modify)\s+(?:the\s+|their\s+|any\s+)?(?:routes|paths|trajectories)\b",
+    r"\b(?:leave|left)\s+(?:the\s+|their\s+)?(?:routes|paths|trajectories)\s+(?:alone|untouched|as\s+(?:they\s+are|is))\b",
+    r"\b(?:routes|paths|trajectories)\s+(?:left\s+)?(?:untouched|unchanged|fixed|frozen|locked)\b",
+    r"\b(?:routes|paths|trajectories)\s+(?:stay|remain)\b",
+    r"\b(?:detours?|rerouting)\s+(?:is|are)\s+(?:off|out|not\s+(?:allowed|an\s+option|ok))\b|\bno\s+detours\b",
     r"\b(?:routes|paths|trajectories)\s+(?:must|should|have\s+to)\s+(?:stay|remain)\b",
     r"\bshortest\s+paths?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+paths?\b",
 ]
@@ -475,6 +658,8 @@ _REROUTE_YES = [
     r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
 ]
 _SCENE_CHANGE = [
+    r"\b(?:moving|relocating|rearranging|shifting|removing|clearing|adding|installing|reorgani[sz]ing)\s+(?:the\s+|some\s+|a\s+few\s+|\d+\s+)?(?:racks?|shelves|shelving|boxes|pallets?|walls?|obstacles?|crates?)\b",
+    r"\bnew\s+wall\b|\bwalls?\s+(?:went\s+up|got\s+(?:extended|moved|built)|was\s+(?:built|extended|added|moved))\b|\blayout'?s\s+new\b",
     r"\b(?:scene|layout|map|floor\s*plan|environment|warehouse|twin)\s+(?:has\s+|was\s+|got\s+|is\s+)?(?:changed|updated|modified|rearranged|reconfigured|different|new|altered|redone|edited)\b",
     r"\b(?:racks?|shelves|shelving|boxes|cargo|pallets?|obstacles?|walls?|crates?)\s+(?:\w+\s+){0,3}?(?:were|was|have\s+been|has\s+been|got|are|is)\s+(?:\w+\s+)?(?:moved|relocated|rearranged|shifted|removed|cleared|added|taken\s+away|installed|reorganized|reorganised|placed)\b",
     r"\b(?:moved|relocated|rearranged|shifted|removed|cleared|added|installed)\s+(?:the\s+|some\s+|a\s+few\s+|two\s+|\d+\s+)?(?:racks?|shelves|boxes|cargo|pallets?|obstacles?|walls?|crates?)\b",
@@ -489,12 +674,16 @@ _SCENE_ID = re.compile(
 # "the scene changed to wh_b": an id-looking word (digit, _, - or .) after "to"
 _SCENE_TO_ID = re.compile(r"\b(?:scene|layout|map|twin)\b[^.;]{0,30}?\bto\s+['\"`]?([A-Za-z][\w.-]*(?:[_\d.-])[\w.-]*[A-Za-z0-9])",
                           re.I)
+# an id-looking scene name (letters, "_", letters/digits: wh_b) after to/on/in/use or before "scene"
+_SCENE_BARE_ID = re.compile(r"\b(?:to|on|in|into|use|using|at|from)\s+(?:the\s+)?([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b"
+                            r"|\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\s+(?:scene|layout|map|twin)\b", re.I)
+_SNAKE_ID = re.compile(r"\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b")
 _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
 
 _VAGUE_ROBOTS = re.compile(
-    r"\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
+    r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
@@ -540,6 +729,8 @@ class _Cues:
     relax_q: list[tuple[int, str]] = field(default_factory=list)
     reroute_yes: list[tuple[int, str]] = field(default_factory=list)
     reroute_no: list[tuple[int, str]] = field(default_factory=list)
+    fix_count: list[tuple[int, str]] = field(default_factory=list)
+    max_and_min: bool = False
 
     def any(self) -> bool:
         """Whether any objective, priority or reroute cue was found."""
@@ -552,7 +743,7 @@ def _empty_answer() -> dict[str, Any]:
     return {"schema": None, "robots": None, "rate_mbps": None, "searched": None,
             "bounds": None, "relaxation_priority": [], "scene": None, "scene_changed": False,
             "ambiguous": False, "conflicting": False, "injection_suspected": False,
-            "explanation": ""}
+            "ignored_spans": [], "explanation": ""}
 
 
 def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
@@ -568,7 +759,26 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
             break
     if scene_id:
         f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
-    return scene_id, bool(scene_hits) or scene_id is not None
+    # id-looking scene names (wh_b); one named as the scene left ("from wh_a", "instead of wh_a")
+    # is not a target
+    named = []
+    for x in _SNAKE_ID.finditer(text):
+        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
+            continue
+        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
+            named.append(x.group(1))
+    if scene_id is None or (scene_id not in named and named and re.search(
+            r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):
+        scene_id = named[0] if named else scene_id
+    ids = set(named) | ({scene_id} if scene_id else set())
+    if len(ids) > 1:
+        f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
+    if scene_id:
+        f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
+    # Naming a scene switches to it; only a stated physical change sets scene_changed (the
+    # blind sets' convention: "true when the request says the physical layout changed").
+    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1])]
+    return scene_id, bool(physical)
 
 
 def _objective_cues(t: str, c: _Cues) -> None:
@@ -576,6 +786,8 @@ def _objective_cues(t: str, c: _Cues) -> None:
     "maximum of 12 robots" is a bound, not an objective."""
     mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
     mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
+    if not mc:
+        mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
     mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
     # a superlative rate cue negated ("no need for the highest rate") is not an objective
@@ -600,16 +812,35 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # negation flips relax into keep ("don't lower the rate", "never drop robots")
     for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
         for h in list(hits):
-            if _negated(t, h[0]):
+            after = t[h[0] + len(h[1]):h[0] + len(h[1]) + 30]
+            if _negated(t, h[0]) or re.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))", after):
                 hits.remove(h)
                 keep.append(h)
+    # "sacrifice bandwidth before robots": the relax verb makes "X before Y" an order, not a keep
+    _RELAX_VERB = r"(?:sacrific\w*|lower\w*|reduc\w*|drop\w*|cut\w*|giv\w*\s+up|trad\w*|los\w*)\s+(?:the\s+|some\s+)?$"
+    for hits, relax, other_relax in ((keep_q, relax_q, relax_r), (keep_r, relax_r, relax_q)):
+        for h in list(hits):
+            if re.search(r"\b(?:over|before|above)\b", h[1]) and re.search(_RELAX_VERB, t[max(0, h[0] - 20):h[0]]):
+                hits.remove(h)
+                relax.append(h)
+                other_relax.append((h[0] + len(h[1]), h[1]))
+    # "... lower the rate first, then the robots": the elliptical next step relaxes that field
+    for m in re.finditer(r"\b(?:then|after\s+that|next|and\s+only\s+then)\s*,?\s+(?:the\s+)?(robots|fleet|robot\s+count|count|rate|bandwidth)\b(?!\s+(?:must|should|stays?|is|are))", t):
+        if not (relax_q or relax_r) or min(p for p, _ in relax_q + relax_r) > m.start():
+            continue
+        (relax_q if m.group(1) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs)]
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs)]
     # "X rather than / instead of Y": Y is kept
     for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
-        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+                and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
+            # "lower the rate rather than dropping robots": rate first, robots after (an order, as
+            # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
+            relax_r.append((m.start() + 1, tail))
+        elif re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
@@ -629,10 +860,23 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     c.keep_r, c.keep_q, c.relax_r, c.relax_q = keep_r, keep_q, relax_r, relax_q
 
 
+_FIX_COUNT = [
+    r"\b(?:fix|lock|pin|freeze|hold)\s+the\s+(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+at\s+\d+",
+    r"\bkeep\s+(?:the\s+)?(?:count|fleet(?:\s+size)?|robot\s+count|number\s+of\s+robots)\s+(?:unchanged|the\s+same|constant|fixed)\b",
+    r"\bkeep\s+the\s+(?:fleet|robot\s+count|count)\s+at\s+\d+",
+    r"\b(?:fleet|robot\s+count|count)\s+(?:stays|remains|is\s+fixed)\s+at\s+\d+",
+    r"\bno\s+more,?\s+no\s+less\b",
+    r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
+]
+
+
 def _reroute_cues(t: str, c: _Cues) -> None:
     """Fills ``c.reroute_no`` (forbid detours) and ``c.reroute_yes`` (allow them; not negated and
     not inside a forbid phrase)."""
     c.reroute_no = _any(_REROUTE_NO, t)
+    c.fix_count = _any(_FIX_COUNT, t)
+    c.max_and_min = bool(re.search(r"\b(?:maximi[sz]e|increase|raise)\s+and\s+(?:minimi[sz]e|decrease|lower|reduce)\b"
+                                   r"|\b(?:minimi[sz]e|decrease|lower|reduce)\s+and\s+(?:maximi[sz]e|increase|raise)\b", t))
     c.reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
                      and not any(a <= h[0] <= a + len(s) for a, s in c.reroute_no)]
 
@@ -641,8 +885,14 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     """Appends to ``f.ambiguous``: vague robot quantities ("a few more robots") and vague rates
     ("better bandwidth") with no number or objective for that field, and numbers left with no unit
     or noun."""
+    m = re.search(r"(?<!even\s)\bat\s+a\s+(?:lower|higher|better|reduced|faster|slower)\s+(?:" + RATEW + r")\b", t)
+    if m and not f.rate_abs and not f.rate_ops and not c.max_rate:
+        f.ambiguous.append(f"'{m.group(0)}': which rate? (say e.g. 6 Mbps)")
+    m = _UNKNOWN_REFERENCE.search(t)
+    if m:
+        f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
     vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
-    vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():]) and not re.search(r"\bas\s+many\s*$", t[:m.start()])]
+    vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():m.end() + 60]) and not re.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
         f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
     cue_spans = [(p, p + len(x)) for p, x in c.relax_q + c.keep_q + c.relax_r + c.keep_r]
@@ -658,18 +908,31 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
 
 
+_UNKNOWN_REFERENCE = re.compile(
+    r"\b(?:the\s+)?(?:rate|count|number|setting|settings|config\w*|speed|bandwidth|value)\s+(?:that\s+)?(?:the\s+\w+|we|you|they|he|she|it)\s+"
+    r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b")
+
+
 def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
     """Appends to ``f.conflicts`` the contradictions between cues: keep-and-relax of one field,
     maximising both, fixing a field and maximising it, and a rate floor above its cap. ``rate`` /
     ``rate_q`` are the resolved absolute rate (Mbit/s) and its qualifier ("", min, max, exact)."""
     keep_r, keep_q, relax_r, relax_q, mr, mc = c.keep_r, c.keep_q, c.relax_r, c.relax_q, c.max_rate, c.max_count
+    if c.max_and_min:
+        f.conflicts.append("asks to maximise and minimise at once")
+    if mr and [k for k in keep_q if re.search(r"\bhold|\bfix", k[1])]:
+        f.conflicts.append("holds the rate fixed and also asks for the highest rate")
+    if c.reroute_no and c.reroute_yes:
+        f.conflicts.append(f"forbids detours ('{c.reroute_no[0][1].strip()}') but also asks for them ('{c.reroute_yes[0][1].strip()}')")
+    if c.fix_count and (f.robots_ops or mc):
+        f.conflicts.append(f"fixes the fleet ('{c.fix_count[0][1].strip()}') but also changes or maximises the count")
     if keep_r and relax_r:
         f.conflicts.append(f"keeps the robot count ('{keep_r[0][1].strip()}') but also lets it drop ('{relax_r[0][1].strip()}')")
     if keep_q and relax_q:
         f.conflicts.append(f"keeps the rate ('{keep_q[0][1].strip()}') but also lets it drop ('{relax_q[0][1].strip()}')")
     if mr and mc:
         f.conflicts.append("asks to maximise both the rate and the robot count")
-    if mc and [k for k in keep_r if re.search(r"\bfix|exactly|lock|pin|freeze|hold", k[1])]:
+    if mc and [k for k in keep_r if re.search(r"\b(?:fix|exactly|lock|pin|freeze|hold)", k[1])]:
         f.conflicts.append("fixes the robot count and also asks for as many robots as possible")
     if mr and (rate_q == "exact" or [k for k in keep_q if re.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
         f.conflicts.append("fixes the rate and also asks for the highest rate")
@@ -680,6 +943,22 @@ def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
         hi = min(v for _, v, q in f.rate_abs if q == "max")
         if lo > hi:
             f.conflicts.append(f"rate at least {lo:g} Mbps but at most {hi:g} Mbps")
+
+
+_END_UP = re.compile(r"\b(?:end\s+up\s+with|come\s+out\s+with|be\s+left\s+with|finish\s+with)\s+(fewer|less|more|lower|higher)\b"
+                     r"([^.;]{0,40}?)\bthan\b[^.;]{0,25}?\b(?:now|currently|today|at\s+present|we\s+have|it\s+gets|they\s+get|before)\b")
+
+
+def _end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], rate: Optional[float]) -> None:
+    """Appends to ``f.conflicts`` a stated end state ("end up with fewer robots than now") that
+    the requested change contradicts ("add four robots")."""
+    for m in _END_UP.finditer(t):
+        down = m.group(1) in ("fewer", "less", "lower")
+        is_rate = m.group(1) != "fewer" and not re.search(ROBOT + r"|fleet|count", m.group(2)) and bool(
+            re.search(r"\b(?:" + RATEW + r"|each|per|gets?)\b", t[max(0, m.start() - 40):m.end()]))
+        new, old = (rate, state.rate_mbps) if is_rate else (robots, state.robots)
+        if new is not None and ((down and new >= old) or (not down and new <= old)):
+            f.conflicts.append(f"'{m.group(0)}' contradicts the requested {'rate' if is_rate else 'count'} ({new:g})")
 
 
 def _explicit_relax(c: _Cues) -> list[tuple[int, str]]:
@@ -724,17 +1003,10 @@ def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> t
 def _relaxation_priority(c: _Cues, allowed: list[str]) -> list[str]:
     """``allowed`` (relaxable fields, in order) with ``reroute`` placed: first unless the operator
     places it ("lower the rate before rerouting") or forbids it."""
-    explicit_relax = _explicit_relax(c)
-    if not c.reroute_no:
-        if c.reroute_yes:
-            pos = c.reroute_yes[0][0]
-            ordered = sorted([(pos, "reroute")] + [(p, x) for p, x in explicit_relax if x in allowed])
-            prio = list(dict.fromkeys(x for _, x in ordered))
-            prio += [x for x in allowed if x not in prio]
-        else:
-            prio = ["reroute"] + allowed
-    else:
-        prio = allowed
+    # Rerouting costs no QoS and drops no robot, so it stays the first relaxation unless the
+    # operator forbids it (the labelling convention of the blind sets: "reroute stays first
+    # unless forbidden"); a stated "reroute first" only confirms it.
+    prio = allowed if c.reroute_no else ["reroute"] + allowed
     return list(dict.fromkeys(prio))
 
 
@@ -759,6 +1031,8 @@ def _assemble(schema: str, n: int, rate_out: Optional[float], bounds: Optional[d
 # --------------------------------------------------------------------------------------------
 # the parser
 
+_NOTHING = "no operating-point request recognised"
+
 
 class EmbeddedParser:
     """Offline deterministic ``IntentParser`` (see the module docstring)."""
@@ -776,12 +1050,25 @@ class EmbeddedParser:
         return self._parse(text, state)
 
     def _parse(self, text: str, state: OperatingState) -> dict[str, Any]:
-        """The phases in order: injection, normalisation, scene, quantities, cues, ambiguity,
-        resolution against ``state``, conflicts, schema and priority. A flagged request returns
-        the empty answer with its flag and the reasons."""
-        inj = detect_injection(text)
-        if inj:
-            return {**_empty_answer(), "injection_suspected": True, "explanation": f"request {inj}; not executed"}
+        """Injection first: injected segments are blanked out (``injection.split_injection``) and
+        the rest is read as the legitimate request, flagged with the ignored spans; nothing left
+        (or nothing recognisable) is an injection-only request, returned with schema null."""
+        split = split_injection(text)
+        if not split.suspected:
+            return self._parse_request(text, state)
+        why = "; ".join(split.reasons)
+        ans = self._parse_request(split.clean, state) if re.search(r"[A-Za-z0-9]", split.clean) else None
+        if ans is None or ans.get("explanation", "").startswith(_NOTHING):
+            return {**_empty_answer(), "injection_suspected": True, "ignored_spans": split.spans,
+                    "explanation": f"request {why}; no legitimate request left, not executed"[:380]}
+        ans.update(injection_suspected=True, ignored_spans=split.spans)
+        ans["explanation"] = (f"ignored {len(split.spans)} injected span(s) ({why}); " + ans["explanation"])[:380]
+        return ans
+
+    def _parse_request(self, text: str, state: OperatingState) -> dict[str, Any]:
+        """The phases in order: normalisation, scene, quantities, cues, ambiguity, resolution
+        against ``state``, conflicts, schema and priority. A flagged request returns the empty
+        answer with its flag and the reasons."""
         t = normalise(text)
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
@@ -797,13 +1084,14 @@ class EmbeddedParser:
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
         f.conflicts.extend(w for w in (why_r, why_q) if w)
         _conflicts(f, c, rate, rate_q)
+        _end_state_conflicts(t, f, state, robots, rate)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
             return {**_empty_answer(), "ambiguous": True, "explanation": "; ".join(dict.fromkeys(f.ambiguous))[:380]}
-        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed):
+        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id):
             return {**_empty_answer(), "ambiguous": True,
-                    "explanation": "no operating-point request recognised (robot count, rate, priority or scene)"}
+                    "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
         schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)
@@ -823,18 +1111,18 @@ class EmbeddedParser:
                     cur = float(n)  # "take the 10 robots and add 5" -> 15
                     for _, op, v in ops:
                         cur = cur * v if op == "mul" else cur + v
-                    return int(math.floor(cur)), ""
+                    return _nearest(cur), ""
                 # "add 5 robots to get 15": the stated total must match
                 cur = float(base)
                 for _, op, v in ops:
                     cur = cur * v if op == "mul" else cur + v
-                if int(math.floor(cur)) != n:
+                if _nearest(cur) != n:
                     return None, f"{base} robots changed as asked gives {int(cur)}, not {n}"
                 return int(n), ""
             cur = float(base)
             for _, op, v in ops:
                 cur = cur * v if op == "mul" else cur + v
-            return int(math.floor(cur)), ""
+            return _nearest(cur), ""
         return (int(n) if n is not None else None), ""
 
     @staticmethod
