@@ -12,9 +12,11 @@ from lucid_core.config.loader import load_config
 from lucid_core.scene.tagging import tag_cache_dir
 
 
-def test_empty_tag_cache_dir_means_data_dir(tmp_path):
+def test_unset_tag_cache_dir_derives_from_data_dir(tmp_path):
     cfg = load_config(None, [f"pipeline.data_dir={tmp_path / 'd'}"])
-    assert cfg.scene.tag_cache_dir == ""
+    assert cfg.scene.tag_cache_dir == str(tmp_path / "d" / "cache" / "tags")  # derived when the config loads
+    assert tag_cache_dir(cfg) == tmp_path / "d" / "cache" / "tags"
+    cfg = load_config(None, [f"pipeline.data_dir={tmp_path / 'd'}", 'scene.tag_cache_dir=""'])  # empty = unset
     assert tag_cache_dir(cfg) == tmp_path / "d" / "cache" / "tags"
     cfg = load_config(None, [f"pipeline.data_dir={tmp_path / 'd'}", f"scene.tag_cache_dir={tmp_path / 'tc'}"])
     assert tag_cache_dir(cfg) == tmp_path / "tc"
