@@ -226,7 +226,7 @@ def main(argv: list[str] | None = None) -> int:
         parser = make_parser(cfg.agent)
         for path in paths:
             records = load(path)
-            name = path.relative_to(ROOT) if path.resolve().is_relative_to(ROOT) else path
+            name = path.resolve().relative_to(ROOT) if path.resolve().is_relative_to(ROOT) else path
             print(f"\nTable I: {name} ({len(records)} requests: "
                   + ", ".join(f"{c} {sum(r['category'] == c for r in records)}" for c in
                               dict.fromkeys(r["category"] for r in records)) + ")")
