@@ -9,7 +9,6 @@
 from __future__ import annotations
 
 import os
-import subprocess
 import sys
 from pathlib import Path
 from typing import Annotated, Optional
@@ -78,10 +77,13 @@ def register(root: typer.Typer) -> None:
         cmd = [str(exe) if exe.exists() else "prefect", "server", "start",
                "--host", cfg.pipeline.server_host, "--port", str(cfg.pipeline.server_port)]
         console.print(f"Prefect UI and API on http://{cfg.pipeline.server_host}:{cfg.pipeline.server_port}")
-        try:
-            raise typer.Exit(subprocess.call(cmd, env=os.environ.copy()))
-        except KeyboardInterrupt:
-            raise typer.Exit(0) from None
+        sys.stdout.flush()
+        sys.stderr.flush()
+        # exec, not a child process: a SIGTERM to `lucid server` (a service manager, a test) then
+        # reaches the Prefect server itself; a child would be orphaned and keep its port
+        if Path(cmd[0]).is_absolute():
+            os.execve(cmd[0], cmd, os.environ.copy())
+        os.execvpe(cmd[0], cmd, os.environ.copy())
 
     @root.command("serve")
     @handle_errors
