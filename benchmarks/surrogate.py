@@ -102,11 +102,11 @@ def _cfg(source="sionna", extra=()):
     # which does not depend on the plan's cost optimality; ECBS answers it ~10x faster than CBS
     # and times out on 5% instead of 45% of the 4-20 robot points at 0.3 s.
     return load_config(None, [
-        "surrogate.gen_robots_min=4", "surrogate.gen_robots_max=20", "surrogate.gen_rate_min_mbps=3.0",
-        "surrogate.gen_rate_max_mbps=15.0", f"surrogate.gen_time_limit_s={TIME_LIMIT_S}",
-        f'surrogate.gen_planner="{PLANNER}"', "surrogate.max_epochs=80",
-        "surrogate.batch_size=64", "surrogate.learning_rate=3e-3",
-        "surrogate.patience=8", "surrogate.torch_threads=2",
+        "surrogate.samples.robots_min=4", "surrogate.samples.robots_max=20", "surrogate.samples.rate_min_mbps=3.0",
+        "surrogate.samples.rate_max_mbps=15.0", f"surrogate.samples.time_limit_s={TIME_LIMIT_S}",
+        f'surrogate.samples.planner="{PLANNER}"', "surrogate.train.max_epochs=80",
+        "surrogate.train.batch_size=64", "surrogate.train.learning_rate=3e-3",
+        "surrogate.train.patience=8", "surrogate.train.torch_threads=2",
         *(SIONNA_SETS if source == "sionna" else []), *extra])
 
 
@@ -152,7 +152,7 @@ def label(source, recipe, cfg, n, seed, *, workers=2, chunk=25):
     from lucid_core.surrogate.samples import draw_points
 
     env, _ = make_env(recipe, cfg)
-    pts = draw_points(env.graph, cfg.surrogate, n, seed=seed, d_min_m=cfg.nav.d_min_m)
+    pts = draw_points(env.graph, cfg.surrogate.samples, n, seed=seed, d_min_m=cfg.nav.d_min_m)
     jobs = [(source, recipe, pts[k : k + chunk], seed, k) for k in range(0, n, chunk)]
     if workers <= 1:
         res = [_label_chunk(j) for j in jobs]
@@ -284,7 +284,7 @@ def main() -> None:
     from lucid_core.surrogate.train import train_surrogate
 
     torch.set_num_threads(2)
-    cfg = _cfg(args.twins, [f"surrogate.test_frac={args.test_frac}", "surrogate.val_frac=0.1",
+    cfg = _cfg(args.twins, [f"surrogate.train.test_frac={args.test_frac}", "surrogate.train.val_frac=0.1",
                             f"pipeline.data_dir={Path(args.cache) / 'pipeline'}"])
     t0 = time.perf_counter()
     src = Source(args.twins, cfg, Path(args.cache))
@@ -373,7 +373,7 @@ def screening(cfg, twins, model, n_searches):
     from lucid_core.surrogate.screening import candidate_factory, make_screen
 
     rows, agg = [], {"plain": 0, "screened": 0, "same": 0, "n": 0}
-    pc = cfg.planner.model_copy(update={"time_limit_s": cfg.surrogate.gen_time_limit_s})
+    pc = cfg.planner.model_copy(update={"time_limit_s": cfg.surrogate.samples.time_limit_s})
     keys = list(twins)
     for k in range(n_searches):
         tid = keys[k % len(keys)]
@@ -465,8 +465,8 @@ def fewshot(src: Source, model, args):
             else:
                 part = pool[:k]
                 n_val = max(10, k // 5)
-                net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate, max_epochs=20,
-                                learning_rate=cfg.surrogate.learning_rate * 0.3)
+                net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate.train, max_epochs=20,
+                                learning_rate=cfg.surrogate.train.learning_rate * 0.3)
             results[name][k] = evaluate_model(net, test, cfg.surrogate.threshold)
     rows = []
     for name, r in results.items():

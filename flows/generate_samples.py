@@ -1,7 +1,7 @@
 """``generate_samples``: seeded candidate points on twins -> wireless CBS + RRM -> ``evaluations``.
 
-Training data for FastConfigNet (paper Sec. IV): counts ``surrogate.gen_robots_*``, rates
-``surrogate.gen_rate_*_mbps``, starts and goals seeded on each twin's nav graph; each point is one
+Training data for FastConfigNet (paper Sec. IV): counts ``surrogate.samples.robots_*``, rates
+``surrogate.samples.rate_*_mbps``, starts and goals seeded on each twin's nav graph; each point is one
 ``evaluate-point`` task run in parallel by the flow's task runner (threads here; the Dask task
 runner of prefect-dask on a cluster); rows are upserted once all evaluations finished.
 """
@@ -35,9 +35,9 @@ def generate_samples(
 
     Args:
         radio_map_ids: the twins' radio maps: twin names, radio-map ids or unique id prefixes (see `lucid twin list`).
-        n: points per twin; empty: `surrogate.gen_samples`.
+        n: points per twin; empty: `surrogate.samples.count`.
         seed: seed of the sampled points (twin k uses seed + 1000 k).
-        planner: planner that labels the points: cbs, ecbs, wcbs, wecbs; empty: `surrogate.gen_planner`.
+        planner: planner that labels the points: cbs, ecbs, wcbs, wecbs; empty: `surrogate.samples.planner`.
         config: path of a LUCID TOML config (internal: set by `lucid serve`).
         sets: config overrides `section.key=value` (internal: set by `lucid serve`).
     """
@@ -49,12 +49,12 @@ def generate_samples(
 
     cfg = flow_config(config, sets)
     radio_map_ids = [radio_map_id_of(cfg, r, f"radio_map_ids[{k}]") for k, r in enumerate(radio_map_ids)]
-    # Labelling runs under the short gen_time_limit_s: a point the planner cannot settle quickly
+    # Labelling runs under the short surrogate.samples.time_limit_s: a point the planner cannot settle quickly
     # is recorded as a time-out (no training label), not waited on for minutes.
-    tl = min(cfg.planner.time_limit_s, cfg.surrogate.gen_time_limit_s)
+    tl = min(cfg.planner.time_limit_s, cfg.surrogate.samples.time_limit_s)
     cfg = cfg.model_copy(update={"planner": cfg.planner.model_copy(update={"time_limit_s": tl})})
-    n = cfg.surrogate.gen_samples if n is None else int(n)
-    planner = planner or cfg.surrogate.gen_planner
+    n = cfg.surrogate.samples.count if n is None else int(n)
+    planner = planner or cfg.surrogate.samples.planner
     log = get_run_logger()
     log.info("generate_samples: %d point(s) per twin on %d twin(s), labelled by %s (time limit %g s)", n,
              len(radio_map_ids), planner, tl)
@@ -70,7 +70,7 @@ def generate_samples(
     for r in rows:  # the row has no planner reason: a failed plan that used the whole limit timed out
         if not r["feasible"] and r["outcome"] == "planner_failed" and (r.get("runtime_s") or 0.0) >= tl:
             r["failure_mode"] = TIMEOUT
-    batch = cfg.surrogate.gen_batch * 20
+    batch = cfg.surrogate.samples.batch * 20
     for i in range(0, len(rows), batch):
         upsert_rows(cfg, "evaluations", rows[i : i + batch])
     modes = Counter(r["failure_mode"] or ("feasible" if r["feasible"] else r["outcome"]) for r in rows)

@@ -36,7 +36,7 @@ def _convert_key(p: dict) -> Any:
     cfg = p["cfg"]
     # the overrides file's bytes too: editing it must re-tag, though its path stays the same
     ov = cfg.scene.tag_overrides
-    ov_hash = file_hash(Path(ov)) if ov and Path(ov).is_file() else None
+    ov_hash = file_hash(Path(ov)) if ov is not None and Path(ov).is_file() else None
     return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz, ov_hash, p.get("name")]
 
 

@@ -9,8 +9,8 @@ from tasks._common import lake_of, lucid_task
 
 def _points_key(p: dict) -> Any:
     cfg = p["cfg"]
-    return [p["radio_map_id"], p["n"], p["seed"], cfg.surrogate.gen_robots_min, cfg.surrogate.gen_robots_max,
-            cfg.surrogate.gen_rate_min_mbps, cfg.surrogate.gen_rate_max_mbps, cfg.nav.d_min_m]
+    return [p["radio_map_id"], p["n"], p["seed"], cfg.surrogate.samples.robots_min,
+            cfg.surrogate.samples.robots_max, cfg.surrogate.samples.rate_min_mbps, cfg.surrogate.samples.rate_max_mbps, cfg.nav.d_min_m]
 
 
 @lucid_task(name="draw-sample-points", key=_points_key)
@@ -22,7 +22,7 @@ def draw_sample_points(cfg: Any, radio_map_id: str, n: int, seed: int) -> list[d
     from tasks.twin import load_environment
 
     env = load_environment(cfg, radio_map_id)
-    pts = draw_points(env.graph, cfg.surrogate, int(n), seed=int(seed), d_min_m=cfg.nav.d_min_m)
+    pts = draw_points(env.graph, cfg.surrogate.samples, int(n), seed=int(seed), d_min_m=cfg.nav.d_min_m)
     return [{**asdict(p), "starts": list(p.starts), "goals": list(p.goals)} for p in pts]
 
 

@@ -63,7 +63,7 @@ def _config(config: Optional[Path], sets: Optional[list[str]], backend: Optional
         s.append(f"agent.backend={backend}")
     cfg = load_cli_config(config, s)
     env_var = get_backend(cfg.agent.backend).api_key_env
-    if not cfg.agent.api_key and env_var:
+    if cfg.agent.api_key is None and env_var:
         # the app shell, not lucid_core, reads the environment
         key = os.environ.get(env_var, "")
         if key:

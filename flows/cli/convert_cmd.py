@@ -81,4 +81,4 @@ def register(scene_app: typer.Typer) -> None:
         if dec.voxel_limited:
             out.print(f"  [yellow]note:[/] retain {cfg.scene.retain} needs voxels above scene.max_voxel_m = "
                       f"{dec.max_voxel_m:g} m on this scene; kept that resolution instead "
-                      f"(--set scene.max_voxel_m=0 to force the ratio)")
+                      f"(--set scene.max_voxel_m=none to force the ratio)")

@@ -129,7 +129,7 @@ def tag(
     stage = scene.path
     out = out or stage.with_name(stage.stem + ".tags.json")
     payload = {"stage": str(stage), "frequency_hz": cfg.radio.frequency_hz, "summary": stats,
-               "overrides": cfg.scene.tag_overrides or None, "missing_assets": scene.missing,
+               "overrides": cfg.scene.tag_overrides, "missing_assets": scene.missing,
                "assets": [t.to_dict() for t in tags.values()]}
     out.write_text(json.dumps(payload, indent=1))
     n_layer = write_tag_layer(scene, tags, out.with_suffix(".usda"))

@@ -62,13 +62,13 @@ def evaluate_cmd(config: ConfigOpt = None, set_: SetOpt = None, json_out: JsonOp
     from lucid_core.surrogate.train import evaluate_model, split_of
 
     cfg = load_cli_config(config, set_)
-    champ = load_registered(cfg.surrogate)
+    champ = load_registered(cfg.mlflow)
     if champ is None:
-        raise LucidInputError("surrogate.alias", f"no {cfg.surrogate.alias!r} model {cfg.surrogate.model_name!r} registered yet (run `lucid surrogate train`)")
+        raise LucidInputError("mlflow.alias", f"no {cfg.mlflow.alias!r} model {cfg.mlflow.model_name!r} registered yet (run `lucid surrogate train`)")
     samples, info = load_lake_samples(Lake.from_config(cfg))
     if not samples:
         raise LucidInputError("evaluations", "the lake has no usable evaluations")
-    sp = split_of(samples, cfg.surrogate)
+    sp = split_of(samples, cfg.surrogate.train)
     res = {k: evaluate_model(champ.net, [samples[i] for i in getattr(sp, k)], cfg.surrogate.threshold)
            for k in ("train", "val", "test")}
     out = {"version": champ.version, "lake_version": info["lake_version"], "metrics": res}
@@ -98,9 +98,9 @@ def predict_cmd(
     cfg = load_cli_config(config, set_)
     data = read_json_file(cfg_json, "CFG.json")
     items = data if isinstance(data, list) else [data]
-    champ = load_registered(cfg.surrogate)
+    champ = load_registered(cfg.mlflow)
     if champ is None:
-        raise LucidInputError("surrogate.alias", f"no {cfg.surrogate.alias!r} model registered yet (run `lucid surrogate train`)")
+        raise LucidInputError("mlflow.alias", f"no {cfg.mlflow.alias!r} model registered yet (run `lucid surrogate train`)")
     lake = Lake.from_config(cfg)
     envs: dict = {}
     feats = []
@@ -123,7 +123,7 @@ def predict_cmd(
     out = [{"radio_map_id": it.get("radio_map_id") or it.get("env_id"), "robots": len(it["starts"]),
             "p_feasible": float(1 - p), "screen_pass": bool(1 - p >= cfg.surrogate.threshold)}
            for it, p in zip(items, p_fail)]
-    print_json({"model": f"{champ.name}@{cfg.surrogate.alias}", "version": champ.version, "predictions": out})
+    print_json({"model": f"{champ.name}@{cfg.mlflow.alias}", "version": champ.version, "predictions": out})
 
 
 def register(root: typer.Typer) -> None:
@@ -133,18 +133,18 @@ def register(root: typer.Typer) -> None:
     @handle_errors
     def mlflow_cmd(
         config: ConfigOpt = None, set_: SetOpt = None,
-        port: Annotated[int, typer.Option(help="port (default surrogate.mlflow_port)")] = 0,
+        port: Annotated[int, typer.Option(help="port (default mlflow.port)")] = 0,
     ) -> None:
-        """Start the MLflow UI on 127.0.0.1 over ``surrogate.tracking_uri`` (Ctrl-C stops it)."""
+        """Start the MLflow UI on 127.0.0.1 over ``mlflow.tracking_uri`` (Ctrl-C stops it)."""
         import os
         import subprocess
         import sys
 
         cfg = load_cli_config(config, set_)
-        uri = cfg.surrogate.tracking_uri
+        uri = cfg.mlflow.tracking_uri
         if uri.startswith("sqlite:///"):
             os.makedirs(os.path.dirname(os.path.abspath(uri.removeprefix("sqlite:///"))), exist_ok=True)
-        p = port or cfg.surrogate.mlflow_port
+        p = port or cfg.mlflow.port
         cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", uri, "--host", "127.0.0.1", "--port", str(p)]
         console.print(f"MLflow UI on http://127.0.0.1:{p} (store {uri})")
         raise typer.Exit(subprocess.call(cmd))

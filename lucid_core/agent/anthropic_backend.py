@@ -22,7 +22,7 @@ class AnthropicParser:
 
     name = "anthropic"
 
-    def __init__(self, endpoint: str, model: str, *, api_key: str = "", timeout_s: float = 30.0,
+    def __init__(self, endpoint: str, model: str, *, api_key: str | None = None, timeout_s: float = 30.0,
                  version: str = "2023-06-01", temperature: float = 0.0, max_tokens: int = 1024):
         base = endpoint.rstrip("/")
         self.url = base + ("/messages" if base.endswith("/v1") else "/v1/messages")

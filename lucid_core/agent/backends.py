@@ -22,7 +22,7 @@ from lucid_core.errors import LucidInputError
 class Backend:
     """name: the value of ``agent.backend``; target: ``"module:Class"`` of the parser class;
     api_key_env: the environment variable the app shell (CLI) reads when ``agent.api_key`` is
-    empty ("" = needs no key); doc: one line for help texts."""
+    unset (None); "" = the backend needs no key; doc: one line for help texts."""
 
     name: str
     target: str

@@ -58,7 +58,7 @@ def limits_from_config(cfg: Any, node_count: int | None = None,
     max_robots = cfg.agent.max_robots
     if node_count is not None:
         max_robots = max(1, min(max_robots, int(node_count) // 2))
-    if cfg.agent.max_rate_mbps > 0:
+    if cfg.agent.max_rate_mbps is not None:
         max_rate = cfg.agent.max_rate_mbps
     else:
         max_rate = max_link_rate_mbps(

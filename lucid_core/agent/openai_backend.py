@@ -20,7 +20,7 @@ class OpenAIParser:
 
     name = "openai"
 
-    def __init__(self, endpoint: str, model: str, *, api_key: str = "", timeout_s: float = 30.0,
+    def __init__(self, endpoint: str, model: str, *, api_key: str | None = None, timeout_s: float = 30.0,
                  structured_output: str = "json_schema", temperature: float = 0.0, max_tokens: int = 1024):
         self.url = endpoint.rstrip("/") + "/chat/completions"
         self.model, self.api_key, self.timeout_s = model, api_key, timeout_s

@@ -4,11 +4,11 @@ The guards' physical limits are derived from these values plus the rrm/radio sec
 node count of the navigation graph in use (see ``lucid_core.agent.guards.limits_from_config``).
 """
 
-from typing import Literal
+from typing import Annotated, Literal, Optional
 
 from pydantic import Field, field_validator
 
-from lucid_core.config.base import Section
+from lucid_core.config.base import Section, none_for
 
 
 class AgentConfig(Section):
@@ -19,7 +19,9 @@ class AgentConfig(Section):
         description="base URL: OpenAI-compatible '.../v1' (vLLM, Ollama, llama.cpp, hosted) or Anthropic",
     )
     model: str = "gpt-4.1-mini"
-    api_key: str = ""
+    api_key: Annotated[Optional[str], none_for("")] = Field(
+        None, description="API key sent to the endpoint; None (unset; \"\" in an old file means the same) = the "
+        "CLI falls back to the backend's environment variable (OPENAI_API_KEY / ANTHROPIC_API_KEY), else none is sent")
     anthropic_version: str = "2023-06-01"
     structured_output: Literal["json_schema", "json_object", "none"] = Field(
         "json_schema",
@@ -32,9 +34,9 @@ class AgentConfig(Section):
     repair: bool = Field(True, description="one re-ask with the guard errors before rejecting")
     max_request_chars: int = Field(4000, gt=0)
     max_robots: int = Field(64, ge=1, description="fleet cap; the nav graph's node count caps it further")
-    max_rate_mbps: float = Field(
-        0.0, ge=0, description="rate cap for the guards, Mbit/s; 0 = derive from B, rho_max and the "
-        "best free-space link (robot right under a ceiling AP)"
+    max_rate_mbps: Annotated[Optional[float], none_for(0)] = Field(
+        None, gt=0, description="rate cap for the guards, Mbit/s; None (unset; 0 in an old file means the same) = "
+        "derive from B, rho_max and the best free-space link (robot right under a ceiling AP)"
     )
 
     @field_validator("backend")

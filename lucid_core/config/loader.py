@@ -64,4 +64,6 @@ def load_config(path: str | Path | None = None, overrides: Iterable[str] = ()) -
     except ValidationError as e:
         first = e.errors()[0]
         loc = ".".join(str(x) for x in first["loc"])
-        raise LucidInputError(loc or "config", f"{first['msg']} ({len(e.errors())} error(s))") from e
+        # a validator's own message needs no "Value error, " prefix on the one line the CLI prints
+        msg = str(first["msg"]).removeprefix("Value error, ")
+        raise LucidInputError(loc or "config", f"{msg} ({len(e.errors())} error(s))") from e

@@ -15,6 +15,7 @@ from lucid_core.config.radio import RadioConfig
 from lucid_core.config.rrm import RrmConfig
 from lucid_core.config.scene import SceneConfig
 from lucid_core.config.surrogate import SurrogateConfig
+from lucid_core.config.tracking import MlflowConfig
 
 
 class LucidConfig(Section):
@@ -26,6 +27,7 @@ class LucidConfig(Section):
     problem: ProblemConfig = Field(default_factory=ProblemConfig)
     agent: AgentConfig = Field(default_factory=AgentConfig)
     surrogate: SurrogateConfig = Field(default_factory=SurrogateConfig)
+    mlflow: MlflowConfig = Field(default_factory=MlflowConfig)
     pipeline: PipelineConfig = Field(default_factory=PipelineConfig)
     eval: EvalConfig = Field(default_factory=EvalConfig)
 
@@ -41,8 +43,8 @@ class LucidConfig(Section):
         derived = [(self.pipeline, "lake_root", under("lake")), (self.pipeline, "inbox_dir", under("inbox")),
                    (self.radio, "drjit_cache_dir", under("drjit_cache")),
                    (self.scene, "tag_cache_dir", under("cache", "tags")),
-                   (self.surrogate, "tracking_uri", "sqlite:///" + under("mlflow.db")),
-                   (self.surrogate, "artifact_root", under("mlartifacts"))]
+                   (self.mlflow, "tracking_uri", "sqlite:///" + under("mlflow.db")),
+                   (self.mlflow, "artifact_root", under("mlartifacts"))]
         for section, key, value in derived:
             if getattr(section, key) in (None, ""):
                 setattr(section, key, value)

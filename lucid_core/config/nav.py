@@ -1,8 +1,10 @@
 """Navigation-graph parameters (paper Sec. III-B): mask, clearance, motion bounds. Metres, seconds."""
 
+from typing import Annotated, Optional
+
 from pydantic import Field
 
-from lucid_core.config.base import Section
+from lucid_core.config.base import Section, none_for
 
 
 class NavConfig(Section):
@@ -21,7 +23,7 @@ class NavConfig(Section):
         4.0, gt=0, description="floor-standing solids up to this height are detected from inside, m"
     )
     max_hits: int = Field(16, ge=2, description="surfaces traced per downward ray to find the floor")
-    wall_probe_m: float = Field(
-        1.0, ge=0, description="height above the floor of horizontal rays that block every cell a surface crosses "
-        "(vertical walls thinner than the decimation voxel lose their top faces and are invisible to vertical rays); "
-        "0 = off, m")
+    wall_probe_m: Annotated[Optional[float], none_for(0)] = Field(
+        1.0, gt=0, description="height above the floor of horizontal rays that block every cell a surface crosses "
+        "(vertical walls thinner than the decimation voxel lose their top faces and are invisible to vertical rays), "
+        "m; None (--set nav.wall_probe_m=none, or 0 as old files wrote it) = no wall probe")

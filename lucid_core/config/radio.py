@@ -11,7 +11,10 @@ class RadioConfig(Section):
     frequency_hz: float = Field(5.8e9, gt=0)
     bs_positions: list[list[float]] = Field(
         default_factory=list,
-        description="ceiling access points [[x, y, z], ...] in metres; empty = auto layout (4 APs)",
+        # Kept a list, not Optional: an empty list of access points is no layout at all, so "empty =
+        # choose one" cannot be confused with a real value, and TOML can write [] but not null.
+        description="ceiling access points [[x, y, z], ...] in metres; empty (the default) = the scene's own "
+                    "access points (report.json), else 4 laid out automatically",
     )
     bs_height_m: float = Field(4.0, gt=0)
     tx_power_dbm: float = 20.0

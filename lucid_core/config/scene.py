@@ -1,10 +1,10 @@
 """Scene generation, ingestion, tagging and decimation parameters."""
 
-from typing import Literal, Optional
+from typing import Annotated, Literal, Optional
 
 from pydantic import Field
 
-from lucid_core.config.base import Section
+from lucid_core.config.base import Section, none_for
 
 
 class SceneConfig(Section):
@@ -20,7 +20,8 @@ class SceneConfig(Section):
     vlm_endpoint: str = Field("http://127.0.0.1:8000/v1", description="OpenAI-compatible base URL")
     vlm_model: str = "Qwen/Qwen2-VL-7B-Instruct"
     vlm_timeout_s: float = Field(30.0, gt=0)
-    vlm_api_key: str = ""
+    vlm_api_key: Annotated[Optional[str], none_for("")] = Field(
+        None, description="API key of the VLM endpoint; None (unset; \"\" in an old file means the same) = none sent")
     low_confidence: float = Field(0.5, ge=0, le=1, description="tags below this confidence are flagged")
     layout: str = Field("rows", description="generator layout: 'rows', inline JSON or a JSON file of Layout overrides")
     tag_cache_dir: Optional[str] = Field(None, description="material-tag cache, keyed by asset content hash "
@@ -31,9 +32,10 @@ class SceneConfig(Section):
     # 10 % is only reachable with metre-sized voxels, which erase walls, boxes and pallets and leave
     # a twin of rack beams. 0.5 m = the radio map's cell: the decimation may drop detail below the
     # resolution the twin is sampled at, never above it.
-    max_voxel_m: float = Field(0.5, ge=0, description="largest voxel (m) the ratio search may use; 0 = no limit. "
-                               "A retain target that needs larger voxels is not met: the twin keeps this "
-                               "resolution and report.json says voxel_limited")
+    max_voxel_m: Annotated[Optional[float], none_for(0)] = Field(
+        0.5, gt=0, description="largest voxel (m) the ratio search may use; None (--set scene.max_voxel_m=none, "
+        "or 0 as old files wrote it) = no limit. A retain target that needs larger voxels is not met: the twin "
+        "keeps this resolution and report.json says voxel_limited")
     normal_bins: int = Field(6, ge=1, description="normal quantisation bins per axis (cube-map faces x bins^2)")
     cluster_positions: Literal["quadric", "mean"] = Field(
         "quadric", description="where a merged vertex goes: 'quadric' = nearest the planes of its faces and "
@@ -48,13 +50,15 @@ class SceneConfig(Section):
     purposes: list[Literal["default", "render", "proxy", "guide"]] = Field(
         ["default", "render"], min_length=1, description="computed purposes kept (guide and proxy are helpers "
                                                           "and stand-ins, not the render geometry)")
-    gprim_edge_m: float = Field(0.0, ge=0, description="longest chord (m) of a tessellated implicit gprim "
-                                "(Sphere, Cylinder, ...); 0 = radio.cell_size_m")
+    gprim_edge_m: Annotated[Optional[float], none_for(0)] = Field(
+        None, gt=0, description="longest chord (m) of a tessellated implicit gprim (Sphere, Cylinder, ...); "
+        "None (unset; 0 in an old file means the same) = radio.cell_size_m")
     # Why 0.45: measured with the embedded tagger, the 36 assets of the small generated warehouse
     # (warehouse vocabulary) score 0.55-1.0, and objects outside it score 0.19-0.39 (chess pawn
     # 0.24, king 0.39, board 0.39, teapot 0.19, shader ball 0.20, cup 0.20; the issue saw chess
     # pieces at 0.18-0.27): the threshold sits in the gap. Below low_confidence (0.5), which only flags.
     tag_review_below: float = Field(0.45, ge=0, le=1, description="tags below this confidence are marked "
                                     "needs_review (lake, report.json, lucid scene tag)")
-    tag_overrides: str = Field("", description="TOML file of asset path or glob -> ITU material; wins over "
-                               "every tagger backend (CLI lucid scene tag --overrides)")
+    tag_overrides: Annotated[Optional[str], none_for("")] = Field(
+        None, description="TOML file of asset path or glob -> ITU material; wins over every tagger backend "
+        "(CLI lucid scene tag --overrides); None (unset; \"\" in an old file means the same) = no overrides")

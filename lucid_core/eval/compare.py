@@ -72,7 +72,7 @@ def _plan_lucid(graph, G, starts, goals, rates, cfg):
 
     active = list(range(len(starts)))
     res = None
-    drops = cfg.eval.max_drops if cfg.eval.max_drops >= 0 else len(starts) - 1
+    drops = cfg.eval.max_drops if cfg.eval.max_drops is not None else len(starts) - 1
     for _ in range(drops + 1):
         if not active:
             break

@@ -8,7 +8,7 @@ a ground robot). A cell whose topmost surface below the scan height faces down l
 under a solid and is blocked; a cell with no floor below it (a ray that meets nothing upward
 facing) is blocked too. A second set of upward rays, from the height threshold to the scan height,
 blocks every cell with a surface in that band (overhangs, and solids whose bottom is coplanar
-with the floor). With ``nav.wall_probe_m`` > 0, horizontal rays at that height above the floor
+with the floor). With ``nav.wall_probe_m`` set (not None), horizontal rays at that height above the floor
 block every cell a surface crosses (thin walls whose top and bottom faces the decimation removed).
 """
 
@@ -158,9 +158,9 @@ def trace_height_map(scene_xml: Path, radio_cfg, nav_cfg, *, bbox: np.ndarray, s
     h = np.where(band | inside, np.inf, h).astype(np.float32)
     dr.sync_thread()
     h = h.reshape(ny, s, nx, s).max(axis=(1, 3))  # the most blocking sub-ray decides
-    probe = float(getattr(nav_cfg, "wall_probe_m", 0.0) or 0.0)
-    if probe > 0:
-        walls = wall_probe_mask(scene, bbox, cs, nx, ny, floor_z + probe, subsamples=s)
+    probe = getattr(nav_cfg, "wall_probe_m", None)  # None = no wall probe
+    if probe is not None:
+        walls = wall_probe_mask(scene, bbox, cs, nx, ny, floor_z + float(probe), subsamples=s)
         h = np.where(walls, np.inf, h).astype(np.float32)
     return HeightMap(height=h, floor_z=floor_z, x0=float(bbox[0, 0]), y0=float(bbox[0, 1]), cell_size=cs)
 

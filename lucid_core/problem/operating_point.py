@@ -135,7 +135,9 @@ class OperatingPoint:
             slot_s=cfg.nav.slot_s,
             v_max_mps=cfg.nav.v_max_mps,
             d_min_m=cfg.nav.d_min_m,
-            slots=cfg.problem.slots,
+            # the operating point keeps its own 0 = "as long as the plan needs": it is part of the
+            # hashed evaluation record, so ids of existing evaluations stay the same
+            slots=0 if cfg.problem.slots is None else cfg.problem.slots,
             bs=list(bs) if bs is not None else None,
         )
 

@@ -285,11 +285,11 @@ def parse_time_code(value: str | float | None):
 def ingest_options(cfg) -> dict:
     """The ``ingest_stage`` keyword arguments that ``cfg`` (a ``LucidConfig``) sets: payloads,
     missing references, time code, purposes and the implicit-gprim edge length (``scene.gprim_edge_m``;
-    0 = the radio map's cell, ``radio.cell_size_m``)."""
+    None = the radio map's cell, ``radio.cell_size_m``)."""
     s = cfg.scene
     return {"load_payloads": bool(s.load_payloads), "allow_missing": bool(s.allow_missing),
             "time_code": s.time_code, "purposes": tuple(s.purposes),
-            "gprim_edge_m": float(s.gprim_edge_m or cfg.radio.cell_size_m)}
+            "gprim_edge_m": float(cfg.radio.cell_size_m if s.gprim_edge_m is None else s.gprim_edge_m)}
 
 
 #: root-layer ``customLayerData`` key under which a stage may declare its access points:

@@ -88,12 +88,13 @@ class RegisteredModel:
 
 
 @contextlib.contextmanager
-def tracking(scfg) -> Iterator[Any]:
-    """Point MLflow at ``scfg.tracking_uri`` (restoring the previous URI after); yield a client."""
+def tracking(mcfg) -> Iterator[Any]:
+    """Point MLflow at ``mcfg.tracking_uri`` (``mcfg``: the ``[mlflow]`` section; the previous URI is
+    restored after); yield a client."""
     import mlflow
     from mlflow.tracking import MlflowClient
 
-    uri = scfg.tracking_uri
+    uri = mcfg.tracking_uri
     if uri.startswith("sqlite:///"):
         path = uri.removeprefix("sqlite:///")
         d = os.path.dirname(os.path.abspath(path))
@@ -107,15 +108,23 @@ def tracking(scfg) -> Iterator[Any]:
         mlflow.set_tracking_uri(prev)
 
 
-def _experiment_id(client, scfg) -> str:
-    exp = client.get_experiment_by_name(scfg.experiment_name)
+def _experiment_id(client, mcfg) -> str:
+    exp = client.get_experiment_by_name(mcfg.experiment_name)
     if exp is not None:
         return exp.experiment_id
-    root = scfg.artifact_root
+    root = mcfg.artifact_root
     if "://" not in root:
         root = os.path.abspath(root)
         os.makedirs(root, exist_ok=True)
-    return client.create_experiment(scfg.experiment_name, artifact_location=root)
+    return client.create_experiment(mcfg.experiment_name, artifact_location=root)
+
+
+def _flat(prefix: str, d: dict) -> dict[str, Any]:
+    """``{"a": {"b": 1}}`` -> ``{"<prefix>.a.b": 1}`` (nested config sections as MLflow params)."""
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        out.update(_flat(f"{prefix}.{k}", v) if isinstance(v, dict) else {f"{prefix}.{k}": v})
+    return out
 
 
 def split_sha(ids: Sequence[str]) -> str:
@@ -125,21 +134,26 @@ def split_sha(ids: Sequence[str]) -> str:
 def log_training_run(
     net: FastConfigNet,
     metrics: dict[str, float],
-    scfg,
+    mcfg,
     *,
+    surrogate_cfg: Any = None,
     test_ids: Sequence[str] = (),
     lake_version: int | None = None,
     params: dict[str, Any] | None = None,
     run_name: str | None = None,
 ) -> tuple[str, str]:
-    """Log one training run (params, metrics, lake version, model); return (run_id, model_uri)."""
+    """Log one training run (params, metrics, lake version, model) to the ``[mlflow]`` store
+    ``mcfg``; return (run_id, model_uri). ``surrogate_cfg`` (the ``[surrogate]`` section) is logged
+    as ``cfg.<key>`` params, sub-sections flattened (``cfg.train.max_epochs``)."""
     import mlflow
     import torch
 
-    with tracking(scfg) as client:
-        exp_id = _experiment_id(client, scfg)
+    with tracking(mcfg) as client:
+        exp_id = _experiment_id(client, mcfg)
         with mlflow.start_run(experiment_id=exp_id, run_name=run_name) as run, tempfile.TemporaryDirectory() as tmp:
-            p = {f"cfg.{k}": v for k, v in scfg.model_dump().items() if k not in ("tracking_uri",)}
+            p = _flat("cfg", surrogate_cfg.model_dump()) if surrogate_cfg is not None else {}
+            # the tracking URI is left out, as it always was: the run is already in that store
+            p.update({f"mlflow.{k}": v for k, v in mcfg.model_dump().items() if k not in ("tracking_uri",)})
             p.update({f"hp.{k}": v for k, v in net.hp.to_dict().items()})
             p.update(params or {})
             mlflow.log_params({k: (json.dumps(v) if isinstance(v, (list, dict)) else v) for k, v in p.items()})
@@ -168,47 +182,47 @@ def log_training_run(
             return run.info.run_id, info.model_uri
 
 
-def register(scfg, model_uri: str, *, alias: str | None = None) -> str:
-    """Register ``model_uri`` as a new version of ``scfg.model_name``; set ``alias`` if given."""
+def register(mcfg, model_uri: str, *, alias: str | None = None) -> str:
+    """Register ``model_uri`` as a new version of ``mcfg.model_name``; set ``alias`` if given."""
     import mlflow
 
-    with tracking(scfg) as client:
-        mv = mlflow.register_model(model_uri, scfg.model_name)
+    with tracking(mcfg) as client:
+        mv = mlflow.register_model(model_uri, mcfg.model_name)
         if alias:
-            client.set_registered_model_alias(scfg.model_name, alias, mv.version)
+            client.set_registered_model_alias(mcfg.model_name, alias, mv.version)
         return str(mv.version)
 
 
-def champion_version(scfg) -> Any | None:
+def champion_version(mcfg) -> Any | None:
     """The registry ``ModelVersion`` behind ``@alias``, or None (no model / no alias yet)."""
     from mlflow.exceptions import MlflowException
 
-    with tracking(scfg) as client:
+    with tracking(mcfg) as client:
         try:
-            return client.get_model_version_by_alias(scfg.model_name, scfg.alias)
+            return client.get_model_version_by_alias(mcfg.model_name, mcfg.alias)
         except MlflowException:
             return None
 
 
-def load_registered(scfg, version: str | None = None) -> RegisteredModel | None:
+def load_registered(mcfg, version: str | None = None) -> RegisteredModel | None:
     """Load ``models:/<name>@<alias>`` (or ``models:/<name>/<version>``); None if there is none."""
     import mlflow
 
-    with tracking(scfg) as client:
+    with tracking(mcfg) as client:
         from mlflow.exceptions import MlflowException
 
         try:
-            mv = (client.get_model_version(scfg.model_name, version) if version is not None
-                  else client.get_model_version_by_alias(scfg.model_name, scfg.alias))
+            mv = (client.get_model_version(mcfg.model_name, version) if version is not None
+                  else client.get_model_version_by_alias(mcfg.model_name, mcfg.alias))
         except MlflowException:
             return None
-        uri = (f"models:/{scfg.model_name}/{version}" if version is not None
-               else f"models:/{scfg.model_name}@{scfg.alias}")
+        uri = (f"models:/{mcfg.model_name}/{version}" if version is not None
+               else f"models:/{mcfg.model_name}@{mcfg.alias}")
         pm = mlflow.pyfunc.load_model(uri).unwrap_python_model()
         run = client.get_run(mv.run_id) if mv.run_id else None
         lv = run.data.tags.get("lake_version", "") if run else ""
         return RegisteredModel(
-            net=pm.net, name=scfg.model_name, version=str(mv.version), run_id=mv.run_id or "",
+            net=pm.net, name=mcfg.model_name, version=str(mv.version), run_id=mv.run_id or "",
             lake_version=int(lv) if lv else None, metrics=dict(run.data.metrics) if run else {}, uri=uri,
         )
 
@@ -220,7 +234,7 @@ def better(challenger: dict[str, float], champion: dict[str, float], metric: str
     dicts are ``classification_metrics`` outputs (keys ``loss``, ``f1``, ...).
     """
     if metric not in _HIGHER_BETTER:
-        raise LucidInputError("surrogate.promote_metric", f"unknown metric {metric!r}")
+        raise LucidInputError("mlflow.promote_metric", f"unknown metric {metric!r}")
     key = "loss" if metric == "test_loss" else metric
     a, b = challenger.get(key, float("nan")), champion.get(key, float("nan"))
     if not np.isfinite(b):

@@ -5,7 +5,7 @@ usable ``evaluations`` row (the rows added since the champion's logged ``lake_ve
 old ones), trains a challenger, logs it as an MLflow run, scores the champion on the *challenger's*
 test split (the stable hash split guarantees the champion never trained on those rows, except
 rows the champion saw before a ``split_seed`` change) and promotes the challenger -- a new
-registry version with the alias -- only if it is better on ``surrogate.promote_metric``.
+registry version with the alias -- only if it is better on ``mlflow.promote_metric``.
 """
 
 from __future__ import annotations
@@ -27,26 +27,26 @@ def train_log_promote(samples: Sequence[FeatureSample], cfg: Any, *, lake_versio
     from lucid_core.surrogate import registry as reg
     from lucid_core.surrogate.train import evaluate_model, train_surrogate
 
-    scfg = cfg.surrogate
+    scfg, mcfg = cfg.surrogate, cfg.mlflow
     res = train_surrogate(samples, scfg, progress=progress)
     by_id = {s.sample_id: s for s in samples}
     test = [by_id[i] for i in res.split_ids["test"]]
     params = {"n_samples": len(samples), **{f"n_{k}": len(v) for k, v in res.split_ids.items()}}
     params.update({f"data.{k}": v for k, v in (data_info or {}).items() if isinstance(v, (int, float, str))})
-    run_id, uri = reg.log_training_run(res.model, res.metrics, scfg, test_ids=res.split_ids["test"],
+    run_id, uri = reg.log_training_run(res.model, res.metrics, mcfg, surrogate_cfg=scfg, test_ids=res.split_ids["test"],
                                        lake_version=lake_version, params=params, run_name=run_name)
     challenger = {k.removeprefix("test_"): v for k, v in res.metrics.items() if k.startswith("test_")}
-    champ = reg.load_registered(scfg)
+    champ = reg.load_registered(mcfg)
     champ_on_split = None
     if champ is None:
         promote, reason = True, "no champion yet"
     else:
         champ_on_split = evaluate_model(champ.net, test, scfg.threshold)
-        promote = reg.better(challenger, champ_on_split, scfg.promote_metric)
-        key = "loss" if scfg.promote_metric == "test_loss" else scfg.promote_metric
-        reason = (f"{scfg.promote_metric} {challenger.get(key):.4f} vs champion v{champ.version} "
+        promote = reg.better(challenger, champ_on_split, mcfg.promote_metric)
+        key = "loss" if mcfg.promote_metric == "test_loss" else mcfg.promote_metric
+        reason = (f"{mcfg.promote_metric} {challenger.get(key):.4f} vs champion v{champ.version} "
                   f"{champ_on_split.get(key):.4f} on the same {len(test)}-sample test split")
-    version = reg.register(scfg, uri, alias=scfg.alias) if promote else None
+    version = reg.register(mcfg, uri, alias=mcfg.alias) if promote else None
     return {
         "decision": "promoted" if promote else "kept",
         "reason": reason,
@@ -72,7 +72,7 @@ def retrain(cfg: Any, lake: Any, *, env_loader: Callable | None = None, progress
     samples, info = load_lake_samples(lake, env_loader=env_loader)
     champ = None
     try:
-        champ = load_registered(cfg.surrogate)
+        champ = load_registered(cfg.mlflow)
     except Exception:  # a broken registry must not stop the retrain; comparison handles None
         champ = None
     since = champ.lake_version if champ else None

@@ -1,7 +1,7 @@
 """Training samples: seeded candidate points, labelled by the real solver, to and from the lake.
 
-A sample is one solver call P[env, cfg(u)]: robots I in [gen_robots_min, gen_robots_max], a
-common rate in [gen_rate_min_mbps, gen_rate_max_mbps], starts and goals drawn on the nav graph
+A sample is one solver call P[env, cfg(u)]: robots I in [robots_min, robots_max], a common rate in
+[rate_min_mbps, rate_max_mbps] (``[surrogate.samples]``), starts and goals drawn on the nav graph
 (``lucid_core.problem.sample_starts_goals``), evaluated by ``lucid_core.problem.evaluate`` with
 the wireless planner (wireless CBS + the per-slot RRM validator). Label 1 = not verified (radio
 failure with culprit and slot, or no plan within the planner's limits); 0 = verified feasible.
@@ -34,30 +34,31 @@ class Point:
     seed: int
 
 
-def draw_points(graph: Any, scfg: Any, n: int, *, seed: int, d_min_m: float = 0.0) -> list[Point]:
-    """``n`` seeded candidate points on ``graph`` (counts and rates uniform in the gen_* ranges).
+def draw_points(graph: Any, samples_cfg: Any, n: int, *, seed: int, d_min_m: float = 0.0) -> list[Point]:
+    """``n`` seeded candidate points on ``graph`` (counts and rates uniform in the ranges of
+    ``samples_cfg``, the ``[surrogate.samples]`` section).
 
     Counts the graph cannot hold at ``d_min_m`` are capped to what it can (raises
-    ``LucidInputError`` only if it cannot hold ``gen_robots_min``).
+    ``LucidInputError`` only if it cannot hold ``robots_min``).
     """
     from lucid_core.problem import sample_starts_goals
 
-    if scfg.gen_robots_max < scfg.gen_robots_min:
-        raise LucidInputError("surrogate.gen_robots_max", "must be >= gen_robots_min")
-    if scfg.gen_rate_max_mbps < scfg.gen_rate_min_mbps:
-        raise LucidInputError("surrogate.gen_rate_max_mbps", "must be >= gen_rate_min_mbps")
+    if samples_cfg.robots_max < samples_cfg.robots_min:
+        raise LucidInputError("surrogate.samples.robots_max", "must be >= robots_min")
+    if samples_cfg.rate_max_mbps < samples_cfg.rate_min_mbps:
+        raise LucidInputError("surrogate.samples.rate_max_mbps", "must be >= rate_min_mbps")
     rng = np.random.default_rng(seed)
     out: list[Point] = []
     for k in range(n):
-        I = int(rng.integers(scfg.gen_robots_min, scfg.gen_robots_max + 1))
-        r = float(np.round(rng.uniform(scfg.gen_rate_min_mbps, scfg.gen_rate_max_mbps), 2))
+        I = int(rng.integers(samples_cfg.robots_min, samples_cfg.robots_max + 1))
+        r = float(np.round(rng.uniform(samples_cfg.rate_min_mbps, samples_cfg.rate_max_mbps), 2))
         s = int(rng.integers(0, 2**31 - 1))
         while True:
             try:
                 st, go = sample_starts_goals(graph, I, seed=s, d_min_m=d_min_m)
                 break
             except LucidInputError:
-                if I <= scfg.gen_robots_min:
+                if I <= samples_cfg.robots_min:
                     raise
                 I -= 1
         out.append(Point(I, r, tuple(st), tuple(go), s))
@@ -75,8 +76,8 @@ def label_points(env: Any, points: Sequence[Point], cfg: Any, *, planner: str | 
     """Evaluate each point with the real solver; [(OperatingPoint, Evaluation)] in order."""
     from lucid_core.problem import evaluate
 
-    planner = planner or cfg.surrogate.gen_planner
-    pc = cfg.planner.model_copy(update={"time_limit_s": min(cfg.planner.time_limit_s, cfg.surrogate.gen_time_limit_s)})
+    planner = planner or cfg.surrogate.samples.planner
+    pc = cfg.planner.model_copy(update={"time_limit_s": min(cfg.planner.time_limit_s, cfg.surrogate.samples.time_limit_s)})
     out = []
     for p in points:
         op = operating_point(cfg, p)

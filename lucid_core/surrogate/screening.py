@@ -87,7 +87,7 @@ def make_screen(cfg: Any, env: SurrogateEnv | Callable[[], SurrogateEnv], make_c
     ``env`` may be a thunk so that building it (which validates maps against the graph) is
     covered by the same never-raise guarantee.
     """
-    scfg = cfg.surrogate
+    scfg, mcfg = cfg.surrogate, cfg.mlflow
     if not scfg.screening:
         return None, "screening disabled (surrogate.screening = false)"
     version = None
@@ -99,12 +99,12 @@ def make_screen(cfg: Any, env: SurrogateEnv | Callable[[], SurrogateEnv], make_c
         try:
             from lucid_core.surrogate.registry import load_registered
 
-            reg = load_registered(scfg)
+            reg = load_registered(mcfg)
         except Exception as err:  # tracking store down, corrupt artefact, ...: degrade, never crash
             log.warning("FastConfigNet unavailable: %s", err)
-            return None, f"no screening: cannot load models:/{scfg.model_name}@{scfg.alias} ({type(err).__name__}: {err})"
+            return None, f"no screening: cannot load models:/{mcfg.model_name}@{mcfg.alias} ({type(err).__name__}: {err})"
         if reg is None:
-            return None, f"no screening: no {scfg.alias!r} model registered as {scfg.model_name!r} yet"
+            return None, f"no screening: no {mcfg.alias!r} model registered as {mcfg.model_name!r} yet"
         model, version = reg.net, reg.version
     s = Screener(model, e, make_candidate, version=version)
-    return s, f"screening with {scfg.model_name} v{version or 'local'} (threshold {scfg.threshold})"
+    return s, f"screening with {mcfg.model_name} v{version or 'local'} (threshold {scfg.threshold})"

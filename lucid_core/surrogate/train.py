@@ -32,12 +32,12 @@ from lucid_core.surrogate.metrics import classification_metrics
 from lucid_core.surrogate.model import FastConfigNet, ModelHParams, collate
 
 
-def hparams_from_config(scfg) -> ModelHParams:
-    """Architecture sizes of a ``SurrogateConfig``."""
+def hparams_from_config(mcfg) -> ModelHParams:
+    """Architecture sizes of a ``[surrogate.model]`` section (``SurrogateModelConfig``)."""
     return ModelHParams(
-        cnn_channels=tuple(scfg.cnn_channels), hidden=scfg.hidden, gnn_layers=scfg.gnn_layers,
-        head_hidden=scfg.head_hidden, dropout=scfg.dropout, global_skip=scfg.global_skip,
-        global_skip_hidden=scfg.global_skip_hidden,
+        cnn_channels=tuple(mcfg.cnn_channels), hidden=mcfg.hidden, gnn_layers=mcfg.gnn_layers,
+        head_hidden=mcfg.head_hidden, dropout=mcfg.dropout, global_skip=mcfg.global_skip,
+        global_skip_hidden=mcfg.global_skip_hidden,
     )
 
 
@@ -151,31 +151,34 @@ def fit(
     model: FastConfigNet,
     train: Sequence[FeatureSample],
     val: Sequence[FeatureSample],
-    scfg,
+    tcfg,
     *,
     max_epochs: int | None = None,
     learning_rate: float | None = None,
     progress: bool = False,
 ) -> tuple[FastConfigNet, list[dict], int]:
-    """Lightning fit with early stopping on val loss; returns the model at its best val epoch."""
+    """Lightning fit with early stopping on val loss; returns the model at its best val epoch.
+
+    ``tcfg`` is a ``[surrogate.train]`` section (``SurrogateTrainConfig``)."""
     import lightning as L
     from lightning.pytorch.callbacks import EarlyStopping
     from torch.utils.data import DataLoader
 
-    torch.set_num_threads(scfg.torch_threads)
-    L.seed_everything(scfg.seed, workers=True, verbose=False)
+    torch.set_num_threads(tcfg.torch_threads)
+    L.seed_everything(tcfg.seed, workers=True, verbose=False)
     for name in ("lightning.pytorch", "lightning.fabric", "pytorch_lightning"):
         logging.getLogger(name).setLevel(logging.ERROR)
     w0, w1 = class_weights(np.array([s.label for s in train]))
-    g = torch.Generator().manual_seed(scfg.seed)
-    tl = DataLoader(FeatureDataset(train), batch_size=scfg.batch_size, shuffle=True, collate_fn=collate, generator=g)
-    vl = DataLoader(FeatureDataset(val), batch_size=max(scfg.batch_size, 128), shuffle=False, collate_fn=collate)
+    g = torch.Generator().manual_seed(tcfg.seed)
+    tl = DataLoader(FeatureDataset(train), batch_size=tcfg.batch_size, shuffle=True, collate_fn=collate, generator=g)
+    vl = DataLoader(FeatureDataset(val), batch_size=max(tcfg.batch_size, 128), shuffle=False, collate_fn=collate)
     initial = _val_loss(model, vl, w0, w1)
-    lit = _lightning_module(model, learning_rate or scfg.learning_rate, scfg.weight_decay, w0, w1,
-                            scfg.lr_plateau_patience, initial_val=initial)
+    lit = _lightning_module(model, learning_rate or tcfg.learning_rate, tcfg.weight_decay, w0, w1,
+                            tcfg.lr_plateau_patience, initial_val=initial)
     trainer = L.Trainer(
-        accelerator="cpu", devices=1, max_epochs=max_epochs or scfg.max_epochs, max_steps=scfg.max_steps,
-        callbacks=[EarlyStopping("val_loss", patience=scfg.patience, mode="min")],
+        accelerator="cpu", devices=1, max_epochs=max_epochs or tcfg.max_epochs,
+        max_steps=-1 if tcfg.max_steps is None else tcfg.max_steps,  # -1 is Lightning's "no step limit"
+        callbacks=[EarlyStopping("val_loss", patience=tcfg.patience, mode="min")],
         logger=False, enable_checkpointing=False, enable_model_summary=False,
         enable_progress_bar=progress, num_sanity_val_steps=0, deterministic=False,
     )
@@ -205,7 +208,8 @@ def train_surrogate(
     init: FastConfigNet | None = None,
     progress: bool = False,
 ) -> TrainResult:
-    """Split ``data`` (stable, stratified), train (from ``init``'s weights if given), test.
+    """Split ``data`` (stable, stratified) by ``scfg.train`` (``scfg``: the ``[surrogate]`` section),
+    train (from ``init``'s weights if given), test.
 
     Raises ``LucidInputError`` for too few samples or one class only (``check_trainable``).
     """
@@ -213,16 +217,16 @@ def train_surrogate(
     # Unlabelled samples (planner time-outs, label nan) are no training data: drop them.
     samples = [s for s in samples if np.isfinite(s.label)]
     labels = np.array([s.label for s in samples], dtype=np.float64)
-    check_trainable(labels, min_samples=scfg.min_samples)
-    split = stratified_split([s.sample_id for s in samples], labels, val_frac=scfg.val_frac,
-                             test_frac=scfg.test_frac, split_seed=scfg.split_seed)
+    check_trainable(labels, min_samples=scfg.train.min_samples)
+    split = stratified_split([s.sample_id for s in samples], labels, val_frac=scfg.train.val_frac,
+                             test_frac=scfg.train.test_frac, split_seed=scfg.train.split_seed)
     parts = {k: [samples[i] for i in getattr(split, k)] for k in ("train", "val", "test")}
     if not parts["val"] or len({s.label for s in parts["train"]}) < 2:
         raise LucidInputError("evaluations", f"split {split.sizes()} leaves no val set or one class in train")
-    model = copy.deepcopy(init) if init is not None else FastConfigNet(hparams_from_config(scfg))
-    model, history, epochs = fit(model, parts["train"], parts["val"], scfg, progress=progress)
+    model = copy.deepcopy(init) if init is not None else FastConfigNet(hparams_from_config(scfg.model))
+    model, history, epochs = fit(model, parts["train"], parts["val"], scfg.train, progress=progress)
     t = 0.5
-    if scfg.tune_threshold:
+    if scfg.train.tune_threshold:
         t = choose_threshold(model.predict_failure(parts["val"], raw=True), np.array([s.label for s in parts["val"]]))
     model.set_threshold(t)
     metrics: dict[str, float] = {"decision_threshold": float(model.decision_threshold)}
@@ -234,7 +238,8 @@ def train_surrogate(
                        history=history, epochs=epochs)
 
 
-def split_of(samples: Sequence[FeatureSample], scfg) -> Split:
-    """The split ``train_surrogate`` uses for these samples (same ids, same seed -> same split)."""
+def split_of(samples: Sequence[FeatureSample], tcfg) -> Split:
+    """The split ``train_surrogate`` uses for these samples (same ids, same seed -> same split);
+    ``tcfg`` is the ``[surrogate.train]`` section."""
     return stratified_split([s.sample_id for s in samples], np.array([s.label for s in samples]),
-                            val_frac=scfg.val_frac, test_frac=scfg.test_frac, split_seed=scfg.split_seed)
+                            val_frac=tcfg.val_frac, test_frac=tcfg.test_frac, split_seed=tcfg.split_seed)

@@ -7,19 +7,19 @@ import numpy as np
 from lucid_core.config import load_config
 
 TINY = [
-    "surrogate.hidden=8", "surrogate.cnn_channels=[4, 8]", "surrogate.head_hidden=16",
-    "surrogate.gnn_layers=1", "surrogate.max_epochs=3", "surrogate.batch_size=16",
-    "surrogate.min_samples=12", "surrogate.torch_threads=1", "surrogate.patience=2",
-    "surrogate.gen_robots_min=2", "surrogate.gen_robots_max=8", "surrogate.gen_rate_min_mbps=2.0",
-    "surrogate.gen_rate_max_mbps=90.0", "surrogate.gen_time_limit_s=5.0",
+    "surrogate.model.hidden=8", "surrogate.model.cnn_channels=[4, 8]", "surrogate.model.head_hidden=16",
+    "surrogate.model.gnn_layers=1", "surrogate.train.max_epochs=3", "surrogate.train.batch_size=16",
+    "surrogate.train.min_samples=12", "surrogate.train.torch_threads=1", "surrogate.train.patience=2",
+    "surrogate.samples.robots_min=2", "surrogate.samples.robots_max=8", "surrogate.samples.rate_min_mbps=2.0",
+    "surrogate.samples.rate_max_mbps=90.0", "surrogate.samples.time_limit_s=5.0",
 ]
 
 
 def tiny_cfg(tmp=None, extra=()):
     sets = list(TINY) + list(extra)
     if tmp is not None:
-        sets += [f'surrogate.tracking_uri="sqlite:///{tmp}/mlflow.db"',
-                 f'surrogate.artifact_root="{tmp}/artifacts"', f'pipeline.lake_root="{tmp}/lake"']
+        sets += [f'mlflow.tracking_uri="sqlite:///{tmp}/mlflow.db"',
+                 f'mlflow.artifact_root="{tmp}/artifacts"', f'pipeline.lake_root="{tmp}/lake"']
     return load_config(None, sets)
 
 

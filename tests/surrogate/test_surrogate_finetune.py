@@ -27,14 +27,14 @@ def test_fit_returns_initial_weights_when_training_only_hurts():
     cfg = tiny_cfg()
     train, val = _samples(40, 0), _samples(20, 1)
     torch.manual_seed(0)
-    net = FastConfigNet(hparams_from_config(cfg.surrogate))
-    net, hist, _ = fit(net, train, val, cfg.surrogate, max_epochs=6)  # a reasonable starting model
+    net = FastConfigNet(hparams_from_config(cfg.surrogate.model))
+    net, hist, _ = fit(net, train, val, cfg.surrogate.train, max_epochs=6)  # a reasonable starting model
     start = copy.deepcopy(net.state_dict())
     # a destructive fine-tune: a huge learning rate on labels flipped w.r.t. val
     flipped = [copy.copy(s) for s in train]
     for s in flipped:
         s.label = 1.0 - s.label
-    out, hist2, _ = fit(copy.deepcopy(net), flipped, val, cfg.surrogate, max_epochs=3, learning_rate=1.0)
+    out, hist2, _ = fit(copy.deepcopy(net), flipped, val, cfg.surrogate.train, max_epochs=3, learning_rate=1.0)
     assert hist2[0]["epoch"] == -1  # the starting weights were scored first
     assert min(h["val_loss"] for h in hist2[1:]) > hist2[0]["val_loss"]  # every epoch made val worse
     for k, v in start.items():

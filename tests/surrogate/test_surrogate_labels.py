@@ -51,7 +51,7 @@ def test_lake_timeout_rows_skipped():
 
 def test_training_drops_unlabelled(twin):
     _, senv = twin
-    cfg = tiny_cfg(extra=["surrogate.max_epochs=1"])
+    cfg = tiny_cfg(extra=["surrogate.train.max_epochs=1"])
     cands = random_candidates(senv, 40, seed=1)
     for c in cands[:8]:
         c.label = None  # time-outs

@@ -22,7 +22,7 @@ def small_lake(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("sg_lake")
     cfg = tiny_cfg(tmp)
     env, senv = grid_twin("rt0", shape=(10, 14), n_bs=2)
-    pts = draw_points(env.graph, cfg.surrogate, 48, seed=3, d_min_m=cfg.nav.d_min_m)
+    pts = draw_points(env.graph, cfg.surrogate.samples, 48, seed=3, d_min_m=cfg.nav.d_min_m)
     labelled = label_points(env, pts, cfg)
     lake = Lake.from_config(cfg)
     lake.upsert("evaluations", [evaluation_record(lake, ev, op, env, source="test") for op, ev in labelled])
@@ -45,20 +45,20 @@ def test_train_register_alias_roundtrip(small_lake):
     from lucid_core.surrogate.retrain import train_log_promote
 
     cfg, lake, senv, _ = small_lake
-    assert load_registered(cfg.surrogate) is None  # empty registry: no champion, no crash
+    assert load_registered(cfg.mlflow) is None  # empty registry: no champion, no crash
     samples, info = load_lake_samples(lake, env_loader=lambda eid: senv)
     out = train_log_promote(samples, cfg, lake_version=info["lake_version"])
     assert out["decision"] == "promoted" and out["reason"] == "no champion yet"
     for k in ("test_accuracy", "test_f1", "test_auroc", "test_loss"):
         assert k in out["metrics"]
-    reg = load_registered(cfg.surrogate)  # models:/fastconfignet@champion
-    assert reg is not None and reg.version == out["version"] == str(champion_version(cfg.surrogate).version)
+    reg = load_registered(cfg.mlflow)  # models:/fastconfignet@champion
+    assert reg is not None and reg.version == out["version"] == str(champion_version(cfg.mlflow).version)
     assert reg.lake_version == info["lake_version"]
     want = out["_model"].predict_failure(samples)
     assert np.allclose(reg.net.predict_failure(samples), want, atol=1e-6)
     # the generic pyfunc loader gives the same network; requirements are explicit pins
-    with tracking(cfg.surrogate):
-        pm = mlflow.pyfunc.load_model(f"models:/{cfg.surrogate.model_name}@champion")
+    with tracking(cfg.mlflow):
+        pm = mlflow.pyfunc.load_model(f"models:/{cfg.mlflow.model_name}@champion")
         run = mlflow.get_run(reg.run_id)
         local = mlflow.artifacts.download_artifacts(reg.uri)
     assert np.allclose(pm.unwrap_python_model().net.predict_failure(samples), want, atol=1e-6)
@@ -69,6 +69,6 @@ def test_train_register_alias_roundtrip(small_lake):
     # a second run on the same rows is compared on the same test split: the decision is explicit
     out2 = train_log_promote(samples, cfg, lake_version=info["lake_version"])
     assert out2["decision"] in ("promoted", "kept") and "same" in out2["reason"]
-    now = load_registered(cfg.surrogate)
+    now = load_registered(cfg.mlflow)
     assert now.version == (out2["version"] if out2["decision"] == "promoted" else out["version"])
 

@@ -115,7 +115,7 @@ def test_wall_probe_finds_a_wall_without_top_faces(tmp_path, twin_cfg):
     wall = SimpleNamespace(vertices=wv, faces=wf, normals=None)
     export_scene({"concrete": floor, "metal": wall}, tmp_path)
     bbox = np.array([[0, 0, 0], [10, 6, 8.0]])
-    for probe, crosses in ((0.0, True), (1.0, False)):
+    for probe, crosses in ((None, True), (1.0, False)):  # None = no wall probe
         nav = twin_cfg.nav.model_copy(update={"wall_probe_m": probe, "heightmap_cell_m": 0.1,
                                               "min_component_nodes": 1})
         g = build_nav_graph(trace_height_map(tmp_path / "scene.xml", twin_cfg.radio, nav, bbox=bbox), nav)

@@ -36,7 +36,7 @@ def make_tagger(cfg, backend: str | None = None):
 def tag_options(cfg, overrides: Path | str | None = None) -> dict:
     """The ``tag_scene`` keyword arguments ``cfg`` sets: the low-confidence flag, the review
     threshold and the overrides file (``overrides`` if given, else ``scene.tag_overrides``)."""
-    src = overrides if overrides is not None else (cfg.scene.tag_overrides or None)
+    src = overrides if overrides is not None else cfg.scene.tag_overrides
     return {"low_confidence": cfg.scene.low_confidence, "review_below": cfg.scene.tag_review_below,
             "overrides": None if src is None else load_overrides(src, cfg.radio.frequency_hz)}
 

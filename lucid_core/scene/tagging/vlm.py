@@ -70,7 +70,7 @@ class VlmTagger:
 
     name = "vlm"
 
-    def __init__(self, endpoint: str, model: str, *, timeout_s: float = 30.0, api_key: str = "",
+    def __init__(self, endpoint: str, model: str, *, timeout_s: float = 30.0, api_key: str | None = None,
                  frequency_hz: float = 5.8e9, low_confidence: float = 0.5,
                  fallback: Optional[EmbeddedTagger] = None, max_transport_failures: int = 2):
         self.endpoint = endpoint.rstrip("/")
