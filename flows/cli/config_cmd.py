@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import typer
+from rich.markup import escape
 
 from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, handle_errors, load_cli_config, out, print_json
 
@@ -19,6 +20,15 @@ def show(config: ConfigOpt = None, set_: SetOpt = None, as_json: JsonOpt = False
         print_json(data)
         return
     for section, values in data.items():
-        out.print(f"[bold cyan][{section}][/]")
-        for k, v in values.items():
+        _print_table(section, values)
+
+
+def _print_table(name: str, values: dict) -> None:
+    """One ``[name]`` table: its keys first, then its sub-tables (``[surrogate.train]``), as in TOML."""
+    out.print(f"[bold cyan]{escape(f'[{name}]')}[/]")  # escaped: rich would take [name] for markup
+    for k, v in values.items():
+        if not isinstance(v, dict) or name == "pipeline":  # lake_storage_options is a value, not a table
             out.print(f"  {k} = {v!r}", highlight=False)
+    for k, v in values.items():
+        if isinstance(v, dict) and name != "pipeline":
+            _print_table(f"{name}.{k}", v)
