@@ -8,7 +8,6 @@ import sys
 import pytest
 
 from lucid_core.config import LucidConfig, load_config
-from lucid_core.config.surrogate import LEGACY_KEYS
 from lucid_core.errors import LucidInputError
 
 # (section, key, the sentinel old files wrote for "none" / "derive")
@@ -92,6 +91,8 @@ def test_old_flat_surrogate_keys_fail_with_one_line_naming_each_new_key(tmp_path
 
 
 def test_every_old_key_names_an_existing_new_key():
+    from lucid_core.config.surrogate import LEGACY_KEYS
+
     cfg = LucidConfig()
     old_flat = {"tracking_uri", "artifact_root", "experiment_name", "model_name", "alias", "mlflow_port",
                 "promote_metric", "max_epochs", "max_steps", "patience", "batch_size", "learning_rate",
