@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Optional
 
 import typer
 
@@ -133,7 +133,7 @@ def register(root: typer.Typer) -> None:
     @handle_errors
     def mlflow_cmd(
         config: ConfigOpt = None, set_: SetOpt = None,
-        port: Annotated[int, typer.Option(help="port (default mlflow.port)")] = 0,
+        port: Annotated[Optional[int], typer.Option(help="port (default mlflow.port)")] = None,
     ) -> None:
         """Start the MLflow UI on 127.0.0.1 over ``mlflow.tracking_uri`` (Ctrl-C stops it)."""
         import os
@@ -144,7 +144,7 @@ def register(root: typer.Typer) -> None:
         uri = cfg.mlflow.tracking_uri
         if uri.startswith("sqlite:///"):
             os.makedirs(os.path.dirname(os.path.abspath(uri.removeprefix("sqlite:///"))), exist_ok=True)
-        p = port or cfg.mlflow.port
+        p = cfg.mlflow.port if port is None else port
         cmd = [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", uri, "--host", "127.0.0.1", "--port", str(p)]
         console.print(f"MLflow UI on http://127.0.0.1:{p} (store {uri})")
         raise typer.Exit(subprocess.call(cmd))
