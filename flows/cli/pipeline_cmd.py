@@ -76,6 +76,9 @@ def register(root: typer.Typer) -> None:
         exe = Path(sys.executable).with_name("prefect")
         cmd = [str(exe) if exe.exists() else "prefect", "server", "start",
                "--host", cfg.pipeline.server_host, "--port", str(cfg.pipeline.server_port)]
+        # the UI asks its API at PREFECT_UI_API_URL, which defaults to port 4200 whatever --port says:
+        # on another port the UI page loads but cannot reach its API
+        os.environ.setdefault("PREFECT_UI_API_URL", api_url(cfg))
         console.print(f"Prefect UI and API on http://{cfg.pipeline.server_host}:{cfg.pipeline.server_port}")
         sys.stdout.flush()
         sys.stderr.flush()

@@ -56,6 +56,8 @@ def test_operator_console_over_rest(tmp_path):
     serve = None
     try:
         _wait(lambda: httpx.get(f"{api}/health", timeout=5).status_code == 200, 120, "server health", server)
+        # the UI page must ask this server's API, not the default port's
+        assert httpx.get(f"http://127.0.0.1:{port}/ui-settings", timeout=5).json()["api_url"] == api
         serve = subprocess.Popen(LUCID + ["serve", "--only", "evaluate_config"] + sets, env=dict(env, PREFECT_API_URL=api),
                                  cwd=REPO, stdout=open(logs_dir / "serve.log", "w"), stderr=subprocess.STDOUT,
                                  start_new_session=True)
