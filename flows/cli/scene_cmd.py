@@ -193,21 +193,16 @@ def info(
 @handle_errors
 def list_cmd(config: ConfigOpt = None, set_: SetOpt = None, json_out: JsonOpt = False) -> None:
     """Every converted scene in the lake, newest first: name, id, date, faces, source file and size."""
-    from rich.table import Table
-
-    from flows.cli.twin_cmd import _date, _mb, _num, wide_print
+    from flows.cli.listing import Column, count, date, megabytes, print_listing
     from lucid_core.lake import Lake
     from lucid_core.lake.names import list_scenes, short
 
     cfg = load_cli_config(config, set_)
-    rows = list_scenes(Lake.from_config(cfg))
-    if json_out:
-        print_json(rows)
-        return
-    tab = Table(title=f"scenes in {cfg.pipeline.lake_root} (their twins: `lucid twin list`)")
-    for c in ("name", "scene id", "created (UTC)", "faces", "assets", "source MB", "source"):
-        tab.add_column(c, justify="right" if c in ("faces", "assets", "source MB") else "left", no_wrap=True)
-    for r in rows:
-        tab.add_row(r.get("name") or "-", short(r["scene_id"]), _date(r.get("created_at")), _num(r.get("n_faces")),
-                    _num(r.get("n_assets")), _mb(r.get("source_bytes")), r.get("source_uri") or "-")
-    wide_print(tab)
+    print_listing(f"scenes in {cfg.pipeline.lake_root} (their twins: `lucid twin list`)", [
+        Column("name", lambda r: r.get("name") or "-"), Column("scene id", lambda r: short(r["scene_id"])),
+        Column("created (UTC)", lambda r: date(r.get("created_at"))),
+        Column("faces", lambda r: count(r.get("n_faces")), True),
+        Column("assets", lambda r: count(r.get("n_assets")), True),
+        Column("source MB", lambda r: megabytes(r.get("source_bytes")), True),
+        Column("source", lambda r: r.get("source_uri") or "-"),
+    ], list_scenes(Lake.from_config(cfg)), json_out)

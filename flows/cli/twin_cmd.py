@@ -60,44 +60,20 @@ def build(
 @handle_errors
 def list_cmd(config: ConfigOpt = None, set_: SetOpt = None, as_json: JsonOpt = False) -> None:
     """Every twin in the lake, newest first: name, ids, date, faces, folder size, radio maps."""
-    from rich.table import Table
-
+    from flows.cli.listing import Column, count, date, megabytes, print_listing
     from lucid_core.lake import Lake
     from lucid_core.lake.names import list_twins, short
 
     cfg = load_cli_config(config, set_)
-    rows = list_twins(Lake.from_config(cfg))
-    if as_json:
-        print_json(rows)
-        return
-    tab = Table(title=f"twins in {cfg.pipeline.lake_root} (any id column is accepted as TWIN)")
-    for c in ("name", "twin id", "created (UTC)", "faces", "size MB", "radio maps", "latest radio map", "nav nodes"):
-        tab.add_column(c, justify="left" if c in ("name", "twin id", "latest radio map", "created (UTC)") else "right",
-                       no_wrap=True)
-    for r in rows:
-        tab.add_row(r.get("name") or "-", short(r["twin_id"]), _date(r.get("created_at")),
-                    _num(r.get("n_faces_out")), _mb(r.get("twin_bytes")), str(r["radio_maps"]),
-                    short(r.get("radio_map_id")) or "-", _num(r.get("n_nodes")))
-    wide_print(tab)
-
-
-def _date(ts) -> str:
-    return ts.strftime("%Y-%m-%d %H:%M") if ts is not None else "-"
-
-
-def _num(v) -> str:
-    return "-" if v is None else f"{v:,}"
-
-
-def _mb(v) -> str:
-    return "-" if v is None else f"{v / 1e6:.1f}"
-
-
-def wide_print(tab) -> None:
-    """Print a table without wrapping it at a piped 80 columns."""
-    from rich.console import Console
-
-    Console(width=max(out.width, 160)).print(tab)
+    print_listing(f"twins in {cfg.pipeline.lake_root} (any id column is accepted as TWIN)", [
+        Column("name", lambda r: r.get("name") or "-"), Column("twin id", lambda r: short(r["twin_id"])),
+        Column("created (UTC)", lambda r: date(r.get("created_at"))),
+        Column("faces", lambda r: count(r.get("n_faces_out")), True),
+        Column("size MB", lambda r: megabytes(r.get("twin_bytes")), True),
+        Column("radio maps", lambda r: str(r["radio_maps"]), True),
+        Column("latest radio map", lambda r: short(r.get("radio_map_id")) or "-"),
+        Column("nav nodes", lambda r: count(r.get("n_nodes")), True),
+    ], list_twins(Lake.from_config(cfg)), as_json)
 
 
 def coverage_table(rows: list[tuple[str, dict]]):

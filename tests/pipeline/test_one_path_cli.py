@@ -64,6 +64,9 @@ def test_unknown_and_ambiguous_names_list_the_candidates(tmp_path, monkeypatch):
             "materials": [], "params_json": "{}"}
     lake.upsert("twins", [{**base, "twin_id": "abc111" + "0" * 58, "name": "north"},
                           {**base, "twin_id": "abc222" + "0" * 58, "name": "south"}])
+    table = _ok(runner.invoke(app, ["twin", "list"]))
+    assert "abc111000000" in table and "north" in table and "south" in table  # one line per twin, 12-char ids
+    assert "scenes in" in _ok(runner.invoke(app, ["scene", "list"]))  # an empty lake lists nothing, exit 0
     res = runner.invoke(app, ["twin", "stats", "nowhere"])
     assert res.exit_code == 2 and res.output.count("\n") == 1, res.output
     assert "error: TWIN: no twin named 'nowhere'" in res.output and "north, south" in res.output
