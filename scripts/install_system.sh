@@ -2,8 +2,10 @@
 # System packages LUCID needs. Idempotent: installs only what is missing.
 #   libllvm19     Dr.Jit's LLVM backend (Sionna RT on the CPU); LLVM 14-16 crash the process.
 #   libusb-1.0-0  lets open3d import (only used by the decimation benchmark).
+#   chromium      the headless browser the report test renders `lucid report` in (driven by playwright,
+#                 never `playwright install`, which downloads).
 set -euo pipefail
-pkgs=(libllvm19 libusb-1.0-0)
+pkgs=(libllvm19 libusb-1.0-0 chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
