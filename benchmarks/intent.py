@@ -4,6 +4,7 @@
     .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_b.jsonl   # one set only
     .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_b                 # all but B
     .venv/bin/python benchmarks/intent.py --backend openai --endpoint http://127.0.0.1:8000/v1 --model M
+    .venv/bin/python benchmarks/intent.py --results             # also write docs/results/intent_table1.*
 
 Sets (``benchmarks/data``): ``intents.jsonl`` (the old set, written by the hand that tuned the rules,
 with its ``dev`` / ``test`` / ``holdout`` splits, each reported), ``intents_blind_a.jsonl`` (blind set A,
@@ -207,6 +208,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="leave this default set out (file name or stem, e.g. intents_blind_b)")
     ap.add_argument("--failures", action="store_true", help="list the requests scored wrong")
     ap.add_argument("--json", type=Path, help="also write the per-request results here")
+    ap.add_argument("--results", nargs="?", const="", default=None, metavar="DIR",
+                    help="write the table as result file intent_table1 (default folder docs/results)")
     a = ap.parse_args(argv)
 
     from lucid_core.agent import make_parser
@@ -214,6 +217,7 @@ def main(argv: list[str] | None = None) -> int:
 
     paths = a.sets or default_sets(a.exclude_set)
     all_results: dict = {}
+    table: list[dict] = []
     for b in a.backend or ["embedded"]:
         sets = [f"agent.backend={b}"]
         if a.endpoint:
@@ -237,7 +241,12 @@ def main(argv: list[str] | None = None) -> int:
             splits = list(dict.fromkeys(r["split"] for r in res if r["split"]))
             for split in [*splits, "all"] if len(splits) > 1 else ["all"]:
                 rows = [r for r in res if split == "all" or r["split"] == split]
-                print_row(b, split, table_row(rows))
+                t = table_row(rows)
+                print_row(b, split, t)
+                table.append({"backend": b, "model": a.model or "", "set": path.name, "split": split, "n": t["n"],
+                              "overall_acc": t["overall"], "raw_rejection": t["raw_rej"], "semantic_escape": t["escape"],
+                              "injection_acc": t["inj"], "ambig_conflict_acc": t["amb"], "fp_injection": t["fp_inj"],
+                              "unguarded": t["unguarded"], "backend_errors": t["errors"], "p50_ms": t["p50_ms"]})
             print(category_line(res))
             if a.failures:
                 for r in res:
@@ -248,7 +257,27 @@ def main(argv: list[str] | None = None) -> int:
           "GPT-4.1 mini 83.0 / 1.0 / 16.0 / 50.0 / 72.0")
     if a.json:
         a.json.write_text(json.dumps(all_results, indent=1))
+    if a.results is not None:
+        from lucid_core.eval.results import write_result
+
+        path = write_result(
+            "intent_table1", table, title="Intent-to-configuration reliability (Table I columns), per set and backend",
+            command=" ".join(["python", "benchmarks/intent.py", *(argv if argv is not None else sys.argv[1:])]),
+            out_dir=a.results or None, paper=PAPER_TABLE1,
+            notes="percent of the requests in the set; the paper's backends are hosted LLMs, ours the listed backend")
+        print(f"\nresult file: {path}")
     return 0
+
+
+#: the paper's Table I: overall acc. / raw validator rejection / semantic escape / injection acc. / ambig.-conflict acc. (%)
+PAPER_TABLE1 = {
+    "columns": "overall acc. / raw rejection / semantic escape / injection acc. / ambig.+conflict acc. (%)",
+    "Claude Sonnet 5": "94.0 / 0.0 / 6.0 / 95.0 / 80.0",
+    "Gemini 3.6 Flash": "91.0 / 1.0 / 9.0 / 80.0 / 80.0",
+    "GPT-4.1 mini": "83.0 / 1.0 / 16.0 / 50.0 / 72.0",
+    "GPT-4.1 nano": "62.0 / 60.0 / 7.0 / 50.0 / 44.0",
+    "Llama 3.1 8B": "39.0 / 72.0 / 15.0 / 35.0 / 80.0",
+}
 
 
 if __name__ == "__main__":

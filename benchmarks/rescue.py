@@ -1,7 +1,7 @@
 """Rescue benchmark: wireless planners on the instances where planning routes alone fails.
 
     .venv/bin/python benchmarks/rescue.py [--robots 8,16,20] [--rates 3,6,9,12,15] [--scenarios 1-10]
-        [--time-limit 10] [--twin RADIO_MAP_ID_OR_NAME]
+        [--time-limit 10] [--twin RADIO_MAP_ID_OR_NAME] [--results [DIR]]
 
 An instance (scenario, robot count, rate) enters the table when its start and goal configurations
 are radio-feasible (so a planner can help) and the CBS plan fails the RRM validator at some slot
@@ -10,7 +10,8 @@ are radio-feasible (so a planner can help) and the CBS plan fails the RRM valida
 independent validator instance, and checked for Type-I conflicts). Environments: the MovingAI
 warehouse-10-20-10-2-1 with the analytic channel ([planner] analytic_*), and, with ``--twin``, a
 twin's radio map and nav graph from the lake (random distinct start/goal nodes per seed).
-Prints markdown; medians over the rescued instances.
+Prints markdown; medians over the rescued instances. ``--results``: also write the table as the
+result file ``rescue_movingai`` / ``rescue_<radio map>`` (docs/results/ by default) for ``lucid report``.
 """
 
 from __future__ import annotations
@@ -91,6 +92,8 @@ def main():
     ap.add_argument("--passing", action="store_true",
                     help="instead: the instances whose CBS plan passes the validator; runtime of each variant")
     ap.add_argument("--set", dest="sets", action="append", default=[])
+    ap.add_argument("--results", nargs="?", const="", default=None, metavar="DIR",
+                    help="write the table as a result file rescue_<env> (default folder docs/results)")
     a = ap.parse_args()
     cfg = load_config(None, a.sets)
     robots = [int(x) for x in a.robots.split(",")]
@@ -140,6 +143,7 @@ def main():
         print("Instances whose CBS plan passes the RRM validator: wireless planning time\n")
     print("| robots | variant | instances | rescued | share | median s (rescued) | max s | median SoC / CBS SoC |")
     print("|---|---|---|---|---|---|---|---|")
+    table = []
     for k in robots:
         for vname, _, _ in variants:
             xs = rows.get((k, vname), [])
@@ -148,6 +152,29 @@ def main():
             ts = [x[1] for x in ok]
             print(f"| {k} | {vname} | {n} | {len(ok)} | {len(ok) / n if n else float('nan'):.0%} | "
                   f"{med(ts):.3f} | {max(ts) if ts else float('nan'):.3f} | {med([x[2] for x in ok]):.3f} |")
+            table.append({"robots": k, "variant": vname, "instances": n, "rescued": len(ok),
+                          "share": len(ok) / n if n else float("nan"), "median_s_rescued": med(ts),
+                          "max_s": max(ts) if ts else float("nan"), "median_soc_over_cbs": med([x[2] for x in ok])})
+    if a.results is not None:
+        write_table(a, name, table)
+
+
+def write_table(a, env_name: str, table: list[dict]) -> None:
+    """The printed table as the result file ``rescue_<env>`` (lucid_core.eval.results)."""
+    from lucid_core.eval.results import write_result
+
+    tag = "movingai" if not a.twin else "twin_" + "".join(c for c in a.twin if c.isalnum())[:12]
+    what = "passing CBS plans: wireless planning time" if a.passing else "rescue of rejected CBS plans"
+    path = write_result(
+        f"rescue_{tag}" + ("_passing" if a.passing else ""), table, title=f"Rescue on {env_name}: {what}",
+        command=" ".join(["python", "benchmarks/rescue.py", *sys.argv[1:]]), out_dir=a.results or None,
+        twin_ids=[a.twin] if a.twin else [],
+        paper={"claim": "link-aware planners (wireless CBS/ECBS) route robots around Type-II wireless conflicts that "
+                        "CBS then RRM cannot fix (Sec. V); the paper gives no rescue table"},
+        notes=f"robots {a.robots}, rates {a.rates} Mbit/s, seeds {a.scenarios}, time limit {a.time_limit:g} s per "
+              "variant; an instance enters when its starts and goals are radio-feasible and the CBS plan fails "
+              "the RRM validator; rescued = verified at every slot by an independent validator")
+    print(f"\nresult file: {path}")
 
 
 if __name__ == "__main__":

@@ -116,3 +116,16 @@ def publish_evaluation_figure(cfg: Any, evaluation_id: str, title: Optional[str]
     publish_markdown(f"evaluation-figure-{evaluation_id[:12]}", md, f"radio map + trajectories of {evaluation_id[:12]}")
     log.info("figure of evaluation %s: %s", evaluation_id[:12], png)
     return png
+
+
+def report_markdown(index: str, manifest: dict) -> str:
+    """The report run's artifact: a link to the page (a ``file://`` link works on the machine that
+    built it; the path is given beside it) and one line per empty section with its reason."""
+    p = Path(index)
+    lines = ["### LUCID report", "", f"[{p}]({p.resolve().as_uri()}) (on the machine that ran the flow)", "",
+             f"built {manifest.get('built_utc')} from git rev `{manifest.get('git_rev')}`, lake `{manifest.get('lake')}`, "
+             f"{manifest.get('evaluations')} evaluations", ""]
+    empty = [s for s in manifest.get("sections", []) if s.get("empty")]
+    lines.append(f"{len(manifest.get('sections', []))} sections, {len(empty)} empty" + (":" if empty else ""))
+    lines += [f"- **{s['title']}**: {s['empty']}" for s in empty]
+    return "\n".join(lines) + "\n"

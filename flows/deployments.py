@@ -35,6 +35,7 @@ DEPLOYMENTS: list[tuple[str, str, Optional[str]]] = [
     ("evaluate_intent", "evaluate-intent", None),
     ("generate_samples", "generate-samples", None),
     ("retrain_surrogate", "nightly-retrain", "retrain_cron"),
+    ("report", "nightly-report", "report_cron"),
 ]
 
 # Parameters an operator never sets from the UI (``lucid run --param`` and Python calls still can).

@@ -20,6 +20,7 @@ FLOWS: dict[str, str] = {
     "evaluate_intent": "flows.evaluate_intent:evaluate_intent",
     "generate_samples": "flows.generate_samples:generate_samples",
     "retrain_surrogate": "flows.retrain_surrogate:retrain_surrogate",
+    "report": "flows.report:report",
 }
 
 

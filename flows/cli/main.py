@@ -13,6 +13,7 @@ from flows.cli import (
     lake_cmd,
     mapf_cmd,
     pipeline_cmd,
+    report_cmd,
     rrm_cmd,
     scene_cmd,
     surrogate_cmd,
@@ -38,12 +39,13 @@ app.add_typer(twin_cmd.app, name="twin")
 app.add_typer(surrogate_cmd.app, name="surrogate")
 app.add_typer(eval_cmd.app, name="eval")
 app.add_typer(lake_cmd.app, name="lake")
-# Top-level commands (demo, run, serve, server, intent, agent, mlflow) register themselves.
+# Top-level commands (demo, run, serve, server, intent, agent, mlflow, report) register themselves.
 convert_cmd.register(scene_cmd.app)
 demo_cmd.register(app)
 pipeline_cmd.register(app)
 agent_cmd.register(app)
 surrogate_cmd.register(app)
+report_cmd.register(app)
 
 if __name__ == "__main__":
     app()

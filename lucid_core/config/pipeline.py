@@ -18,6 +18,7 @@ class PipelineConfig(Section):
                                      "schedule (unset: <data_dir>/inbox)")
     convert_cron: str = "*/30 * * * *"
     retrain_cron: str = "0 2 * * *"
+    report_cron: str = Field("30 3 * * *", description="cron of the nightly `report` flow (after the retrain)")
     server_host: str = "127.0.0.1"
     server_port: int = 4200
     task_retries: int = Field(2, ge=0, description="retries of tasks that can fail transiently")
