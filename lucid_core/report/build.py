@@ -123,7 +123,10 @@ def build_report(cfg: Any, out_dir: Path | str, results_dir: Optional[Path | str
         sections += from_results.result_sections(results, tmp)
         sections += _provenance_sections(cfg, package_versions(), rev, built)
         twins = sections[0].tables[0].rows if sections[0].tables else []
-        header = [f"built {built} UTC from git rev {rev}", f"lake {lake.root} ({len(evaluations)} evaluations); "
+        header = ["The evaluation of the LUCID paper (intent -> wireless digital twin -> wireless CBS + RRM validator "
+                  "-> Delta Lake -> FastConfigNet) on this installation. Lake sections are computed now, from the "
+                  "lake; result-file sections show when, at which git rev and by which command they were measured.",
+                  f"built {built} UTC from git rev {rev}", f"lake {lake.root} ({len(evaluations)} evaluations); "
                   f"result files {results}",
                   "twins: " + (", ".join(f"{r[0] or '?'} ({r[1]})" for r in twins if r[1]) or "none")]
         say("writing index.html")

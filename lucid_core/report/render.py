@@ -25,8 +25,9 @@ th,td{border:1px solid #cfd6dc;padding:2px 6px;text-align:right;white-space:nowr
 th{background:#e8eef3} td.t,th.t{text-align:left}
 .row{display:flex;flex-wrap:wrap;gap:18px;align-items:flex-start} .scroll{overflow-x:auto;max-width:100%}
 img{max-width:100%;border:1px solid #dde;margin:6px 0}
-figure{margin:0 0 10px} figcaption{font-size:.8em;color:#555}
-nav ol{columns:2;font-size:.9em} details{font-size:.85em;margin:4px 0} pre{background:#f6f8fa;padding:8px;
+.figs{display:flex;flex-wrap:wrap;gap:12px} figure{margin:0 0 10px;flex:1 1 520px;max-width:100%}
+figure.wide{flex-basis:100%} figcaption{font-size:.8em;color:#555}
+nav ol{columns:2;column-gap:48px;font-size:.85em;margin:4px 0} details{font-size:.85em;margin:4px 0} pre{background:#f6f8fa;padding:8px;
 overflow-x:auto;font-size:.8em}
 .note{font-size:.85em;color:#7a4b00}
 """
@@ -93,8 +94,11 @@ def section_html(s: Section) -> str:
     if s.tables or s.paper:
         parts.append('<div class="row">' + "".join(table_html(t) for t in s.tables if t.rows)
                      + (_paper_table(s.paper) if s.paper else "") + "</div>")
-    for src, cap in s.figures:
-        parts.append(f'<figure><img src="{esc(src)}" alt="{esc(cap)}"><figcaption>{esc(cap)}</figcaption></figure>')
+    if s.figures:
+        wide = ' class="wide"' if len(s.figures) == 1 else ""
+        parts.append('<div class="figs">' + "".join(
+            f'<figure{wide}><img src="{esc(src)}" alt="{esc(cap)}"><figcaption>{esc(cap)}</figcaption></figure>'
+            for src, cap in s.figures) + "</div>")
     if s.code:
         parts.append(f"<pre>{esc(s.code)}</pre>")
     for n in s.notes:

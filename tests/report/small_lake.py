@@ -11,10 +11,18 @@ CHEAP = ["radio.samples_per_tx=30000", "radio.max_depth=2", "nav.heightmap_cell_
          "eval.plan_time_limit_s=5.0"]
 
 
+# the embedded tagger's model costs ~25 s CPU on this scene; a person's overrides settle every
+# asset before any backend runs (the report does not read materials)
+TAGS = '"**/*rack*" = "metal"\n"*" = "concrete"\n'
+
+
 def small_lake_config(root: Path):
     from lucid_core.config import load_config
 
-    return load_config(None, [f'pipeline.data_dir="{root / "data"}"', *CHEAP])
+    root.mkdir(parents=True, exist_ok=True)
+    (root / "tags.toml").write_text(TAGS)
+    return load_config(None, [f'pipeline.data_dir="{root / "data"}"', f'scene.tag_overrides="{root / "tags.toml"}"',
+                              *CHEAP])
 
 
 def fill_small_lake(root: Path):
