@@ -98,3 +98,31 @@ def test_report_renders_in_headless_chromium(built):
     assert colours is not None and len(colours) > 50, "the first screen is (nearly) one colour"
     top = max(c for c, _ in colours)
     assert top < 0.97 * im.size[0] * im.size[1], "one colour covers the first screen"
+
+
+@pytest.mark.slow
+def test_report_flow_rebuilds_the_page_and_publishes_its_empty_sections(built, prefect_harness):
+    import asyncio
+
+    from prefect.client.orchestration import get_client
+    from prefect.client.schemas.filters import ArtifactFilter, ArtifactFilterFlowRunId
+
+    from flows.report import report
+
+    out, _ = built
+    root = out.parent
+    before = json.loads((out / "report.json").read_text())["built_utc"]
+    sets = [f'pipeline.data_dir="{root / "data"}"', *CHEAP]
+    state = report(out_dir=str(out), results_dir=str(root / "results"), sets=sets, return_state=True)
+    res = state.result()
+    manifest = json.loads((out / "report.json").read_text())
+    assert res["index"] == str(out / "index.html") and manifest["built_utc"] >= before
+    assert "FastConfigNet: the registered champion" in res["empty"]
+
+    async def artifacts():
+        async with get_client() as client:
+            return await client.read_artifacts(artifact_filter=ArtifactFilter(
+                flow_run_id=ArtifactFilterFlowRunId(any_=[state.state_details.flow_run_id])))
+
+    md = [a.data for a in asyncio.run(artifacts()) if a.type == "markdown"]
+    assert md and str(out / "index.html") in md[0] and "no MLflow store" in md[0]
