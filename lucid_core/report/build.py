@@ -111,18 +111,19 @@ def build_report(cfg: Any, out_dir: Path | str, results_dir: Optional[Path | str
     matplotlib.use("Agg")
     with atomic_dir(out, force=True, field="--out") as tmp:
         tmp = Path(tmp)
-        say("twins")
-        sections: list[Section] = [from_lake.twins_section(lake, evaluations)]
         say("design comparison (trials)")
-        sections += from_lake.comparison_sections(lake, tmp)
+        sections: list[Section] = from_lake.comparison_sections(lake, tmp)
         say("radio maps with trajectories")
         sections.append(from_lake.radio_map_section(lake, evaluations, tmp))
+        say("twins")
+        twins_sec = from_lake.twins_section(lake, evaluations)
+        sections.append(twins_sec)
         say("FastConfigNet champion (MLflow)")
         sections.append(from_lake.surrogate_section(cfg))
         say("result files")
         sections += from_results.result_sections(results, tmp)
         sections += _provenance_sections(cfg, package_versions(), rev, built)
-        twins = sections[0].tables[0].rows if sections[0].tables else []
+        twins = twins_sec.tables[0].rows if twins_sec.tables else []
         header = ["The evaluation of the LUCID paper (intent -> wireless digital twin -> wireless CBS + RRM validator "
                   "-> Delta Lake -> FastConfigNet) on this installation. Lake sections are computed now, from the "
                   "lake; result-file sections show when, at which git rev and by which command they were measured.",

@@ -13,9 +13,9 @@ from lucid_core.report.model import Section, Table
 CSS = """
 body{font-family:system-ui,-apple-system,Segoe UI,Roboto,sans-serif;margin:0 auto;max-width:1200px;padding:0 20px 40px;
 color:#1d2329;line-height:1.4}
-header{background:#12324a;color:#fff;margin:0 -20px 16px;padding:14px 20px}
-header h1{margin:0 0 4px;font-size:1.6em} header p{margin:2px 0;font-size:.9em;color:#d6e4ef}
-h2{border-bottom:2px solid #12324a;padding-bottom:3px;margin-top:34px} h3{margin:18px 0 6px;font-size:1.05em}
+header{background:#12324a;color:#fff;margin:0 -20px 10px;padding:10px 20px}
+header h1{margin:0 0 4px;font-size:1.5em} header p{margin:1px 0;font-size:.85em;color:#d6e4ef}
+h2{border-bottom:2px solid #12324a;padding-bottom:3px;margin-top:26px;font-size:1.35em} h3{margin:18px 0 6px;font-size:1.05em}
 .intro{color:#334;margin:4px 0 8px}
 .source{font-size:.82em;color:#555;background:#f3f5f7;border-left:3px solid #8aa;padding:4px 8px;margin:6px 0}
 .source code{font-size:1em}
@@ -27,7 +27,7 @@ th{background:#e8eef3} td.t,th.t{text-align:left}
 img{max-width:100%;border:1px solid #dde;margin:6px 0}
 .figs{display:flex;flex-wrap:wrap;gap:12px} figure{margin:0 0 10px;flex:1 1 520px;max-width:100%}
 figure.wide{flex-basis:100%} figcaption{font-size:.8em;color:#555}
-nav ol{columns:2;column-gap:48px;font-size:.85em;margin:4px 0} details{font-size:.85em;margin:4px 0} pre{background:#f6f8fa;padding:8px;
+nav ol{display:flex;flex-wrap:wrap;gap:2px 18px;font-size:.8em;margin:4px 0;padding-left:0;list-style:none;counter-reset:s} nav li{counter-increment:s} nav li::before{content:counter(s) ". "} details{font-size:.85em;margin:4px 0} pre{background:#f6f8fa;padding:8px;
 overflow-x:auto;font-size:.8em}
 .note{font-size:.85em;color:#7a4b00}
 """
@@ -91,14 +91,14 @@ def section_html(s: Section) -> str:
         parts.append('<div class="source">' + " &middot; ".join(items) + "</div>")
     if s.empty:
         parts.append(f'<p class="empty"><b>Empty:</b> {esc(s.empty)}</p>')
-    if s.tables or s.paper:
-        parts.append('<div class="row">' + "".join(table_html(t) for t in s.tables if t.rows)
-                     + (_paper_table(s.paper) if s.paper else "") + "</div>")
     if s.figures:
         wide = ' class="wide"' if len(s.figures) == 1 else ""
         parts.append('<div class="figs">' + "".join(
             f'<figure{wide}><img src="{esc(src)}" alt="{esc(cap)}"><figcaption>{esc(cap)}</figcaption></figure>'
             for src, cap in s.figures) + "</div>")
+    if s.tables or s.paper:
+        parts.append('<div class="row">' + "".join(table_html(t) for t in s.tables if t.rows)
+                     + (_paper_table(s.paper) if s.paper else "") + "</div>")
     if s.code:
         parts.append(f"<pre>{esc(s.code)}</pre>")
     for n in s.notes:
