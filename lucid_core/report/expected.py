@@ -26,26 +26,26 @@ EXPECTED: tuple[Expected, ...] = (
              "The paper's multi-phase scenario (Sec. VI, 'Multi-phase scenarios', the timeline figure): per phase "
              "(I: 10 robots at the highest rate, II: 5 more, III: the scene changes, IV: 15 Mbit/s fixed) the "
              "requested and chosen robot count and rate, goal-reaching ratio and job throughput of each design.",
-             "lucid eval phases --twin TWIN",
+             "lucid eval phases --twin TWIN --result-dir docs/results",
              "no four-phase result file yet: the multi_phase flow / `lucid eval phases` (issue 16, item 1) writes it"),
     Expected("runtime_qos_*", "Runtime and maximum achievable rate against the robot count",
              "The paper's runtime figure (mean time to decide a plan's feasibility) and QoS figure (maximum "
              "achievable uplink rate per robot) for 4 to 20 robots, CBS, ECBS, wireless CBS/ECBS, the default "
              "planner and FastConfigNet screening, with 95 % confidence intervals over seeds (Sec. VI, "
              "'Performance of FastConfigNet').",
-             "the runtime/QoS benchmark of issue 16 item 2 (its meta file names the exact command)",
+             "python benchmarks/runtime_qos.py --env both --out docs/results",
              "no runtime/QoS result file yet: the runtime and QoS benchmark (issue 16, item 2) writes "
              "runtime_qos_<env> for the routes-matter twin and the MovingAI warehouse"),
     Expected("surrogate_loto", "FastConfigNet on layouts it never saw (leave one twin out)",
              "Accuracy and F1 of FastConfigNet trained on 7 of 8 twins and tested on the 8th, beside the random "
              "split and the paper's 0.9905 / 0.9822 (Sec. VI, 'Performance of FastConfigNet').",
-             "the leave-one-twin-out evaluation of issue 16 item 3 (its meta file names the exact command)",
+             "python benchmarks/surrogate.py --loto",
              "no leave-one-twin-out result file yet (issue 16, item 3)"),
     Expected("surrogate_fewshot", "FastConfigNet few-shot adaptation to a changed scene",
              "The paper's few-shot figure (Fig. 'Few-shot learning for scene adaptation'): accuracy, F1 and test "
              "loss after fine-tuning on 0, 50, 200 and 500 samples of a changed layout, including the zero-shot "
              "drop on a layout the model never saw.",
-             "the few-shot evaluation of issue 16 item 3 (its meta file names the exact command)",
+             "python benchmarks/surrogate.py --loto (the few-shot part; not with --no-fewshot)",
              "no few-shot result file yet (issue 16, item 3)"),
     Expected("comparison_*", "Design comparison (benchmark runs)",
              "LUCID against Separated TP/RRM in closed-loop execution, from a benchmark run written as a result "

@@ -198,7 +198,7 @@ def _sqlite_missing(uri: str) -> str | None:
     report must not create an empty MLflow database just by looking."""
     if uri.startswith("sqlite:///"):
         p = Path(uri.removeprefix("sqlite:///"))
-        return None if p.is_file() else str(p)
+        return None if p.is_file() else str(p.absolute())
     return None
 
 

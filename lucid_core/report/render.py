@@ -100,7 +100,8 @@ def section_html(s: Section) -> str:
         parts.append('<div class="row">' + "".join(table_html(t) for t in s.tables if t.rows)
                      + (_paper_table(s.paper) if s.paper else "") + "</div>")
     if s.code:
-        parts.append(f"<pre>{esc(s.code)}</pre>")
+        parts.append(f"<details><summary>show ({s.code.count(chr(10)) + 1} lines)</summary><pre>{esc(s.code)}</pre>"
+                     "</details>")
     for n in s.notes:
         parts.append(f'<p class="note">{esc(n)}</p>')
     if s.details:
