@@ -171,7 +171,8 @@ def radio_map_section(lake, evaluations: list[dict], out_dir: Path) -> Section:
         if e.get("radio_map_id"):
             by_rm.setdefault(e["radio_map_id"], []).append(e)
     drawn = []
-    latest = sorted(by_rm, key=lambda k: max(e["created_at"] for e in by_rm[k] if e["created_at"]), reverse=True)
+    latest = sorted(by_rm, key=lambda k: max((e["created_at"].timestamp() for e in by_rm[k] if e["created_at"]),
+                                             default=0.0), reverse=True)
     for rm_id in latest[:MAX_RADIO_MAPS]:
         for e in _pick_evaluations(by_rm[rm_id]):
             name = f"radio_map_{short(rm_id)}_{e['planner']}.png"
