@@ -1,11 +1,13 @@
 """LUCID vs Separated TP/RRM in closed-loop execution, beside the paper's numbers.
 
     .venv/bin/python benchmarks/compare.py [--robots 8,16] [--rates 3,6,9,12,15] [--seeds 5]
-        [--twin RADIO_MAP_ID] [--figure out.png] [--set key=value ...]
+        [--twin RADIO_MAP_ID] [--figure out.png] [--results [DIR]] [--set key=value ...]
 
 Without ``--twin``: the MovingAI warehouse-10-20-10-2-1 with the analytic channel ([planner]
 analytic_*); with it, a twin's radio map from the lake (the same stage as ``lucid eval compare``).
-Prints the summary (means over seeds, 95 % CI half-widths) and the paper's values.
+Prints the summary (means over seeds, 95 % CI half-widths) and the paper's values. ``--results``:
+also write the summary as the result file ``comparison_movingai`` / ``comparison_<twin>`` with its
+figure (docs/results/ by default) for ``lucid report``.
 """
 
 from __future__ import annotations
@@ -32,7 +34,15 @@ def main():
     ap.add_argument("--twin", default=None)
     ap.add_argument("--figure", default=None)
     ap.add_argument("--set", dest="sets", action="append", default=[])
+    ap.add_argument("--results", nargs="?", const="", default=None, metavar="DIR",
+                    help="write the summary and its figure as result file comparison_<env> (default docs/results)")
     a = ap.parse_args()
+    from lucid_core.eval.results import DEFAULT_DIR
+
+    tag = "movingai" if a.twin is None else "twin_" + "".join(c for c in a.twin if c.isalnum())[:12]
+    results_dir = None if a.results is None else Path(a.results or DEFAULT_DIR)
+    if results_dir is not None and a.figure is None:
+        a.figure = str(results_dir / f"comparison_{tag}.png")
     cfg = load_config(None, a.sets)
     from lucid_core.eval.compare import run_comparison
 
@@ -62,6 +72,18 @@ def main():
               f"{r['rrm_failure_rate']:.2f} | {r['transmit_power_dbm']:.1f} | {r['distance_travelled_m']:.1f} | "
               f"{r['deadlocks']} | {r['timeouts']} | {'-' if ratio is None else f'{ratio:.2f}x'} |")
     print("\nPaper (Sec. VI): " + "; ".join(f"{k} robots: {v}" for k, v in PAPER.items()))
+    if results_dir is not None:
+        from lucid_core.eval.results import write_result
+
+        fig = Path(a.figure)
+        path = write_result(
+            f"comparison_{tag}", res["summary"], title=f"LUCID vs Separated TP/RRM on {res['radio_map_id']}",
+            command=" ".join(["python", "benchmarks/compare.py", *sys.argv[1:]]), out_dir=results_dir,
+            twin_ids=[a.twin] if a.twin else [], figures=[fig.name] if fig.parent.resolve() == results_dir.resolve() else [],
+            paper={f"{k} robots": v for k, v in PAPER.items()},
+            notes=f"{a.seeds} seeds, branching {cfg.planner.branching}, plan time limit {cfg.eval.plan_time_limit_s:g} s; "
+                  "means over seeds, *_ci95 = 95 % t half-widths")
+        print(f"\nresult file: {path}")
 
 
 if __name__ == "__main__":

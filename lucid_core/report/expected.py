@@ -50,7 +50,7 @@ EXPECTED: tuple[Expected, ...] = (
     Expected("comparison_*", "Design comparison (benchmark runs)",
              "LUCID against Separated TP/RRM in closed-loop execution, from a benchmark run written as a result "
              "file (the lake's own trials are shown in the comparison section above).",
-             "benchmarks/compare.py",
+             "python benchmarks/compare.py --robots 8,16 --rates 3,9,15 --seeds 2 --results",
              "no comparison result file: the lake's trials above are the comparison of this installation"),
     Expected("rescue_*", "Rescue: wireless planners where planning routes alone fails",
              "Instances whose start and goal are radio-feasible but whose CBS plan fails the RRM validator: the "
