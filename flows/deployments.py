@@ -32,6 +32,7 @@ DEPLOYMENTS: list[tuple[str, str, Optional[str]]] = [
     ("evaluate_config", "evaluate-config", None),
     ("scenario", "scenario", None),
     ("compare_designs", "compare-designs", None),
+    ("multi_phase", "multi-phase", None),
     ("evaluate_intent", "evaluate-intent", None),
     ("generate_samples", "generate-samples", None),
     ("retrain_surrogate", "nightly-retrain", "retrain_cron"),

@@ -17,6 +17,7 @@ FLOWS: dict[str, str] = {
     "evaluate_config": "flows.evaluate_config:evaluate_config",
     "scenario": "flows.scenario:scenario",
     "compare_designs": "flows.compare_designs:compare_designs",
+    "multi_phase": "flows.multi_phase:multi_phase",
     "evaluate_intent": "flows.evaluate_intent:evaluate_intent",
     "generate_samples": "flows.generate_samples:generate_samples",
     "retrain_surrogate": "flows.retrain_surrogate:retrain_surrogate",

@@ -87,3 +87,96 @@ def print_comparison_table(rows: list[dict], title: str) -> None:
                     f"{r['rrm_failure_rate']:.2f}", f"{r['transmit_power_dbm']:.1f}", f"{r['distance_travelled_m']:.1f}",
                     str(r["deadlocks"]), str(r["timeouts"]), "-" if ratio is None else f"{ratio:.2f}x")
     Console(width=max(out.width, 160)).print(tab)
+
+
+@app.command("phases")
+@handle_errors
+def phases(
+    twin: Annotated[str, typer.Option("--twin", help="the twin: name, twin or radio-map id, or a unique id prefix")],
+    requests: Annotated[Optional[Path], typer.Option(
+        "--requests", help="requests, one a line (max 20, no empty line); '[edit move-rack ROW DX DY] ...' or "
+                           "'[edit remove-boxes X0,Y0,X1,Y1] ...' edits the scene first (docs/evaluation.md); "
+                           "default: the paper's four phases")] = None,
+    figure: Annotated[Optional[Path], typer.Option("--figure", help="PNG of the phase timeline")] = None,
+    transcript: Annotated[bool, typer.Option("--transcript/--no-transcript",
+                                             help="print each request, its intent and the evaluated points")] = True,
+    config: ConfigOpt = None,
+    sets: SetOpt = None,
+    json_out: JsonOpt = False,
+) -> None:
+    """The paper's multi-phase scenario: the agent reads one request a phase, LUCID searches the
+    operating point, LUCID, Separated TP/RRM and Fixed UE/QoS run closed loop; rows go to the lake."""
+    from rich.progress import BarColumn, Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    from lucid_core.eval.figures import plot_phase_timeline
+    from lucid_core.eval.phases import format_transcript, read_requests, run_phases
+    from lucid_core.lake import Lake
+    from lucid_core.lake.names import resolve_radio_map
+
+    cfg = load_cli_config(config, sets)
+    reqs = read_requests(requests, "--requests")
+    if not twin.startswith("grid:"):  # an unknown twin fails before anything runs
+        resolve_radio_map(Lake.from_config(cfg), twin, "--twin")
+    steps = sum(4 + (2 if r.edits else 0) for r in reqs)
+    with Progress(SpinnerColumn(), TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+                  console=console, transient=True) as prog:
+        bar = prog.add_task("phases", total=steps)
+
+        def step(text: str) -> None:
+            prog.update(bar, advance=1, description=text)
+
+        run = run_phases(cfg, twin, reqs, progress=step)
+    fig = None
+    if figure is not None:
+        fig = plot_phase_timeline(figure, run.rows, title=f"multi-phase scenario on {run.radio_map_id[:12]}")
+    if json_out:
+        print_json({"run_id": run.run_id, "radio_map_id": run.radio_map_id, "scenes": run.scenes, "rows": run.rows,
+                    "turns": run.turns, "figure": str(fig) if fig else None})
+        return
+    if transcript:
+        out.print(format_transcript(run.turns), highlight=False, markup=False)
+    print_phase_table(run.rows, f"multi-phase run {run.run_id[:12]} on {run.radio_map_id[:12]} "
+                                f"({run.runtime_s:.0f} s)")
+    if fig:
+        console.print(f"figure: {fig}")
+
+
+@app.command("transcript")
+@handle_errors
+def transcript_cmd(
+    run_id: Annotated[str, typer.Argument(help="a multi-phase run id (or a unique prefix of at least 6 characters)")],
+    config: ConfigOpt = None,
+    sets: SetOpt = None,
+    json_out: JsonOpt = False,
+) -> None:
+    """Print a stored multi-phase run from the lake: its transcript and its table."""
+    from lucid_core.eval.phases import format_transcript, read_run
+    from lucid_core.lake import Lake
+
+    rows, turns = read_run(Lake.from_config(load_cli_config(config, sets)), run_id)
+    if json_out:
+        print_json({"rows": rows, "turns": turns})
+        return
+    out.print(format_transcript(turns), highlight=False, markup=False)
+    print_phase_table(rows, f"multi-phase run {rows[0]['run_id'][:12]}" if rows else "multi-phase run")
+
+
+def print_phase_table(rows: list[dict], title: str) -> None:
+    """One line per phase x design: requested and chosen point, goal ratio, job throughput."""
+    from rich.console import Console
+    from rich.table import Table
+
+    def f(v, fmt="{:g}"):
+        return "-" if v is None else fmt.format(v)
+
+    tab = Table(title=title)
+    for c in ("phase", "design", "scene", "requested", "ran at", "committed", "goal ratio", "job thr.",
+              "service Mbit/s", "failure rate", "outcome"):
+        tab.add_column(c, justify="left" if c in ("phase", "design", "scene", "outcome") else "right", no_wrap=True)
+    for r in rows:
+        tab.add_row(str(r["phase_label"]), r["design"], str(r["scene"]),
+                    f"{f(r['requested_robots'])} @ {f(r['requested_rate_mbps'])}",
+                    f"{r['chosen_robots']} @ {r['chosen_rate_mbps']:g}", str(r["committed"]),
+                    f(r["goal_ratio"], "{:.2f}"), f(r["job_throughput"], "{:.1f}"),
+                    f(r["service_throughput_mbps"], "{:.1f}"), f(r["rrm_failure_rate"], "{:.2f}"), r["outcome"])
+    Console(width=max(out.width, 160)).print(tab)

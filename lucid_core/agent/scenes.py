@@ -118,6 +118,15 @@ class SceneSet:
             self._sg[name] = sample_starts_goals(env.graph, n, seed=self.cfg.problem.seed, d_min_m=self.cfg.nav.d_min_m)
         return self._sg[name]
 
+    def starts_goals(self, name: str, n: int) -> tuple[list[int], list[int]]:
+        """The first ``n`` starts and goals (node ids) the evaluator gives ``n`` robots on a grid or
+        twin scene (prefix-shared, see ``_starts_goals``)."""
+        env = self.environment(name)
+        if env is None:
+            raise LucidInputError("scene", f"scene {name!r} is synthetic: it has no nav graph")
+        s, g = self._starts_goals(name, env, n)
+        return list(s[:n]), list(g[:n])
+
     def prime(self, n_max: int) -> None:
         """Sample starts/goals for the largest count up front (at most half the nodes of a scene)."""
         for name in self.specs:

@@ -106,9 +106,13 @@ def node_gains_of(env) -> np.ndarray:
     return np.ascontiguousarray(env.channel.gains(np.asarray(env.graph.positions, float)), dtype=np.float64)
 
 
-def run_trial(env, cfg, design: str, robots: int, rate_mbps: float, seed: int, *, G: np.ndarray | None = None) -> Trial:
+def run_trial(env, cfg, design: str, robots: int, rate_mbps: float, seed: int, *, G: np.ndarray | None = None,
+              starts_goals: tuple[list[int], list[int]] | None = None) -> Trial:
     """Plan, execute and score one trial (module docstring). Starts and goals come from
-    ``sample_starts_goals(seed)``, the same for every design."""
+    ``sample_starts_goals(seed)``, the same for every design, unless ``starts_goals`` (node ids,
+    at least ``robots`` of each; the first ``robots`` are used) gives them, e.g. the ones an
+    operating-point search verified. ``G`` ([N, B] linear |h|^2 per nav node of ``env.graph``)
+    replaces the environment's own channel for planning and execution."""
     from lucid_core.eval.execution import execute_plan
     from lucid_core.eval.trial_metrics import trial_metrics
     from lucid_core.problem import sample_starts_goals
@@ -117,7 +121,10 @@ def run_trial(env, cfg, design: str, robots: int, rate_mbps: float, seed: int, *
         raise LucidInputError("designs", f"unknown design {design!r}; choose from {', '.join(DESIGNS)}")
     graph = env.graph
     G = node_gains_of(env) if G is None else G
-    starts, goals = sample_starts_goals(graph, int(robots), seed=int(seed), d_min_m=cfg.nav.d_min_m, field="robots")
+    if starts_goals is None:
+        starts, goals = sample_starts_goals(graph, int(robots), seed=int(seed), d_min_m=cfg.nav.d_min_m, field="robots")
+    else:
+        starts, goals = [int(x) for x in starts_goals[0][:int(robots)]], [int(x) for x in starts_goals[1][:int(robots)]]
     rates = np.full(int(robots), float(rate_mbps) * 1e6)
     tr = Trial(design, int(robots), float(rate_mbps), int(seed), starts, goals, env_id=env.env_id)
     t0 = time.perf_counter()

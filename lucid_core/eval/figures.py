@@ -189,3 +189,58 @@ def plot_evaluation(lake, evaluation_id: str, path: str | Path, title: str | Non
         title = f"{row['planner']}, {row['n_robots']} robots @ {row['rate_mbps']:g} Mbit/s: {row['outcome']}"
     return plot_radio_map_paths(path, arr["gain_db"], arr["extent_m"].tolist(), nav["positions"], row["paths"] or [],
                                 bs_xy=bs, slot_feasible=feas, title=title)
+
+
+PHASE_STYLE = {"lucid": ("tab:blue", "LUCID"), "separated": ("tab:red", "Separated TP/RRM"),
+               "fixed": ("tab:gray", "Fixed UE/QoS")}
+
+
+def plot_phase_timeline(out_path: str | Path, rows: list[dict], title: str = "") -> Path:
+    """The paper's multi-phase figure (Fig. 3): four panels against the phase, one line per design
+    (``PHASE_STYLE``): the robot count and the rate (Mbit/s) each design ran at, with the operator's
+    requested count and rate as black crosses (none where the request left it to the search), the
+    goal-reaching ratio (reached / deployed robots) and the QoS-weighted job throughput (Mbit/s per
+    minute). ``rows``: the ``phases`` rows of one run (``lucid_core.eval.phases``)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    phases = sorted({int(r["phase"]) for r in rows})
+    labels = {int(r["phase"]): r.get("phase_label") or str(r["phase"]) for r in rows}
+    panels = (("chosen_robots", "requested_robots", "robots"), ("chosen_rate_mbps", "requested_rate_mbps", "rate (Mbit/s)"),
+              ("goal_ratio", None, "goal-reaching ratio"), ("job_throughput", None, "QoS job thr. (Mbit/s/min)"))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7, 8.5), sharex=True)
+    for ax, (col, req, ylabel) in zip(axes, panels):
+        designs = [d for d in PHASE_STYLE if any(r["design"] == d for r in rows)]
+        for j, d in enumerate(designs):
+            by = {int(r["phase"]): r for r in rows if r["design"] == d}
+            y = np.array([np.nan if by.get(k, {}).get(col) is None else float(by[k][col]) for k in phases])
+            color, name = PHASE_STYLE[d]
+            # a small horizontal offset per design keeps equal values of several designs visible
+            ax.plot(np.array(phases) + (j - 1) * 0.06, y, "o-", color=color, label=name, alpha=0.9)
+        if req is not None:
+            by = {int(r["phase"]): r for r in rows if r["design"] == "lucid"}
+            yr = np.array([np.nan if by.get(k, {}).get(req) is None else float(by[k][req]) for k in phases])
+            if np.isfinite(yr).any():
+                ax.plot(phases, yr, "kx", ms=9, mew=2, label="requested")
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    for k in phases:
+        scene_rows = [r for r in rows if int(r["phase"]) == k]
+        if k > phases[0] and scene_rows and any(r.get("scene") != p.get("scene") for r in scene_rows
+                                                for p in rows if int(p["phase"]) == k - 1):
+            for ax in axes:
+                ax.axvline(k - 0.5, color="tab:green", ls="--", lw=1)
+            axes[0].annotate("scene edit", (k - 0.5, 1.0), xycoords=("data", "axes fraction"), color="tab:green",
+                             fontsize=8, ha="center", va="bottom")
+    axes[-1].set_xticks(phases, [f"Phase {labels[k]}" for k in phases])
+    axes[0].legend(fontsize=8, loc="best")
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

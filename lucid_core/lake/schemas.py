@@ -141,6 +141,49 @@ SCHEMAS: dict[str, pa.Schema] = {
         _f("metrics_json", _S),
         _f("cfg_json", _S),
     ),
+    # One phase x design of a multi-phase scenario (lucid_core.eval.phases): the operating point the
+    # design ran at and its closed-loop metrics. run_id = content hash of the scenario's inputs.
+    "phases": _schema(
+        _f("run_id", _S, False),
+        _f("phase", _I32, False),
+        _f("design", _S, False),
+        _f("phase_label", _S),
+        _f("request", _S),
+        _f("scene", _S),
+        _f("radio_map_id", _S),        # the twin the design was executed on
+        _f("plan_radio_map_id", _S),   # the twin the design planned on (the original one for the baselines)
+        _f("schema", _S),
+        _f("requested_robots", _I32),
+        _f("requested_rate_mbps", _F64),
+        _f("chosen_robots", _I32),
+        _f("chosen_rate_mbps", _F64),
+        _f("search_feasible", _B),
+        _f("committed", _I32),
+        _f("outcome", _S),
+        _f("goal_ratio", _F64),
+        _f("job_throughput", _F64),
+        _f("service_throughput_mbps", _F64),
+        _f("rrm_failure_rate", _F64),
+        _f("transmit_power_dbm", _F64),
+        _f("trial_id", _S),
+    ),
+    # One phase of a multi-phase scenario as the agent saw it (the transcript): the request, the
+    # ParsedIntent, the search's points with each rejected point's failure, the states around it.
+    "phase_turns": _schema(
+        _f("run_id", _S, False),
+        _f("phase", _I32, False),
+        _f("phase_label", _S),
+        _f("request", _S),
+        _f("edits_json", _S),
+        _f("scene", _S),
+        _f("radio_map_id", _S),
+        _f("state_before_json", _S),
+        _f("parsed_json", _S),
+        _f("verdict", _S),
+        _f("search_json", _S),
+        _f("state_after_json", _S),
+        _f("intent_id", _S),
+    ),
 }
 
 KEYS: dict[str, tuple[str, ...]] = {
@@ -151,6 +194,8 @@ KEYS: dict[str, tuple[str, ...]] = {
     "intents": ("intent_id",),
     "evaluations": ("evaluation_id",),
     "trials": ("trial_id",),
+    "phases": ("run_id", "phase", "design"),
+    "phase_turns": ("run_id", "phase"),
 }
 
 TABLES: tuple[str, ...] = tuple(SCHEMAS)
