@@ -98,6 +98,9 @@ def phases(
                            "'[edit remove-boxes X0,Y0,X1,Y1] ...' edits the scene first (docs/evaluation.md); "
                            "default: the paper's four phases")] = None,
     figure: Annotated[Optional[Path], typer.Option("--figure", help="PNG of the phase timeline")] = None,
+    result_dir: Annotated[Optional[Path], typer.Option(
+        "--result-dir", help="also write the table as DIR/phases.csv + phases.meta.json and the figure as "
+                             "DIR/phases_timeline.png, for `lucid report` (e.g. docs/results)")] = None,
     transcript: Annotated[bool, typer.Option("--transcript/--no-transcript",
                                              help="print each request, its intent and the evaluated points")] = True,
     config: ConfigOpt = None,
@@ -129,6 +132,13 @@ def phases(
     fig = None
     if figure is not None:
         fig = plot_phase_timeline(figure, run.rows, title=f"multi-phase scenario on {run.radio_map_id[:12]}")
+    if result_dir is not None:
+        import shlex
+        import sys
+
+        from lucid_core.eval.phases.result import write_phase_result
+
+        write_phase_result(run, result_dir, command="lucid " + " ".join(shlex.quote(a) for a in sys.argv[1:]))
     if json_out:
         print_json({"run_id": run.run_id, "radio_map_id": run.radio_map_id, "scenes": run.scenes, "rows": run.rows,
                     "turns": run.turns, "figure": str(fig) if fig else None})

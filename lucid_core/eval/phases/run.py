@@ -91,8 +91,12 @@ def _design_row(run_id: str, k: int, text: str, design: str, scene: str, exec_ri
     m = tr.metrics
     return {"run_id": run_id, "phase": k, "phase_label": ROMAN[k - 1], "request": text, "design": design,
             "scene": scene, "radio_map_id": exec_rid, "plan_radio_map_id": plan_rid,
-            "schema": verdict.get("schema"), "requested_robots": verdict.get("robots"),
-            "requested_rate_mbps": _num(verdict.get("rate_mbps")), "chosen_robots": int(point[0]),
+            "schema": verdict.get("schema"),
+            # what the operator fixed; the quantity the search is to find is not "requested" (for
+            # max_count_fixed_rate the intent's count is only the search's upper bound)
+            "requested_robots": None if verdict.get("searched") == "robots" else verdict.get("robots"),
+            "requested_rate_mbps": None if verdict.get("searched") == "rate_mbps" else _num(verdict.get("rate_mbps")),
+            "chosen_robots": int(point[0]),
             "chosen_rate_mbps": float(point[1]), "search_feasible": bool(feasible), "committed": len(tr.committed),
             "outcome": tr.outcome, "goal_ratio": _num(m.get("goal_reaching_ratio_requested")),
             "job_throughput": _num(m.get("qos_job_throughput")),
