@@ -46,7 +46,8 @@ def multi_phase(
     log = get_run_logger()
     cfg = flow_config(config, sets)
     reqs = parse_requests("\n".join(requests), "requests") if requests else read_requests(None, "requests")
-    radio_map_id = radio_map_id_of(cfg, radio_map_id)
+    if not radio_map_id.startswith("grid:"):  # a MovingAI map (no twin, no edits) is passed as it is
+        radio_map_id = radio_map_id_of(cfg, radio_map_id)
     derived, edits = {}, []
     for i, r in enumerate(reqs):
         if r.edits:
