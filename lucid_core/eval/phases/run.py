@@ -73,8 +73,11 @@ def run_id_of(radio_map_id: str, requests: Sequence[PhaseRequest], cfg: Any) -> 
     config section that shapes the result. A rerun of the same scenario has the same id."""
     from lucid_core.lake import content_hash
 
+    # cache folders are where results are kept, not what they are: two lakes give the same id
+    scene = cfg.scene.model_dump(mode="json", exclude={"tag_cache_dir", "vlm_api_key"})
+    radio = cfg.radio.model_dump(mode="json", exclude={"drjit_cache_dir"})
     return content_hash("multi_phase", radio_map_id, [r.to_dict() for r in requests], cfg.agent.backend,
-                        cfg.agent.model, cfg.problem, cfg.planner, cfg.rrm, cfg.nav, cfg.eval, cfg.scene, cfg.radio,
+                        cfg.agent.model, cfg.problem, cfg.planner, cfg.rrm, cfg.nav, cfg.eval, scene, radio,
                         length=32)
 
 
