@@ -146,3 +146,14 @@ def test_flow_writes_the_same_rows_as_the_cli(cli_run, prefect_harness, tmp_path
     stored = Lake.from_config(load_config(None, sets)).read("phases").to_pylist()
     assert strip(stored) == strip(out["rows"])
     assert (tmp_path / "f.png").is_file()
+
+
+def test_run_id_is_the_scenario_not_where_it_is_stored():
+    from lucid_core.config import load_config
+    from lucid_core.eval.phases import read_requests, run_id_of
+
+    reqs = read_requests(None)
+    a, b = (load_config(None, [f"pipeline.data_dir=/tmp/{x}/data", f"pipeline.lake_root=/tmp/{x}/lake"]) for x in "ab")
+    assert run_id_of("rm", reqs, a) == run_id_of("rm", reqs, b)
+    assert run_id_of("rm", reqs, a) != run_id_of("rm", reqs[:3], a)
+    assert run_id_of("rm", reqs, a) != run_id_of("rm", reqs, load_config(None, ["rrm.bandwidth_hz=5e6"]))
