@@ -7,6 +7,7 @@ second derivation recomputes nothing. The baselines plan on the old twin, run on
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -51,7 +52,7 @@ def test_phase_three_edits_reconverts_retraces_and_caches(tiny):
     assert new["twin_id"] != base["twin_id"] and new["bs_positions_m"] == base["bs_positions_m"]  # APs stay
     twin = lake.get("twins", twin_id=new["twin_id"])
     scene = lake.get("scenes", scene_id=twin["scene_id"])
-    gt = json.loads((__import__("pathlib").Path(scene["source_uri"]).parent / "ground_truth.json").read_text())
+    gt = json.loads((Path(scene["source_uri"]).parent / "ground_truth.json").read_text())
     assert gt["edits"] == [{"op": "move_rack", "row": 2, "dx": 2.0, "dy": 0.0}]  # a real edit of the stage
     t2 = json.loads(run.turns[1]["parsed_json"])
     assert t2["scene"] == n1 and run.turns[1]["scene"] == n1
