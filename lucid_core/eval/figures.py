@@ -234,6 +234,10 @@ def plot_phase_timeline(out_path: str | Path, rows: list[dict], title: str = "")
                 ax.axvline(k - 0.5, color="tab:green", ls="--", lw=1)
             axes[0].annotate("scene edit", (k - 0.5, 1.0), xycoords=("data", "axes fraction"), color="tab:green",
                              fontsize=8, ha="center", va="bottom")
+    for k in phases:  # LUCID's search found nothing: every design ran at the state it kept
+        if any(int(r["phase"]) == k and r["design"] == "lucid" and r.get("search_feasible") is False for r in rows):
+            axes[0].annotate("no feasible point:\nstate kept", (k, 0.05), xycoords=("data", "axes fraction"),
+                             color="tab:red", fontsize=7, ha="center", va="bottom")
     axes[-1].set_xticks(phases, [f"Phase {labels[k]}" for k in phases])
     axes[0].legend(fontsize=8, loc="best")
     if title:
