@@ -47,3 +47,43 @@ def prefect_harness():
 
     with prefect_test_harness(server_startup_timeout=90):
         yield
+
+
+@pytest.fixture(scope="session")
+def s3_server():
+    """moto's S3 server on 127.0.0.1 in its own process (``tests/s3_server.py``), once per session."""
+    from s3_server import S3Server
+
+    srv = S3Server().start()
+    yield srv
+    srv.stop()
+
+
+class LakeAt:
+    """Where a test's lake lives: ``uri`` and delta-rs ``options`` (None for a local folder)."""
+
+    def __init__(self, kind: str, uri: str, options: dict | None):
+        self.kind, self.uri, self.options = kind, uri, options
+
+    def lake(self, **kw):
+        from lucid_core.lake import Lake
+
+        return Lake(self.uri, self.options, **kw)
+
+    def sets(self) -> list[str]:
+        """``--set`` strings that point a LUCID config at this lake."""
+        import json
+
+        out = [f'pipeline.lake_root="{self.uri}"']
+        if self.options:
+            out.append(f"pipeline.lake_storage_options={json.dumps(self.options)}")
+        return out
+
+
+@pytest.fixture(params=["local", "s3"])
+def lake_root(request, tmp_path):
+    """A fresh lake root: a local folder, or a new bucket on the session's moto S3 server."""
+    if request.param == "local":
+        return LakeAt("local", str(tmp_path / "lake"), None)
+    srv = request.getfixturevalue("s3_server")
+    return LakeAt("s3", f"s3://{srv.new_bucket()}/lake", srv.storage_options())

@@ -12,8 +12,11 @@ class PipelineConfig(Section):
     lake_root: Optional[str] = Field(None, description="local path or object-store URI of the Delta Lake "
                                      "(unset: <data_dir>/lake)")
     lake_storage_options: dict[str, str] = Field(
-        default_factory=dict, description="delta-rs storage options for an object-store lake (keys, region, ...)"
+        default_factory=dict, description="delta-rs storage options for an object-store lake: AWS_ENDPOINT_URL, "
+        "AWS_ACCESS_KEY_ID, AWS_SECRET_ACCESS_KEY, AWS_REGION, AWS_ALLOW_HTTP, ... (docs/storage.md)"
     )
+    store_timeout_s: float = Field(10.0, gt=0, description="time-out (s) to reach the object store of an s3:// lake; "
+                                   "an unreachable store, refused keys or a missing bucket fail within it")
     inbox_dir: Optional[str] = Field(None, description="USD files dropped here are converted by the batch "
                                      "schedule (unset: <data_dir>/inbox)")
     convert_cron: str = "*/30 * * * *"

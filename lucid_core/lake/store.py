@@ -8,7 +8,10 @@ then retried with jittered exponential backoff, never dropped. Each upsert is on
 a crash leaves either all of a batch or none of it.
 
 The root is a local folder (default ``data/lake``) or any object-store URI delta-rs understands
-(``s3://bucket/lake`` with ``storage_options``). Note: delta-rs must not be used in a forked child
+(``s3://bucket/lake`` with ``storage_options``). An ``s3://`` lake is probed once, before its first
+read or write (``check``): an unreachable endpoint, refused credentials or a missing bucket raise a
+one-line ``LucidInputError`` naming the endpoint within ``timeout_s``, before anything is written.
+Its commits use S3 conditional writes (``objstore.delta_options``). Note: delta-rs must not be used in a forked child
 of a process that already used it; run parallel writers as spawned processes.
 """
 
@@ -28,6 +31,7 @@ import pyarrow.compute as pc
 from lucid_core.errors import LucidInputError
 from lucid_core.lake.blobs import BlobRef, read_blob, write_blob
 from lucid_core.lake.hashing import content_hash
+from lucid_core.lake.objstore import S3Target, delta_options, is_s3, probe
 from lucid_core.lake.schemas import KEYS, SCHEMAS, content_columns
 
 # Messages of delta-rs errors that mean "someone else committed first; try again".
@@ -55,20 +59,34 @@ class Lake:
         *,
         max_attempts: int = 30,
         backoff_s: float = 0.05,
+        timeout_s: float = 10.0,
     ):
         if not root:
             raise LucidInputError("pipeline.lake_root", "must not be empty")
         self.is_local = "://" not in root or root.startswith("file://")
         self.root = os.path.abspath(root.removeprefix("file://")) if self.is_local else root.rstrip("/")
-        self.storage_options = dict(storage_options or {}) or None
+        self.timeout_s = timeout_s
+        self.s3: S3Target | None = S3Target.parse(self.root, storage_options) if is_s3(self.root) else None
+        opts = delta_options(storage_options, timeout_s) if self.s3 else dict(storage_options or {})
+        self.storage_options = opts or None
         self.max_attempts = max_attempts
         self.backoff_s = backoff_s
+        self._checked = self.s3 is None
 
     @classmethod
     def from_config(cls, cfg) -> "Lake":
-        """The lake of a ``LucidConfig`` (``cfg.pipeline.lake_root`` and ``lake_storage_options``)."""
+        """The lake of a ``LucidConfig`` (``cfg.pipeline.lake_root``, ``lake_storage_options`` and
+        ``store_timeout_s``)."""
         p = cfg.pipeline
-        return cls(p.lake_root, p.lake_storage_options)
+        return cls(p.lake_root, p.lake_storage_options, timeout_s=p.store_timeout_s)
+
+    def check(self) -> None:
+        """For an object-store lake: that its endpoint answers within ``timeout_s`` s, the
+        credentials are accepted and the bucket exists (probed once per ``Lake``), else
+        ``LucidInputError``. A local lake needs no check."""
+        if not self._checked:
+            probe(self.s3, self.timeout_s)
+            self._checked = True
 
     # ---------------------------------------------------------------- paths
     def table_uri(self, table: str) -> str:
@@ -79,12 +97,14 @@ class Lake:
     def exists(self, table: str) -> bool:
         from deltalake import DeltaTable
 
+        self.check()
         return DeltaTable.is_deltatable(self.table_uri(table), storage_options=self.storage_options)
 
     def _open(self, table: str, create: bool):
         from deltalake import DeltaTable
 
         uri = self.table_uri(table)
+        self.check()
         if DeltaTable.is_deltatable(uri, storage_options=self.storage_options):
             return DeltaTable(uri, storage_options=self.storage_options)
         if not create:
@@ -176,12 +196,17 @@ class Lake:
     def write_arrays(self, table: str, arrays: Mapping[str, Any]) -> BlobRef:
         """Store large arrays as a content-addressed file beside ``table``; return URI and hash."""
         _check_table(table)
-        return write_blob(self.root, table, dict(arrays))
+        self.check()
+        return write_blob(self.root, table, dict(arrays), self.s3, self.timeout_s)
 
-    @staticmethod
-    def read_arrays(uri: str, sha256: str | None = None) -> dict:
-        """Load a blob written by ``write_arrays`` (verified against ``sha256`` when given)."""
-        return read_blob(uri, sha256)
+    def read_arrays(self, uri: str, sha256: str | None = None) -> dict:
+        """Load a blob written by ``write_arrays`` (verified against ``sha256`` when given); an
+        ``s3://`` blob is read with this lake's endpoint and credentials."""
+        s3 = None
+        if is_s3(uri):
+            self.check()
+            s3 = S3Target.parse(uri, self.storage_options)
+        return read_blob(uri, sha256, s3, self.timeout_s)
 
     # ---------------------------------------------------------------- reads
     def read(self, table: str, columns: list[str] | None = None, filters: Mapping[str, Any] | None = None) -> pa.Table:
@@ -221,7 +246,7 @@ class Lake:
             return self.read(table, columns=[KEYS[table][0]]).num_rows
         from deltalake import DeltaTable
 
-        _check_table(table)
+        self.check()
         dt = DeltaTable(self.table_uri(table), version=version, storage_options=self.storage_options)
         return _scan(dt, table, [KEYS[table][0]]).num_rows
 

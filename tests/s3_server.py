@@ -1,0 +1,106 @@
+"""A real S3-compatible HTTP server for the tests: moto's server on 127.0.0.1, in its own process.
+
+Run as a script it serves until killed and prints its port; ``S3Server`` starts and stops it and
+creates an IAM user whose keys the tests use (moto then checks every request's credentials, so a
+wrong key is refused as by a real store).
+
+Writes are serialised: moto's PutObject checks ``If-None-Match: *`` / ``If-Match`` and then stores
+the object as two unlocked steps, so two racing conditional PUTs of the same key in its threaded
+server can both succeed. Real S3, MinIO and R2 make that check atomic, and delta-rs's commit
+protocol relies on it (a commit is a put-if-absent of ``_delta_log/<version>.json``). Serialising
+mutating requests gives the test server the same contract; reads stay concurrent.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import threading
+import time
+import uuid
+from dataclasses import dataclass, field
+
+#: requests before moto starts checking credentials: create the user, its key and its policy
+_SETUP_ACTIONS = 3
+_POLICY = '{"Version": "2012-10-17", "Statement": [{"Effect": "Allow", "Action": "*", "Resource": "*"}]}'
+
+
+def _serve() -> None:  # pragma: no cover - runs in the server process
+    from werkzeug.serving import make_server
+
+    from moto.moto_server.werkzeug_app import DomainDispatcherApplication, MotoRequestHandler, create_backend_app
+
+    app = DomainDispatcherApplication(create_backend_app)
+    lock = threading.Lock()
+
+    def serialised_writes(environ, start_response):
+        if environ.get("REQUEST_METHOD") in ("PUT", "POST", "DELETE"):
+            with lock:
+                return list(app(environ, start_response))
+        return app(environ, start_response)
+
+    srv = make_server("127.0.0.1", 0, serialised_writes, threaded=True, request_handler=MotoRequestHandler)
+    print(srv.server_address[1], flush=True)
+    srv.serve_forever()
+
+
+@dataclass
+class S3Server:
+    """A moto S3 server process on 127.0.0.1 and an IAM user's keys (``start()``/``stop()``)."""
+
+    region: str = "us-east-1"
+    endpoint: str = ""
+    access_key: str = ""
+    secret_key: str = ""
+    proc: subprocess.Popen | None = field(default=None, repr=False)
+
+    def start(self, timeout_s: float = 60) -> "S3Server":
+        env = {**os.environ, "INITIAL_NO_AUTH_ACTION_COUNT": str(_SETUP_ACTIONS), "MOTO_CALL_RESET_API": "false"}
+        self.proc = subprocess.Popen([sys.executable, __file__], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                     text=True, env=env)
+        t0 = time.monotonic()
+        line = self.proc.stdout.readline().strip()
+        if not line.isdigit():
+            self.stop()
+            raise RuntimeError(f"moto server did not start within {time.monotonic() - t0:.0f} s")
+        self.endpoint = f"http://127.0.0.1:{int(line)}"
+        iam = self.client("iam", "setup", "setup")
+        iam.create_user(UserName="lucid")
+        key = iam.create_access_key(UserName="lucid")["AccessKey"]
+        iam.put_user_policy(UserName="lucid", PolicyName="all", PolicyDocument=_POLICY)
+        self.access_key, self.secret_key = key["AccessKeyId"], key["SecretAccessKey"]
+        return self
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(10)
+        self.proc = None
+
+    def client(self, service: str = "s3", key: str | None = None, secret: str | None = None):
+        import boto3
+
+        return boto3.client(service, endpoint_url=self.endpoint, region_name=self.region,
+                            aws_access_key_id=key or self.access_key, aws_secret_access_key=secret or self.secret_key)
+
+    def new_bucket(self) -> str:
+        """Create a fresh bucket; return its name."""
+        name = f"lucid-{uuid.uuid4().hex[:12]}"
+        self.client().create_bucket(Bucket=name)
+        return name
+
+    def storage_options(self, **over: str) -> dict[str, str]:
+        """delta-rs storage options for this server (``over`` replaces or adds keys)."""
+        opts = {"AWS_ENDPOINT_URL": self.endpoint, "AWS_ACCESS_KEY_ID": self.access_key,
+                "AWS_SECRET_ACCESS_KEY": self.secret_key, "AWS_REGION": self.region, "AWS_ALLOW_HTTP": "true"}
+        opts.update(over)
+        return opts
+
+
+if __name__ == "__main__":
+    _serve()
