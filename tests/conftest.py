@@ -59,30 +59,11 @@ def s3_server():
     srv.stop()
 
 
-class LakeAt:
-    """Where a test's lake lives: ``uri`` and delta-rs ``options`` (None for a local folder)."""
-
-    def __init__(self, kind: str, uri: str, options: dict | None):
-        self.kind, self.uri, self.options = kind, uri, options
-
-    def lake(self, **kw):
-        from lucid_core.lake import Lake
-
-        return Lake(self.uri, self.options, **kw)
-
-    def sets(self) -> list[str]:
-        """``--set`` strings that point a LUCID config at this lake."""
-        import json
-
-        out = [f'pipeline.lake_root="{self.uri}"']
-        if self.options:
-            out.append(f"pipeline.lake_storage_options={json.dumps(self.options)}")
-        return out
-
-
 @pytest.fixture(params=["local", "s3"])
 def lake_root(request, tmp_path):
     """A fresh lake root: a local folder, or a new bucket on the session's moto S3 server."""
+    from s3_server import LakeAt
+
     if request.param == "local":
         return LakeAt("local", str(tmp_path / "lake"), None)
     srv = request.getfixturevalue("s3_server")

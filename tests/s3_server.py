@@ -102,5 +102,24 @@ class S3Server:
         return opts
 
 
+class LakeAt:
+    """Where a test's lake lives: ``uri`` and delta-rs ``options`` (None for a local folder)."""
+
+    def __init__(self, kind: str, uri: str, options: dict | None):
+        self.kind, self.uri, self.options = kind, uri, options
+
+    def lake(self, **kw):
+        from lucid_core.lake import Lake
+
+        return Lake(self.uri, self.options, **kw)
+
+    def sets(self) -> list[str]:
+        """``--set`` strings that point a LUCID config at this lake."""
+        out = [f'pipeline.lake_root="{self.uri}"']
+        if self.options:  # a TOML inline table
+            out.append("pipeline.lake_storage_options={" + ", ".join(f'{k} = "{v}"' for k, v in self.options.items()) + "}")
+        return out
+
+
 if __name__ == "__main__":
     _serve()

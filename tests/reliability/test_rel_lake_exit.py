@@ -55,7 +55,7 @@ def test_thirty_short_lake_processes_all_exit_zero(tmp_path):
     json.dumps([p.stdout for p in procs])
 
 
-def test_lake_never_reads_through_the_pyarrow_dataset_scanner(tmp_path, monkeypatch):
+def test_lake_never_reads_through_the_pyarrow_dataset_scanner(lake_root, monkeypatch):
     """Deterministic half of the test above: the aborts are timing-dependent (1 in 16 to 1 in 3
     runs by machine), the cause is not. Every read path of ``Lake`` must avoid
     ``DeltaTable.to_pyarrow_dataset``, whose scanner threads outlive the interpreter."""
@@ -63,7 +63,7 @@ def test_lake_never_reads_through_the_pyarrow_dataset_scanner(tmp_path, monkeypa
 
     from lucid_core.lake import Lake
 
-    lake = Lake(str(tmp_path / "lake"))
+    lake = lake_root.lake()
     lake.upsert("intents", [{"intent_id": "a", "request": "x"}])
 
     def refuse(self, *a, **k):
@@ -78,7 +78,8 @@ def test_lake_never_reads_through_the_pyarrow_dataset_scanner(tmp_path, monkeypa
 
 
 def test_cli_lake_readers_exit_zero(tmp_path):
-    """``lucid lake count`` (the read-only probe) a few times on a lake with several commits."""
+    """``lucid lake count`` (the read-only probe) a few times on a lake with several commits (a
+    local folder only: six CLI processes on S3 cost a minute on 2 cores)."""
     from lucid_core.lake import Lake
 
     root = tmp_path / "lake"
