@@ -134,13 +134,24 @@ def register(root: typer.Typer) -> None:
     def mlflow_cmd(
         config: ConfigOpt = None, set_: SetOpt = None,
         port: Annotated[Optional[int], typer.Option(help="port (default mlflow.port)")] = None,
+        server: Annotated[bool, typer.Option("--server", help="a tracking server: SQL store mlflow.backend_store_uri, "
+                                             "artifacts proxied to mlflow.artifact_root (may be s3://)")] = False,
     ) -> None:
-        """Start the MLflow UI on 127.0.0.1 over ``mlflow.tracking_uri`` (Ctrl-C stops it)."""
+        """Start the MLflow UI on 127.0.0.1 over ``mlflow.tracking_uri``, or with ``--server`` a
+        tracking server clients reach at ``mlflow.tracking_uri = "http://127.0.0.1:<port>"`` (Ctrl-C stops it)."""
         import os
         import subprocess
         import sys
 
         cfg = load_cli_config(config, set_)
+        if server:
+            from lucid_core.surrogate.mlflow_server import server_command
+
+            argv, env = server_command(cfg, port)
+            p = cfg.mlflow.port if port is None else port
+            console.print(f"MLflow tracking server on http://127.0.0.1:{p} (store {cfg.mlflow.backend_store_uri}, "
+                          f"artifacts {cfg.mlflow.artifact_root})")
+            raise typer.Exit(subprocess.call(argv, env=env))
         uri = cfg.mlflow.tracking_uri
         if uri.startswith("sqlite:///"):
             os.makedirs(os.path.dirname(os.path.abspath(uri.removeprefix("sqlite:///"))), exist_ok=True)

@@ -48,4 +48,7 @@ class LucidConfig(Section):
         for section, key, value in derived:
             if getattr(section, key) in (None, ""):
                 setattr(section, key, value)
+        if not self.mlflow.backend_store_uri:  # the server serves the store the local commands use
+            t = self.mlflow.tracking_uri
+            self.mlflow.backend_store_uri = "sqlite:///" + under("mlflow.db") if t.startswith(("http:", "https:")) else t
         return self

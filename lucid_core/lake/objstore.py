@@ -32,7 +32,8 @@ def is_s3(uri: str) -> bool:
     return urlparse(uri).scheme in S3_SCHEMES
 
 
-def _get(opts: Mapping[str, str], *names: str) -> str | None:
+def option(opts: Mapping[str, str], *names: str) -> str | None:
+    """The first of ``names`` set in ``opts`` (any case, with or without ``aws_``), else None."""
     low = {k.lower(): v for k, v in opts.items()}
     for n in names:
         for k in (n, f"aws_{n}"):
@@ -60,13 +61,13 @@ class S3Target:
         if u.scheme not in S3_SCHEMES or not u.netloc:
             raise LucidInputError("pipeline.lake_root", f"{uri!r} is not an s3://bucket/prefix URI")
         opts = dict(opts or {})
-        region = _get(opts, "region", "default_region")
-        endpoint = _get(opts, "endpoint_url", "endpoint") or f"https://s3.{region or 'us-east-1'}.amazonaws.com"
-        if endpoint.startswith("http://") and (_get(opts, "allow_http") or "false").lower() != "true":
+        region = option(opts, "region", "default_region")
+        endpoint = option(opts, "endpoint_url", "endpoint") or f"https://s3.{region or 'us-east-1'}.amazonaws.com"
+        if endpoint.startswith("http://") and (option(opts, "allow_http") or "false").lower() != "true":
             raise LucidInputError("pipeline.lake_storage_options",
                                   f"endpoint {endpoint} is plain HTTP: set AWS_ALLOW_HTTP = \"true\" to allow it")
-        return cls(endpoint.rstrip("/"), u.netloc, u.path.strip("/"), region, _get(opts, "access_key_id"),
-                   _get(opts, "secret_access_key"), _get(opts, "session_token", "token"))
+        return cls(endpoint.rstrip("/"), u.netloc, u.path.strip("/"), region, option(opts, "access_key_id"),
+                   option(opts, "secret_access_key"), option(opts, "session_token", "token"))
 
     def client(self, timeout_s: float, attempts: int = 3) -> Any:
         """A boto3 S3 client for this target: ``timeout_s`` (s) to connect and per read."""

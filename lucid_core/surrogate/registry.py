@@ -94,11 +94,15 @@ def tracking(mcfg) -> Iterator[Any]:
     import mlflow
     from mlflow.tracking import MlflowClient
 
+    from lucid_core.surrogate.mlflow_server import check_reachable, is_server_uri
+
     uri = mcfg.tracking_uri
     if uri.startswith("sqlite:///"):
         path = uri.removeprefix("sqlite:///")
         d = os.path.dirname(os.path.abspath(path))
         os.makedirs(d, exist_ok=True)
+    if is_server_uri(uri):  # fail in mlflow.timeout_s with one line, not after MLflow's minutes of retries
+        check_reachable(uri, mcfg.timeout_s)
     prev = mlflow.get_tracking_uri()
     mlflow.set_tracking_uri(uri)
     mlflow.set_registry_uri(uri)
@@ -109,9 +113,13 @@ def tracking(mcfg) -> Iterator[Any]:
 
 
 def _experiment_id(client, mcfg) -> str:
+    from lucid_core.surrogate.mlflow_server import is_server_uri
+
     exp = client.get_experiment_by_name(mcfg.experiment_name)
     if exp is not None:
         return exp.experiment_id
+    if is_server_uri(mcfg.tracking_uri):  # the server proxies artifacts to its own artifact root
+        return client.create_experiment(mcfg.experiment_name)
     root = mcfg.artifact_root
     if "://" not in root:
         root = os.path.abspath(root)
