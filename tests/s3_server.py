@@ -9,6 +9,7 @@ the object as two unlocked steps, so two racing conditional PUTs of the same key
 server can both succeed. Real S3, MinIO and R2 make that check atomic, and delta-rs's commit
 protocol relies on it (a commit is a put-if-absent of ``_delta_log/<version>.json``). Serialising
 mutating requests gives the test server the same contract; reads stay concurrent.
+(``serialise_writes=False`` serves moto as it comes, for ``benchmarks/lake_s3_writers.py --unserialised``.)
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ _SETUP_ACTIONS = 3
 _POLICY = '{"Version": "2012-10-17", "Statement": [{"Effect": "Allow", "Action": "*", "Resource": "*"}]}'
 
 
-def _serve() -> None:  # pragma: no cover - runs in the server process
+def _serve(serialise: bool = True) -> None:  # pragma: no cover - runs in the server process
     from werkzeug.serving import make_server
 
     from moto.moto_server.werkzeug_app import DomainDispatcherApplication, MotoRequestHandler, create_backend_app
@@ -35,7 +36,7 @@ def _serve() -> None:  # pragma: no cover - runs in the server process
     lock = threading.Lock()
 
     def serialised_writes(environ, start_response):
-        if environ.get("REQUEST_METHOD") in ("PUT", "POST", "DELETE"):
+        if serialise and environ.get("REQUEST_METHOD") in ("PUT", "POST", "DELETE"):
             with lock:
                 return list(app(environ, start_response))
         return app(environ, start_response)
@@ -50,6 +51,8 @@ class S3Server:
     """A moto S3 server process on 127.0.0.1 and an IAM user's keys (``start()``/``stop()``)."""
 
     region: str = "us-east-1"
+    serialise_writes: bool = True
+    log_path: str | None = None  # the server's request log (one line per request, with its status)
     endpoint: str = ""
     access_key: str = ""
     secret_key: str = ""
@@ -57,8 +60,9 @@ class S3Server:
 
     def start(self, timeout_s: float = 60) -> "S3Server":
         env = {**os.environ, "INITIAL_NO_AUTH_ACTION_COUNT": str(_SETUP_ACTIONS), "MOTO_CALL_RESET_API": "false"}
-        self.proc = subprocess.Popen([sys.executable, __file__], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                     text=True, env=env)
+        argv = [sys.executable, __file__] + ([] if self.serialise_writes else ["--unserialised"])
+        log = open(self.log_path, "ab") if self.log_path else subprocess.DEVNULL
+        self.proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=log, text=True, env=env)
         t0 = time.monotonic()
         line = self.proc.stdout.readline().strip()
         if not line.isdigit():
@@ -122,4 +126,4 @@ class LakeAt:
 
 
 if __name__ == "__main__":
-    _serve()
+    _serve(serialise="--unserialised" not in sys.argv)
