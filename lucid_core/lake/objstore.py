@@ -16,6 +16,7 @@ into an unsafe rename.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any, Mapping
 from urllib.parse import urlparse
 
@@ -70,15 +71,10 @@ class S3Target:
                    option(opts, "secret_access_key"), option(opts, "session_token", "token"))
 
     def client(self, timeout_s: float, attempts: int = 3) -> Any:
-        """A boto3 S3 client for this target: ``timeout_s`` (s) to connect and per read."""
-        import boto3
-        from botocore.config import Config
-
-        cfg = Config(connect_timeout=timeout_s, read_timeout=timeout_s,
-                     retries={"total_max_attempts": attempts, "mode": "standard"})
-        return boto3.client("s3", endpoint_url=self.endpoint, region_name=self.region or "us-east-1",
-                            aws_access_key_id=self.access_key, aws_secret_access_key=self.secret_key,
-                            aws_session_token=self.session_token, config=cfg)
+        """A boto3 S3 client for this target: ``timeout_s`` (s) to connect and per read, at most
+        ``attempts`` tries per request. Cached: building one costs tens of ms, and they are
+        thread-safe."""
+        return _client(self, float(timeout_s), int(attempts))
 
     def key(self, uri: str) -> str:
         """The object key of ``uri`` (which must be in this target's bucket)."""
@@ -86,6 +82,18 @@ class S3Target:
         if u.netloc != self.bucket:
             raise LucidInputError("uri", f"{uri} is not in bucket {self.bucket!r} of the lake")
         return u.path.lstrip("/")
+
+
+@lru_cache(maxsize=32)
+def _client(t: S3Target, timeout_s: float, attempts: int) -> Any:
+    import boto3
+    from botocore.config import Config
+
+    cfg = Config(connect_timeout=timeout_s, read_timeout=timeout_s,
+                 retries={"total_max_attempts": attempts, "mode": "standard"})
+    return boto3.client("s3", endpoint_url=t.endpoint, region_name=t.region or "us-east-1",
+                        aws_access_key_id=t.access_key, aws_secret_access_key=t.secret_key,
+                        aws_session_token=t.session_token, config=cfg)
 
 
 def delta_options(opts: Mapping[str, str] | None, timeout_s: float) -> dict[str, str]:

@@ -11,8 +11,9 @@ The root is a local folder (default ``data/lake``) or any object-store URI delta
 (``s3://bucket/lake`` with ``storage_options``). An ``s3://`` lake is probed once, before its first
 read or write (``check``): an unreachable endpoint, refused credentials or a missing bucket raise a
 one-line ``LucidInputError`` naming the endpoint within ``timeout_s``, before anything is written.
-Its commits use S3 conditional writes (``objstore.delta_options``). Note: delta-rs must not be used in a forked child
-of a process that already used it; run parallel writers as spawned processes.
+Its commits use S3 conditional writes (``objstore.delta_options``; docs/storage.md). Note: delta-rs
+must not be used in a forked child of a process that already used it; run parallel writers as
+spawned processes.
 """
 
 from __future__ import annotations

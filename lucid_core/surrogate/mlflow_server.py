@@ -57,6 +57,8 @@ def server_command(cfg, port: int | None = None) -> tuple[list[str], dict[str, s
         store = "sqlite:///" + path
     art = m.artifact_root
     env = dict(os.environ)
+    # MLflow 3's job executor (GenAI scorers, Huey workers) is unused by LUCID and costs start-up time
+    env.setdefault("MLFLOW_SERVER_ENABLE_JOB_EXECUTION", "false")
     if is_s3(art):
         opts = dict(cfg.pipeline.lake_storage_options)
         if m.s3_endpoint_url:
