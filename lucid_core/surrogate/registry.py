@@ -20,6 +20,7 @@ import hashlib
 import json
 import os
 import tempfile
+import warnings
 from dataclasses import dataclass
 from importlib import metadata
 from typing import Any, Iterator, Sequence
@@ -52,26 +53,31 @@ except Exception:  # pragma: no cover
     _PythonModel = object  # type: ignore[assignment,misc]
 
 
-class FastConfigNetPyfunc(_PythonModel):  # type: ignore[misc,valid-type]
-    """pyfunc wrapper: ``predict(batch)`` with a ``collate``d batch (dict of arrays) -> P(fail),
-    re-centred on the stored decision threshold (>= 0.5 means "fails")."""
+# MLflow warns at class creation that ``predict`` has no type hints (it would then validate and
+# convert the input); the input is a collated dict of arrays that must pass unchanged. The warning
+# is raised under MLflow's own warning filters, so only recording it keeps it off stderr, where it
+# broke the CLI's one-line errors of every command that imports this module.
+with warnings.catch_warnings(record=True):
+    class FastConfigNetPyfunc(_PythonModel):  # type: ignore[misc,valid-type]
+        """pyfunc wrapper: ``predict(batch)`` with a ``collate``d batch (dict of arrays) -> P(fail),
+        re-centred on the stored decision threshold (>= 0.5 means "fails")."""
 
-    def load_context(self, context) -> None:
-        import torch
+        def load_context(self, context) -> None:
+            import torch
 
-        with open(context.artifacts["hparams"]) as f:
-            hp = ModelHParams.from_dict(json.load(f))
-        self.net = FastConfigNet(hp)
-        self.net.load_state_dict(torch.load(context.artifacts["state"], map_location="cpu", weights_only=True))
-        self.net.eval()
+            with open(context.artifacts["hparams"]) as f:
+                hp = ModelHParams.from_dict(json.load(f))
+            self.net = FastConfigNet(hp)
+            self.net.load_state_dict(torch.load(context.artifacts["state"], map_location="cpu", weights_only=True))
+            self.net.eval()
 
-    def predict(self, context, model_input, params=None):  # noqa: D401 - MLflow's signature
-        import torch
+        def predict(self, context, model_input, params=None):  # noqa: D401 - MLflow's signature
+            import torch
 
-        batch = {k: torch.as_tensor(np.asarray(v)) for k, v in dict(model_input).items()}
-        t = float(self.net.decision_threshold)  # re-centred like FastConfigNet.predict_failure
-        with torch.no_grad():
-            return torch.sigmoid(self.net(batch) - float(np.log(t / (1.0 - t)))).numpy()
+            batch = {k: torch.as_tensor(np.asarray(v)) for k, v in dict(model_input).items()}
+            t = float(self.net.decision_threshold)  # re-centred like FastConfigNet.predict_failure
+            with torch.no_grad():
+                return torch.sigmoid(self.net(batch) - float(np.log(t / (1.0 - t)))).numpy()
 
 
 @dataclass

@@ -109,3 +109,32 @@ def test_mlflow_server_unreachable_is_one_line(tmp_path):
                 load_registered(cfg.mlflow)
             assert time.monotonic() - t0 < 4
             assert uri in str(ei.value) and "\n" not in str(ei.value) and ei.value.field == "mlflow.tracking_uri"
+
+
+def _cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "flows.cli.main", *args], cwd=REPO, capture_output=True, text=True,
+                          timeout=180, env={**os.environ, "PYTHONPATH": str(REPO)})
+
+
+def _one_line(p: subprocess.CompletedProcess) -> str:
+    lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
+    assert p.returncode == 2 and len(lines) == 1 and lines[0].startswith("error: "), (p.returncode, p.stderr[-2000:])
+    assert "Traceback" not in p.stdout
+    return lines[0]
+
+
+def test_mlflow_server_cli_bad_endpoints_are_one_line(s3_server, tmp_path):
+    """``lucid surrogate predict`` against a dead tracking server, and ``lucid mlflow --server``
+    with an artifact bucket that does not exist: exit 2, one line naming the endpoint, no server
+    started and nothing written."""
+    dead = f"http://127.0.0.1:{_free_port()}"
+    (tmp_path / "c.json").write_text("{}")
+    line = _one_line(_cli("surrogate", "predict", str(tmp_path / "c.json"), "--set", f'mlflow.tracking_uri="{dead}"',
+                          "--set", "mlflow.timeout_s=2"))
+    assert dead in line and "unreachable" in line
+    opts = "{" + ", ".join(f'{k} = "{v}"' for k, v in s3_server.storage_options().items()) + "}"
+    line = _one_line(_cli("mlflow", "--server", "--port", str(_free_port()), "--set",
+                          'mlflow.artifact_root="s3://no-such-bucket-lucid/ml"', "--set",
+                          f"pipeline.lake_storage_options={opts}", "--set", f'pipeline.data_dir="{tmp_path}"'))
+    assert "no-such-bucket-lucid" in line and s3_server.endpoint in line
+    assert not (tmp_path / "mlflow.db").exists()
