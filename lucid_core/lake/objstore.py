@@ -110,9 +110,10 @@ def delta_options(opts: Mapping[str, str] | None, timeout_s: float) -> dict[str,
     return out
 
 
-def probe(target: S3Target, timeout_s: float) -> None:
+def probe(target: S3Target, timeout_s: float, field: str = "pipeline.lake_root") -> None:
     """Check within ``timeout_s`` seconds that the bucket exists and the credentials may read it;
-    otherwise raise ``LucidInputError`` with one line naming the endpoint."""
+    otherwise raise ``LucidInputError`` with one line naming the endpoint (``field``: the config
+    key of the location; credentials are always ``pipeline.lake_storage_options``)."""
     from botocore.exceptions import (BotoCoreError, ClientError, ConnectionClosedError, EndpointConnectionError,
                                      NoCredentialsError, ReadTimeoutError, ConnectTimeoutError)
 
@@ -120,7 +121,7 @@ def probe(target: S3Target, timeout_s: float) -> None:
     try:
         target.client(timeout_s, attempts=1).head_bucket(Bucket=target.bucket)
     except (EndpointConnectionError, ConnectTimeoutError, ReadTimeoutError, ConnectionClosedError) as e:
-        raise LucidInputError("pipeline.lake_root", f"{where} is unreachable (time-out {timeout_s:g} s, "
+        raise LucidInputError(field, f"{where} is unreachable (time-out {timeout_s:g} s, "
                               f"pipeline.store_timeout_s): {type(e).__name__}") from None
     except NoCredentialsError:
         raise LucidInputError("pipeline.lake_storage_options", f"no credentials for {where}: set "
@@ -129,12 +130,12 @@ def probe(target: S3Target, timeout_s: float) -> None:
         code = str(e.response.get("Error", {}).get("Code", "")) or "?"
         status = e.response.get("ResponseMetadata", {}).get("HTTPStatusCode")
         if status == 404 or code in ("404", "NoSuchBucket"):
-            raise LucidInputError("pipeline.lake_root", f"bucket {target.bucket!r} does not exist at {where}") from None
+            raise LucidInputError(field, f"bucket {target.bucket!r} does not exist at {where}") from None
         if status in (401, 403) or code in ("403", "InvalidAccessKeyId", "SignatureDoesNotMatch", "AccessDenied"):
             raise LucidInputError("pipeline.lake_storage_options", f"{where} refused the credentials for bucket "
                                   f"{target.bucket!r} (HTTP {status}): check AWS_ACCESS_KEY_ID and "
                                   "AWS_SECRET_ACCESS_KEY") from None
-        raise LucidInputError("pipeline.lake_root", f"{where} answered HTTP {status} ({code}) for bucket "
+        raise LucidInputError(field, f"{where} answered HTTP {status} ({code}) for bucket "
                               f"{target.bucket!r}") from None
     except BotoCoreError as e:
-        raise LucidInputError("pipeline.lake_root", f"{where}: {type(e).__name__}: {e}") from None
+        raise LucidInputError(field, f"{where}: {type(e).__name__}: {e}") from None

@@ -50,11 +50,6 @@ def server_command(cfg, port: int | None = None) -> tuple[list[str], dict[str, s
     127.0.0.1:``port`` (default ``mlflow.port``). Local paths are made absolute and created; an
     ``s3://`` artifact root is probed (``pipeline.store_timeout_s``)."""
     m = cfg.mlflow
-    store = m.backend_store_uri
-    if store.startswith("sqlite:///"):
-        path = os.path.abspath(store.removeprefix("sqlite:///"))
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        store = "sqlite:///" + path
     art = m.artifact_root
     env = dict(os.environ)
     # MLflow 3's job executor (GenAI scorers, Huey workers) is unused by LUCID and costs start-up time
@@ -64,7 +59,7 @@ def server_command(cfg, port: int | None = None) -> tuple[list[str], dict[str, s
         if m.s3_endpoint_url:
             opts["AWS_ENDPOINT_URL"] = m.s3_endpoint_url
         target = S3Target.parse(art, opts)
-        probe(target, cfg.pipeline.store_timeout_s)
+        probe(target, cfg.pipeline.store_timeout_s, field="mlflow.artifact_root")
         env["MLFLOW_S3_ENDPOINT_URL"] = target.endpoint
         for var, names in (("AWS_ACCESS_KEY_ID", ("access_key_id",)), ("AWS_SECRET_ACCESS_KEY", ("secret_access_key",)),
                            ("AWS_SESSION_TOKEN", ("session_token", "token")), ("AWS_DEFAULT_REGION", ("region",))):
@@ -74,6 +69,11 @@ def server_command(cfg, port: int | None = None) -> tuple[list[str], dict[str, s
     elif "://" not in art:
         art = os.path.abspath(art)
         os.makedirs(art, exist_ok=True)
+    store = m.backend_store_uri  # after the probe: a bad artifact root creates nothing
+    if store.startswith("sqlite:///"):
+        path = os.path.abspath(store.removeprefix("sqlite:///"))
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        store = "sqlite:///" + path
     p = m.port if port is None else port
     argv = [sys.executable, "-m", "mlflow", "server", "--backend-store-uri", store, "--serve-artifacts",
             "--artifacts-destination", art, "--host", "127.0.0.1", "--port", str(p), "--workers", "1"]

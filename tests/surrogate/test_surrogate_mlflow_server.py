@@ -124,17 +124,19 @@ def _one_line(p: subprocess.CompletedProcess) -> str:
 
 
 def test_mlflow_server_cli_bad_endpoints_are_one_line(s3_server, tmp_path):
-    """``lucid surrogate predict`` against a dead tracking server, and ``lucid mlflow --server``
-    with an artifact bucket that does not exist: exit 2, one line naming the endpoint, no server
-    started and nothing written."""
+    """``lucid surrogate predict`` against a dead tracking server: exit 2, one line naming the URI.
+    ``lucid mlflow --server`` with an artifact bucket that does not exist fails before a server
+    starts or a store is created (the core call, to spare a second CLI process)."""
+    from lucid_core.surrogate.mlflow_server import server_command
+
     dead = f"http://127.0.0.1:{_free_port()}"
     (tmp_path / "c.json").write_text("{}")
     line = _one_line(_cli("surrogate", "predict", str(tmp_path / "c.json"), "--set", f'mlflow.tracking_uri="{dead}"',
                           "--set", "mlflow.timeout_s=2"))
     assert dead in line and "unreachable" in line
-    opts = "{" + ", ".join(f'{k} = "{v}"' for k, v in s3_server.storage_options().items()) + "}"
-    line = _one_line(_cli("mlflow", "--server", "--port", str(_free_port()), "--set",
-                          'mlflow.artifact_root="s3://no-such-bucket-lucid/ml"', "--set",
-                          f"pipeline.lake_storage_options={opts}", "--set", f'pipeline.data_dir="{tmp_path}"'))
-    assert "no-such-bucket-lucid" in line and s3_server.endpoint in line
+    cfg = tiny_cfg(None, ['mlflow.artifact_root="s3://no-such-bucket-lucid/ml"', f'pipeline.data_dir="{tmp_path}"'])
+    cfg.pipeline.lake_storage_options = s3_server.storage_options()
+    with pytest.raises(LucidInputError, match="no-such-bucket-lucid") as ei:
+        server_command(cfg, _free_port())
+    assert s3_server.endpoint in str(ei.value)
     assert not (tmp_path / "mlflow.db").exists()
