@@ -20,6 +20,7 @@ import hashlib
 import json
 import os
 import tempfile
+import warnings
 from dataclasses import dataclass
 from importlib import metadata
 from typing import Any, Iterator, Sequence
@@ -52,26 +53,31 @@ except Exception:  # pragma: no cover
     _PythonModel = object  # type: ignore[assignment,misc]
 
 
-class FastConfigNetPyfunc(_PythonModel):  # type: ignore[misc,valid-type]
-    """pyfunc wrapper: ``predict(batch)`` with a ``collate``d batch (dict of arrays) -> P(fail),
-    re-centred on the stored decision threshold (>= 0.5 means "fails")."""
+# MLflow warns at class creation that ``predict`` has no type hints (it would then validate and
+# convert the input); the input is a collated dict of arrays that must pass unchanged. The warning
+# is raised under MLflow's own warning filters, so only recording it keeps it off stderr, where it
+# broke the CLI's one-line errors of every command that imports this module.
+with warnings.catch_warnings(record=True):
+    class FastConfigNetPyfunc(_PythonModel):  # type: ignore[misc,valid-type]
+        """pyfunc wrapper: ``predict(batch)`` with a ``collate``d batch (dict of arrays) -> P(fail),
+        re-centred on the stored decision threshold (>= 0.5 means "fails")."""
 
-    def load_context(self, context) -> None:
-        import torch
+        def load_context(self, context) -> None:
+            import torch
 
-        with open(context.artifacts["hparams"]) as f:
-            hp = ModelHParams.from_dict(json.load(f))
-        self.net = FastConfigNet(hp)
-        self.net.load_state_dict(torch.load(context.artifacts["state"], map_location="cpu", weights_only=True))
-        self.net.eval()
+            with open(context.artifacts["hparams"]) as f:
+                hp = ModelHParams.from_dict(json.load(f))
+            self.net = FastConfigNet(hp)
+            self.net.load_state_dict(torch.load(context.artifacts["state"], map_location="cpu", weights_only=True))
+            self.net.eval()
 
-    def predict(self, context, model_input, params=None):  # noqa: D401 - MLflow's signature
-        import torch
+        def predict(self, context, model_input, params=None):  # noqa: D401 - MLflow's signature
+            import torch
 
-        batch = {k: torch.as_tensor(np.asarray(v)) for k, v in dict(model_input).items()}
-        t = float(self.net.decision_threshold)  # re-centred like FastConfigNet.predict_failure
-        with torch.no_grad():
-            return torch.sigmoid(self.net(batch) - float(np.log(t / (1.0 - t)))).numpy()
+            batch = {k: torch.as_tensor(np.asarray(v)) for k, v in dict(model_input).items()}
+            t = float(self.net.decision_threshold)  # re-centred like FastConfigNet.predict_failure
+            with torch.no_grad():
+                return torch.sigmoid(self.net(batch) - float(np.log(t / (1.0 - t)))).numpy()
 
 
 @dataclass
@@ -94,11 +100,15 @@ def tracking(mcfg) -> Iterator[Any]:
     import mlflow
     from mlflow.tracking import MlflowClient
 
+    from lucid_core.surrogate.mlflow_server import check_reachable, is_server_uri
+
     uri = mcfg.tracking_uri
     if uri.startswith("sqlite:///"):
         path = uri.removeprefix("sqlite:///")
         d = os.path.dirname(os.path.abspath(path))
         os.makedirs(d, exist_ok=True)
+    if is_server_uri(uri):  # fail in mlflow.timeout_s with one line, not after MLflow's minutes of retries
+        check_reachable(uri, mcfg.timeout_s)
     prev = mlflow.get_tracking_uri()
     mlflow.set_tracking_uri(uri)
     mlflow.set_registry_uri(uri)
@@ -109,9 +119,13 @@ def tracking(mcfg) -> Iterator[Any]:
 
 
 def _experiment_id(client, mcfg) -> str:
+    from lucid_core.surrogate.mlflow_server import is_server_uri
+
     exp = client.get_experiment_by_name(mcfg.experiment_name)
     if exp is not None:
         return exp.experiment_id
+    if is_server_uri(mcfg.tracking_uri):  # the server proxies artifacts to its own artifact root
+        return client.create_experiment(mcfg.experiment_name)
     root = mcfg.artifact_root
     if "://" not in root:
         root = os.path.abspath(root)
