@@ -32,6 +32,7 @@ def compare_designs(
     import json
 
     from flows._artifacts import publish_table
+    from flows._runners import parallel
     from lucid_core.eval.compare import Trial, check_request, summarize
     from tasks.compare import run_trial_task
     from tasks.lake import upsert_rows
@@ -43,9 +44,11 @@ def compare_designs(
     check_request(load_environment(cfg, radio_map_id), designs, robots, rates_mbps, seeds, cfg.nav.d_min_m)
     log.info("compare_designs: %s x robots %s x rates %s x %d seed(s) on radio map %s", designs, robots, rates_mbps,
              seeds, radio_map_id)
-    futures = [run_trial_task.submit(cfg, radio_map_id, d, int(k), float(r), int(s))
-               for k in robots for r in rates_mbps for s in range(int(first_seed), int(first_seed) + int(seeds)) for d in designs]
-    rows = [f.result() for f in futures]
+    with parallel(cfg) as pool:  # pipeline.task_runner: threads, sequential or Dask (flows._runners)
+        futures = [pool.submit(run_trial_task, cfg, radio_map_id, d, int(k), float(r), int(s))
+                   for k in robots for r in rates_mbps for s in range(int(first_seed), int(first_seed) + int(seeds))
+                   for d in designs]
+        rows = [f.result() for f in futures]
     log.info("compare_designs: %d trials executed", len(rows))
     upsert_rows(cfg, "trials", rows)
     log.info("lake: %d trials archived", len(rows))

@@ -1,4 +1,5 @@
-"""Deployments of LUCID's flows, served by ``lucid serve`` (a Prefect runner process).
+"""Deployments of LUCID's flows, served by ``lucid serve`` (a Prefect runner process) or registered
+to a work pool by ``lucid deploy`` and run by ``lucid worker`` processes (``deploy_to_pool``).
 
 ``batch-convert`` runs ``convert_inbox`` on ``pipeline.convert_cron``; every other flow is
 deployed without a schedule so operators trigger it from the UI (its Run button POSTs
@@ -20,6 +21,7 @@ edits it for operators:
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any, Optional
 
 from flows.registry import FLOWS, available, load_flow
@@ -66,8 +68,9 @@ def operator_schema(schema: Any) -> Any:
 
 
 def build_deployments(cfg, config: Optional[str] = None, sets: Optional[list[str]] = None,
-                      only: Optional[list[str]] = None) -> list:
-    """``RunnerDeployment`` objects for every available flow (or the names in ``only``)."""
+                      only: Optional[list[str]] = None, **to_deployment_kw: Any) -> list:
+    """``RunnerDeployment`` objects for every available flow (or the names in ``only``);
+    ``to_deployment_kw`` go to every ``Flow.to_deployment`` (entrypoint type, job variables)."""
     deps = []
     for flow_name, dep_name, cron_field in DEPLOYMENTS:
         if flow_name not in FLOWS or not available(flow_name):
@@ -77,7 +80,8 @@ def build_deployments(cfg, config: Optional[str] = None, sets: Optional[list[str
         fl = load_flow(flow_name)
         params = {"config": config, "sets": list(sets or [])}
         kw = {"cron": getattr(cfg.pipeline, cron_field)} if cron_field else {}
-        dep = fl.to_deployment(name=dep_name, parameters=params, tags=["lucid"], description=_summary(fl), **kw)
+        dep = fl.to_deployment(name=dep_name, parameters=params, tags=["lucid"], description=_summary(fl), **kw,
+                               **to_deployment_kw)
         operator_schema(dep._parameter_openapi_schema)  # no public setter in Prefect 3.x
         deps.append(dep)
     return deps
@@ -97,3 +101,48 @@ def serve(cfg, config: Optional[str] = None, sets: Optional[list[str]] = None,
     from prefect import serve as prefect_serve
 
     prefect_serve(*build_deployments(cfg, config, sets, only), print_starting_message=True)
+
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+"""The folder holding ``flows/``, ``tasks/`` and ``lucid_core/`` (a worker imports them from here)."""
+
+
+def ensure_work_pool(pool: str) -> bool:
+    """Create the Prefect work pool ``pool`` of type ``process`` unless it exists; True if created.
+    Raises ``LucidInputError`` if a pool of that name has another type (its jobs would not run
+    LUCID's flows in a local process)."""
+    from prefect.client.orchestration import get_client
+    from prefect.client.schemas.actions import WorkPoolCreate
+    from prefect.exceptions import ObjectAlreadyExists
+
+    from lucid_core.errors import LucidInputError
+
+    with get_client(sync_client=True) as client:
+        try:
+            client.create_work_pool(WorkPoolCreate(name=pool, type="process"))
+            return True
+        except ObjectAlreadyExists:
+            kind = client.read_work_pool(pool).type
+            if kind != "process":
+                raise LucidInputError("pipeline.work_pool", f"work pool {pool!r} has type {kind!r}, not 'process'") from None
+            return False
+
+
+def deploy_to_pool(cfg, pool: str, config: Optional[str] = None, sets: Optional[list[str]] = None,
+                   only: Optional[list[str]] = None, workdir: Optional[str] = None) -> list[str]:
+    """Register the deployments of ``build_deployments`` to the process work pool ``pool`` (created
+    if missing); returns the deployment names ("flow/deployment").
+
+    No image and no code storage: each deployment's entrypoint is a module path
+    (``flows.convert_scene.convert_scene``), so a ``lucid worker`` on a machine with this checkout
+    (``REPO_ROOT`` joins its ``PYTHONPATH``) imports the flow itself. Its runs start in ``workdir``
+    (default: the current folder), where relative config paths (``data/``, ``conf/``) resolve.
+    """
+    from prefect.deployments.runner import EntrypointType, deploy
+
+    ensure_work_pool(pool)
+    wd = str(Path(workdir or Path.cwd()).resolve())
+    jv = {"working_dir": wd, "env": {"PYTHONPATH": str(REPO_ROOT)}}
+    deps = build_deployments(cfg, config, sets, only, entrypoint_type=EntrypointType.MODULE_PATH, job_variables=jv)
+    deploy(*deps, work_pool_name=pool, build=False, push=False, print_next_steps_message=False, ignore_warnings=True)
+    return [f"{d.flow_name}/{d.name}" for d in deps]

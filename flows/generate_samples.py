@@ -2,8 +2,8 @@
 
 Training data for FastConfigNet (paper Sec. IV): counts ``surrogate.samples.robots_*``, rates
 ``surrogate.samples.rate_*_mbps``, starts and goals seeded on each twin's nav graph; each point is one
-``evaluate-point`` task run in parallel by the flow's task runner (threads here; the Dask task
-runner of prefect-dask on a cluster); rows are upserted once all evaluations finished.
+``evaluate-point`` task run in parallel on ``pipeline.task_runner`` (threads, or prefect-dask's
+``DaskTaskRunner``: ``flows._runners``); rows are upserted once all evaluations finished.
 """
 
 from __future__ import annotations
@@ -12,13 +12,12 @@ from collections import Counter
 from typing import Optional
 
 from prefect import flow, get_run_logger
-from prefect.task_runners import ThreadPoolTaskRunner
 
 from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
-@flow(name="generate_samples", log_prints=True, task_runner=ThreadPoolTaskRunner(max_workers=2))
+@flow(name="generate_samples", log_prints=True)
 @fails_cleanly
 def generate_samples(
     radio_map_ids: list[str],
@@ -46,6 +45,7 @@ def generate_samples(
     from tasks.lake import upsert_rows
     from tasks.surrogate import draw_sample_points
     from flows._artifacts import publish_points, publish_table
+    from flows._runners import parallel
 
     cfg = flow_config(config, sets)
     radio_map_ids = [radio_map_id_of(cfg, r, f"radio_map_ids[{k}]") for k, r in enumerate(radio_map_ids)]
@@ -58,13 +58,14 @@ def generate_samples(
     log = get_run_logger()
     log.info("generate_samples: %d point(s) per twin on %d twin(s), labelled by %s (time limit %g s)", n,
              len(radio_map_ids), planner, tl)
-    futures = []
-    for k, rid in enumerate(radio_map_ids):
-        for p in draw_sample_points(cfg, rid, n, seed + 1000 * k):
-            futures.append(evaluate_point.submit(
-                cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner, seed=p["seed"],
-                starts=p["starts"], goals=p["goals"], source="generate_samples"))
-    outs = [f.result() for f in futures]
+    points = [(rid, p) for k, rid in enumerate(radio_map_ids) for p in draw_sample_points(cfg, rid, n, seed + 1000 * k)]
+    with parallel(cfg) as pool:
+        log.info("generate_samples: labelling %d point(s) on %s (%s worker(s))", len(points), pool.kind,
+                 pool.workers or "?")
+        futures = [pool.submit(evaluate_point, cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner,
+                               seed=p["seed"], starts=p["starts"], goals=p["goals"], source="generate_samples")
+                   for rid, p in points]
+        outs = [f.result() for f in futures]
     rows = [o["row"] for o in outs]
     log.info("generate_samples: %d points evaluated", len(rows))
     for r in rows:  # the row has no planner reason: a failed plan that used the whole limit timed out

@@ -1,8 +1,10 @@
-"""Top-level ``lucid`` commands of the pipeline group: ``server``, ``serve``, ``run``.
+"""Top-level ``lucid`` commands of the pipeline group: ``server``, ``serve``, ``deploy``, ``worker``, ``run``.
 
 * ``lucid server``: the Prefect API server and UI on ``pipeline.server_host:server_port``.
 * ``lucid serve``: register the deployments (batch conversion on a cron, every flow runnable
-  from the UI) with that server and run them as they are triggered.
+  from the UI) with that server and run them as they are triggered, in this one process.
+* ``lucid deploy``: register the same deployments to the process work pool ``pipeline.work_pool``;
+  ``lucid worker`` (one per machine, any number) polls that pool and runs them.
 * ``lucid run FLOW --param k=v``: run one flow now, in this process.
 """
 
@@ -51,6 +53,22 @@ def api_url(cfg) -> str:
     return f"http://{cfg.pipeline.server_host}:{cfg.pipeline.server_port}/api"
 
 
+def require_server(cfg) -> str:
+    """``PREFECT_API_URL`` (default: the configured server), after the pipeline env is set; raises
+    ``LucidInputError`` naming the URL when no Prefect server answers there within 5 s."""
+    import httpx
+
+    from lucid_core.errors import LucidInputError
+
+    url = os.environ.setdefault("PREFECT_API_URL", api_url(cfg))
+    set_pipeline_env(cfg)
+    try:
+        httpx.get(f"{url}/health", timeout=5.0).raise_for_status()
+    except httpx.HTTPError:
+        raise LucidInputError("PREFECT_API_URL", f"no Prefect server at {url}; start one with `lucid server`") from None
+    return url
+
+
 def _parse_params(items: Optional[list[str]]) -> dict:
     from lucid_core.config.loader import _parse_value
     from lucid_core.errors import LucidInputError
@@ -96,20 +114,71 @@ def register(root: typer.Typer) -> None:
         only: Annotated[Optional[list[str]], typer.Option("--only", help="serve only these flows/deployments")] = None,
     ) -> None:
         """Register LUCID's deployments (with schedules) and serve them until interrupted."""
-        import httpx
-
-        from lucid_core.errors import LucidInputError
-
         cfg = load_cli_config(config, sets)
-        url = os.environ.setdefault("PREFECT_API_URL", api_url(cfg))
-        set_pipeline_env(cfg)
-        try:
-            httpx.get(f"{url}/health", timeout=5.0).raise_for_status()
-        except httpx.HTTPError:
-            raise LucidInputError("PREFECT_API_URL", f"no Prefect server at {url}; start one with `lucid server`") from None
+        require_server(cfg)
         from flows.deployments import serve as serve_deployments
 
         serve_deployments(cfg, str(config) if config else None, sets, only)
+
+    @root.command("deploy")
+    @handle_errors
+    def deploy(
+        config: ConfigOpt = None,
+        sets: SetOpt = None,
+        pool: Annotated[Optional[str], typer.Option("--pool", help="work pool (default pipeline.work_pool); "
+                                                    "created as type process if missing")] = None,
+        only: Annotated[Optional[list[str]], typer.Option("--only", help="deploy only these flows/deployments")] = None,
+        workdir: Annotated[Optional[Path], typer.Option("--workdir", help="folder the workers run flows in "
+                                                        "(default: this one; relative config paths resolve there)")] = None,
+        json_out: JsonOpt = False,
+    ) -> None:
+        """Register LUCID's deployments (with schedules) to a process work pool; `lucid worker` runs them."""
+        from flows.deployments import deploy_to_pool
+
+        cfg = load_cli_config(config, sets)
+        url = require_server(cfg)
+        pool = pool or cfg.pipeline.work_pool
+        names = deploy_to_pool(cfg, pool, str(Path(config).resolve()) if config else None, sets, only,
+                               str(workdir) if workdir else None)
+        if json_out:
+            print_json({"api": url, "pool": pool, "deployments": names})
+        else:
+            console.print(f"{len(names)} deployment(s) on work pool {pool!r} at {url}; start workers with "
+                          f"`lucid worker --pool {pool}`")
+            for n in names:
+                console.print(f"  {n}")
+
+    @root.command("worker")
+    @handle_errors
+    def worker(
+        config: ConfigOpt = None,
+        sets: SetOpt = None,
+        pool: Annotated[Optional[str], typer.Option("--pool", help="work pool to poll (default pipeline.work_pool)")] = None,
+        limit: Annotated[Optional[int], typer.Option("--limit", min=1, help="flow runs at once on this worker")] = None,
+        name: Annotated[Optional[str], typer.Option("--name", help="worker name (default: Prefect's)")] = None,
+    ) -> None:
+        """Start a Prefect process worker on a work pool: it runs the flow runs of `lucid deploy`'s deployments."""
+        from flows.deployments import REPO_ROOT, ensure_work_pool
+
+        cfg = load_cli_config(config, sets)
+        require_server(cfg)
+        pool = pool or cfg.pipeline.work_pool
+        ensure_work_pool(pool)
+        exe = Path(sys.executable).with_name("prefect")
+        cmd = [str(exe) if exe.exists() else "prefect", "worker", "start", "--pool", pool, "--type", "process"]
+        if limit:
+            cmd += ["--limit", str(limit)]
+        if name:
+            cmd += ["--name", name]
+        # the flow runs import flows/, tasks/ and lucid_core/ by module path (deploy_to_pool)
+        os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(REPO_ROOT), os.environ.get("PYTHONPATH")) if p)
+        console.print(f"worker on pool {pool!r} at {os.environ['PREFECT_API_URL']}")
+        sys.stdout.flush()
+        sys.stderr.flush()
+        # exec (as `lucid server`): a SIGTERM reaches the worker itself
+        if Path(cmd[0]).is_absolute():
+            os.execve(cmd[0], cmd, os.environ.copy())
+        os.execvpe(cmd[0], cmd, os.environ.copy())
 
     @root.command("run")
     @handle_errors

@@ -1,6 +1,6 @@
-"""Lake, data folders and Prefect pipeline settings."""
+"""Lake, data folders and Prefect pipeline settings (task runner: threads or Dask)."""
 
-from typing import Optional
+from typing import Literal, Optional
 
 from pydantic import Field
 
@@ -22,3 +22,15 @@ class PipelineConfig(Section):
     server_port: int = 4200
     task_retries: int = Field(2, ge=0, description="retries of tasks that can fail transiently")
     task_retry_delay_s: float = Field(2.0, ge=0)
+    task_runner: Literal["threads", "sequential", "dask"] = Field(
+        "threads", description="how a flow runs its independent tasks (labelling, trials, batch conversion): "
+        "threads in the flow process, sequential (one at a time), or dask (prefect-dask DaskTaskRunner)")
+    threads: int = Field(2, ge=1, description="task threads per flow run when task_runner = threads")
+    dask_workers: int = Field(2, ge=1, description="worker processes of the LocalCluster a dask run starts "
+                              "(one thread each); ignored when dask_address is set")
+    dask_address: Optional[str] = Field(None, description="tcp://host:port of an existing Dask scheduler "
+                                        "(unset: start a LocalCluster of dask_workers)")
+    dask_timeout_s: float = Field(20.0, gt=0, description="seconds to connect to dask_address (or start the "
+                                  "LocalCluster) before the run fails")
+    work_pool: str = Field("lucid", min_length=1, description="Prefect work pool (type process) that "
+                           "`lucid deploy` registers the deployments to and `lucid worker` polls")
