@@ -70,7 +70,35 @@ def convert_inbox(config: Optional[str] = None, sets: Optional[list[str]] = None
     inbox.mkdir(parents=True, exist_ok=True)
     files = sorted(p for p in inbox.iterdir() if p.suffix.lower() in USD_SUFFIXES)
     get_run_logger().info("inbox %s: %d USD file(s)", inbox, len(files))
-    return [convert_scene(str(p), config=config, sets=sets) for p in files]
+    if cfg.pipeline.task_runner != "dask" or len(files) < 2:
+        # one conversion at a time in this process: USD, numba and Mitsuba are not shared across threads
+        return [convert_scene(str(p), config=config, sets=sets) for p in files]
+    return _convert_on_dask(cfg, files)
+
+
+def _convert_on_dask(cfg, files: list[Path]) -> list[dict]:
+    """Every file's ``convert-usd`` task at once on the Dask cluster (one conversion per worker
+    process); the lake rows are upserted once all conversions finished, so a failed or killed
+    conversion leaves the lake as it was, and the rerun converts only what is not cached."""
+    from flows._runners import parallel
+    from tasks._common import run_cached
+    from tasks.lake import upsert_rows
+    from tasks.scene import convert_usd, scene_content_hash, twin_files_exist
+
+    for p in files:
+        scene_content_hash(p)
+    with parallel(cfg) as pool:
+        futures = [pool.submit(convert_usd, cfg, str(p)) for p in files]
+        outs = [f.result() for f in futures]
+    # a cached conversion whose twin folder was deleted since: converted again, here
+    outs = [o if twin_files_exist(o) else run_cached(convert_usd, cfg, str(p), valid=twin_files_exist)
+            for p, o in zip(files, outs)]
+    upsert_rows(cfg, "scenes", [o["scene_row"] for o in outs])
+    upsert_rows(cfg, "assets", [r for o in outs for r in o["asset_rows"]])
+    upsert_rows(cfg, "twins", [o["twin_row"] for o in outs])
+    get_run_logger().info("inbox: %d scene(s) converted on Dask", len(outs))
+    return [{"scene_id": o["scene_id"], "twin_id": o["twin_id"], "name": o["twin_row"]["name"],
+             "twin_uri": o["twin_row"]["twin_uri"]} for o in outs]
 
 
 @flow(name="generate_scene", log_prints=True)

@@ -90,8 +90,9 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
     topts = tag_options(cfg)  # a bad overrides file fails before the (slow) ingestion
     scene = ingest_stage(src, progress=lambda n: say("ingest", n, None), **ingest_options(cfg))
     say("tag", 0, len(scene.assets))
+    tstats: dict = {}
     tags = tag_scene(scene, make_tagger(cfg), cache_dir=None if tag_cache_dir is None else Path(tag_cache_dir),
-                     progress=lambda d, t: say("tag", d, t), **topts)
+                     progress=lambda d, t: say("tag", d, t), stats=tstats, **topts)
     say("decimate", None, None)
     dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins,
                    max_voxel_m=cfg.scene.max_voxel_m, positions=cfg.scene.cluster_positions, progress=lambda s: say(f"decimate: {s}", None, None))
@@ -109,6 +110,10 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
             "ingest": ingest_report(scene, cfg),
             "tags": {k: t.to_dict() for k, t in sorted(tags.items())},
             "needs_review": sorted(k for k, t in tags.items() if t.needs_review),
+            # Phase III edits: tags are keyed by asset content hash, so an edit re-tags only the
+            # assets whose bytes changed (misses); the rest come from the cache (hits)
+            "tag_cache": {"assets": tstats.get("assets", 0), "hits": tstats.get("cache_hits", 0),
+                          "misses": tstats.get("tagged", 0)},
             "seconds": time.perf_counter() - t0,
         }
         aps = stage_access_points(scene)

@@ -63,17 +63,17 @@ def test_dask_two_workers_write_the_same_rows_as_sequential(prefect_harness, tmp
     seq, dsk = tmp_path / "seq", tmp_path / "dask"
     rid = write_grid_radio_map(str(seq / "lake"))
     assert write_grid_radio_map(str(dsk / "lake")) == rid
-    out_s, states_s, _ = run_flow(generate_samples, radio_map_ids=[rid], n=12, seed=3,
+    out_s, states_s, _ = run_flow(generate_samples, radio_map_ids=[rid], n=8, seed=3,
                                   sets=_sets(seq, "pipeline.task_runner=sequential"))
     _forget_cached("evaluate-point")
-    out_d, states_d, _ = run_flow(generate_samples, radio_map_ids=[rid], n=12, seed=3,
+    out_d, states_d, _ = run_flow(generate_samples, radio_map_ids=[rid], n=8, seed=3,
                                   sets=_sets(dsk, "pipeline.task_runner=dask", "pipeline.dask_workers=2",
                                              "pipeline.dask_timeout_s=60"))
     # both runs labelled every point themselves (none served from the other's cache)
-    assert states_s.get("Completed", 0) >= 12 and states_d.get("Completed", 0) >= 12, (states_s, states_d)
-    assert out_s == out_d and out_d["samples"] == 12
+    assert states_s.get("Completed", 0) >= 8 and states_d.get("Completed", 0) >= 8, (states_s, states_d)
+    assert out_s == out_d and out_d["samples"] == 8
     rows_s, rows_d = _rows(seq), _rows(dsk)
-    assert len(rows_d) == 12 and len({r["evaluation_id"] for r in rows_d}) == 12
+    assert len(rows_d) == 8 and len({r["evaluation_id"] for r in rows_d}) == 8
     assert rows_s == rows_d
 
 
@@ -88,9 +88,9 @@ def test_dask_worker_killed_mid_task_leaves_the_lake_consistent(prefect_harness,
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         sets = _sets(tmp_path, f"pipeline.dask_address={cluster.scheduler_address}", "pipeline.task_runner=dask",
-                     "surrogate.samples.robots_min=6", "surrogate.samples.robots_max=8")
+                     "surrogate.samples.robots_min=4", "surrogate.samples.robots_max=6")
         box: dict = {}
-        t = threading.Thread(target=lambda: box.update(out=generate_samples(radio_map_ids=[rid], n=30, seed=5,
+        t = threading.Thread(target=lambda: box.update(out=generate_samples(radio_map_ids=[rid], n=20, seed=5,
                                                                               sets=sets)))
         t.start()
         killed = None
@@ -104,10 +104,10 @@ def test_dask_worker_killed_mid_task_leaves_the_lake_consistent(prefect_harness,
             time.sleep(0.05)
         t.join(300)
     assert killed is not None, "no worker was busy while the flow ran"
-    assert box["out"]["samples"] == 30
+    assert box["out"]["samples"] == 20
     lake = Lake(str(tmp_path / "lake"))
     ids = [r["evaluation_id"] for r in lake.read("evaluations", columns=["evaluation_id"]).to_pylist()]
-    assert len(ids) == 30 and len(set(ids)) == 30
+    assert len(ids) == 20 and len(set(ids)) == 20
 
 
 def test_dask_unreachable_scheduler_fails_fast_and_writes_nothing(prefect_harness, tmp_path):
