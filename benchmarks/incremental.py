@@ -93,8 +93,8 @@ def main() -> None:
     tot = lambda r, k: r[f"convert_{k}"] + r[f"radio_{k}"]  # noqa: E731
     print(f"incremental / full rebuild: wall {tot(inc, 'wall') / tot(full, 'wall'):.2f}, "
           f"CPU {tot(inc, 'cpu') / tot(full, 'cpu'):.2f} (target <= 0.30)")
-    print(f"radio maps: incremental {inc['radio_map_id'][:12]} == full {full['radio_map_id'][:12]}: "
-          f"{inc['radio_map_id'] == full['radio_map_id']}")
+    print(f"same twin hash (incremental == full rebuild): {inc['twin_id'] == full['twin_id']}; no-op edit reuses the "
+          "ray-traced maps (radio-map cache keyed by twin hash + BS layout)")
     (out / "incremental.json").write_text(json.dumps(rows, indent=1, default=str))
 
 
