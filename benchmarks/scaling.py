@@ -8,7 +8,7 @@ and, for reference, on one thread (``sequential``). The twin is the analytic gri
 tests (``tests/pipeline/ui_fixtures.py``: an open GRID x GRID m floor, 2 BSs, log-distance gain), so
 the work is the planner + RRM validator of each point, not Sionna.
 
-Throughput counts the task runs only: points / (last task end - first task start), from the task
+Throughput counts the task runs only: points (or trials) / (last task end - first task start), from the task
 runs' times in the Prefect API, so the cluster's start-up (spawning workers, importing LUCID) is
 left out; the flow's wall time, with it, is printed too. Every run labels the same points: the
 cached results of the previous run are deleted first. One run each; the load averages of the
@@ -66,6 +66,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--points", type=int, default=48, help="labelled points per run")
     ap.add_argument("--grid", type=int, default=16, help="grid twin side (m)")
+    ap.add_argument("--batch", type=int, default=4, help="points per labelling task (surrogate.samples.batch)")
     ap.add_argument("--trial-seeds", type=int, default=4, help="seeds per (design, robots, rate) in the trials")
     ap.add_argument("--out", default="/tmp/scaling")
     args = ap.parse_args()
@@ -85,22 +86,24 @@ def main() -> None:
     rid = write_grid_radio_map(str(out / "lake"), n=args.grid)
     base = [f"pipeline.data_dir={out / 'data'}", f"pipeline.lake_root={out / 'lake'}", "pipeline.dask_timeout_s=120",
             "surrogate.samples.robots_min=4", "surrogate.samples.robots_max=10", "surrogate.samples.planner=wcbs",
-            "surrogate.samples.time_limit_s=10", "planner.time_limit_s=10"]
+            "surrogate.samples.time_limit_s=10", "planner.time_limit_s=10",
+            f"surrogate.samples.batch={args.batch}"]
     runners = [("sequential (1 thread)", ["pipeline.task_runner=sequential"]),
                ("dask, 1 worker", ["pipeline.task_runner=dask", "pipeline.dask_workers=1"]),
                ("dask, 2 workers", ["pipeline.task_runner=dask", "pipeline.dask_workers=2"])]
     res: dict = {}
     for label, sets in runners:
         load0 = os.getloadavg()
-        n, span, wall = _run(generate_samples, "evaluate-point", radio_map_ids=[rid], n=args.points, seed=11,
+        n, span, wall = _run(generate_samples, "evaluate-points", radio_map_ids=[rid], n=args.points, seed=11,
                              sets=base + sets)
-        res[("labelling", label)] = (n, span, wall, load0)
+        res[("labelling", label)] = (args.points, span, wall, load0)
         n, span, wall = _run(compare_designs, "compare-trial", radio_map_id=rid, robots=[6], rates_mbps=[3.0, 9.0],
                              seeds=args.trial_seeds, sets=base + sets)
-        res[("trials", label)] = (n, span, wall, load0)
-    print(f"# grid twin {args.grid} x {args.grid} m, 2 BSs; {args.points} labelled points (wcbs, 4-10 robots); "
+        res[("trials", label)] = (n, span, wall, load0)  # one trial per task
+    print(f"# grid twin {args.grid} x {args.grid} m, 2 BSs; {args.points} labelled points (wcbs, 4-10 robots) "
+          f"in tasks of {args.batch}; "
           f"trials: 2 designs x 6 robots x 2 rates x {args.trial_seeds} seeds; {os.cpu_count()} cores")
-    print(f"{'work':10s} {'runner':22s} {'tasks':>6s} {'task span s':>12s} {'per s':>7s} {'flow wall s':>12s} "
+    print(f"{'work':10s} {'runner':22s} {'items':>6s} {'task span s':>12s} {'per s':>7s} {'flow wall s':>12s} "
           f"{'vs 1 worker':>12s} {'load 1/5/15 at start':>22s}")
     for work in ("labelling", "trials"):
         one = res[(work, "dask, 1 worker")]

@@ -1,9 +1,10 @@
 """``generate_samples``: seeded candidate points on twins -> wireless CBS + RRM -> ``evaluations``.
 
 Training data for FastConfigNet (paper Sec. IV): counts ``surrogate.samples.robots_*``, rates
-``surrogate.samples.rate_*_mbps``, starts and goals seeded on each twin's nav graph; each point is one
-``evaluate-point`` task run in parallel on ``pipeline.task_runner`` (threads, or prefect-dask's
-``DaskTaskRunner``: ``flows._runners``); rows are upserted once all evaluations finished.
+``surrogate.samples.rate_*_mbps``, starts and goals seeded on each twin's nav graph; every
+``surrogate.samples.batch`` points are one ``evaluate-points`` task, run in parallel on
+``pipeline.task_runner`` (threads, or prefect-dask's ``DaskTaskRunner``: ``flows._runners``); rows
+are upserted once all evaluations finished.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ def generate_samples(
         sets: config overrides `section.key=value` (internal: set by `lucid serve`).
     """
     from lucid_core.surrogate.samples import TIMEOUT
-    from tasks.evaluate import evaluate_point
+    from tasks.evaluate import evaluate_points
     from tasks.lake import upsert_rows
     from tasks.surrogate import draw_sample_points
     from flows._artifacts import publish_points, publish_table
@@ -58,14 +59,17 @@ def generate_samples(
     log = get_run_logger()
     log.info("generate_samples: %d point(s) per twin on %d twin(s), labelled by %s (time limit %g s)", n,
              len(radio_map_ids), planner, tl)
-    points = [(rid, p) for k, rid in enumerate(radio_map_ids) for p in draw_sample_points(cfg, rid, n, seed + 1000 * k)]
+    size = cfg.surrogate.samples.batch
+    batches = []  # (radio map, up to `size` points): one evaluate-points task each
+    for k, rid in enumerate(radio_map_ids):
+        pts = draw_sample_points(cfg, rid, n, seed + 1000 * k)
+        batches.extend((rid, pts[i : i + size]) for i in range(0, len(pts), size))
     with parallel(cfg) as pool:
-        log.info("generate_samples: labelling %d point(s) on %s (%s worker(s))", len(points), pool.kind,
-                 pool.workers or "?")
-        futures = [pool.submit(evaluate_point, cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner,
-                               seed=p["seed"], starts=p["starts"], goals=p["goals"], source="generate_samples")
-                   for rid, p in points]
-        outs = [f.result() for f in futures]
+        log.info("generate_samples: labelling %d point(s) in %d task(s) on %s (%s worker(s))",
+                 sum(len(b) for _, b in batches), len(batches), pool.kind, pool.workers or "?")
+        futures = [pool.submit(evaluate_points, cfg, rid, b, planner=planner, source="generate_samples")
+                   for rid, b in batches]
+        outs = [o for f in futures for o in f.result()]
     rows = [o["row"] for o in outs]
     log.info("generate_samples: %d points evaluated", len(rows))
     for r in rows:  # the row has no planner reason: a failed plan that used the whole limit timed out

@@ -29,3 +29,23 @@ def evaluate_point(cfg: Any, radio_map_id: str, robots: int, rate_mbps: float, p
 
     return evaluate(cfg, lake_of(cfg), radio_map_id, robots, rate_mbps, planner, seed, starts=starts, goals=goals,
                     source=source, intent_id=intent_id)
+
+
+def _points_key(p: dict) -> Any:
+    cfg = p["cfg"]
+    # the points themselves (robots, rate, seed, starts, goals): a batch of unchanged points on an
+    # unchanged twin and cfg(u) is never re-evaluated
+    return [p["radio_map_id"], p["points"], p["planner"], p.get("source"), cfg.planner, cfg.rrm, cfg.nav, cfg.problem]
+
+
+@lucid_task(name="evaluate-points", key=_points_key)
+def evaluate_points(cfg: Any, radio_map_id: str, points: list[dict], planner: str, source: str = "") -> list[dict]:
+    """``evaluate_point`` for each of ``points`` (dicts with robots, rate_mbps, seed, starts, goals),
+    in order, in one task run: labelling submits ``surrogate.samples.batch`` points per task, so
+    the per-task cost of the orchestration (API calls, result files, scheduling) is paid once per
+    batch instead of once per point. Nothing is committed here (the flow upserts)."""
+    from lucid_core.stages.evaluate import evaluate_point as evaluate
+
+    lake = lake_of(cfg)
+    return [evaluate(cfg, lake, radio_map_id, p["robots"], p["rate_mbps"], planner, p["seed"], starts=p["starts"],
+                     goals=p["goals"], source=source) for p in points]

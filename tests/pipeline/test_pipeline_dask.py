@@ -31,7 +31,7 @@ TIMING = {"created_at", "row_hash", "runtime_s", "plan_runtime_s", "rrm_runtime_
 def _sets(root: Path, *extra: str) -> list[str]:
     return [f"pipeline.data_dir={root / 'data'}", f"pipeline.lake_root={root / 'lake'}",
             "surrogate.samples.robots_min=2", "surrogate.samples.robots_max=4", "surrogate.samples.planner=wcbs",
-            "surrogate.samples.time_limit_s=20", *extra]
+            "surrogate.samples.time_limit_s=20", "surrogate.samples.batch=2", *extra]
 
 
 def _forget_cached(task_prefix: str) -> None:
@@ -65,12 +65,12 @@ def test_dask_two_workers_write_the_same_rows_as_sequential(prefect_harness, tmp
     assert write_grid_radio_map(str(dsk / "lake")) == rid
     out_s, states_s, _ = run_flow(generate_samples, radio_map_ids=[rid], n=8, seed=3,
                                   sets=_sets(seq, "pipeline.task_runner=sequential"))
-    _forget_cached("evaluate-point")
+    _forget_cached("evaluate-points")
     out_d, states_d, _ = run_flow(generate_samples, radio_map_ids=[rid], n=8, seed=3,
                                   sets=_sets(dsk, "pipeline.task_runner=dask", "pipeline.dask_workers=2",
                                              "pipeline.dask_timeout_s=60"))
     # both runs labelled every point themselves (none served from the other's cache)
-    assert states_s.get("Completed", 0) >= 8 and states_d.get("Completed", 0) >= 8, (states_s, states_d)
+    assert states_s.get("Completed", 0) >= 4 and states_d.get("Completed", 0) >= 4, (states_s, states_d)
     assert out_s == out_d and out_d["samples"] == 8
     rows_s, rows_d = _rows(seq), _rows(dsk)
     assert len(rows_d) == 8 and len({r["evaluation_id"] for r in rows_d}) == 8
@@ -83,7 +83,7 @@ def test_dask_worker_killed_mid_task_leaves_the_lake_consistent(prefect_harness,
 
     from flows.generate_samples import generate_samples
 
-    _forget_cached("evaluate-point")
+    _forget_cached("evaluate-points")
     rid = write_grid_radio_map(str(tmp_path / "lake"), n=12)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
