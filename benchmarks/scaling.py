@@ -76,7 +76,8 @@ def main() -> None:
     os.environ.pop("PREFECT_API_URL", None)  # a temporary server on a temporary database
     home = Path(tempfile.mkdtemp(prefix="scaling-prefect-"))
     os.environ.update(PREFECT_HOME=str(home), PREFECT_LOCAL_STORAGE_PATH=str(home / "results"),
-                      PREFECT_LOGGING_HANDLERS_CONSOLE_LEVEL="WARNING")
+                      PREFECT_LOGGING_HANDLERS_CONSOLE_LEVEL="WARNING",
+                      PREFECT_SERVER_EPHEMERAL_STARTUP_TIMEOUT_SECONDS="300")
 
     from ui_fixtures import write_grid_radio_map
 
