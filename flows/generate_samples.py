@@ -1,9 +1,10 @@
 """``generate_samples``: seeded candidate points on twins -> wireless CBS + RRM -> ``evaluations``.
 
 Training data for FastConfigNet (paper Sec. IV): counts ``surrogate.samples.robots_*``, rates
-``surrogate.samples.rate_*_mbps``, starts and goals seeded on each twin's nav graph; each point is one
-``evaluate-point`` task run in parallel by the flow's task runner (threads here; the Dask task
-runner of prefect-dask on a cluster); rows are upserted once all evaluations finished.
+``surrogate.samples.rate_*_mbps``, starts and goals seeded on each twin's nav graph; every
+``surrogate.samples.batch`` points are one ``evaluate-points`` task, run in parallel on
+``pipeline.task_runner`` (threads, or prefect-dask's ``DaskTaskRunner``: ``flows._runners``); rows
+are upserted once all evaluations finished.
 """
 
 from __future__ import annotations
@@ -12,13 +13,12 @@ from collections import Counter
 from typing import Optional
 
 from prefect import flow, get_run_logger
-from prefect.task_runners import ThreadPoolTaskRunner
 
 from flows._config import flow_config, radio_map_id_of
 from flows._errors import fails_cleanly
 
 
-@flow(name="generate_samples", log_prints=True, task_runner=ThreadPoolTaskRunner(max_workers=2))
+@flow(name="generate_samples", log_prints=True)
 @fails_cleanly
 def generate_samples(
     radio_map_ids: list[str],
@@ -42,10 +42,11 @@ def generate_samples(
         sets: config overrides `section.key=value` (internal: set by `lucid serve`).
     """
     from lucid_core.surrogate.samples import TIMEOUT
-    from tasks.evaluate import evaluate_point
+    from tasks.evaluate import evaluate_points
     from tasks.lake import upsert_rows
     from tasks.surrogate import draw_sample_points
     from flows._artifacts import publish_points, publish_table
+    from flows._runners import parallel
 
     cfg = flow_config(config, sets)
     radio_map_ids = [radio_map_id_of(cfg, r, f"radio_map_ids[{k}]") for k, r in enumerate(radio_map_ids)]
@@ -58,13 +59,17 @@ def generate_samples(
     log = get_run_logger()
     log.info("generate_samples: %d point(s) per twin on %d twin(s), labelled by %s (time limit %g s)", n,
              len(radio_map_ids), planner, tl)
-    futures = []
+    size = cfg.surrogate.samples.batch
+    batches = []  # (radio map, up to `size` points): one evaluate-points task each
     for k, rid in enumerate(radio_map_ids):
-        for p in draw_sample_points(cfg, rid, n, seed + 1000 * k):
-            futures.append(evaluate_point.submit(
-                cfg, rid, robots=p["robots"], rate_mbps=p["rate_mbps"], planner=planner, seed=p["seed"],
-                starts=p["starts"], goals=p["goals"], source="generate_samples"))
-    outs = [f.result() for f in futures]
+        pts = draw_sample_points(cfg, rid, n, seed + 1000 * k)
+        batches.extend((rid, pts[i : i + size]) for i in range(0, len(pts), size))
+    with parallel(cfg) as pool:
+        log.info("generate_samples: labelling %d point(s) in %d task(s) on %s (%s worker(s))",
+                 sum(len(b) for _, b in batches), len(batches), pool.kind, pool.workers or "?")
+        futures = [pool.submit(evaluate_points, cfg, rid, b, planner=planner, source="generate_samples")
+                   for rid, b in batches]
+        outs = [o for f in futures for o in f.result()]
     rows = [o["row"] for o in outs]
     log.info("generate_samples: %d points evaluated", len(rows))
     for r in rows:  # the row has no planner reason: a failed plan that used the whole limit timed out
