@@ -1,5 +1,6 @@
 """LUCID's figures: a twin's radio maps and nav graph, an evaluation's radio map (best-server path
-gain, dB) with robot trajectories, and the design comparison. Each function writes one PNG (or one
+gain, dB) with robot trajectories, the design comparison, and a per-method sweep (grouped bars
+with confidence intervals, e.g. runtime or max rate against the robot count). Each function writes one PNG (or one
 per BS) with matplotlib's Agg backend and returns its path."""
 
 from __future__ import annotations
@@ -189,3 +190,86 @@ def plot_evaluation(lake, evaluation_id: str, path: str | Path, title: str | Non
         title = f"{row['planner']}, {row['n_robots']} robots @ {row['rate_mbps']:g} Mbit/s: {row['outcome']}"
     return plot_radio_map_paths(path, arr["gain_db"], arr["extent_m"].tolist(), nav["positions"], row["paths"] or [],
                                 bs_xy=bs, slot_feasible=feas, title=title)
+
+
+def _num(v) -> float:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def method_sweep_bars(rows: list[dict], value: str, *, ci: str | None = None, x: str = "robots",
+                      method: str = "method", width: float = 0.8) -> tuple[list, dict[str, dict[str, np.ndarray]]]:
+    """The layout of ``plot_method_sweep``: (sorted ``x`` values, {method: {"pos", "value", "err"}})
+    with methods in first-seen order. Group i is centred on i; the methods share ``width``. A row
+    whose ``value`` is missing or not finite gives no bar; a missing/NaN ``ci`` gives error 0.
+    Values may be strings (rows read back from a CSV). Raises ``ValueError`` for no rows or
+    rows that lack ``x``, ``method`` or ``value``."""
+    if not rows:
+        raise ValueError("plot_method_sweep: no rows")
+    missing = sorted({k for r in rows for k in (x, method, value) if k not in r})
+    if missing:
+        raise ValueError(f"plot_method_sweep: rows lack {missing}")
+    xs = sorted({r[x] for r in rows}, key=lambda v: (_num(v), str(v)))
+    methods = list(dict.fromkeys(r[method] for r in rows))
+    cell = {(r[x], r[method]): r for r in rows}
+    w = width / max(len(methods), 1)
+    out = {}
+    for j, m in enumerate(methods):
+        pos, val, err = [], [], []
+        for i, xv in enumerate(xs):
+            r = cell.get((xv, m))
+            v = _num(r[value]) if r is not None else float("nan")
+            if not np.isfinite(v):
+                continue
+            e = _num(r.get(ci)) if ci else float("nan")
+            pos.append(i + (j - (len(methods) - 1) / 2) * w)
+            val.append(v)
+            err.append(e if np.isfinite(e) else 0.0)
+        out[m] = {"pos": np.asarray(pos), "value": np.asarray(val), "err": np.asarray(err)}
+    return xs, out
+
+
+def plot_method_sweep(out_path: str | Path, rows: list[dict], value: str, *, ci: str | None = None,
+                      x: str = "robots", method: str = "method", labels: dict[str, str] | None = None,
+                      log_y: bool = False, ylabel: str = "", xlabel: str = "robots", title: str = "") -> Path:
+    """Grouped bars: one group per ``x`` value (sorted), one bar per ``method`` (first-seen order,
+    named by ``labels``), height ``row[value]``, error bar ``row[ci]`` (a 95 % CI half-width);
+    layout and input rules of ``method_sweep_bars``. ``log_y``: logarithmic y axis, for runtimes
+    spanning decades (the lower whisker is clipped at 10 % of the bar so it stays on the axis;
+    values <= 0 get no bar). Writes one PNG (dpi 110) and returns its path."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    xs, bars = method_sweep_bars(rows, value, ci=ci, x=x, method=method)
+    labels = labels or {}
+    w = 0.8 / max(len(bars), 1)
+    fig, ax = plt.subplots(figsize=(max(6.0, 1.1 * len(xs) + 0.25 * len(xs) * len(bars)), 4.2))
+    cmap = plt.get_cmap("tab10")
+    for j, (m, b) in enumerate(bars.items()):
+        keep = b["value"] > 0 if log_y else np.ones(len(b["value"]), bool)
+        if not keep.any():
+            continue
+        v, e = b["value"][keep], b["err"][keep]
+        lo = np.minimum(e, 0.9 * v) if log_y else e
+        ax.bar(b["pos"][keep], v, w * 0.95, color=cmap(j % 10), label=labels.get(m, m), yerr=np.vstack([lo, e]),
+               capsize=2, error_kw={"elinewidth": 0.8})
+    ax.set_xticks(range(len(xs)))
+    ax.set_xticklabels([str(v) for v in xs])
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel or value)
+    if log_y:
+        ax.set_yscale("log")
+    ax.grid(axis="y", alpha=0.3, which="both" if log_y else "major")
+    ax.legend(fontsize=8, ncol=min(len(bars), 3))
+    if title:
+        ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
