@@ -318,8 +318,35 @@ def labels_of(b: Bench) -> dict[str, str]:
             "fcn": "FastConfigNet screen + default"}
 
 
-def run_env(b: Bench, a, methods: list[str], robots: list[int], seeds: list[int], command: str) -> None:
+def figures(out: Path, name: str, rows: list[dict], labels: dict, env_label: str, n_seeds: int) -> tuple[Path, Path]:
+    """The two PNGs of one result (rows as written or as read back from its CSV)."""
     from lucid_core.eval.figures import plot_method_sweep
+
+    f1 = plot_method_sweep(out / f"{name}_runtime.png", rows, "runtime_mean_ms", ci="runtime_ci95_ms", labels=labels,
+                           log_y=True, ylabel="mean runtime per feasibility decision (ms)",
+                           title=f"{env_label}: runtime to decide feasibility (95 % CI over {n_seeds} seeds)")
+    f2 = plot_method_sweep(out / f"{name}_rate.png", rows, "rate_mean_mbps", ci="rate_ci95_mbps", labels=labels,
+                           ylabel="max achievable uplink rate per robot (Mbit/s)",
+                           title=f"{env_label}: max verified rate (95 % CI over {n_seeds} seeds)")
+    return f1, f2
+
+
+def replot(out: Path, env: str) -> None:
+    """Redraw the figures of a written result from its CSV and meta (no measuring)."""
+    from lucid_core.eval.results import read_result
+
+    name = f"runtime_qos_{env}"
+    got = read_result(name, out)
+    if got is None:
+        raise SystemExit(f"no result {name} in {out}")
+    rows, meta = got
+    labels = json.loads(meta["notes"].rsplit("Methods: ", 1)[1].rstrip(".")) if "Methods: " in meta["notes"] else {}
+    env_label = meta["title"].rsplit("per robot, ", 1)[-1]
+    for p in figures(out, name, rows, labels, env_label, len(meta.get("seeds", []))):
+        log(f"redrew {p}")
+
+
+def run_env(b: Bench, a, methods: list[str], robots: list[int], seeds: list[int], command: str) -> None:
     from lucid_core.eval.results import write_result
 
     t_env = time.perf_counter()
@@ -353,12 +380,7 @@ def run_env(b: Bench, a, methods: list[str], robots: list[int], seeds: list[int]
     out = Path(a.out)
     name = f"runtime_qos_{b.name}"
     labels = labels_of(b)
-    f1 = plot_method_sweep(out / f"{name}_runtime.png", rows, "runtime_mean_ms", ci="runtime_ci95_ms", labels=labels,
-                           log_y=True, ylabel="mean runtime per feasibility decision (ms)",
-                           title=f"{b.label}: runtime to decide feasibility (95 % CI over {len(seeds)} seeds)")
-    f2 = plot_method_sweep(out / f"{name}_rate.png", rows, "rate_mean_mbps", ci="rate_ci95_mbps", labels=labels,
-                           ylabel="max achievable uplink rate per robot (Mbit/s)",
-                           title=f"{b.label}: max verified rate (95 % CI over {len(seeds)} seeds)")
+    f1, f2 = figures(out, name, rows, labels, b.label, len(seeds))
     notes = (f"Runtime: mean over seeds of the per-seed mean time of the bisection's feasibility decisions, "
              f"time limit {a.time_limit:g} s per decision (a time-out counts as infeasible with its time; see "
              f"timeout_share). Shared 2-core machine: timings are noisy, compare medians and ratios. "
@@ -399,6 +421,7 @@ def main() -> None:
     ap.add_argument("--train-points", type=int, default=150, help="FastConfigNet training points per environment")
     ap.add_argument("--out", default=str(REPO / "docs" / "results"), help="folder of the result files")
     ap.add_argument("--no-write", action="store_true", help="print only")
+    ap.add_argument("--replot", action="store_true", help="only redraw the figures from the written CSV/meta")
     ap.add_argument("--set", dest="sets", action="append", default=[], help="config override key=value")
     a = ap.parse_args()
     methods = [m.strip() for m in a.methods.split(",") if m.strip()]
@@ -415,6 +438,10 @@ def main() -> None:
     envs = ["highbay", "movingai"] if a.env == "both" else [a.env]
     if "movingai" in envs and max(seeds) > 5:
         ap.error("MovingAI has scenario files 1-5 only")
+    if a.replot:
+        for e in envs:
+            replot(Path(a.out), e)
+        return
     for e in envs:
         argv = without_env(sys.argv[1:]) + ["--env", e]  # each result's command refreshes that result alone
         command = "python benchmarks/runtime_qos.py " + " ".join(shlex.quote(x) for x in argv)
