@@ -168,17 +168,17 @@ def train_screen(b: Bench, n_points: int, timed: set, cache_dir: Path) -> None:
                                                     "rate_max_mbps": 30.0})
     key = f"{b.name}_{b.twin_ids[-1][:12]}_{cfg.planner.method}_{cfg.planner.branching}_n{n_points}_s{seed}"
     pt, meta_p = cache_dir / f"fcn_{key}.pt", cache_dir / f"fcn_{key}.json"
+    t0 = time.perf_counter()
+    pts = draw_points(b.env.graph, scfg, n_points, seed=seed, d_min_m=cfg.nav.d_min_m)
+    overlap = sum((p.starts, p.goals) in timed for p in pts)  # checked for a cached model too
+    if overlap:
+        raise RuntimeError(f"{overlap} training points equal timed instances")
     net = FastConfigNet(hparams_from_config(cfg.surrogate.model))
     if pt.is_file() and meta_p.is_file():
         net.load_state_dict(torch.load(pt, weights_only=True))
         b.screen_net, b.fcn_meta = net.eval(), json.loads(meta_p.read_text())
         log(f"[{b.name}] FastConfigNet loaded from {pt}")
         return
-    t0 = time.perf_counter()
-    pts = draw_points(b.env.graph, scfg, n_points, seed=seed, d_min_m=cfg.nav.d_min_m)
-    overlap = sum((p.starts, p.goals) in timed for p in pts)
-    if overlap:
-        raise RuntimeError(f"{overlap} training points equal timed instances")
     log(f"[{b.name}] labelling {n_points} training points with {cfg.planner.method}/{cfg.planner.branching} "
         f"({cfg.surrogate.samples.time_limit_s:g} s limit) ...")
     lab = label_points(b.env, pts, cfg, planner=cfg.planner.method)
