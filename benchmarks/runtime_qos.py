@@ -38,6 +38,7 @@ instances, checked), labelled by ``default`` with ``surrogate.samples.time_limit
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import shlex
 import statistics
@@ -53,6 +54,8 @@ import numpy as np  # noqa: E402
 
 from lucid_core.config import load_config  # noqa: E402
 from lucid_core.eval.compare import mean_ci95  # noqa: E402
+from lucid_core.io_atomic import atomic_write_bytes, atomic_write_text  # noqa: E402
+from lucid_core.lake import content_hash  # noqa: E402
 from lucid_core.planning import RrmSlotValidator, plan  # noqa: E402
 from lucid_core.planning.conflicts import ConflictModel, pad_paths  # noqa: E402
 
@@ -166,7 +169,10 @@ def train_screen(b: Bench, n_points: int, timed: set, cache_dir: Path) -> None:
     seed = 10_000 + (0 if b.name == "highbay" else 1)
     scfg = cfg.surrogate.samples.model_copy(update={"robots_min": 4, "robots_max": 20, "rate_min_mbps": 0.5,
                                                     "rate_max_mbps": 30.0})
-    key = f"{b.name}_{b.twin_ids[-1][:12]}_{cfg.planner.method}_{cfg.planner.branching}_n{n_points}_s{seed}"
+    # every input of the labels and the model: the radio (bandwidth, power), the nav graph, the
+    # planner, the labeller's budget and the architecture; a changed --set trains a new model
+    key = f"{b.name}_" + content_hash(b.twin_ids, cfg.rrm, cfg.nav, cfg.planner, cfg.surrogate.model,
+                                      cfg.surrogate.train, scfg, n_points, seed, length=20)
     pt, meta_p = cache_dir / f"fcn_{key}.pt", cache_dir / f"fcn_{key}.json"
     t0 = time.perf_counter()
     pts = draw_points(b.env.graph, scfg, n_points, seed=seed, d_min_m=cfg.nav.d_min_m)
@@ -196,8 +202,10 @@ def train_screen(b: Bench, n_points: int, timed: set, cache_dir: Path) -> None:
             "labeller": f"{cfg.planner.method}/{cfg.planner.branching}, {cfg.surrogate.samples.time_limit_s:g} s",
             **{k: round(float(v), 4) for k, v in res.metrics.items() if k.startswith("test_") or k == "decision_threshold"}}
     cache_dir.mkdir(parents=True, exist_ok=True)
-    torch.save(res.model.state_dict(), pt)
-    meta_p.write_text(json.dumps(meta, indent=2))
+    buf = io.BytesIO()
+    torch.save(res.model.state_dict(), buf)
+    atomic_write_bytes(pt, buf.getvalue())
+    atomic_write_text(meta_p, json.dumps(meta, indent=2))
     b.screen_net, b.fcn_meta = res.model.eval(), meta
     log(f"[{b.name}] FastConfigNet trained: {meta}")
 

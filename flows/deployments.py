@@ -137,14 +137,16 @@ def deploy_to_pool(cfg, pool: str, config: Optional[str] = None, sets: Optional[
 
     No image and no code storage: each deployment's entrypoint is a module path
     (``flows.convert_scene.convert_scene``), so a ``lucid worker`` on a machine with this checkout
-    (``REPO_ROOT`` joins its ``PYTHONPATH``) imports the flow itself. Its runs start in ``workdir``
-    (default: the current folder), where relative config paths (``data/``, ``conf/``) resolve.
+    (``lucid worker`` puts its own ``REPO_ROOT`` on ``PYTHONPATH``) imports the flow itself. Its runs
+    start in ``workdir``, a path on the worker machines; unset, "." = each worker's own current
+    folder, where relative config paths (``data/``, ``conf/``) resolve. Nothing of the deploying
+    machine's file system goes into a deployment (the process worker overlays a deployment's env
+    on its own, so a PYTHONPATH from here would override the worker's).
     """
     from prefect.deployments.runner import EntrypointType, deploy
 
     ensure_work_pool(pool)
-    wd = str(Path(workdir or Path.cwd()).resolve())
-    jv = {"working_dir": wd, "env": {"PYTHONPATH": str(REPO_ROOT)}}
+    jv = {"working_dir": workdir or "."}
     deps = build_deployments(cfg, config, sets, only, entrypoint_type=EntrypointType.MODULE_PATH, job_variables=jv)
     deploy(*deps, work_pool_name=pool, build=False, push=False, print_next_steps_message=False, ignore_warnings=True)
     return [f"{d.flow_name}/{d.name}" for d in deps]

@@ -1,12 +1,14 @@
 """Multi-phase tasks: the Phase III edited twin (cached on the base radio map, the edits and the
-conversion / radio parameters) and the phases themselves (``lucid_core.eval.phases``). Nothing is
-committed here but the edited twin's own rows (as ``lucid scene convert`` / ``lucid twin build``
-commit theirs); the flow upserts the phase rows."""
+conversion / radio parameters) and the phases themselves (``lucid_core.eval.phases``). The edited
+twin's task commits its own rows (as ``lucid scene convert`` / ``lucid twin build`` commit theirs),
+the phases task's search registers its evaluations as it goes (as ``lucid intent`` does), and the
+flow upserts the phase rows."""
 
 from __future__ import annotations
 
 from typing import Any, Optional
 
+from lucid_core.stages.convert import tag_overrides_hash
 from tasks._common import lake_of, lucid_task
 
 
@@ -14,8 +16,8 @@ def _derive_key(p: dict) -> Any:
     cfg = p["cfg"]
     # the base radio map id is a content hash of its twin + BSs; the edits and the parameters of
     # conversion and ray tracing decide the rest
-    return [p["radio_map_id"], p["edits"], cfg.scene, cfg.radio, cfg.nav, str(cfg.pipeline.data_dir),
-            cfg.pipeline.lake_root]
+    return [p["radio_map_id"], p["edits"], cfg.scene, tag_overrides_hash(cfg.scene), cfg.radio, cfg.nav,
+            str(cfg.pipeline.data_dir), cfg.pipeline.lake_root]
 
 
 @lucid_task(name="edited-twin", key=_derive_key)

@@ -12,8 +12,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Optional
 
-from lucid_core.lake import content_hash, file_hash
-from lucid_core.stages.convert import scene_content_hash  # noqa: F401  (flows import it from here)
+from lucid_core.lake import content_hash
+from lucid_core.stages.convert import scene_content_hash, tag_overrides_hash  # noqa: F401  (flows import it from here)
 from tasks._common import data_path, lucid_task
 
 
@@ -35,9 +35,8 @@ def generate_scene(cfg: Any, size: str, seed: int, out_dir: str) -> dict:
 def _convert_key(p: dict) -> Any:
     cfg = p["cfg"]
     # the overrides file's bytes too: editing it must re-tag, though its path stays the same
-    ov = cfg.scene.tag_overrides
-    ov_hash = file_hash(Path(ov)) if ov is not None and Path(ov).is_file() else None
-    return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz, ov_hash, p.get("name")]
+    return [scene_content_hash(p["scene"]), cfg.scene, cfg.radio.frequency_hz, tag_overrides_hash(cfg.scene),
+            p.get("name")]
 
 
 def twin_files_exist(out: dict) -> bool:

@@ -59,20 +59,30 @@ class S3Server:
     proc: subprocess.Popen | None = field(default=None, repr=False)
 
     def start(self, timeout_s: float = 60) -> "S3Server":
+        """Start the server and create the IAM user; stop it and raise ``RuntimeError`` if it does not
+        print its port within ``timeout_s`` s, or if the IAM setup fails."""
         env = {**os.environ, "INITIAL_NO_AUTH_ACTION_COUNT": str(_SETUP_ACTIONS), "MOTO_CALL_RESET_API": "false"}
         argv = [sys.executable, __file__] + ([] if self.serialise_writes else ["--unserialised"])
-        log = open(self.log_path, "ab") if self.log_path else subprocess.DEVNULL
-        self.proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=log, text=True, env=env)
-        t0 = time.monotonic()
-        line = self.proc.stdout.readline().strip()
+        self._log = open(self.log_path, "ab") if self.log_path else None
+        self.proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=self._log or subprocess.DEVNULL, text=True,
+                                     env=env)
+        got: list[str] = []
+        reader = threading.Thread(target=lambda: got.append(self.proc.stdout.readline().strip()), daemon=True)
+        reader.start()
+        reader.join(timeout_s)  # a hung start must not block the test session forever
+        line = got[0] if got else ""
         if not line.isdigit():
             self.stop()
-            raise RuntimeError(f"moto server did not start within {time.monotonic() - t0:.0f} s")
+            raise RuntimeError(f"moto server did not print its port within {timeout_s:g} s")
         self.endpoint = f"http://127.0.0.1:{int(line)}"
-        iam = self.client("iam", "setup", "setup")
-        iam.create_user(UserName="lucid")
-        key = iam.create_access_key(UserName="lucid")["AccessKey"]
-        iam.put_user_policy(UserName="lucid", PolicyName="all", PolicyDocument=_POLICY)
+        try:
+            iam = self.client("iam", "setup", "setup")
+            iam.create_user(UserName="lucid")
+            key = iam.create_access_key(UserName="lucid")["AccessKey"]
+            iam.put_user_policy(UserName="lucid", PolicyName="all", PolicyDocument=_POLICY)
+        except BaseException:
+            self.stop()
+            raise
         self.access_key, self.secret_key = key["AccessKeyId"], key["SecretAccessKey"]
         return self
 
@@ -84,7 +94,12 @@ class S3Server:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait(10)
+        if self.proc is not None and self.proc.stdout is not None:
+            self.proc.stdout.close()
         self.proc = None
+        if getattr(self, "_log", None) is not None:
+            self._log.close()
+            self._log = None
 
     def client(self, service: str = "s3", key: str | None = None, secret: str | None = None):
         import boto3

@@ -223,3 +223,17 @@ class OneLineGroup(typer.core.TyperGroup):
             return super().invoke(ctx)
         except _usage_error_types() as e:
             raise self._one_line(e) from None
+
+
+def exec_server(cmd: list[str], env: Optional[dict[str, str]] = None) -> None:
+    """Replace this process by the long-running server ``cmd`` (never returns).
+
+    Exec, not a child process: a SIGTERM to the ``lucid`` command (a service manager, a test) then
+    reaches the server itself; a child would be orphaned and keep its port. Output is flushed first
+    so nothing printed before the exec is lost."""
+    env = dict(os.environ if env is None else env)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    if Path(cmd[0]).is_absolute():
+        os.execve(cmd[0], cmd, env)
+    os.execvpe(cmd[0], cmd, env)

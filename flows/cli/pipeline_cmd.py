@@ -17,7 +17,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, exec_server, handle_errors, load_cli_config, print_json
 
 
 def set_pipeline_env(cfg, own_home: bool = True) -> None:
@@ -98,13 +98,7 @@ def register(root: typer.Typer) -> None:
         # on another port the UI page loads but cannot reach its API
         os.environ.setdefault("PREFECT_UI_API_URL", api_url(cfg))
         console.print(f"Prefect UI and API on http://{cfg.pipeline.server_host}:{cfg.pipeline.server_port}")
-        sys.stdout.flush()
-        sys.stderr.flush()
-        # exec, not a child process: a SIGTERM to `lucid server` (a service manager, a test) then
-        # reaches the Prefect server itself; a child would be orphaned and keep its port
-        if Path(cmd[0]).is_absolute():
-            os.execve(cmd[0], cmd, os.environ.copy())
-        os.execvpe(cmd[0], cmd, os.environ.copy())
+        exec_server(cmd)  # a SIGTERM to `lucid server` reaches the Prefect server itself
 
     @root.command("serve")
     @handle_errors
@@ -128,8 +122,9 @@ def register(root: typer.Typer) -> None:
         pool: Annotated[Optional[str], typer.Option("--pool", help="work pool (default pipeline.work_pool); "
                                                     "created as type process if missing")] = None,
         only: Annotated[Optional[list[str]], typer.Option("--only", help="deploy only these flows/deployments")] = None,
-        workdir: Annotated[Optional[Path], typer.Option("--workdir", help="folder the workers run flows in "
-                                                        "(default: this one; relative config paths resolve there)")] = None,
+        workdir: Annotated[Optional[Path], typer.Option("--workdir", help="folder the workers run flows in, on the "
+                                                        "worker machines (default: each worker's current folder; "
+                                                        "relative config paths resolve there)")] = None,
         json_out: JsonOpt = False,
     ) -> None:
         """Register LUCID's deployments (with schedules) to a process work pool; `lucid worker` runs them."""
@@ -138,7 +133,7 @@ def register(root: typer.Typer) -> None:
         cfg = load_cli_config(config, sets)
         url = require_server(cfg)
         pool = pool or cfg.pipeline.work_pool
-        names = deploy_to_pool(cfg, pool, str(Path(config).resolve()) if config else None, sets, only,
+        names = deploy_to_pool(cfg, pool, str(config) if config else None, sets, only,
                                str(workdir) if workdir else None)
         if json_out:
             print_json({"api": url, "pool": pool, "deployments": names})
@@ -173,12 +168,7 @@ def register(root: typer.Typer) -> None:
         # the flow runs import flows/, tasks/ and lucid_core/ by module path (deploy_to_pool)
         os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(REPO_ROOT), os.environ.get("PYTHONPATH")) if p)
         console.print(f"worker on pool {pool!r} at {os.environ['PREFECT_API_URL']}")
-        sys.stdout.flush()
-        sys.stderr.flush()
-        # exec (as `lucid server`): a SIGTERM reaches the worker itself
-        if Path(cmd[0]).is_absolute():
-            os.execve(cmd[0], cmd, os.environ.copy())
-        os.execvpe(cmd[0], cmd, os.environ.copy())
+        exec_server(cmd)  # as `lucid server`: a SIGTERM reaches the worker itself
 
     @root.command("run")
     @handle_errors

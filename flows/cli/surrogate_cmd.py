@@ -7,7 +7,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, handle_errors, load_cli_config, print_json, read_json_file
+from flows.cli.common import ConfigOpt, JsonOpt, SetOpt, console, exec_server, handle_errors, load_cli_config, print_json, read_json_file
 
 app = typer.Typer(help="FastConfigNet surrogate: train from the lake, evaluate, predict.", no_args_is_help=True)
 
@@ -151,7 +151,7 @@ def register(root: typer.Typer) -> None:
             p = cfg.mlflow.port if port is None else port
             console.print(f"MLflow tracking server on http://127.0.0.1:{p} (store {cfg.mlflow.backend_store_uri}, "
                           f"artifacts {cfg.mlflow.artifact_root})")
-            raise typer.Exit(subprocess.call(argv, env=env))
+            exec_server(argv, env)  # as `lucid server`: a SIGTERM stops the tracking server, not only us
         uri = cfg.mlflow.tracking_uri
         if uri.startswith("sqlite:///"):
             os.makedirs(os.path.dirname(os.path.abspath(uri.removeprefix("sqlite:///"))), exist_ok=True)

@@ -22,6 +22,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any, Iterable
 
+from lucid_core.errors import LucidInputError
 from lucid_core.io_atomic import atomic_write_text
 
 REPO = Path(__file__).resolve().parents[2]
@@ -78,11 +79,18 @@ def write_result(name: str, rows: list[dict[str, Any]], *, title: str, command: 
 
 
 def read_result(name: str, out_dir: Path | None = None) -> tuple[list[dict[str, str]], dict] | None:
-    """``(rows, meta)`` of a written result (values as strings), or None when either file is missing."""
+    """``(rows, meta)`` of a written result (values as strings), or None when either file is missing;
+    a meta file that is not a JSON object raises ``LucidInputError`` naming it."""
     out_dir = Path(out_dir) if out_dir is not None else DEFAULT_DIR
     path, meta_path = out_dir / f"{name}.csv", out_dir / f"{name}.meta.json"
     if not (path.is_file() and meta_path.is_file()):
         return None
     with path.open(newline="") as f:
         rows = list(csv.DictReader(f))
-    return rows, json.loads(meta_path.read_text())
+    try:
+        meta = json.loads(meta_path.read_text())
+    except (ValueError, UnicodeDecodeError) as e:
+        raise LucidInputError("--results", f"{meta_path}: not JSON ({e})") from None
+    if not isinstance(meta, dict):
+        raise LucidInputError("--results", f"{meta_path}: expected a JSON object, got {type(meta).__name__}")
+    return rows, meta

@@ -96,12 +96,19 @@ def _s3_put(s3: S3Target, uri: str, data: bytes, timeout_s: float) -> None:
 
     client, key = s3.client(timeout_s), s3.key(uri)
     try:
-        client.head_object(Bucket=s3.bucket, Key=key)
-        return  # same content hash: already there
+        # create-only: the key is the content hash, so an object already there holds these bytes.
+        # One conditional PUT, no HEAD first: AWS answers a HEAD on a missing key with 403, not 404,
+        # when the policy grants Get/Put but not List.
+        client.put_object(Bucket=s3.bucket, Key=key, Body=data, IfNoneMatch="*")
     except ClientError as e:
-        if e.response.get("ResponseMetadata", {}).get("HTTPStatusCode") != 404:
-            raise
-    client.put_object(Bucket=s3.bucket, Key=key, Body=data)
+        status = e.response.get("ResponseMetadata", {}).get("HTTPStatusCode")
+        if status == 412:  # PreconditionFailed: already there
+            return
+        if status == 409:  # ConditionalRequestConflict: a concurrent PUT of the same bytes won
+            return
+        if status == 403:
+            raise LucidInputError("pipeline.lake_root", f"access denied writing {uri}") from None
+        raise
 
 
 def _s3_get(s3: S3Target, uri: str, timeout_s: float) -> bytes:
@@ -110,6 +117,9 @@ def _s3_get(s3: S3Target, uri: str, timeout_s: float) -> bytes:
     try:
         return s3.client(timeout_s).get_object(Bucket=s3.bucket, Key=s3.key(uri))["Body"].read()
     except ClientError as e:
-        if e.response.get("ResponseMetadata", {}).get("HTTPStatusCode") == 404:
+        status = e.response.get("ResponseMetadata", {}).get("HTTPStatusCode")
+        if status == 404:
             raise LucidInputError("uri", f"no such blob: {uri}") from None
+        if status == 403:  # a missing key without List rights, or no Get rights
+            raise LucidInputError("uri", f"access denied or no such blob: {uri}") from None
         raise

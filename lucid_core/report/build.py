@@ -19,10 +19,10 @@ from typing import Any, Callable, Optional
 
 from lucid_core.errors import LucidInputError
 from lucid_core.report.model import Section, Table
+from lucid_core.report.redact import redacted_config
 
 #: the manifest that marks a folder as a LUCID report (only such a folder is replaced)
 MANIFEST = "report.json"
-SECRET_KEYS = ("api_key", "vlm_api_key")
 
 REFRESH = (
     ("fill the lake end to end (scene, twin, evaluations, one comparison seed)", "lucid demo"),
@@ -70,20 +70,6 @@ def _is_report(d: Path) -> bool:
         return bool(json.loads((d / MANIFEST).read_text()).get("lucid_report"))
     except (OSError, ValueError, AttributeError):
         return False
-
-
-def redacted_config(cfg: Any) -> dict:
-    """The effective configuration as JSON-able dict, secrets (API keys, storage options) masked."""
-    data = cfg.model_dump(mode="json")
-    for sec in data.values():
-        if isinstance(sec, dict):
-            for k in list(sec):
-                if k in SECRET_KEYS and sec[k]:
-                    sec[k] = "***"
-    so = data.get("pipeline", {}).get("lake_storage_options")
-    if so:
-        data["pipeline"]["lake_storage_options"] = {k: "***" for k in so}
-    return data
 
 
 def build_report(cfg: Any, out_dir: Path | str, results_dir: Optional[Path | str] = None,

@@ -11,6 +11,7 @@ from typing import Any
 
 from lucid_core.errors import LucidInputError
 from lucid_core.report.model import Section, Table
+from lucid_core.report.redact import strip_userinfo
 
 #: radio maps (twins) drawn, and evaluations drawn per radio map
 MAX_RADIO_MAPS = 4
@@ -210,7 +211,7 @@ def surrogate_section(cfg) -> Section:
                   "Test metrics of the FastConfigNet version that screening uses (MLflow registry alias), beside "
                   "the paper's original model (Sec. VI, 'Performance of FastConfigNet': accuracy 0.9905, F1 0.9822, "
                   "loss 0.0415 on a random split).", group="lake", paper=PAPER_SURROGATE,
-                  source={"mlflow": m.tracking_uri, "model": f"models:/{m.model_name}@{m.alias}",
+                  source={"mlflow": strip_userinfo(m.tracking_uri), "model": f"models:/{m.model_name}@{m.alias}",
                           "command": "lucid surrogate train"})
     missing = _sqlite_missing(m.tracking_uri)
     if missing:
@@ -221,13 +222,13 @@ def surrogate_section(cfg) -> Section:
 
         mv = champion_version(m)
         if mv is None:
-            sec.empty = (f"no registered model {m.model_name}@{m.alias} in {m.tracking_uri}; "
+            sec.empty = (f"no registered model {m.model_name}@{m.alias} in {strip_userinfo(m.tracking_uri)}; "
                          "train one: `lucid surrogate train`")
             return sec
         with tracking(m) as client:
             run = client.get_run(mv.run_id) if mv.run_id else None
     except Exception as e:  # noqa: BLE001 - an unreachable tracking server empties this section only
-        sec.empty = f"MLflow at {m.tracking_uri} could not be read ({type(e).__name__}: {e})"
+        sec.empty = f"MLflow at {strip_userinfo(m.tracking_uri)} could not be read ({type(e).__name__})"
         return sec
     metrics = dict(run.data.metrics) if run else {}
     sec.source["date"] = _ms_date(getattr(mv, "creation_timestamp", None))

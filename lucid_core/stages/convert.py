@@ -8,6 +8,15 @@ from pathlib import Path
 from typing import Any, Optional
 
 
+def tag_overrides_hash(scene_cfg: Any) -> Optional[str]:
+    """SHA-256 of the ``scene.tag_overrides`` file's bytes (None when unset or missing): a cache key
+    that holds only the path would reuse stale tags after the file is edited in place."""
+    from lucid_core.lake import file_hash
+
+    ov = scene_cfg.tag_overrides
+    return file_hash(Path(ov)) if ov is not None and Path(ov).is_file() else None
+
+
 def scene_content_hash(scene: Path | str) -> str:
     """SHA-256 over the stage file and every USD layer under its folder (names and bytes), so
     editing a referenced asset changes the scene id. Raises ``LucidInputError`` for a missing file."""

@@ -108,7 +108,6 @@ class MlflowServer:
     def __exit__(self, *exc) -> None:
         self.stop()
 
-
     def wait_ready(self, timeout_s: float = 120) -> "MlflowServer":
         """Wait (at most ``timeout_s`` s) until the server answers ``/health``; stop it and raise
         ``RuntimeError`` if it exits or does not answer in time."""
@@ -123,12 +122,3 @@ class MlflowServer:
                 time.sleep(0.5)
         self.stop()
         raise RuntimeError(f"mlflow server on {self.uri} not ready after {timeout_s:g} s")
-
-
-def start_server(cfg, port: int, *, ready_timeout_s: float = 120, log_path: str | None = None) -> MlflowServer:
-    """Start ``mlflow server`` for ``cfg`` on 127.0.0.1:``port`` (its own process group) and wait
-    (at most ``ready_timeout_s`` s) until it answers; its output goes to ``log_path``."""
-    argv, env = server_command(cfg, port)
-    out = open(log_path, "ab") if log_path else subprocess.DEVNULL
-    proc = subprocess.Popen(argv, env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
-    return MlflowServer(proc, f"http://127.0.0.1:{port}").wait_ready(ready_timeout_s)

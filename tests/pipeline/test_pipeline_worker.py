@@ -60,12 +60,14 @@ def test_worker_runs_a_deployment_from_the_pool(tmp_path):
     try:
         _wait(lambda: httpx.get(f"{api}/health", timeout=5).status_code == 200, 120, "server health", server)
         env_api = dict(env, PREFECT_API_URL=api)
-        r = subprocess.run(LUCID + ["deploy", "--json", "--only", "generate_samples", "--workdir", str(tmp_path)] + sets,
+        r = subprocess.run(LUCID + ["deploy", "--json", "--only", "generate_samples"] + sets,
                            env=env_api, cwd=REPO, capture_output=True, text=True, timeout=180)
         assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-3000:]
         assert '"generate_samples/generate-samples"' in r.stdout and '"lucid-test"' in r.stdout
         dep = httpx.get(f"{api}/deployments/name/generate_samples/generate-samples", timeout=10).json()
         assert dep["work_pool_name"] == "lucid-test"
+        # nothing of the deploying machine's file system: the worker's own cwd and PYTHONPATH apply
+        assert dep["job_variables"] == {"working_dir": "."}, dep["job_variables"]
         pool = httpx.get(f"{api}/work_pools/lucid-test", timeout=10).json()
         assert pool["type"] == "process"
         # the worker starts elsewhere (cwd: tmp_path): it imports the flows by module path

@@ -82,3 +82,29 @@ def test_a_result_file_is_shown_with_its_provenance_and_the_papers_values(tmp_pa
     assert secs["result-zz-extra"].group == "other"  # an unexpected result is shown too, after the others
     html = page_html("t", [], list(secs.values()))
     assert "0.9123" in html and "0.9905" in html and "abc123" in html and "an extra &lt;table&gt;" in html
+
+
+def test_the_configuration_shown_masks_uri_credentials_and_keys(tmp_path):
+    from lucid_core.config import load_config
+    from lucid_core.report.redact import redacted_config
+
+    cfg = load_config(None, ['mlflow.backend_store_uri="postgresql://lucid:s3cret@db.example:5432/mlflow"',
+                             'mlflow.tracking_uri="http://bob:hunter2@mlflow.example:5000"',
+                             'pipeline.lake_storage_options={AWS_SECRET_ACCESS_KEY = "topsecret"}'])
+    text = str(redacted_config(cfg))
+    for secret in ("s3cret", "hunter2", "topsecret", "lucid:", "bob:"):
+        assert secret not in text
+    assert "postgresql://***@db.example:5432/mlflow" in text and "http://***@mlflow.example:5000" in text
+
+
+def test_a_malformed_result_file_is_a_one_line_input_error(tmp_path):
+    from lucid_core.errors import LucidInputError
+    from lucid_core.eval.results import read_result, write_result
+
+    res_dir = tmp_path / "results"
+    write_result("broken", [{"a": 1}], title="t", command="c", out_dir=res_dir)
+    assert read_result("broken", res_dir)[0] == [{"a": "1"}]
+    for bad in ("{not json", "[1, 2]"):
+        (res_dir / "broken.meta.json").write_text(bad)
+        with pytest.raises(LucidInputError, match="broken.meta.json"):
+            read_result("broken", res_dir)

@@ -77,7 +77,7 @@ def derive_edited_twin(cfg: Any, lake: Any, base: dict, edits: Sequence[Any], *,
     registered in the lake. ``name``: the edited twin's name (default ``<base name>_e<hash>``)."""
     from lucid_core.lake import content_hash
     from lucid_core.stages import build_twin, convert_scene, register
-    from lucid_core.stages.convert import scene_content_hash
+    from lucid_core.stages.convert import scene_content_hash, tag_overrides_hash
 
     say = say or (lambda s: None)
     scene_id, stage, base_name = _source_stage(lake, base, field)
@@ -85,8 +85,8 @@ def derive_edited_twin(cfg: Any, lake: Any, base: dict, edits: Sequence[Any], *,
     new_stage = edited_stage(cfg, scene_id, stage, edits, field)
     stage_hash = scene_content_hash(new_stage)
     label = name or f"{base_name[:48]}_e{stage_hash[:8]}"
-    twin_dir = Path(cfg.pipeline.data_dir) / "twins" / content_hash(stage_hash, cfg.scene, cfg.radio.frequency_hz,
-                                                                    length=24)
+    twin_dir = Path(cfg.pipeline.data_dir) / "twins" / content_hash(stage_hash, cfg.scene, tag_overrides_hash(cfg.scene),
+                                                                    cfg.radio.frequency_hz, length=24)
     known = [r for r in lake.read("twins").to_pylist() if Path(r.get("twin_uri") or "/").resolve() == twin_dir.resolve()] \
         if lake.exists("twins") else []
     if (twin_dir / "scene.xml").is_file() and known:
