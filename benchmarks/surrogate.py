@@ -273,6 +273,12 @@ def main() -> None:
     ap.add_argument("--fewshot-sizes", default="0,50,200,500")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--label-only", action="store_true", help="build twins, label (and cache) every data set, then stop")
+    ap.add_argument("--loto", action="store_true",
+                    help="leave-one-twin-out table + random split on the same data + few-shot figure with a held-out "
+                         "layout; writes docs/results/surrogate_loto.* and surrogate_fewshot.* (no screening table)")
+    ap.add_argument("--loto-unseen", default="A",
+                    help="--loto: the held-out twin whose fold model gives the few-shot figure's unseen-layout bars")
+    ap.add_argument("--results-dir", default=None, help="--loto: where write_result puts its files (default docs/results)")
     ap.add_argument("--cache", default=str(ROOT / "data" / "bench_surrogate"))
     args = ap.parse_args()
     if args.per_twin is None:
@@ -297,12 +303,18 @@ def main() -> None:
     if args.label_only:
         for name in src.edits:
             fewshot_data(args, src, name)
+        if args.loto:
+            unseen_data(args, src)
         print(f"built + labelled in {time.perf_counter() - t0:.0f} s wall")
         return
     table(f"Labelling ({PLANNER}, planner limit {TIME_LIMIT_S} s, B = {cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS; "
           "time-outs excluded from training)",
           ["twin", "radio map", "BSs", "nav nodes", "points", "feasible", "failure", "timeout", "solver ms median",
            "CPU min"], cost_rows)
+
+    if args.loto:
+        loto_main(args, src, cands)
+        return
 
     # ---------------------------------------------------------------- metrics table
     twins = {k: make_env(rec, cfg) for k, rec in src.base.items()}
@@ -437,64 +449,208 @@ def changed_cells(src: Source, base_rec, rec, base_senv, senv, threshold_db=3.0)
     return float((np.abs(a.max(0) - b.max(0)) > threshold_db).mean()), float((np.abs(a - b) > threshold_db).any(0).mean())
 
 
-def fewshot(src: Source, model, args):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from lucid_core.surrogate.features import featurize_many
+def adapt_curve(model, test, pool, sizes, cfg):
+    """Test metrics of ``model`` at each fine-tuning size: 0 = the model as it is (zero-shot), k > 0 =
+    fine-tuned on the first k samples of ``pool`` (a fifth, at least 10, as val; 20 epochs, LR x 0.3;
+    the starting weights stay an early-stopping candidate). {size: evaluate_model metrics}."""
     from lucid_core.surrogate.train import evaluate_model, fit
+
+    out = {}
+    for k in sizes:
+        if k == 0:
+            net = model
+        else:
+            part = pool[:k]
+            n_val = max(10, k // 5)
+            net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate.train, max_epochs=20,
+                            learning_rate=cfg.surrogate.train.learning_rate * 0.3)
+        out[k] = evaluate_model(net, test, cfg.surrogate.threshold)
+    return out
+
+
+def fewshot_results(src: Source, model, args):
+    """Few-shot curves of ``model`` (trained on the base twins) on each edited twin: (results
+    {edit name: {size: metrics}}, info {edit name: (description, changed cells, nav nodes)},
+    featurized (test, pool) per edit)."""
+    from lucid_core.surrogate.features import featurize_many
 
     cfg = src.cfg
     sizes = [int(x) for x in args.fewshot_sizes.split(",")]
     base_key = "A" if src.name == "sionna" else "B"
     _, base_senv = make_env(src.base[base_key], cfg)
-    results: dict[str, dict[int, dict]] = {}
-    info: dict[str, tuple] = {}
+    results, info, data = {}, {}, {}
     for name, (what, rec) in src.edits.items():
         env, senv = make_env(rec, cfg)
         info[name] = (what, changed_cells(src, src.base[base_key], rec, base_senv, senv), senv.n_nodes)
-        cands = fewshot_data(args, src, name)
-        ss = featurize_many({senv.env_id: senv}, cands)
-        test, pool = ss[: args.fewshot_test], ss[args.fewshot_test :]
-        results[name] = {}
-        for k in sizes:
-            if k == 0:
-                net = model
-            else:
-                part = pool[:k]
-                n_val = max(10, k // 5)
-                net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate.train, max_epochs=20,
-                                learning_rate=cfg.surrogate.train.learning_rate * 0.3)
-            results[name][k] = evaluate_model(net, test, cfg.surrogate.threshold)
+        ss = featurize_many({senv.env_id: senv}, fewshot_data(args, src, name))
+        data[name] = (ss[: args.fewshot_test], ss[args.fewshot_test :])
+        results[name] = adapt_curve(model, *data[name], sizes, cfg)
+    return results, info, data
+
+
+def fewshot_rows(results, info, sizes):
     rows = []
     for name, r in results.items():
-        fail = r[0]["pos_frac"]
         what, frac, nodes = info[name]
         for k in sizes:
-            rows.append([f"Radio map {name}: {what}", f"{frac[0]:.3f} / {frac[1]:.3f}", nodes, f"{fail:.2f}", k,
+            rows.append([f"Radio map {name}: {what}", f"{frac[0]:.3f} / {frac[1]:.3f}", nodes, f"{r[0]['pos_frac']:.2f}", k,
                          f"{r[k]['accuracy']:.4f}", f"{r[k]['f1']:.4f}", f"{r[k]['loss']:.4f}"])
+    return rows
+
+
+FEWSHOT_HEADER = ["edited scene", "cells > 3 dB: best BS / any BS", "nav nodes", "failure share", "fine-tune samples",
+                  "accuracy", "F1", "test loss"]
+
+
+def fewshot(src: Source, model, args):
+    from lucid_core.eval.figures import plot_fewshot
+
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    base_key = "A" if src.name == "sionna" else "B"
+    results, info, _ = fewshot_results(src, model, args)
     table(f"Few-shot adaptation after scene edits of twin {base_key} (test {args.fewshot_test} samples per edited twin)",
-          ["edited scene", "cells > 3 dB: best BS / any BS", "nav nodes", "failure share", "fine-tune samples", "accuracy",
-           "F1", "test loss"], rows)
-    fig, axs = plt.subplots(1, 3, figsize=(12, 3.4))
-    w = 0.27
-    for ax, key, lab in zip(axs, ("accuracy", "f1", "loss"), ("Accuracy", "F1 score", "Test loss")):
-        for j, (name, r) in enumerate(results.items()):
-            ax.bar(np.arange(len(sizes)) + (j - 1) * w, [r[k][key] for k in sizes], w, label=f"Radio map {name}")
-        ax.set_xticks(range(len(sizes)), [str(k) for k in sizes])
-        ax.set_xlabel("Number of training samples")
-        ax.set_ylabel(lab)
-        if key != "loss":
-            ax.set_ylim(0.5, 1.0)
-    axs[0].legend(fontsize=8)
-    fig.suptitle(f"FastConfigNet few-shot adaptation to edited scenes ({src.name} twins)")
-    fig.tight_layout()
-    out = ROOT / "benchmarks" / "out"
-    out.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out / "surrogate_fewshot.png", dpi=120)
-    print(f"figure: {out / 'surrogate_fewshot.png'}")
+          FEWSHOT_HEADER, fewshot_rows(results, info, sizes))
+    out = ROOT / "benchmarks" / "out" / "surrogate_fewshot.png"
+    plot_fewshot(out, {f"Radio map {k}": r for k, r in results.items()}, reference={"paper, original model": PAPER},
+                 title=f"FastConfigNet few-shot adaptation to edited scenes ({src.name} twins)")
+    print(f"figure: {out}")
+
+
+PAPER = {"accuracy": 0.9905, "f1": 0.9822, "loss": 0.0415}  # paper Sec. V, FastConfigNet on its original scene
+
+
+def unseen_data(args, src: Source):
+    """Extra labelled points (seed 23, time-outs dropped) of the ``--loto-unseen`` twin for its
+    few-shot curve: never in any training set of that twin's fold (its base points use seed 11)."""
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    n = args.fewshot_test + max(sizes) + 60
+    cands, _, _ = src.cands(args.loto_unseen, n, 23, args.workers, suffix="_fewshot")
+    return [c for c in cands if c.label is not None]
+
+
+def _mrow(name, m, **extra):
+    return {"split": name, **extra, "n": int(m["n"]), "failure_share": round(m["pos_frac"], 4),
+            "accuracy": round(m["accuracy"], 4), "f1": round(m["f1"], 4), "auroc": round(m["auroc"], 4),
+            "loss": round(m["loss"], 4)}
+
+
+def loto_main(args, src: Source, cands):
+    """Random split and leave-one-twin-out on the same labelled samples; the few-shot figure with
+    a held-out layout; both written with ``write_result`` (docs/results/ by default)."""
+    import statistics
+
+    from lucid_core.eval.figures import plot_fewshot
+    from lucid_core.eval.results import DEFAULT_DIR, write_result
+    from lucid_core.surrogate.features import featurize_many
+    from lucid_core.surrogate.loto import pooled_metrics, run_loto
+    from lucid_core.surrogate.train import train_surrogate
+
+    cfg = src.cfg
+    out_dir = Path(args.results_dir) if args.results_dir else DEFAULT_DIR
+    command = ("python benchmarks/surrogate.py --loto " + " ".join(a for a in sys.argv[1:] if a != "--loto")).strip()
+    envs = {k: make_env(rec, cfg)[1] for k, rec in src.base.items()}
+    labelled = [c for c in cands if c.label is not None]
+    t0 = time.perf_counter()
+    samples = featurize_many(envs, labelled)
+    print(f"featurized {len(samples)} samples in {time.perf_counter() - t0:.0f} s", flush=True)
+    by_twin = {k: [s for s in samples if s.env_id == k] for k in src.base}
+    n_tw = len(by_twin)
+    # The random split sized like a fold: test 1/8 of the samples, val 10 % of the rest, so both
+    # rows train on about as many samples and differ in which layouts the test rows come from.
+    vf = 0.1
+    rs_train = cfg.surrogate.train.model_copy(update={"test_frac": 1.0 / n_tw, "val_frac": vf * (1 - 1.0 / n_tw)})
+    rs_cfg = cfg.surrogate.model_copy(update={"train": rs_train})
+    t0 = time.perf_counter()
+    rs = train_surrogate(samples, rs_cfg)
+    rs_s = time.perf_counter() - t0
+    rm = {k[5:]: v for k, v in rs.metrics.items() if k.startswith("test_")}
+    print(f"random split: test acc {rm['accuracy']:.4f} F1 {rm['f1']:.4f} (train {int(rs.metrics['train_n'])}, "
+          f"{rs.epochs + 1} epochs, {rs_s:.0f} s)", flush=True)
+
+    def progress(f):
+        print(f"  held out {f.held_out}: acc {f.metrics['accuracy']:.4f} F1 {f.metrics['f1']:.4f} "
+              f"AUROC {f.metrics['auroc']:.4f} n {int(f.metrics['n'])} ({f.n_train} train, {f.epochs + 1} epochs, "
+              f"{f.train_s:.0f} s)", flush=True)
+
+    folds = run_loto(by_twin, cfg.surrogate, val_frac=vf, on_fold=progress)
+    pooled = pooled_metrics(folds, cfg.surrogate.threshold)
+    mean = {k: statistics.fmean(f.metrics[k] for f in folds) for k in ("accuracy", "f1", "auroc", "loss")}
+    worst = min(folds, key=lambda f: f.metrics["accuracy"])
+    rows = [_mrow("leave-one-twin-out", f.metrics, held_out=f.held_out, grid=src.grid[f.held_out],
+                  bs=envs[f.held_out].n_bs, nav_nodes=envs[f.held_out].n_nodes, n_train=f.n_train, n_val=f.n_val,
+                  epochs=f.epochs + 1, train_s=round(f.train_s, 1), threshold=round(float(f.model.decision_threshold), 3))
+            for f in folds]
+    rows.append(_mrow("leave-one-twin-out, pooled", pooled, held_out="all (micro)"))
+    rows.append({"split": "leave-one-twin-out, mean of twins", "held_out": "all (macro)", "n": int(pooled["n"]),
+                 **{k: round(v, 4) for k, v in mean.items()}})
+    rows.append(_mrow("random split", rm, held_out="none (test rows from all twins)", n_train=int(rs.metrics["train_n"]),
+                      n_val=int(rs.metrics["val_n"]), epochs=rs.epochs + 1, train_s=round(rs_s, 1),
+                      threshold=round(rs.metrics["decision_threshold"], 3)))
+    rows.append({"split": "paper (original scene, random split)", "held_out": "-", **PAPER})
+    hdr = ["split", "held-out twin", "n test", "failure share", "accuracy", "F1 (failure)", "AUROC", "loss", "n train",
+           "epochs", "train s"]
+    table(f"FastConfigNet leave-one-twin-out on {n_tw} {src.name} twins ({len(samples)} solver-labelled samples, "
+          f"{args.per_twin} points per twin drawn)", hdr,
+          [[r["split"], r.get("held_out", ""), r.get("n", "-"), r.get("failure_share", "-"), r["accuracy"], r["f1"],
+            r.get("auroc", "-"), r["loss"], r.get("n_train", "-"), r.get("epochs", "-"), r.get("train_s", "-")]
+           for r in rows])
+    notes = (f"{args.per_twin} points drawn per twin ({len(samples)} labelled after dropping planner time-outs); "
+             "each fold trains a fresh model on the other twins (val 10 % of them picks the epoch and the threshold) "
+             "and tests on every sample of the held-out twin. The random split trains on about as many samples "
+             f"(test 1/{n_tw}, val 10 % of the rest) with test rows from every twin. Worst fold: "
+             f"{worst.held_out} ({worst.metrics['accuracy']:.4f}). The paper reports a random split on its one scene.")
+    write_result("surrogate_loto", rows, title="FastConfigNet on layouts it never saw: leave-one-twin-out vs random split",
+                 command=command, out_dir=out_dir, twin_ids=[f"{k}:{src.tags[k]}" for k in src.base],
+                 paper=PAPER, notes=notes, extra={"per_twin": args.per_twin, "n_samples": len(samples)})
+
+    # ---------------------------------------------------------------- few-shot with a held-out layout
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    results, info, data = fewshot_results(src, rs.model, args)
+    u = args.loto_unseen
+    fold_u = next(f for f in folds if f.held_out == u)
+    us = featurize_many({u: envs[u]}, unseen_data(args, src))
+    u_curve = adapt_curve(fold_u.model, us[: args.fewshot_test], us[args.fewshot_test :], sizes, cfg)
+    # The fold model of u has seen neither u nor its edits: its zero-shot on the edited scenes.
+    u_on_edits = {name: adapt_curve(fold_u.model, test, pool, [0], cfg)[0] for name, (test, pool) in data.items()}
+    trows = fewshot_rows(results, info, sizes)
+    trows += [[f"unseen layout: twin {u} (fold model, never saw {u})", "-", envs[u].n_nodes,
+               f"{u_curve[0]['pos_frac']:.2f}", k, f"{u_curve[k]['accuracy']:.4f}", f"{u_curve[k]['f1']:.4f}",
+               f"{u_curve[k]['loss']:.4f}"] for k in sizes]
+    trows += [[f"Radio map {n}, fold model that never saw {u}", "-", info[n][2], f"{m['pos_frac']:.2f}", 0,
+               f"{m['accuracy']:.4f}", f"{m['f1']:.4f}", f"{m['loss']:.4f}"] for n, m in u_on_edits.items()]
+    table(f"Few-shot adaptation (test {args.fewshot_test} samples per scene; 0 = zero-shot)", FEWSHOT_HEADER, trows)
+    groups = {f"Radio map {k} (edit of A; model saw A)": r for k, r in results.items()}
+    groups[f"Unseen layout {u} (model never saw it)"] = u_curve
+    fig = out_dir / "surrogate_fewshot.png"
+    plot_fewshot(fig, groups, reference={"paper, original model": PAPER, "random split, seen layouts": rm},
+                 title=f"FastConfigNet few-shot adaptation ({src.name} twins): edited scenes and a layout never seen")
+    print(f"figure: {fig} ({fig.stat().st_size / 1e3:.0f} kB)")
+    frows = []
+    for name, r in results.items():
+        what, frac, nodes = info[name]
+        for k in sizes:
+            frows.append({"scene": f"Radio map {name}", "what": what, "model": "random split (saw A)",
+                          "cells_changed_best_bs": round(frac[0], 4), "cells_changed_any_bs": round(frac[1], 4),
+                          "fine_tune_samples": k, **_mrow("test", r[k])})
+    for k in sizes:
+        frows.append({"scene": f"twin {u}", "what": "unseen layout (leave-one-twin-out)",
+                      "model": f"fold without {u}", "fine_tune_samples": k, **_mrow("test", u_curve[k])})
+    for name, m in u_on_edits.items():
+        frows.append({"scene": f"Radio map {name}", "what": info[name][0], "model": f"fold without {u}",
+                      "cells_changed_best_bs": round(info[name][1][0], 4), "cells_changed_any_bs": round(info[name][1][1], 4),
+                      "fine_tune_samples": 0, **_mrow("test", m)})
+    for r in frows:
+        r.pop("split")
+    write_result("surrogate_fewshot", frows,
+                 title="FastConfigNet few-shot adaptation: edited scenes of A and an unseen layout (0 = zero-shot)",
+                 command=command, out_dir=out_dir, figures=[fig.name],
+                 twin_ids=[f"{k}:{src.tags[k]}" for k in [*src.base, *(r[1] for _, r in src.edits.values())]],
+                 paper={**PAPER, "note": "original model on the original scene; the paper shows the edited scenes' "
+                        "curves as a figure without numbers (a drop at 0 samples, recovery by 200-500)"},
+                 notes=(f"test {args.fewshot_test} samples per scene; fine-tune 20 epochs, LR x 0.3, a fifth of the "
+                        f"samples (>= 10) as val; the unseen-layout curve starts from the fold model that never saw "
+                        f"twin {u}, fine-tuned on extra points of {u}."),
+                 extra={"per_twin": args.per_twin, "fewshot_test": args.fewshot_test})
 
 
 if __name__ == "__main__":

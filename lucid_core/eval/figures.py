@@ -189,3 +189,55 @@ def plot_evaluation(lake, evaluation_id: str, path: str | Path, title: str | Non
         title = f"{row['planner']}, {row['n_robots']} robots @ {row['rate_mbps']:g} Mbit/s: {row['outcome']}"
     return plot_radio_map_paths(path, arr["gain_db"], arr["extent_m"].tolist(), nav["positions"], row["paths"] or [],
                                 bs_xy=bs, slot_feasible=feas, title=title)
+
+
+FEWSHOT_PANELS = (("accuracy", "Accuracy"), ("f1", "F1 score (failure class)"), ("loss", "Test loss (BCE)"))
+
+
+def plot_fewshot(out_path: str | Path, groups: dict[str, dict[int, dict]], *, reference: dict[str, dict] | None = None,
+                 title: str = "") -> Path:
+    """The paper's few-shot figure: accuracy, F1 and test loss against the number of fine-tuning
+    samples (0 = the model as trained, zero-shot), one bar per group (a scene or layout) per size.
+
+    ``groups``: label -> {samples: {"accuracy", "f1", "loss"}} (sizes may differ between groups;
+    the x axis is their union, a missing size leaves a gap). ``reference``: label -> the same three
+    metrics, drawn as dashed lines across each panel (e.g. the paper's original model, the random
+    split). The accuracy / F1 axes start just below the lowest value so near-1 bars stay apart.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sizes = sorted({k for g in groups.values() for k in g})
+    fig, axs = plt.subplots(1, len(FEWSHOT_PANELS), figsize=(13, 3.8))
+    w = 0.8 / max(len(groups), 1)
+    colors = plt.get_cmap("tab10")
+    for ax, (key, label) in zip(axs, FEWSHOT_PANELS):
+        vals = []
+        for j, (name, g) in enumerate(groups.items()):
+            xs = [i for i, k in enumerate(sizes) if k in g]
+            ys = [g[sizes[i]][key] for i in xs]
+            vals += ys
+            ax.bar(np.array(xs) + (j - (len(groups) - 1) / 2) * w, ys, w, label=name, color=colors(j))
+        for j, (name, ref) in enumerate((reference or {}).items()):
+            if key in ref:
+                ax.axhline(ref[key], ls="--", lw=1, color=("k", "gray", "tab:brown")[j % 3], label=name)
+                vals.append(ref[key])
+        ax.set_xticks(range(len(sizes)), [str(k) for k in sizes])
+        ax.set_xlabel("Number of fine-tuning samples (0 = zero-shot)")
+        ax.set_ylabel(label)
+        finite = [v for v in vals if np.isfinite(v)]
+        if key != "loss" and finite:
+            lo = max(0.0, np.floor((min(finite) - 0.01) * 50) / 50)
+            ax.set_ylim(lo, 1.0)
+        ax.grid(axis="y", alpha=0.3)
+    axs[0].legend(fontsize=7, loc="lower right")
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

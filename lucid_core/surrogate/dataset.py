@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Iterator, Mapping, Sequence
 
 import numpy as np
 import torch
@@ -157,3 +157,46 @@ def load_lake_samples(lake, *, env_loader=None, planners: Sequence[str] | None =
     info = {"lake_version": version, "n_rows": len(rows), "n_used": len(out),
             "envs": sorted(k for k, v in envs.items() if v is not None), "skipped": skipped}
     return out, info
+
+
+def leave_one_twin_out(samples_by_twin: Mapping[str, Sequence[FeatureSample]]
+                       ) -> Iterator[tuple[str, list[FeatureSample], list[FeatureSample]]]:
+    """Leave-one-twin-out folds: for each twin (in the mapping's order) ``(held-out name, train, test)``
+    where ``test`` is every sample of that twin and ``train`` every sample of the other twins.
+
+    No sample of the held-out twin's layout reaches ``train``, so a fold's test metrics say how
+    the model does on a layout it never saw. Unlabelled samples (label nan: planner time-outs) are
+    left out of both. Raises ``LucidInputError`` for fewer than 2 twins or a twin without labelled
+    samples (its fold would be empty), and for a sample id found in two twins (it would leak).
+    """
+    clean = {k: [s for s in v if np.isfinite(s.label)] for k, v in samples_by_twin.items()}
+    if len(clean) < 2:
+        raise LucidInputError("twins", f"leave-one-twin-out needs at least 2 twins, got {len(clean)}")
+    seen: dict[str, str] = {}
+    for k, ss in clean.items():
+        if not ss:
+            raise LucidInputError("twins", f"twin {k!r} has no labelled samples")
+        for s in ss:
+            if seen.setdefault(s.sample_id, k) != k:
+                raise LucidInputError("sample_id", f"{s.sample_id!r} is in twins {seen[s.sample_id]!r} and {k!r}")
+    for held in clean:
+        train = [s for k, ss in clean.items() if k != held for s in ss]
+        yield held, train, list(clean[held])
+
+
+def train_val_split(samples: Sequence[FeatureSample], *, val_frac: float, split_seed: int = 0
+                    ) -> tuple[list[FeatureSample], list[FeatureSample]]:
+    """``(train, val)`` of labelled ``samples``: the stable stratified hash split with no test part
+    (a row whose id hashes below ``val_frac`` within its class is val), e.g. to pick the epoch and
+    the threshold inside a leave-one-twin-out fold's training twins. A class with fewer rows than
+    one val row's share still gives val one row (the rank rule of ``stratified_split``)."""
+    labels = np.array([s.label for s in samples], dtype=np.float64)
+    u = np.array([_u01(s.sample_id, split_seed) for s in samples])
+    val = np.zeros(len(samples), bool)
+    for cls in (0.0, 1.0):
+        idx = np.flatnonzero(labels == cls)
+        pick = u[idx] < val_frac
+        if not pick.any() and len(idx) >= 2 and val_frac > 0:
+            pick[np.argmin(u[idx])] = True
+        val[idx[pick]] = True
+    return [s for s, v in zip(samples, val) if not v], [s for s, v in zip(samples, val) if v]

@@ -223,12 +223,7 @@ def train_surrogate(
     parts = {k: [samples[i] for i in getattr(split, k)] for k in ("train", "val", "test")}
     if not parts["val"] or len({s.label for s in parts["train"]}) < 2:
         raise LucidInputError("evaluations", f"split {split.sizes()} leaves no val set or one class in train")
-    model = copy.deepcopy(init) if init is not None else FastConfigNet(hparams_from_config(scfg.model))
-    model, history, epochs = fit(model, parts["train"], parts["val"], scfg.train, progress=progress)
-    t = 0.5
-    if scfg.train.tune_threshold:
-        t = choose_threshold(model.predict_failure(parts["val"], raw=True), np.array([s.label for s in parts["val"]]))
-    model.set_threshold(t)
+    model, history, epochs = train_on(parts["train"], parts["val"], scfg, init=init, progress=progress)
     metrics: dict[str, float] = {"decision_threshold": float(model.decision_threshold)}
     for k, ss in parts.items():
         for m, v in evaluate_model(model, ss, scfg.threshold).items():
@@ -236,6 +231,28 @@ def train_surrogate(
     return TrainResult(model=model, metrics=metrics,
                        split_ids={k: [s.sample_id for s in v] for k, v in parts.items()},
                        history=history, epochs=epochs)
+
+
+def train_on(
+    train: Sequence[FeatureSample],
+    val: Sequence[FeatureSample],
+    scfg,
+    *,
+    init: FastConfigNet | None = None,
+    progress: bool = False,
+) -> tuple[FastConfigNet, list[dict], int]:
+    """The training recipe on a given (train, val) pair: a fresh model (or a copy of ``init``),
+    ``fit`` with early stopping on ``val``, then the decision threshold chosen on ``val``
+    (``scfg.train.tune_threshold``) and stored in the model. ``scfg``: the ``[surrogate]`` section.
+    Returns (model, val-loss history, last epoch). ``train_surrogate`` and the leave-one-twin-out
+    benchmark both train through it, so their numbers come from the same recipe."""
+    model = copy.deepcopy(init) if init is not None else FastConfigNet(hparams_from_config(scfg.model))
+    model, history, epochs = fit(model, train, val, scfg.train, progress=progress)
+    t = 0.5
+    if scfg.train.tune_threshold:
+        t = choose_threshold(model.predict_failure(val, raw=True), np.array([s.label for s in val]))
+    model.set_threshold(t)
+    return model, history, epochs
 
 
 def split_of(samples: Sequence[FeatureSample], tcfg) -> Split:
