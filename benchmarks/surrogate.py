@@ -2,6 +2,13 @@
 
     .venv/bin/python benchmarks/surrogate.py [--twins sionna|analytic] [--per-twin N] [--searches 40]
                                              [--fewshot-test 400] [--workers 2] [--label-only]
+    .venv/bin/python benchmarks/surrogate.py --loto [--loto-jobs 3] [--max-epochs N] [--no-fewshot]
+
+``--loto``: leave-one-twin-out (train on 7 twins, test on the 8th, for each twin) beside the random
+split on the same samples, then the few-shot figure with the zero-shot bar of a layout never seen
+(``--loto-unseen``, default A); writes ``docs/results/surrogate_loto.*`` and
+``surrogate_fewshot.{csv,meta.json,png}`` (``lucid_core.eval.results.write_result``) instead of the
+screening and inference tables. Trained models are cached under ``--cache`` like the labels.
 
 Data (``--twins sionna``, the default): eight generated warehouses (``generate_warehouse``, 'small'
 size, several seeds and layout overrides), each converted by the real SimBridge path
@@ -278,6 +285,12 @@ def main() -> None:
                          "layout; writes docs/results/surrogate_loto.* and surrogate_fewshot.* (no screening table)")
     ap.add_argument("--loto-unseen", default="A",
                     help="--loto: the held-out twin whose fold model gives the few-shot figure's unseen-layout bars")
+    ap.add_argument("--max-epochs", type=int, default=None,
+                    help="training epochs cap (default: the recipe's surrogate.train.max_epochs = 80)")
+    ap.add_argument("--loto-jobs", type=int, default=1,
+                    help="--loto: train the random split and the folds in this many spawned processes (1 torch "
+                         "thread each; 1 = in this process, torch threads 2)")
+    ap.add_argument("--no-fewshot", action="store_true", help="--loto: stop after the leave-one-twin-out table")
     ap.add_argument("--results-dir", default=None, help="--loto: where write_result puts its files (default docs/results)")
     ap.add_argument("--cache", default=str(ROOT / "data" / "bench_surrogate"))
     args = ap.parse_args()
@@ -290,8 +303,7 @@ def main() -> None:
     from lucid_core.surrogate.train import train_surrogate
 
     torch.set_num_threads(2)
-    cfg = _cfg(args.twins, [f"surrogate.train.test_frac={args.test_frac}", "surrogate.train.val_frac=0.1",
-                            f"pipeline.data_dir={Path(args.cache) / 'pipeline'}"])
+    cfg = _cfg(args.twins, _extra_sets(args))
     t0 = time.perf_counter()
     src = Source(args.twins, cfg, Path(args.cache))
     if src.build_rows:
@@ -461,7 +473,7 @@ def adapt_curve(model, test, pool, sizes, cfg):
             net = model
         else:
             part = pool[:k]
-            n_val = max(10, k // 5)
+            n_val = min(max(10, k // 5), len(part) // 2)  # the cap only matters below 20 samples
             net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate.train, max_epochs=20,
                             learning_rate=cfg.surrogate.train.learning_rate * 0.3)
         out[k] = evaluate_model(net, test, cfg.surrogate.threshold)
@@ -534,6 +546,94 @@ def _mrow(name, m, **extra):
             "loss": round(m["loss"], 4)}
 
 
+def _split_cfg(cfg, n_twins, vf):
+    """The random split sized like a fold: test 1/n_twins of the samples, val ``vf`` of the rest, so
+    both rows train on about as many samples and differ in where the test rows come from."""
+    tr = cfg.surrogate.train.model_copy(update={"test_frac": 1.0 / n_twins, "val_frac": vf * (1 - 1.0 / n_twins)})
+    return cfg.surrogate.model_copy(update={"train": tr})
+
+
+def _train_job(job, samples, src_cfg, vf, twins):
+    """Train the random split (job "random") or the fold holding out twin ``job``: a dict with the
+    model's state_dict, test metrics, sizes, epochs, wall seconds, test P(fail) and labels."""
+    from lucid_core.surrogate.loto import run_loto
+    from lucid_core.surrogate.train import train_surrogate
+
+    if job == "random":
+        t0 = time.perf_counter()
+        r = train_surrogate(samples, _split_cfg(src_cfg, len(twins), vf))
+        secs = time.perf_counter() - t0
+        test = {k[5:]: v for k, v in r.metrics.items() if k.startswith("test_")}
+        return {"job": job, "state": r.model.state_dict(), "test": test, "n_train": int(r.metrics["train_n"]),
+                "n_val": int(r.metrics["val_n"]), "epochs": r.epochs, "train_s": secs}
+    by_twin = {k: [s for s in samples if s.env_id == k] for k in twins}
+    f = run_loto(by_twin, src_cfg.surrogate, val_frac=vf, only=[job])[0]
+    return {"job": job, "state": f.model.state_dict(), "test": f.metrics, "n_train": f.n_train, "n_val": f.n_val,
+            "epochs": f.epochs, "train_s": f.train_s, "p_fail": f.p_fail, "labels": f.labels}
+
+
+def _loto_worker(a):
+    """Spawned process: featurize the labelled candidates on the twins' files, train one job."""
+    source, extra, recipes, labelled, job, vf, threads = a
+    import torch
+
+    torch.set_num_threads(threads)
+    from lucid_core.surrogate.features import featurize_many
+
+    cfg = _cfg(source, [*extra, f"surrogate.train.torch_threads={threads}"])
+    envs = {k: make_env(rec, cfg)[1] for k, rec in recipes.items()}
+    return _train_job(job, featurize_many(envs, labelled), cfg, vf, list(recipes))
+
+
+def _loto_models(args, src: Source, labelled, samples, vf):
+    """(random-split result, [FoldResult] in twin order): in this process or ``--loto-jobs`` spawned ones."""
+    from lucid_core.surrogate.loto import FoldResult
+    from lucid_core.surrogate.model import FastConfigNet
+    from lucid_core.surrogate.train import hparams_from_config
+
+    import hashlib
+
+    jobs = ["random", *src.base]
+    # Trained models are cached like the labels: same samples, recipe and split -> same file.
+    key = hashlib.sha256(repr((sorted((s.sample_id, s.label) for s in samples), vf,
+                               src.cfg.surrogate.model_dump(mode="json"))).encode()).hexdigest()[:12]
+
+    def train_all():
+        if args.loto_jobs <= 1:
+            return [_train_job(j, samples, src.cfg, vf, list(src.base)) for j in jobs]
+        import multiprocessing as mp
+
+        work = [(src.name, _extra_sets(args), src.base, labelled, j, vf, 1) for j in jobs]
+        with mp.get_context("spawn").Pool(args.loto_jobs) as pool:
+            return list(pool.imap_unordered(_loto_worker, work))
+
+    res = cached(src.cache / f"loto_models_{src.name}_{args.per_twin}_{key}.pkl", train_all)
+    res.sort(key=lambda r: jobs.index(r["job"]))
+    out = {}
+    for r in res:
+        net = FastConfigNet(hparams_from_config(src.cfg.surrogate.model))
+        net.load_state_dict(r["state"])
+        net.eval()
+        r["model"] = net
+        out[r["job"]] = r
+        if r["job"] != "random":
+            m = r["test"]
+            print(f"  held out {r['job']}: acc {m['accuracy']:.4f} F1 {m['f1']:.4f} AUROC {m['auroc']:.4f} "
+                  f"n {int(m['n'])} ({r['n_train']} train, {r['epochs'] + 1} epochs, {r['train_s']:.0f} s)", flush=True)
+    rs = out.pop("random")
+    print(f"  random split: acc {rs['test']['accuracy']:.4f} F1 {rs['test']['f1']:.4f} ({rs['n_train']} train, "
+          f"{rs['epochs'] + 1} epochs, {rs['train_s']:.0f} s)", flush=True)
+    folds = [FoldResult(k, r["test"], r["model"], r["n_train"], r["n_val"], r["epochs"], r["train_s"], r["p_fail"],
+                        r["labels"]) for k, r in out.items()]
+    return rs, folds
+
+
+def _extra_sets(args):
+    return [f"surrogate.train.test_frac={args.test_frac}", "surrogate.train.val_frac=0.1",
+            f"pipeline.data_dir={Path(args.cache) / 'pipeline'}",
+            *([f"surrogate.train.max_epochs={args.max_epochs}"] if args.max_epochs else [])]
+
+
 def loto_main(args, src: Source, cands):
     """Random split and leave-one-twin-out on the same labelled samples; the few-shot figure with
     a held-out layout; both written with ``write_result`` (docs/results/ by default)."""
@@ -542,12 +642,11 @@ def loto_main(args, src: Source, cands):
     from lucid_core.eval.figures import plot_fewshot
     from lucid_core.eval.results import DEFAULT_DIR, write_result
     from lucid_core.surrogate.features import featurize_many
-    from lucid_core.surrogate.loto import pooled_metrics, run_loto
-    from lucid_core.surrogate.train import train_surrogate
+    from lucid_core.surrogate.loto import pooled_metrics
 
     cfg = src.cfg
     out_dir = Path(args.results_dir) if args.results_dir else DEFAULT_DIR
-    command = ("python benchmarks/surrogate.py --loto " + " ".join(a for a in sys.argv[1:] if a != "--loto")).strip()
+    command = ("python benchmarks/surrogate.py --loto " + " ".join(a for a in sys.argv[1:] if a not in ("--loto", "--no-fewshot"))).strip()
     envs = {k: make_env(rec, cfg)[1] for k, rec in src.base.items()}
     labelled = [c for c in cands if c.label is not None]
     t0 = time.perf_counter()
@@ -555,24 +654,13 @@ def loto_main(args, src: Source, cands):
     print(f"featurized {len(samples)} samples in {time.perf_counter() - t0:.0f} s", flush=True)
     by_twin = {k: [s for s in samples if s.env_id == k] for k in src.base}
     n_tw = len(by_twin)
-    # The random split sized like a fold: test 1/8 of the samples, val 10 % of the rest, so both
-    # rows train on about as many samples and differ in which layouts the test rows come from.
     vf = 0.1
-    rs_train = cfg.surrogate.train.model_copy(update={"test_frac": 1.0 / n_tw, "val_frac": vf * (1 - 1.0 / n_tw)})
-    rs_cfg = cfg.surrogate.model_copy(update={"train": rs_train})
     t0 = time.perf_counter()
-    rs = train_surrogate(samples, rs_cfg)
-    rs_s = time.perf_counter() - t0
-    rm = {k[5:]: v for k, v in rs.metrics.items() if k.startswith("test_")}
-    print(f"random split: test acc {rm['accuracy']:.4f} F1 {rm['f1']:.4f} (train {int(rs.metrics['train_n'])}, "
-          f"{rs.epochs + 1} epochs, {rs_s:.0f} s)", flush=True)
-
-    def progress(f):
-        print(f"  held out {f.held_out}: acc {f.metrics['accuracy']:.4f} F1 {f.metrics['f1']:.4f} "
-              f"AUROC {f.metrics['auroc']:.4f} n {int(f.metrics['n'])} ({f.n_train} train, {f.epochs + 1} epochs, "
-              f"{f.train_s:.0f} s)", flush=True)
-
-    folds = run_loto(by_twin, cfg.surrogate, val_frac=vf, on_fold=progress)
+    rs, folds = _loto_models(args, src, labelled, samples, vf)
+    rs_s = rs["train_s"]
+    rm = rs["test"]
+    print(f"trained the random split and {len(folds)} folds in {time.perf_counter() - t0:.0f} s wall "
+          f"({args.loto_jobs} process(es))", flush=True)
     pooled = pooled_metrics(folds, cfg.surrogate.threshold)
     mean = {k: statistics.fmean(f.metrics[k] for f in folds) for k in ("accuracy", "f1", "auroc", "loss")}
     worst = min(folds, key=lambda f: f.metrics["accuracy"])
@@ -583,9 +671,9 @@ def loto_main(args, src: Source, cands):
     rows.append(_mrow("leave-one-twin-out, pooled", pooled, held_out="all (micro)"))
     rows.append({"split": "leave-one-twin-out, mean of twins", "held_out": "all (macro)", "n": int(pooled["n"]),
                  **{k: round(v, 4) for k, v in mean.items()}})
-    rows.append(_mrow("random split", rm, held_out="none (test rows from all twins)", n_train=int(rs.metrics["train_n"]),
-                      n_val=int(rs.metrics["val_n"]), epochs=rs.epochs + 1, train_s=round(rs_s, 1),
-                      threshold=round(rs.metrics["decision_threshold"], 3)))
+    rows.append(_mrow("random split", rm, held_out="none (test rows from all twins)", n_train=rs["n_train"],
+                      n_val=rs["n_val"], epochs=rs["epochs"] + 1, train_s=round(rs_s, 1),
+                      threshold=round(float(rs["model"].decision_threshold), 3)))
     rows.append({"split": "paper (original scene, random split)", "held_out": "-", **PAPER})
     hdr = ["split", "held-out twin", "n test", "failure share", "accuracy", "F1 (failure)", "AUROC", "loss", "n train",
            "epochs", "train s"]
@@ -603,9 +691,12 @@ def loto_main(args, src: Source, cands):
                  command=command, out_dir=out_dir, twin_ids=[f"{k}:{src.tags[k]}" for k in src.base],
                  paper=PAPER, notes=notes, extra={"per_twin": args.per_twin, "n_samples": len(samples)})
 
+    if args.no_fewshot:
+        return
+
     # ---------------------------------------------------------------- few-shot with a held-out layout
     sizes = [int(x) for x in args.fewshot_sizes.split(",")]
-    results, info, data = fewshot_results(src, rs.model, args)
+    results, info, data = fewshot_results(src, rs["model"], args)
     u = args.loto_unseen
     fold_u = next(f for f in folds if f.held_out == u)
     us = featurize_many({u: envs[u]}, unseen_data(args, src))
