@@ -177,8 +177,10 @@ def cached(path: Path, fn):
             return pickle.load(f)
     v = fn()
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "wb") as f:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:  # then rename: a killed run never leaves a truncated cache file
         pickle.dump(v, f)
+    os.replace(tmp, path)
     return v
 
 
@@ -581,8 +583,13 @@ def _loto_worker(a):
     from lucid_core.surrogate.features import featurize_many
 
     cfg = _cfg(source, [*extra, f"surrogate.train.torch_threads={threads}"])
-    envs = {k: make_env(rec, cfg)[1] for k, rec in recipes.items()}
-    return _train_job(job, featurize_many(envs, labelled), cfg, vf, list(recipes))
+    if "samples" not in _WORKER_FEATURES:  # a pool worker runs several jobs on the same samples
+        envs = {k: make_env(rec, cfg)[1] for k, rec in recipes.items()}
+        _WORKER_FEATURES["samples"] = featurize_many(envs, labelled)
+    return _train_job(job, _WORKER_FEATURES["samples"], cfg, vf, list(recipes))
+
+
+_WORKER_FEATURES: dict = {}
 
 
 def _loto_models(args, src: Source, labelled, samples, vf):
@@ -595,7 +602,7 @@ def _loto_models(args, src: Source, labelled, samples, vf):
 
     jobs = ["random", *src.base]
     # Trained models are cached like the labels: same samples, recipe and split -> same file.
-    key = hashlib.sha256(repr((sorted((s.sample_id, s.label) for s in samples), vf,
+    key = hashlib.sha256(repr((sorted((c.sample_id, c.label) for c in labelled), vf,
                                src.cfg.surrogate.model_dump(mode="json"))).encode()).hexdigest()[:12]
 
     def train_all():
@@ -649,11 +656,10 @@ def loto_main(args, src: Source, cands):
     command = ("python benchmarks/surrogate.py --loto " + " ".join(a for a in sys.argv[1:] if a not in ("--loto", "--no-fewshot"))).strip()
     envs = {k: make_env(rec, cfg)[1] for k, rec in src.base.items()}
     labelled = [c for c in cands if c.label is not None]
-    t0 = time.perf_counter()
-    samples = featurize_many(envs, labelled)
-    print(f"featurized {len(samples)} samples in {time.perf_counter() - t0:.0f} s", flush=True)
-    by_twin = {k: [s for s in samples if s.env_id == k] for k in src.base}
-    n_tw = len(by_twin)
+    # Featurized here only when training here; spawned workers featurize their own copy.
+    samples = featurize_many(envs, labelled) if args.loto_jobs <= 1 else None
+    n_tw = len(src.base)
+    n_samples = len(labelled)
     vf = 0.1
     t0 = time.perf_counter()
     rs, folds = _loto_models(args, src, labelled, samples, vf)
@@ -677,19 +683,19 @@ def loto_main(args, src: Source, cands):
     rows.append({"split": "paper (original scene, random split)", "held_out": "-", **PAPER})
     hdr = ["split", "held-out twin", "n test", "failure share", "accuracy", "F1 (failure)", "AUROC", "loss", "n train",
            "epochs", "train s"]
-    table(f"FastConfigNet leave-one-twin-out on {n_tw} {src.name} twins ({len(samples)} solver-labelled samples, "
+    table(f"FastConfigNet leave-one-twin-out on {n_tw} {src.name} twins ({n_samples} solver-labelled samples, "
           f"{args.per_twin} points per twin drawn)", hdr,
           [[r["split"], r.get("held_out", ""), r.get("n", "-"), r.get("failure_share", "-"), r["accuracy"], r["f1"],
             r.get("auroc", "-"), r["loss"], r.get("n_train", "-"), r.get("epochs", "-"), r.get("train_s", "-")]
            for r in rows])
-    notes = (f"{args.per_twin} points drawn per twin ({len(samples)} labelled after dropping planner time-outs); "
+    notes = (f"{args.per_twin} points drawn per twin ({n_samples} labelled after dropping planner time-outs); "
              "each fold trains a fresh model on the other twins (val 10 % of them picks the epoch and the threshold) "
              "and tests on every sample of the held-out twin. The random split trains on about as many samples "
              f"(test 1/{n_tw}, val 10 % of the rest) with test rows from every twin. Worst fold: "
              f"{worst.held_out} ({worst.metrics['accuracy']:.4f}). The paper reports a random split on its one scene.")
     write_result("surrogate_loto", rows, title="FastConfigNet on layouts it never saw: leave-one-twin-out vs random split",
                  command=command, out_dir=out_dir, twin_ids=[f"{k}:{src.tags[k]}" for k in src.base],
-                 paper=PAPER, notes=notes, extra={"per_twin": args.per_twin, "n_samples": len(samples)})
+                 paper=PAPER, notes=notes, extra={"per_twin": args.per_twin, "n_samples": n_samples})
 
     if args.no_fewshot:
         return

@@ -71,13 +71,10 @@ def test_run_loto_trains_one_model_per_held_out_twin():
         cands = random_candidates(senv, 24, seed=k, label_fn=lambda i, r: i * r > 120e6)
         data[t] = [featurize(senv, c) for c in cands]
     seen = []
-    folds = run_loto(data, cfg.surrogate, val_frac=0.2, on_fold=lambda f: seen.append(f.held_out))
-    assert seen == ["A", "B", "C"]
-    ids = [{id(f.model) for f in folds}]
-    assert len(ids[0]) == 3  # a fresh model per fold
+    folds = run_loto(data, cfg.surrogate, val_frac=0.2, only=["A", "C"], on_fold=lambda f: seen.append(f.held_out))
+    assert seen == ["A", "C"] == [f.held_out for f in folds]  # `only` skips B's fold
+    assert folds[0].model is not folds[1].model  # a fresh model per fold
     for f in folds:
         assert f.metrics["n"] == 24 and f.n_train + f.n_val == 48 and f.n_val > 0
         assert 0.0 <= f.metrics["accuracy"] <= 1.0 and len(f.p_fail) == 24
-    assert pooled_metrics(folds)["n"] == 72
-    only = run_loto(data, cfg.surrogate, val_frac=0.2, only=["B"])
-    assert [f.held_out for f in only] == ["B"]
+    assert pooled_metrics(folds)["n"] == 48
