@@ -716,7 +716,8 @@ def loto_main(args, src: Source, cands):
     trows += [[f"Radio map {n}, fold model that never saw {u}", "-", info[n][2], f"{m['pos_frac']:.2f}", 0,
                f"{m['accuracy']:.4f}", f"{m['f1']:.4f}", f"{m['loss']:.4f}"] for n, m in u_on_edits.items()]
     table(f"Few-shot adaptation (test {args.fewshot_test} samples per scene; 0 = zero-shot)", FEWSHOT_HEADER, trows)
-    groups = {f"Radio map {k} (edit of A; model saw A)": r for k, r in results.items()}
+    base_key = "A" if src.name == "sionna" else "B"
+    groups = {f"Radio map {k} (edit of {base_key}; model saw {base_key})": r for k, r in results.items()}
     groups[f"Unseen layout {u} (model never saw it)"] = u_curve
     fig = out_dir / "surrogate_fewshot.png"
     plot_fewshot(fig, groups, reference={"paper, original model": PAPER, "random split, seen layouts": rm},
@@ -726,7 +727,7 @@ def loto_main(args, src: Source, cands):
     for name, r in results.items():
         what, frac, nodes = info[name]
         for k in sizes:
-            frows.append({"scene": f"Radio map {name}", "what": what, "model": "random split (saw A)",
+            frows.append({"scene": f"Radio map {name}", "what": what, "model": f"random split (saw {base_key})",
                           "cells_changed_best_bs": round(frac[0], 4), "cells_changed_any_bs": round(frac[1], 4),
                           "fine_tune_samples": k, **_mrow("test", r[k])})
     for k in sizes:

@@ -210,7 +210,7 @@ def plot_fewshot(out_path: str | Path, groups: dict[str, dict[int, dict]], *, re
     import matplotlib.pyplot as plt
 
     sizes = sorted({k for g in groups.values() for k in g})
-    fig, axs = plt.subplots(1, len(FEWSHOT_PANELS), figsize=(13, 3.8))
+    fig, axs = plt.subplots(1, len(FEWSHOT_PANELS), figsize=(13, 4.6))
     w = 0.8 / max(len(groups), 1)
     colors = plt.get_cmap("tab10")
     for ax, (key, label) in zip(axs, FEWSHOT_PANELS):
@@ -232,10 +232,13 @@ def plot_fewshot(out_path: str | Path, groups: dict[str, dict[int, dict]], *, re
             lo = max(0.0, np.floor((min(finite) - 0.01) * 50) / 50)
             ax.set_ylim(lo, 1.0)
         ax.grid(axis="y", alpha=0.3)
-    axs[0].legend(fontsize=7, loc="lower right")
+    # One legend under the panels: inside a panel it hides the near-1 bars.
+    handles, labels = axs[0].get_legend_handles_labels()
+    rows = -(-len(labels) // 3)
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
     if title:
         fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.05 * rows + 0.02, 1, 1))
     out = Path(out_path)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)
