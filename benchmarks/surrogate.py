@@ -2,6 +2,13 @@
 
     .venv/bin/python benchmarks/surrogate.py [--twins sionna|analytic] [--per-twin N] [--searches 40]
                                              [--fewshot-test 400] [--workers 2] [--label-only]
+    .venv/bin/python benchmarks/surrogate.py --loto [--loto-jobs 3] [--max-epochs N] [--no-fewshot]
+
+``--loto``: leave-one-twin-out (train on 7 twins, test on the 8th, for each twin) beside the random
+split on the same samples, then the few-shot figure with the zero-shot bar of a layout never seen
+(``--loto-unseen``, default A); writes ``docs/results/surrogate_loto.*`` and
+``surrogate_fewshot.{csv,meta.json,png}`` (``lucid_core.eval.results.write_result``) instead of the
+screening and inference tables. Trained models are cached under ``--cache`` like the labels.
 
 Data (``--twins sionna``, the default): eight generated warehouses (``generate_warehouse``, 'small'
 size, several seeds and layout overrides), each converted by the real SimBridge path
@@ -170,8 +177,10 @@ def cached(path: Path, fn):
             return pickle.load(f)
     v = fn()
     path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "wb") as f:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:  # then rename: a killed run never leaves a truncated cache file
         pickle.dump(v, f)
+    os.replace(tmp, path)
     return v
 
 
@@ -273,6 +282,18 @@ def main() -> None:
     ap.add_argument("--fewshot-sizes", default="0,50,200,500")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--label-only", action="store_true", help="build twins, label (and cache) every data set, then stop")
+    ap.add_argument("--loto", action="store_true",
+                    help="leave-one-twin-out table + random split on the same data + few-shot figure with a held-out "
+                         "layout; writes docs/results/surrogate_loto.* and surrogate_fewshot.* (no screening table)")
+    ap.add_argument("--loto-unseen", default="A",
+                    help="--loto: the held-out twin whose fold model gives the few-shot figure's unseen-layout bars")
+    ap.add_argument("--max-epochs", type=int, default=None,
+                    help="training epochs cap (default: the recipe's surrogate.train.max_epochs = 80)")
+    ap.add_argument("--loto-jobs", type=int, default=1,
+                    help="--loto: train the random split and the folds in this many spawned processes (1 torch "
+                         "thread each; 1 = in this process, torch threads 2)")
+    ap.add_argument("--no-fewshot", action="store_true", help="--loto: stop after the leave-one-twin-out table")
+    ap.add_argument("--results-dir", default=None, help="--loto: where write_result puts its files (default docs/results)")
     ap.add_argument("--cache", default=str(ROOT / "data" / "bench_surrogate"))
     args = ap.parse_args()
     if args.per_twin is None:
@@ -284,8 +305,7 @@ def main() -> None:
     from lucid_core.surrogate.train import train_surrogate
 
     torch.set_num_threads(2)
-    cfg = _cfg(args.twins, [f"surrogate.train.test_frac={args.test_frac}", "surrogate.train.val_frac=0.1",
-                            f"pipeline.data_dir={Path(args.cache) / 'pipeline'}"])
+    cfg = _cfg(args.twins, _extra_sets(args))
     t0 = time.perf_counter()
     src = Source(args.twins, cfg, Path(args.cache))
     if src.build_rows:
@@ -297,12 +317,18 @@ def main() -> None:
     if args.label_only:
         for name in src.edits:
             fewshot_data(args, src, name)
+        if args.loto:
+            unseen_data(args, src)
         print(f"built + labelled in {time.perf_counter() - t0:.0f} s wall")
         return
     table(f"Labelling ({PLANNER}, planner limit {TIME_LIMIT_S} s, B = {cfg.rrm.bandwidth_hz / 1e6:g} MHz per BS; "
           "time-outs excluded from training)",
           ["twin", "radio map", "BSs", "nav nodes", "points", "feasible", "failure", "timeout", "solver ms median",
            "CPU min"], cost_rows)
+
+    if args.loto:
+        loto_main(args, src, cands)
+        return
 
     # ---------------------------------------------------------------- metrics table
     twins = {k: make_env(rec, cfg) for k, rec in src.base.items()}
@@ -437,64 +463,292 @@ def changed_cells(src: Source, base_rec, rec, base_senv, senv, threshold_db=3.0)
     return float((np.abs(a.max(0) - b.max(0)) > threshold_db).mean()), float((np.abs(a - b) > threshold_db).any(0).mean())
 
 
-def fewshot(src: Source, model, args):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from lucid_core.surrogate.features import featurize_many
+def adapt_curve(model, test, pool, sizes, cfg):
+    """Test metrics of ``model`` at each fine-tuning size: 0 = the model as it is (zero-shot), k > 0 =
+    fine-tuned on the first k samples of ``pool`` (a fifth, at least 10, as val; 20 epochs, LR x 0.3;
+    the starting weights stay an early-stopping candidate). {size: evaluate_model metrics}."""
     from lucid_core.surrogate.train import evaluate_model, fit
+
+    out = {}
+    for k in sizes:
+        if k == 0:
+            net = model
+        else:
+            part = pool[:k]
+            n_val = min(max(10, k // 5), len(part) // 2)  # the cap only matters below 20 samples
+            net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate.train, max_epochs=20,
+                            learning_rate=cfg.surrogate.train.learning_rate * 0.3)
+        out[k] = evaluate_model(net, test, cfg.surrogate.threshold)
+    return out
+
+
+def fewshot_results(src: Source, model, args):
+    """Few-shot curves of ``model`` (trained on the base twins) on each edited twin: (results
+    {edit name: {size: metrics}}, info {edit name: (description, changed cells, nav nodes)},
+    featurized (test, pool) per edit)."""
+    from lucid_core.surrogate.features import featurize_many
 
     cfg = src.cfg
     sizes = [int(x) for x in args.fewshot_sizes.split(",")]
     base_key = "A" if src.name == "sionna" else "B"
     _, base_senv = make_env(src.base[base_key], cfg)
-    results: dict[str, dict[int, dict]] = {}
-    info: dict[str, tuple] = {}
+    results, info, data = {}, {}, {}
     for name, (what, rec) in src.edits.items():
         env, senv = make_env(rec, cfg)
         info[name] = (what, changed_cells(src, src.base[base_key], rec, base_senv, senv), senv.n_nodes)
-        cands = fewshot_data(args, src, name)
-        ss = featurize_many({senv.env_id: senv}, cands)
-        test, pool = ss[: args.fewshot_test], ss[args.fewshot_test :]
-        results[name] = {}
-        for k in sizes:
-            if k == 0:
-                net = model
-            else:
-                part = pool[:k]
-                n_val = max(10, k // 5)
-                net, _, _ = fit(copy.deepcopy(model), part[n_val:], part[:n_val], cfg.surrogate.train, max_epochs=20,
-                                learning_rate=cfg.surrogate.train.learning_rate * 0.3)
-            results[name][k] = evaluate_model(net, test, cfg.surrogate.threshold)
+        ss = featurize_many({senv.env_id: senv}, fewshot_data(args, src, name))
+        data[name] = (ss[: args.fewshot_test], ss[args.fewshot_test :])
+        results[name] = adapt_curve(model, *data[name], sizes, cfg)
+    return results, info, data
+
+
+def fewshot_rows(results, info, sizes):
     rows = []
     for name, r in results.items():
-        fail = r[0]["pos_frac"]
         what, frac, nodes = info[name]
         for k in sizes:
-            rows.append([f"Radio map {name}: {what}", f"{frac[0]:.3f} / {frac[1]:.3f}", nodes, f"{fail:.2f}", k,
+            rows.append([f"Radio map {name}: {what}", f"{frac[0]:.3f} / {frac[1]:.3f}", nodes, f"{r[0]['pos_frac']:.2f}", k,
                          f"{r[k]['accuracy']:.4f}", f"{r[k]['f1']:.4f}", f"{r[k]['loss']:.4f}"])
+    return rows
+
+
+FEWSHOT_HEADER = ["edited scene", "cells > 3 dB: best BS / any BS", "nav nodes", "failure share", "fine-tune samples",
+                  "accuracy", "F1", "test loss"]
+
+
+def fewshot(src: Source, model, args):
+    from lucid_core.eval.figures import plot_fewshot
+
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    base_key = "A" if src.name == "sionna" else "B"
+    results, info, _ = fewshot_results(src, model, args)
     table(f"Few-shot adaptation after scene edits of twin {base_key} (test {args.fewshot_test} samples per edited twin)",
-          ["edited scene", "cells > 3 dB: best BS / any BS", "nav nodes", "failure share", "fine-tune samples", "accuracy",
-           "F1", "test loss"], rows)
-    fig, axs = plt.subplots(1, 3, figsize=(12, 3.4))
-    w = 0.27
-    for ax, key, lab in zip(axs, ("accuracy", "f1", "loss"), ("Accuracy", "F1 score", "Test loss")):
-        for j, (name, r) in enumerate(results.items()):
-            ax.bar(np.arange(len(sizes)) + (j - 1) * w, [r[k][key] for k in sizes], w, label=f"Radio map {name}")
-        ax.set_xticks(range(len(sizes)), [str(k) for k in sizes])
-        ax.set_xlabel("Number of training samples")
-        ax.set_ylabel(lab)
-        if key != "loss":
-            ax.set_ylim(0.5, 1.0)
-    axs[0].legend(fontsize=8)
-    fig.suptitle(f"FastConfigNet few-shot adaptation to edited scenes ({src.name} twins)")
-    fig.tight_layout()
-    out = ROOT / "benchmarks" / "out"
-    out.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out / "surrogate_fewshot.png", dpi=120)
-    print(f"figure: {out / 'surrogate_fewshot.png'}")
+          FEWSHOT_HEADER, fewshot_rows(results, info, sizes))
+    out = ROOT / "benchmarks" / "out" / "surrogate_fewshot.png"
+    plot_fewshot(out, {f"Radio map {k}": r for k, r in results.items()}, reference={"paper, original model": PAPER},
+                 title=f"FastConfigNet few-shot adaptation to edited scenes ({src.name} twins)")
+    print(f"figure: {out}")
+
+
+PAPER = {"accuracy": 0.9905, "f1": 0.9822, "loss": 0.0415}  # paper Sec. V, FastConfigNet on its original scene
+
+
+def unseen_data(args, src: Source):
+    """Extra labelled points (seed 23, time-outs dropped) of the ``--loto-unseen`` twin for its
+    few-shot curve: never in any training set of that twin's fold (its base points use seed 11)."""
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    n = args.fewshot_test + max(sizes) + 60
+    cands, _, _ = src.cands(args.loto_unseen, n, 23, args.workers, suffix="_fewshot")
+    return [c for c in cands if c.label is not None]
+
+
+def _mrow(name, m, **extra):
+    return {"split": name, **extra, "n": int(m["n"]), "failure_share": round(m["pos_frac"], 4),
+            "accuracy": round(m["accuracy"], 4), "f1": round(m["f1"], 4), "auroc": round(m["auroc"], 4),
+            "loss": round(m["loss"], 4)}
+
+
+def _split_cfg(cfg, n_twins, vf):
+    """The random split sized like a fold: test 1/n_twins of the samples, val ``vf`` of the rest, so
+    both rows train on about as many samples and differ in where the test rows come from."""
+    tr = cfg.surrogate.train.model_copy(update={"test_frac": 1.0 / n_twins, "val_frac": vf * (1 - 1.0 / n_twins)})
+    return cfg.surrogate.model_copy(update={"train": tr})
+
+
+def _train_job(job, samples, src_cfg, vf, twins):
+    """Train the random split (job "random") or the fold holding out twin ``job``: a dict with the
+    model's state_dict, test metrics, sizes, epochs, wall seconds, test P(fail) and labels."""
+    from lucid_core.surrogate.loto import run_loto
+    from lucid_core.surrogate.train import train_surrogate
+
+    if job == "random":
+        t0 = time.perf_counter()
+        r = train_surrogate(samples, _split_cfg(src_cfg, len(twins), vf))
+        secs = time.perf_counter() - t0
+        test = {k[5:]: v for k, v in r.metrics.items() if k.startswith("test_")}
+        return {"job": job, "state": r.model.state_dict(), "test": test, "n_train": int(r.metrics["train_n"]),
+                "n_val": int(r.metrics["val_n"]), "epochs": r.epochs, "train_s": secs}
+    by_twin = {k: [s for s in samples if s.env_id == k] for k in twins}
+    f = run_loto(by_twin, src_cfg.surrogate, val_frac=vf, only=[job])[0]
+    return {"job": job, "state": f.model.state_dict(), "test": f.metrics, "n_train": f.n_train, "n_val": f.n_val,
+            "epochs": f.epochs, "train_s": f.train_s, "p_fail": f.p_fail, "labels": f.labels}
+
+
+def _loto_worker(a):
+    """Spawned process: featurize the labelled candidates on the twins' files, train one job."""
+    source, extra, recipes, labelled, job, vf, threads = a
+    import torch
+
+    torch.set_num_threads(threads)
+    from lucid_core.surrogate.features import featurize_many
+
+    cfg = _cfg(source, [*extra, f"surrogate.train.torch_threads={threads}"])
+    if "samples" not in _WORKER_FEATURES:  # a pool worker runs several jobs on the same samples
+        envs = {k: make_env(rec, cfg)[1] for k, rec in recipes.items()}
+        _WORKER_FEATURES["samples"] = featurize_many(envs, labelled)
+    return _train_job(job, _WORKER_FEATURES["samples"], cfg, vf, list(recipes))
+
+
+_WORKER_FEATURES: dict = {}
+
+
+def _loto_models(args, src: Source, labelled, samples, vf):
+    """(random-split result, [FoldResult] in twin order): in this process or ``--loto-jobs`` spawned ones."""
+    from lucid_core.surrogate.loto import FoldResult
+    from lucid_core.surrogate.model import FastConfigNet
+    from lucid_core.surrogate.train import hparams_from_config
+
+    import hashlib
+
+    jobs = ["random", *src.base]
+    # Trained models are cached like the labels: same samples, recipe and split -> same file.
+    key = hashlib.sha256(repr((sorted((c.sample_id, c.label) for c in labelled), vf,
+                               src.cfg.surrogate.model_dump(mode="json"))).encode()).hexdigest()[:12]
+
+    def train_all():
+        if args.loto_jobs <= 1:
+            return [_train_job(j, samples, src.cfg, vf, list(src.base)) for j in jobs]
+        import multiprocessing as mp
+
+        work = [(src.name, _extra_sets(args), src.base, labelled, j, vf, 1) for j in jobs]
+        with mp.get_context("spawn").Pool(args.loto_jobs) as pool:
+            return list(pool.imap_unordered(_loto_worker, work))
+
+    res = cached(src.cache / f"loto_models_{src.name}_{args.per_twin}_{key}.pkl", train_all)
+    res.sort(key=lambda r: jobs.index(r["job"]))
+    out = {}
+    for r in res:
+        net = FastConfigNet(hparams_from_config(src.cfg.surrogate.model))
+        net.load_state_dict(r["state"])
+        net.eval()
+        r["model"] = net
+        out[r["job"]] = r
+        if r["job"] != "random":
+            m = r["test"]
+            print(f"  held out {r['job']}: acc {m['accuracy']:.4f} F1 {m['f1']:.4f} AUROC {m['auroc']:.4f} "
+                  f"n {int(m['n'])} ({r['n_train']} train, {r['epochs'] + 1} epochs, {r['train_s']:.0f} s)", flush=True)
+    rs = out.pop("random")
+    print(f"  random split: acc {rs['test']['accuracy']:.4f} F1 {rs['test']['f1']:.4f} ({rs['n_train']} train, "
+          f"{rs['epochs'] + 1} epochs, {rs['train_s']:.0f} s)", flush=True)
+    folds = [FoldResult(k, r["test"], r["model"], r["n_train"], r["n_val"], r["epochs"], r["train_s"], r["p_fail"],
+                        r["labels"]) for k, r in out.items()]
+    return rs, folds
+
+
+def _extra_sets(args):
+    return [f"surrogate.train.test_frac={args.test_frac}", "surrogate.train.val_frac=0.1",
+            f"pipeline.data_dir={Path(args.cache) / 'pipeline'}",
+            *([f"surrogate.train.max_epochs={args.max_epochs}"] if args.max_epochs else [])]
+
+
+def loto_main(args, src: Source, cands):
+    """Random split and leave-one-twin-out on the same labelled samples; the few-shot figure with
+    a held-out layout; both written with ``write_result`` (docs/results/ by default)."""
+    import statistics
+
+    from lucid_core.eval.figures import plot_fewshot
+    from lucid_core.eval.results import DEFAULT_DIR, write_result
+    from lucid_core.surrogate.features import featurize_many
+    from lucid_core.surrogate.loto import pooled_metrics
+
+    cfg = src.cfg
+    out_dir = Path(args.results_dir) if args.results_dir else DEFAULT_DIR
+    command = ("python benchmarks/surrogate.py --loto " + " ".join(a for a in sys.argv[1:] if a not in ("--loto", "--no-fewshot"))).strip()
+    envs = {k: make_env(rec, cfg)[1] for k, rec in src.base.items()}
+    labelled = [c for c in cands if c.label is not None]
+    # Featurized here only when training here; spawned workers featurize their own copy.
+    samples = featurize_many(envs, labelled) if args.loto_jobs <= 1 else None
+    n_tw = len(src.base)
+    n_samples = len(labelled)
+    vf = 0.1
+    t0 = time.perf_counter()
+    rs, folds = _loto_models(args, src, labelled, samples, vf)
+    rs_s = rs["train_s"]
+    rm = rs["test"]
+    print(f"trained the random split and {len(folds)} folds in {time.perf_counter() - t0:.0f} s wall "
+          f"({args.loto_jobs} process(es))", flush=True)
+    pooled = pooled_metrics(folds, cfg.surrogate.threshold)
+    mean = {k: statistics.fmean(f.metrics[k] for f in folds) for k in ("accuracy", "f1", "auroc", "loss")}
+    worst = min(folds, key=lambda f: f.metrics["accuracy"])
+    rows = [_mrow("leave-one-twin-out", f.metrics, held_out=f.held_out, grid=src.grid[f.held_out],
+                  bs=envs[f.held_out].n_bs, nav_nodes=envs[f.held_out].n_nodes, n_train=f.n_train, n_val=f.n_val,
+                  epochs=f.epochs + 1, train_s=round(f.train_s, 1), threshold=round(float(f.model.decision_threshold), 3))
+            for f in folds]
+    rows.append(_mrow("leave-one-twin-out, pooled", pooled, held_out="all (micro)"))
+    rows.append({"split": "leave-one-twin-out, mean of twins", "held_out": "all (macro)", "n": int(pooled["n"]),
+                 **{k: round(v, 4) for k, v in mean.items()}})
+    rows.append(_mrow("random split", rm, held_out="none (test rows from all twins)", n_train=rs["n_train"],
+                      n_val=rs["n_val"], epochs=rs["epochs"] + 1, train_s=round(rs_s, 1),
+                      threshold=round(float(rs["model"].decision_threshold), 3)))
+    rows.append({"split": "paper (original scene, random split)", "held_out": "-", **PAPER})
+    hdr = ["split", "held-out twin", "n test", "failure share", "accuracy", "F1 (failure)", "AUROC", "loss", "n train",
+           "epochs", "train s"]
+    table(f"FastConfigNet leave-one-twin-out on {n_tw} {src.name} twins ({n_samples} solver-labelled samples, "
+          f"{args.per_twin} points per twin drawn)", hdr,
+          [[r["split"], r.get("held_out", ""), r.get("n", "-"), r.get("failure_share", "-"), r["accuracy"], r["f1"],
+            r.get("auroc", "-"), r["loss"], r.get("n_train", "-"), r.get("epochs", "-"), r.get("train_s", "-")]
+           for r in rows])
+    notes = (f"{args.per_twin} points drawn per twin ({n_samples} labelled after dropping planner time-outs); "
+             "each fold trains a fresh model on the other twins (val 10 % of them picks the epoch and the threshold) "
+             "and tests on every sample of the held-out twin. The random split trains on about as many samples "
+             f"(test 1/{n_tw}, val 10 % of the rest) with test rows from every twin. Worst fold: "
+             f"{worst.held_out} ({worst.metrics['accuracy']:.4f}). The paper reports a random split on its one scene.")
+    write_result("surrogate_loto", rows, title="FastConfigNet on layouts it never saw: leave-one-twin-out vs random split",
+                 command=command, out_dir=out_dir, twin_ids=[f"{k}:{src.tags[k]}" for k in src.base],
+                 paper=PAPER, notes=notes, extra={"per_twin": args.per_twin, "n_samples": n_samples})
+
+    if args.no_fewshot:
+        return
+
+    # ---------------------------------------------------------------- few-shot with a held-out layout
+    sizes = [int(x) for x in args.fewshot_sizes.split(",")]
+    results, info, data = fewshot_results(src, rs["model"], args)
+    u = args.loto_unseen
+    fold_u = next(f for f in folds if f.held_out == u)
+    us = featurize_many({u: envs[u]}, unseen_data(args, src))
+    u_curve = adapt_curve(fold_u.model, us[: args.fewshot_test], us[args.fewshot_test :], sizes, cfg)
+    # The fold model of u has seen neither u nor its edits: its zero-shot on the edited scenes.
+    u_on_edits = {name: adapt_curve(fold_u.model, test, pool, [0], cfg)[0] for name, (test, pool) in data.items()}
+    trows = fewshot_rows(results, info, sizes)
+    trows += [[f"unseen layout: twin {u} (fold model, never saw {u})", "-", envs[u].n_nodes,
+               f"{u_curve[0]['pos_frac']:.2f}", k, f"{u_curve[k]['accuracy']:.4f}", f"{u_curve[k]['f1']:.4f}",
+               f"{u_curve[k]['loss']:.4f}"] for k in sizes]
+    trows += [[f"Radio map {n}, fold model that never saw {u}", "-", info[n][2], f"{m['pos_frac']:.2f}", 0,
+               f"{m['accuracy']:.4f}", f"{m['f1']:.4f}", f"{m['loss']:.4f}"] for n, m in u_on_edits.items()]
+    table(f"Few-shot adaptation (test {args.fewshot_test} samples per scene; 0 = zero-shot)", FEWSHOT_HEADER, trows)
+    base_key = "A" if src.name == "sionna" else "B"
+    groups = {f"Radio map {k} (edit of {base_key}; model saw {base_key})": r for k, r in results.items()}
+    groups[f"Unseen layout {u} (model never saw it)"] = u_curve
+    fig = out_dir / "surrogate_fewshot.png"
+    plot_fewshot(fig, groups, reference={"paper, original model": PAPER, "random split, seen layouts": rm},
+                 title=f"FastConfigNet few-shot adaptation ({src.name} twins): edited scenes and a layout never seen")
+    print(f"figure: {fig} ({fig.stat().st_size / 1e3:.0f} kB)")
+    frows = []
+    for name, r in results.items():
+        what, frac, nodes = info[name]
+        for k in sizes:
+            frows.append({"scene": f"Radio map {name}", "what": what, "model": f"random split (saw {base_key})",
+                          "cells_changed_best_bs": round(frac[0], 4), "cells_changed_any_bs": round(frac[1], 4),
+                          "fine_tune_samples": k, **_mrow("test", r[k])})
+    for k in sizes:
+        frows.append({"scene": f"twin {u}", "what": "unseen layout (leave-one-twin-out)",
+                      "model": f"fold without {u}", "fine_tune_samples": k, **_mrow("test", u_curve[k])})
+    for name, m in u_on_edits.items():
+        frows.append({"scene": f"Radio map {name}", "what": info[name][0], "model": f"fold without {u}",
+                      "cells_changed_best_bs": round(info[name][1][0], 4), "cells_changed_any_bs": round(info[name][1][1], 4),
+                      "fine_tune_samples": 0, **_mrow("test", m)})
+    for r in frows:
+        r.pop("split")
+    write_result("surrogate_fewshot", frows,
+                 title="FastConfigNet few-shot adaptation: edited scenes of A and an unseen layout (0 = zero-shot)",
+                 command=command, out_dir=out_dir, figures=[fig.name],
+                 twin_ids=[f"{k}:{src.tags[k]}" for k in [*src.base, *(r[1] for _, r in src.edits.values())]],
+                 paper={**PAPER, "note": "original model on the original scene; the paper shows the edited scenes' "
+                        "curves as a figure without numbers (a drop at 0 samples, recovery by 200-500)"},
+                 notes=(f"test {args.fewshot_test} samples per scene; fine-tune 20 epochs, LR x 0.3, a fifth of the "
+                        f"samples (>= 10) as val; the unseen-layout curve starts from the fold model that never saw "
+                        f"twin {u}, fine-tuned on extra points of {u}."),
+                 extra={"per_twin": args.per_twin, "fewshot_test": args.fewshot_test})
 
 
 if __name__ == "__main__":

@@ -332,3 +332,58 @@ def plot_method_sweep(out_path: str | Path, rows: list[dict], value: str, *, ci:
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+FEWSHOT_PANELS = (("accuracy", "Accuracy"), ("f1", "F1 score (failure class)"), ("loss", "Test loss (BCE)"))
+
+
+def plot_fewshot(out_path: str | Path, groups: dict[str, dict[int, dict]], *, reference: dict[str, dict] | None = None,
+                 title: str = "") -> Path:
+    """The paper's few-shot figure: accuracy, F1 and test loss against the number of fine-tuning
+    samples (0 = the model as trained, zero-shot), one bar per group (a scene or layout) per size.
+
+    ``groups``: label -> {samples: {"accuracy", "f1", "loss"}} (sizes may differ between groups;
+    the x axis is their union, a missing size leaves a gap). ``reference``: label -> the same three
+    metrics, drawn as dashed lines across each panel (e.g. the paper's original model, the random
+    split). The accuracy / F1 axes start just below the lowest value so near-1 bars stay apart.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sizes = sorted({k for g in groups.values() for k in g})
+    fig, axs = plt.subplots(1, len(FEWSHOT_PANELS), figsize=(13, 4.6))
+    w = 0.8 / max(len(groups), 1)
+    colors = plt.get_cmap("tab10")
+    for ax, (key, label) in zip(axs, FEWSHOT_PANELS):
+        vals = []
+        for j, (name, g) in enumerate(groups.items()):
+            xs = [i for i, k in enumerate(sizes) if k in g]
+            ys = [g[sizes[i]][key] for i in xs]
+            vals += ys
+            ax.bar(np.array(xs) + (j - (len(groups) - 1) / 2) * w, ys, w, label=name, color=colors(j))
+        for j, (name, ref) in enumerate((reference or {}).items()):
+            if key in ref:
+                ax.axhline(ref[key], ls="--", lw=1, color=("k", "gray", "tab:brown")[j % 3], label=name)
+                vals.append(ref[key])
+        ax.set_xticks(range(len(sizes)), [str(k) for k in sizes])
+        ax.set_xlabel("Number of fine-tuning samples (0 = zero-shot)")
+        ax.set_ylabel(label)
+        finite = [v for v in vals if np.isfinite(v)]
+        if key != "loss" and finite:
+            lo = max(0.0, np.floor((min(finite) - 0.01) * 50) / 50)
+            ax.set_ylim(lo, 1.0)
+        ax.grid(axis="y", alpha=0.3)
+    # One legend under the panels: inside a panel it hides the near-1 bars.
+    handles, labels = axs[0].get_legend_handles_labels()
+    rows = -(-len(labels) // 3)
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, 0.05 * rows + 0.02, 1, 1))
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
