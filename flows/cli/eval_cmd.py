@@ -69,6 +69,19 @@ def compare(
         console.print(f"exported {len(res['exports'])} trials to {export}")
 
 
+def check_output_folder(folder: Optional[Path], field: str) -> None:
+    """Refuse (one-line ``LucidInputError``) an output folder that is a file or lies under one."""
+    from lucid_core.errors import LucidInputError
+
+    if folder is None:
+        return
+    p = Path(folder).absolute()
+    while not p.exists():
+        p = p.parent
+    if not p.is_dir():
+        raise LucidInputError(field, f"cannot write under {folder}: {p} is not a folder")
+
+
 def print_comparison_table(rows: list[dict], title: str) -> None:
     """The comparison summary as one rich table (means over seeds)."""
     from rich.console import Console
@@ -118,6 +131,9 @@ def phases(
 
     cfg = load_cli_config(config, sets)
     reqs = read_requests(requests, "--requests")
+    # outputs are checked before a run of minutes, not after it
+    check_output_folder(result_dir, "--result-dir")
+    check_output_folder(figure.parent if figure is not None else None, "--figure")
     if not twin.startswith("grid:"):  # an unknown twin fails before anything runs
         resolve_radio_map(Lake.from_config(cfg), twin, "--twin")
     steps = sum(4 + (2 if r.edits else 0) for r in reqs)

@@ -22,7 +22,8 @@ class MlflowConfig(Section):
     alias: str = Field("champion", description="registry alias screening loads: models:/<model_name>@<alias>")
     port: int = Field(5000, ge=1, le=65535, description="`lucid mlflow` UI / server port (on 127.0.0.1)")
     backend_store_uri: Optional[str] = Field(None, description="SQL store of `lucid mlflow --server`: a SQLAlchemy "
-                                             "URL (unset: tracking_uri when it is a database, else the SQLite file "
+                                             "URL (unset: tracking_uri when it is not an http(s) URL, so the server "
+                                             "serves the store the local commands use; else the SQLite file "
                                              "<pipeline.data_dir>/mlflow.db)")
     s3_endpoint_url: Optional[str] = Field(None, description="S3 endpoint of an s3:// artifact_root "
                                            "(MLFLOW_S3_ENDPOINT_URL; unset: the lake's AWS_ENDPOINT_URL)")

@@ -11,6 +11,24 @@ from typing import Sequence
 import numpy as np
 
 
+def save_figure(fig, out_path: str | Path, dpi: float | None = None) -> Path:
+    """Write ``fig`` as one PNG at ``out_path`` atomically (a reader never sees half a file; the
+    folder is created), close it, and return the path."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    from lucid_core.io_atomic import atomic_write_bytes
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", **({"dpi": dpi} if dpi else {}))
+    plt.close(fig)
+    out = Path(out_path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(out, buf.getvalue())
+    return out
+
+
 def plot_radio_maps(rm, floor_db: float, out_dir: Path) -> list[Path]:
     """One PNG per BS (``path_gain_bs<b>.png``): path gain in dB (cells at or below ``floor_db``
     blank), every BS marked and the one shown highlighted."""
@@ -37,9 +55,7 @@ def plot_radio_maps(rm, floor_db: float, out_dir: Path) -> list[Path]:
         ax.legend(loc="upper right", fontsize=7)
         p = Path(out_dir) / f"path_gain_bs{b}.png"
         fig.tight_layout()
-        fig.savefig(p)
-        plt.close(fig)
-        paths.append(p)
+        paths.append(save_figure(fig, p))
     return paths
 
 
@@ -62,9 +78,7 @@ def plot_nav_graph(hm, free: np.ndarray, graph, out_dir: Path) -> Path:
     ax.set_title(f"navigation graph: {graph.n_nodes} nodes, {graph.n_edges} edges (white = navigable)")
     p = Path(out_dir) / "nav_graph.png"
     fig.tight_layout()
-    fig.savefig(p)
-    plt.close(fig)
-    return p
+    return save_figure(fig, p)
 
 
 def plot_radio_map_paths(
@@ -110,12 +124,8 @@ def plot_radio_map_paths(
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(title, fontsize=10)
-    out = Path(out_path)
-    out.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
-    fig.savefig(out)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out_path)
 
 
 COMPARISON_PANELS = (("transmit_power_dbm", "transmit power (dBm)"),
@@ -158,11 +168,7 @@ def plot_comparison(out_path: str | Path, rows: list[dict], title: str = "") -> 
     if title:
         fig.suptitle(title)
     fig.tight_layout()
-    out = Path(out_path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out_path, dpi=110)
 
 
 def plot_evaluation(lake, evaluation_id: str, path: str | Path, title: str | None = None) -> Path:
@@ -244,11 +250,7 @@ def plot_phase_timeline(out_path: str | Path, rows: list[dict], title: str = "")
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()
-    out = Path(out_path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out_path, dpi=110)
 
 
 def _num(v) -> float:
@@ -327,11 +329,7 @@ def plot_method_sweep(out_path: str | Path, rows: list[dict], value: str, *, ci:
     if title:
         ax.set_title(title, fontsize=10)
     fig.tight_layout()
-    out = Path(out_path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out_path, dpi=110)
 
 
 FEWSHOT_PANELS = (("accuracy", "Accuracy"), ("f1", "F1 score (failure class)"), ("loss", "Test loss (BCE)"))
@@ -382,8 +380,4 @@ def plot_fewshot(out_path: str | Path, groups: dict[str, dict[int, dict]], *, re
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout(rect=(0, 0.05 * rows + 0.02, 1, 1))
-    out = Path(out_path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out_path, dpi=110)

@@ -24,7 +24,9 @@ from lucid_core.errors import LucidInputError
 
 S3_SCHEMES = ("s3", "s3a")
 # options that choose how a commit is made atomic; if any is set, the user's choice stands
-_COMMIT_KEYS = ("conditional_put", "aws_conditional_put", "aws_s3_locking_provider", "aws_s3_allow_unsafe_rename",
+# (not the old aws_s3_locking_provider: delta-rs 1.x dropped the DynamoDB lock, so that key alone
+# must not switch conditional put off)
+_COMMIT_KEYS = ("conditional_put", "aws_conditional_put", "aws_s3_allow_unsafe_rename",
                 "allow_unsafe_rename", "aws_copy_if_not_exists", "copy_if_not_exists")
 
 

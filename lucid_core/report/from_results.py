@@ -76,8 +76,11 @@ def _section(name: str, rows: list[dict], meta: dict, e: Expected | None, result
         sec.empty = f"the result file {name}.csv has no rows; refresh it with: {sec.source['command']}"
     for fig in meta.get("figures") or []:
         src = results_dir / fig
-        if src.is_file():
-            dst = out_dir / "results" / Path(fig).name
+        if Path(fig).name != fig:  # a figure lives beside its CSV: no folders, no "../"
+            sec.notes.append(f"figure {fig!r} in {name}.meta.json is not a file name beside the CSV; not shown")
+        elif src.is_file():
+            # prefixed with the result's name: two results may list figures of the same name
+            dst = out_dir / "results" / f"{name}__{fig}"
             dst.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(src, dst)
             sec.figures.append((f"results/{dst.name}", fig))

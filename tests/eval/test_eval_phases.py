@@ -72,6 +72,12 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
     _one_line_exit_2(R.invoke(app, ["eval", "phases", "--twin", GRID, "--requests", str(tmp_path / "none.txt"),
                                     *sets]), "--requests", "no such file")
     _one_line_exit_2(R.invoke(app, ["eval", "transcript", "abcdef0", *sets]), "RUN")
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    _one_line_exit_2(R.invoke(app, ["eval", "phases", "--twin", GRID, "--result-dir", str(a_file), *sets]),
+                     "--result-dir", "is not a folder")
+    _one_line_exit_2(R.invoke(app, ["eval", "phases", "--twin", GRID, "--figure", str(a_file / "t.png"), *sets]),
+                     "--figure", "is not a folder")
     assert not (tmp_path / "lake" / "phases").exists()  # nothing was written
 
 

@@ -111,12 +111,14 @@ def test_report_flow_rebuilds_the_page_and_publishes_its_empty_sections(built, p
 
     out, _ = built
     root = out.parent
-    before = json.loads((out / "report.json").read_text())["built_utc"]
+    # the manifest's date has one-second resolution: mark the old page instead, the rebuild replaces it
+    (out / "index.html").write_text("stale page")
     sets = [f'pipeline.data_dir="{root / "data"}"', *CHEAP]
     state = report(out_dir=str(out), results_dir=str(root / "results"), sets=sets, return_state=True)
     res = state.result()
     manifest = json.loads((out / "report.json").read_text())
-    assert res["index"] == str(out / "index.html") and manifest["built_utc"] >= before
+    assert res["index"] == str(out / "index.html") and manifest.get("lucid_report")
+    assert "stale page" not in (out / "index.html").read_text()
     assert "FastConfigNet: the registered champion" in res["empty"]
 
     async def artifacts():
