@@ -41,7 +41,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--size", default="small")
     ap.add_argument("--region", default="0,0,12,25", help="xmin,ymin,xmax,ymax (m) of the boxes removed")
-    ap.add_argument("--out", default="/tmp/incremental")
+    ap.add_argument("--out", default="/tmp/incremental", help="scratch folder for the scenes and twins; emptied first")
     args = ap.parse_args()
 
     from lucid_core.config import load_config

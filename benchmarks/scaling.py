@@ -68,7 +68,7 @@ def main() -> None:
     ap.add_argument("--grid", type=int, default=16, help="grid twin side (m)")
     ap.add_argument("--batch", type=int, default=4, help="points per labelling task (surrogate.samples.batch)")
     ap.add_argument("--trial-seeds", type=int, default=4, help="seeds per (design, robots, rate) in the trials")
-    ap.add_argument("--out", default="/tmp/scaling")
+    ap.add_argument("--out", default="/tmp/scaling", help="scratch folder for the runs' lakes; emptied first")
     args = ap.parse_args()
     out = Path(args.out)
     shutil.rmtree(out, ignore_errors=True)
