@@ -55,6 +55,22 @@ def _stop(proc: subprocess.Popen) -> None:
                 proc.kill()
 
 
+def _start_server(sets: list[str], env: dict, cwd: Path, log_path: Path, port: int) -> subprocess.Popen:
+    """`lucid server` on 127.0.0.1:``port`` in its own session (``_stop`` ends it), output to
+    ``log_path``; returns once ``/api/health`` answers (at most 120 s)."""
+    log = open(log_path, "w")
+    proc = subprocess.Popen(LUCID + ["server"] + sets, env=env, cwd=cwd, stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    log.close()  # the child holds its own copy
+    try:
+        _wait(lambda: httpx.get(f"http://127.0.0.1:{port}/api/health", timeout=5).status_code == 200, 120,
+              "server health", proc)
+    except BaseException:
+        _stop(proc)
+        raise
+    return proc
+
+
 def _final_state(api: str, run_id: str, timeout: float = 150.0) -> dict:
     def done():
         fr = httpx.get(f"{api}/flow_runs/{run_id}", timeout=10).json()

@@ -18,7 +18,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from test_pipeline_deploy import LUCID, _create_flow_run, _final_state, _free_port, _stop, _wait
+from test_pipeline_deploy import LUCID, _create_flow_run, _final_state, _free_port, _start_server, _stop, _wait
 from ui_fixtures import write_grid_radio_map
 
 REPO = Path(__file__).parents[2]
@@ -51,11 +51,9 @@ def test_operator_console_over_rest(tmp_path):
             "--set", f"pipeline.lake_root={tmp_path / 'lake'}"]
     logs_dir = tmp_path / "logs"
     logs_dir.mkdir()
-    server = subprocess.Popen(LUCID + ["server"] + sets, env=env, cwd=tmp_path, stdout=open(logs_dir / "server.log", "w"),
-                              stderr=subprocess.STDOUT, start_new_session=True)
+    server = _start_server(sets, env, tmp_path, logs_dir / "server.log", port)
     serve = None
     try:
-        _wait(lambda: httpx.get(f"{api}/health", timeout=5).status_code == 200, 120, "server health", server)
         # the UI page must ask this server's API, not the default port's
         assert httpx.get(f"http://127.0.0.1:{port}/ui-settings", timeout=5).json()["api_url"] == api
         serve = subprocess.Popen(LUCID + ["serve", "--only", "evaluate_config"] + sets, env=dict(env, PREFECT_API_URL=api),

@@ -10,17 +10,15 @@ from __future__ import annotations
 
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import httpx
 import pytest
-from test_pipeline_deploy import _create_flow_run, _final_state, _free_port, _stop, _wait
+from test_pipeline_deploy import LUCID, _create_flow_run, _final_state, _free_port, _start_server, _stop
 from ui_fixtures import write_grid_radio_map
 
 from lucid_core.lake import Lake
 
-LUCID = [sys.executable, "-m", "flows.cli.main"]
 REPO = Path(__file__).parents[2]
 
 
@@ -54,11 +52,9 @@ def test_worker_runs_a_deployment_from_the_pool(tmp_path):
             "--set", "surrogate.samples.robots_min=2", "--set", "surrogate.samples.robots_max=3"]
     logs = tmp_path / "logs"
     logs.mkdir()
-    server = subprocess.Popen(LUCID + ["server"] + sets, env=env, cwd=tmp_path, stdout=open(logs / "server.log", "w"),
-                              stderr=subprocess.STDOUT, start_new_session=True)
+    server = _start_server(sets, env, tmp_path, logs / "server.log", port)
     worker = None
     try:
-        _wait(lambda: httpx.get(f"{api}/health", timeout=5).status_code == 200, 120, "server health", server)
         env_api = dict(env, PREFECT_API_URL=api)
         r = subprocess.run(LUCID + ["deploy", "--json", "--only", "generate_samples"] + sets,
                            env=env_api, cwd=REPO, capture_output=True, text=True, timeout=180)
