@@ -53,6 +53,12 @@ sys.path.insert(0, str(ROOT / "tests" / "twin"))
 LATTICE_STEP = 0.02  # ray set k traces round(N * (1 + 0.02 k)) rays: its own Fibonacci lattice
 
 
+def twin_name(key: tuple[float, bool], prepass_run: bool) -> str:
+    """Folder of a twin: ``twin_<ratio %>``, ``twin_<ratio %>_off`` for a run's pre-pass-off rows."""
+    r, pre = key
+    return f"twin_{int(round(r * 100)):03d}" + ("_off" if prepass_run and not pre and r < 1.0 else "")
+
+
 def lattice_samples(n: int, k: int) -> int:
     """Rays per BS of ray set ``k``: a different Fibonacci direction lattice per set, same density +-2 %/k."""
     return int(round(n * (1.0 + LATTICE_STEP * k)))
@@ -154,18 +160,28 @@ def fidelity(args, cfg) -> list[dict]:
     z = cfg.radio.robot_antenna_height_m
     rows, maps = [], {}
     ratios = sorted(set(args.ratios) | {1.0})
+    pre_err = cfg.scene.lossless_error_m if args.lossless_prepass else None
+    # a twin key: (ratio, pre-pass on); the "before" rows (--compare-off) are the same ratio without it
+    keys = [(r, args.lossless_prepass) for r in ratios]
+    keys += [(r, False) for r in sorted(set(args.compare_off)) if args.lossless_prepass and r < 1.0]
     twins = {}
-    for r in ratios:
+    for key in keys:
+        r, pre = key
         dec = decimate(world_mesh_source(scene, tags), retain=r, normal_bins_per_axis=cfg.scene.normal_bins,
-                       positions=args.positions, max_voxel_m=args.max_voxel_m)
-        d = out / f"twin_{int(r * 100):03d}"
+                       positions=args.positions, max_voxel_m=args.max_voxel_m,
+                       lossless_error_m=pre_err if pre else None)
+        d = out / twin_name(key, args.lossless_prepass)
         shutil.rmtree(d, ignore_errors=True)
         ex = export_scene(dec.meshes, d, frequency_hz=cfg.radio.frequency_hz)
-        twins[r] = (d, dec, ex, write_usd(dec.meshes, out / f"decimated_{int(r * 100):03d}.usdc"))
-    trace_radio_map(twins[1.0][0] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=999,
+        twins[key] = (d, dec, ex, write_usd(dec.meshes, out / f"decimated_{twin_name(key, args.lossless_prepass)[5:]}.usdc"))
+        print(f"  twin {d.name}: {dec.output_faces:,} faces (ratio {dec.ratio:.3f}), voxel {dec.voxel_m:.3g} m, "
+              f"{len(dec.meshes)} materials, pre-pass {dec.prepass['output_faces'] if dec.prepass else '-'} faces, "
+              f"rescued {dec.rescued or '-'}", flush=True)
+    full_key = (1.0, args.lossless_prepass)
+    trace_radio_map(twins[full_key][0] / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=z, seed=999,
                     samples_per_tx=min(args.samples, 100_000))  # warm-up: JIT kernels compiled and cached
     # Metric 2's cell set: the robots' navigable floor of the 100 % twin (same mask for every ratio)
-    nav = nav_cells(twins[1.0][0] / "scene.xml", cfg, bbox, bs.shape[0])
+    nav = nav_cells(twins[full_key][0] / "scene.xml", cfg, bbox, bs.shape[0])
 
     def trace(d: Path, k: int) -> tuple[np.ndarray, dict]:
         # Ray set k: Sionna's RadioMapSolver shoots rays on a deterministic Fibonacci lattice of
@@ -184,7 +200,7 @@ def fidelity(args, cfg) -> list[dict]:
     # test maps use ray sets 0..S-1, so the 100 % row is an independent 100 % average against the
     # reference: its RMSE is the noise floor (no ratio can score below it at this ray count).
     S = args.seeds
-    ref_sets = [trace(twins[1.0][0], S + k)[0] for k in range(S)]
+    ref_sets = [trace(twins[full_key][0], S + k)[0] for k in range(S)]
     ref = np.mean(ref_sets, axis=0)
     # Metric 3's cell set: navigable cells where the reference itself is reliable: every reference
     # ray set hit the cell and the standard error of the reference mean, estimated from the spread
@@ -194,8 +210,9 @@ def fidelity(args, cfg) -> list[dict]:
     metrics = (("all", None), ("nav", nav), ("rel", rel))
     maps_out = {"ref": ref.astype(np.float32), "nav": nav, "rel": rel}
     full_sets: list[np.ndarray] = []  # the 100 % maps of ray sets 0..S-1 (traced first: ratios descend)
-    for r in sorted(ratios, reverse=True):
-        d, dec, ex, usd_b = twins[r]
+    for key in sorted(twins, key=lambda k: (-k[0], not k[1])):  # 100 % first: the floor
+        r, pre = key
+        d, dec, ex, usd_b = twins[key]
         times, pgs = [], []
         for k in range(S):
             pg, t = trace(d, k)
@@ -205,12 +222,14 @@ def fidelity(args, cfg) -> list[dict]:
         if r == 1.0:
             full_sets = pgs
         avg = np.mean(pgs, axis=0)
-        maps_out[f"r{int(r * 100):03d}"] = avg.astype(np.float32)
+        maps_out["r" + twin_name(key, args.lossless_prepass)[5:]] = avg.astype(np.float32)
         # Paired (the paper's protocol): trial k compares the ratio's map with the 100 % map traced
         # with the *same* ray set k (same lattice and seed), so the ray noise they share cancels and
         # the 100 % row is exactly 0, as in the paper's figure. What remains is the geometry's effect
         # plus the noise of rays whose paths the geometry changed. Reported as mean +- std over sets.
-        row = {"retain_target": r, "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
+        row = {"retain_target": r, "lossless_prepass": int(pre and r < 1.0),
+               "prepass_faces": dec.prepass["output_faces"] if dec.prepass else dec.input_faces,
+               "materials": len(dec.meshes), "retained_ratio": round(dec.ratio, 4), "faces": dec.output_faces,
                "vertices": dec.output_vertices, "voxel_m": round(dec.voxel_m, 4),
                "xml_ply_bytes": ex.bytes, "usd_bytes_decimated": usd_b, "usd_bytes_source": src_bytes}
         row.update(scores(pgs, full_sets, ref, metrics))
@@ -220,7 +239,7 @@ def fidelity(args, cfg) -> list[dict]:
                     "solve_s_median": round(statistics.median(t["solve_s"] for t in times), 3), "seeds": S,
                     "samples_per_tx": args.samples, "input_faces": dec.input_faces})
         rows.append(row)
-        print(f"  retain {r:.1f}: faces {dec.output_faces:>8,}  RMSE all {row['rmse_all_db_avg_map']:.2f} dB, "
+        print(f"  retain {r:.1f}{' pre-pass' if pre and r < 1.0 else ''}: faces {dec.output_faces:>8,}  RMSE all {row['rmse_all_db_avg_map']:.2f} dB, "
               f"nav {row['rmse_nav_db_avg_map']:.2f}, nav+reliable {row['rmse_rel_db_avg_map']:.2f} dB ({S}-set avg); "
               f"paired nav+reliable {row['rmse_rel_db_paired_mean']:.2f} +- {row['rmse_rel_db_paired_std']:.2f}  "
               f"load+solve {row['load_solve_s_median']:.3f} s",
@@ -237,7 +256,7 @@ def fidelity(args, cfg) -> list[dict]:
         d = out / f"twin_100_shift{cm:g}cm"
         shutil.rmtree(d, ignore_errors=True)
         dm = np.array([cm / 100.0, cm / 100.0, 0.0])
-        export_scene({k: dataclasses.replace(m, vertices=m.vertices + dm) for k, m in twins[1.0][1].meshes.items()},
+        export_scene({k: dataclasses.replace(m, vertices=m.vertices + dm) for k, m in twins[full_key][1].meshes.items()},
                      d, frequency_hz=cfg.radio.frequency_hz)
         pgs = [trace(d, k)[0] for k in range(S)]
         maps_out[f"shift{cm:g}cm"] = np.mean(pgs, axis=0).astype(np.float32)
@@ -254,7 +273,7 @@ def fidelity(args, cfg) -> list[dict]:
             w.writeheader()
             w.writerows(shift_rows)
     np.savez_compressed(out / "fidelity_maps.npz", **maps_out)
-    rows.sort(key=lambda x: x["retain_target"])
+    rows.sort(key=lambda x: (x["retain_target"], -x["lossless_prepass"]))
     with open(out / "fidelity.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
@@ -482,6 +501,10 @@ def main() -> None:
     ap.add_argument("--timing-samples", type=int, default=0,
                     help="rays per BS of the load+solve timing section (0 = radio.samples_per_tx; -1 = skip)")
     ap.add_argument("--timing-repeats", type=int, default=3)
+    ap.add_argument("--lossless-prepass", action="store_true",
+                    help="decimate with the lossless pre-pass (scene.lossless_prepass; error scene.lossless_error_m)")
+    ap.add_argument("--compare-off", type=lambda t: [float(x) for x in t.split(",") if x], default=[],
+                    help="with --lossless-prepass: also these ratios without it (the 'before' rows, twin_<r>_off)")
     ap.add_argument("--timing-only", action="store_true", help="only the timing section, on the twins in --out")
     ap.add_argument("--shift-cm", type=lambda t: [float(x) for x in t.split(",") if x], default=[1.0, 5.0],
                     help="sensitivity rows: the 100%% mesh moved rigidly by these cm in x and y ('' = none)")

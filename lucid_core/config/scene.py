@@ -49,6 +49,16 @@ class SceneConfig(Section):
     cluster_positions: Literal["quadric", "mean"] = Field(
         "quadric", description="where a merged vertex goes: 'quadric' = nearest the planes of its faces and "
                                "border edges (keeps corners and extents), 'mean' = the members' mean (shrinks parts)")
+    # Why a pre-pass (a deviation from the paper's pure vertex clustering): render tessellation
+    # (subdivided panels, rounded edges, 100-sided cylinders) carries no radio geometry, but a global
+    # voxel can only remove it by being as large as the subdivision, which erases the small real
+    # solids elsewhere. The pre-pass removes it first, losslessly up to lossless_error_m, and the
+    # clustering then spends the budget (still output / input faces) on what is left.
+    lossless_prepass: bool = Field(False, description="run the lossless pre-pass (coplanar and near-degenerate "
+                                   "tessellation removed per mesh, open boundaries and materials kept) before the "
+                                   "voxel clustering; retain stays output / input faces")
+    lossless_error_m: float = Field(0.001, gt=0, le=0.01, description="largest surface deviation (m) a pre-pass "
+                                    "collapse may cause (1 mm = λ/52 at 5.8 GHz)")
     # ---- ingestion of third-party USD (issue 20)
     load_payloads: bool = Field(True, description="load payloads (USD's default); false = "
                                 "InitialLoadSet.LoadNone, payload geometry left out (CLI --no-payloads)")

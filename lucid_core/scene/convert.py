@@ -95,7 +95,8 @@ def convert_stage(src: Path | str, out_dir: Path | str, cfg: Any, *, tag_cache_d
                      progress=lambda d, t: say("tag", d, t), stats=tstats, **topts)
     say("decimate", None, None)
     dec = decimate(world_mesh_source(scene, tags), retain=cfg.scene.retain, normal_bins_per_axis=cfg.scene.normal_bins,
-                   max_voxel_m=cfg.scene.max_voxel_m, positions=cfg.scene.cluster_positions, progress=lambda s: say(f"decimate: {s}", None, None))
+                   max_voxel_m=cfg.scene.max_voxel_m, positions=cfg.scene.cluster_positions,
+                   lossless_error_m=cfg.scene.lossless_error_m if cfg.scene.lossless_prepass else None, progress=lambda s: say(f"decimate: {s}", None, None))
     say("export", None, None)
     with atomic_dir(out_dir, force=force, field="--out") as tmp:
         ex = export_scene(dec.meshes, tmp, frequency_hz=cfg.radio.frequency_hz).relocated(out_dir)

@@ -53,6 +53,8 @@ class DecimationResult:
     thin_fraction: float = 0.0  # the thin-part cap actually used (0 = off; may be relaxed, see decimate)
     max_voxel_m: Optional[float] = None  # the search's voxel ceiling (None = none)
     voxel_limited: bool = False  # the ratio target needed voxels above max_voxel_m: not met, geometry kept
+    prepass: Optional[dict] = None  # what the lossless pre-pass removed (lossless.PrepassStats.summary); None = off
+    rescued: dict[str, float] = field(default_factory=dict)  # material -> voxel (m) it was re-clustered at (none lost)
 
     @property
     def output_faces(self) -> int:
@@ -81,6 +83,8 @@ class DecimationResult:
             "thin_fraction": self.thin_fraction,
             "max_voxel_m": self.max_voxel_m,
             "voxel_limited": self.voxel_limited,
+            "lossless_prepass": self.prepass,
+            "rescued_materials": self.rescued,
             "materials": {
                 k: {"vertices": m.n_vertices, "faces": m.n_faces, "input_faces": m.input_faces}
                 for k, m in sorted(self.meshes.items())

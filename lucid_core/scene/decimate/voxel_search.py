@@ -27,6 +27,7 @@ from lucid_core.scene.decimate.mesh import (
     face_piece,
     validate_chunk,
 )
+from lucid_core.scene.decimate.lossless import PrepassStats, check_error, lossless_source
 
 
 @dataclass
@@ -326,6 +327,7 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
              max_passes: int = 4, voxel_scale: Optional[dict[str, float]] = None,
              thin_fraction: float = 0.5, thin_materials: tuple[str, ...] = ("metal",),
              max_voxel_m: Optional[float] = None, positions: str = "quadric",
+             lossless_error_m: Optional[float] = None,
              progress: Optional[Callable[[str], None]] = None) -> DecimationResult:
     """Simplify every material group so that output faces / input faces is within ``tolerance``
     (relative) of ``retain``, with one global voxel size (m) found by search.
@@ -342,8 +344,15 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     ``retain = 1.0`` only welds coincident vertices with equal normal bins. ``positions`` places each
     cluster's vertex: ``"quadric"`` (default) at the point nearest the planes of its faces and of its
     faces' border edges (a box corner stays a corner, a panel keeps its extent), ``"mean"`` at the
-    members' mean (shrinks every small part by up to half a voxel per side). Raises
-    ``LucidInputError`` for a ratio outside (0, 1], an empty material group or malformed meshes.
+    members' mean (shrinks every small part by up to half a voxel per side).
+    ``lossless_error_m`` (m; None = off) first runs the lossless pre-pass (``lossless``: collapses
+    that move the surface by at most that much, open boundaries locked, one chunk at a time) and
+    clusters only what is left above the budget: ``retain`` stays output / INPUT faces, and when the
+    pre-pass alone is under budget the clustering only welds. Not applied at ``retain = 1.0`` (the
+    unsimplified twin). No material group vanishes: one left with under a quarter of the target
+    ratio is re-clustered alone at halved voxels until it keeps that (``rescued`` in the result). Raises
+    ``LucidInputError`` for a ratio outside (0, 1], a bad ``lossless_error_m``, an empty material
+    group or malformed meshes.
     """
     if not math.isfinite(float(retain)) or not (0.0 < float(retain) <= 1.0):
         raise LucidInputError("scene.retain", f"face ratio must be in (0, 1], got {retain}")
@@ -351,18 +360,72 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
         raise LucidInputError("scene.normal_bins", f"must be >= 1, got {normal_bins_per_axis}")
     quadric = check_positions(positions)
     say = progress or (lambda s: None)
+    pre: Optional[PrepassStats] = None
+    if lossless_error_m is not None:
+        pre = PrepassStats(check_error(lossless_error_m))
+        if float(retain) < 1.0:
+            source = lossless_source(source, pre)
+        else:
+            pre = None  # the 100 % twin is the unsimplified scene
     scan = scan_source(source, sample_faces=sample_faces, in_memory_faces=in_memory_faces)
-    st = new_search(scan, retain=retain, bins=normal_bins_per_axis, chunk_faces=chunk_faces, quadric=quadric,
+    in_f, in_v, materials = scan.in_f, scan.in_v, scan.materials
+    target = float(retain)
+    if pre is not None:
+        # the budget is a share of the INPUT faces: the clustering removes only what is left above it
+        in_f, in_v = pre.input_faces, pre.input_vertices
+        materials = {m: a for m, (a, _b) in pre.materials.items()}
+        target = min(1.0, float(retain) * in_f / scan.in_f)
+        rest = f"clustering to {target:.3g} of the rest" if target < 1.0 else "under budget: weld only"
+        say(f"lossless pre-pass: {in_f:,} -> {scan.in_f:,} faces ({pre.seconds:.1f} s); {rest}")
+    st = new_search(scan, retain=target, bins=normal_bins_per_axis, chunk_faces=chunk_faces, quadric=quadric,
                     voxel_scale=voxel_scale, thin_fraction=thin_fraction, thin_materials=thin_materials,
                     max_voxel_m=max_voxel_m)
     say(f"searching voxel size on a {scan.sample_f:,}-face sample of {scan.in_f:,} faces")
-    voxel, limited = sample_search(st, retain, tolerance, max_voxel_m, say)
-    voxel, meshes, passes, limited = full_passes(st, source, retain, voxel, tolerance=tolerance, max_passes=max_passes,
+    voxel, limited = sample_search(st, target, tolerance, max_voxel_m, say)
+    voxel, meshes, passes, limited = full_passes(st, source, target, voxel, tolerance=tolerance, max_passes=max_passes,
                                                  max_voxel_m=max_voxel_m, limited=limited, say=say)
-    finish_meshes(meshes, scan.materials, voxel, say)
-    over = count_faces(meshes) / scan.in_f > float(retain) * (1 + tolerance)
-    return DecimationResult(meshes=meshes, retain_target=float(retain), voxel_m=voxel, input_vertices=scan.in_v,
-                            input_faces=scan.in_f, bbox=scan.bbox, passes=passes, search_evals=st.n_evals,
+    rescued = rescue_materials(st, source, meshes, voxel, target, say)
+    finish_meshes(meshes, materials, voxel, say)
+    for m, mesh in meshes.items():
+        mesh.input_faces = materials.get(m, mesh.input_faces)
+    over = count_faces(meshes) / scan.in_f > target * (1 + tolerance)
+    return DecimationResult(meshes=meshes, retain_target=float(retain), voxel_m=voxel, input_vertices=in_v,
+                            input_faces=in_f, bbox=scan.bbox, passes=passes, search_evals=st.n_evals,
                             history=st.history, thin_fraction=st.thin,
                             max_voxel_m=None if max_voxel_m is None else st.vmax,
-                            voxel_limited=bool(limited and voxel >= st.vmax * (1 - 1e-9) and over))
+                            voxel_limited=bool(limited and voxel >= st.vmax * (1 - 1e-9) and over),
+                            prepass=None if pre is None else pre.summary(), rescued=rescued)
+
+
+RESCUE_SHARE = 0.25  # a material group keeping under this share of the target ratio has (nearly) vanished
+
+
+def rescue_materials(st: VoxelSearch, source: ChunkSource, meshes: dict[str, DecimatedMesh], voxel: float,
+                     target: float, say: Callable[[str], None]) -> dict[str, float]:
+    """Re-cluster every material group that the pass at ``voxel`` (m) left with fewer than
+    ``RESCUE_SHARE * target`` of its faces (none, or a few: it vanished), alone, at half its voxel,
+    then a quarter, ... (down to the weld) until it keeps that share; ``meshes`` is updated in place.
+    Why: a voxel the ratio search blew up to the scene's size (an unreachable ratio with the
+    thin-part cap relaxed: the 81 m voxel of the small render scene at 20 %) merges a whole material
+    into a few points, and a twin without the material's walls or racks is not a twin of this scene.
+    Returns {material: the voxel (m) it got}."""
+    out: dict[str, float] = {}
+    for material, n_in in sorted(st.scan.materials.items()):
+        need = max(1, int(RESCUE_SHARE * target * n_in))
+        if material in meshes and meshes[material].n_faces >= need:
+            continue
+        scale = st.scale.get(material, 1.0)
+        while voxel * scale > st.vmin:
+            scale /= 2.0
+            st.scale[material] = scale
+            chunks = st.scan.held if st.scan.held is not None else source()
+            part = st.run((c for c in chunks if c[0] == material), voxel, final=True).get(material)
+            if part is not None and part.n_faces >= need or voxel * scale <= st.vmin:
+                if part is None or not part.n_faces:
+                    break
+                meshes[material] = part
+                out[material] = max(voxel * scale, st.vmin)
+                say(f"material group '{material}' kept under {RESCUE_SHARE:g} x the target at voxel {voxel:.4g} m; "
+                    f"kept at {out[material]:.4g} m ({part.n_faces} faces)")
+                break
+    return out
