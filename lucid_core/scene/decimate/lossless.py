@@ -5,7 +5,7 @@ round edges with a few segments and give cylinders 100+ sides. A global vertex c
 remove a panel's subdivision with a voxel as large as the subdivision, which erases the small real
 solids elsewhere in the scene. This pass runs *before* the clustering, one mesh chunk at a time
 (one instance: one material, so material borders are never touched), and removes only vertices
-whose removal moves the surface by at most ``error_m`` (m): coplanar subdivisions (zero error)
+whose removal moves the surface by at most ``error_m`` (m; and 0.5 % of a thin part's thickness): coplanar subdivisions (zero error)
 and near-degenerate curvature tessellation. It is a deviation from the paper's pure clustering.
 
 How (meshoptimizer's ``simplify``, a quadric edge collapse that only ever collapses onto existing
@@ -36,6 +36,8 @@ from lucid_core.errors import LucidInputError
 from lucid_core.scene.decimate.mesh import ChunkSource, MeshChunk, validate_chunk
 
 WELD_M = 1e-6  # coincident-vertex tolerance of the weld (m): far below any tessellation the pass keeps
+REL_ERROR = 0.005  # a collapse moves the surface by at most this share of the part's thinnest extent
+KEEP_SOURCE = 0.9  # a chunk the pass shrinks by under 10 % is passed on unchanged
 MAX_ERROR_M = 0.01  # above 1 cm (λ/5 at 5.8 GHz) the pass is no longer lossless for the radio: use retain
 
 
@@ -86,18 +88,24 @@ def weld(vertices: np.ndarray, faces: np.ndarray, tol: float = WELD_M) -> tuple[
 
 def simplify_chunk(vertices: np.ndarray, faces: np.ndarray, error_m: float) -> tuple[np.ndarray, np.ndarray]:
     """One chunk's lossless simplification (see the module): welded, then every collapse whose
-    surface error is at most ``error_m`` (m), open boundaries locked. Returns (vertices float64
+    surface error is at most ``error_m`` (m) and ``REL_ERROR`` x the chunk's thinnest (non-zero)
+    bounding-box extent, open boundaries locked. Returns (vertices float64
     [V',3], a subset of the welded input's, faces int64 [F',3])."""
     import meshoptimizer as mo
 
     v, f = weld(vertices, faces)
     if f.shape[0] == 0:
         return v[:0], f
-    centre = 0.5 * (v.min(axis=0) + v.max(axis=0))  # float32 positions: keep them near 0 for precision
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    ext = np.sort(hi - lo)
+    thin = ext[ext > 1e-6]
+    # a 12 mm frame must not lose 1 mm of its thickness: the bound is relative on thin parts
+    err = min(float(error_m), REL_ERROR * float(thin[0])) if thin.size else float(error_m)
+    centre = 0.5 * (lo + hi)  # float32 positions: keep them near 0 for precision
     pos = np.ascontiguousarray(v - centre, dtype=np.float32)
     idx = np.ascontiguousarray(f.reshape(-1), dtype=np.uint32)
     dst = np.empty_like(idx)
-    n = mo.simplify(dst, idx, pos, target_index_count=0, target_error=float(error_m),
+    n = mo.simplify(dst, idx, pos, target_index_count=0, target_error=err,
                     options=mo.SIMPLIFY_LOCK_BORDER | mo.SIMPLIFY_ERROR_ABSOLUTE)
     out = dst[:n].astype(np.int64).reshape(-1, 3)
     return split_creases(v, out)
@@ -120,13 +128,19 @@ def split_creases(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, 
 def lossless_source(source: ChunkSource, stats: PrepassStats) -> ChunkSource:
     """``source`` with every chunk simplified by ``simplify_chunk`` at ``stats.error_m``. The counts of
     the first full read go to ``stats`` (later reads, the decimator's streamed passes, give the same
-    chunks). A chunk the pass empties (all of it degenerate) is left out."""
+    chunks). A chunk the pass shrinks by less than ``1 - KEEP_SOURCE`` is passed on as it came; one
+    it empties (all of it degenerate) is left out."""
     def src() -> Iterator[MeshChunk]:
         record = not stats.done
         for i, ch in enumerate(source()):
-            material, v, f, _n = validate_chunk(i, ch)
+            material, v, f, n = validate_chunk(i, ch)
             t0 = time.perf_counter()
             sv, sf = simplify_chunk(v, f, stats.error_m)
+            sn = None
+            if sf.shape[0] > KEEP_SOURCE * f.shape[0]:
+                # little tessellation to remove: the source chunk as it was (its vertex layout and
+                # normals, which the clustering bins on), so a base-detail scene is not reshuffled
+                sv, sf, sn = v, f, n
             if record:
                 stats.seconds += time.perf_counter() - t0
                 stats.input_faces += f.shape[0]
@@ -137,7 +151,7 @@ def lossless_source(source: ChunkSource, stats: PrepassStats) -> ChunkSource:
                 m[0] += f.shape[0]
                 m[1] += sf.shape[0]
             if sf.shape[0]:
-                yield material, sv, sf, None
+                yield material, sv, sf, sn
         if record:
             stats.done = True
 
