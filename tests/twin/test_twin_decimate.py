@@ -176,7 +176,11 @@ def test_thin_cap_relaxed_when_ratio_unreachable():
     metal_share = sum(b[2].shape[0] for b in beams) / sum(c[2].shape[0] for c in chunks)
     assert metal_share > 0.12, metal_share
     res = decimate(lambda: chunks, retain=0.1)
-    assert abs(res.ratio / 0.1 - 1) <= 0.05, (res.ratio, res.thin_fraction)
+    # within 5 % once the beams' group is kept from vanishing (issue 18: under 10 % of its area at the
+    # 2.4 m voxel, so it is re-clustered finer); the floor's face count then jumps 160 -> 112 at 2.67 m,
+    # so the ratio ends at 0.107, the nearest reachable
+    assert abs(res.ratio / 0.1 - 1) <= 0.08, (res.ratio, res.thin_fraction)
+    assert "metal" in res.meshes and "metal" in res.rescued
     assert res.thin_fraction != 0.5  # relaxed (or switched off)
     assert res.voxel_m < 5.0  # the floor is not collapsed to a scene-sized voxel
     assert res.meshes["concrete"].n_faces >= 12

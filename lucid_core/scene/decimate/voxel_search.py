@@ -45,6 +45,7 @@ class Scan:
     in_f: int
     bbox: np.ndarray
     materials: dict[str, int]
+    areas: dict[str, float] = field(default_factory=dict)  # surface area per material, m^2
 
     @property
     def exact_sample(self) -> bool:
@@ -62,8 +63,10 @@ def scan_source(source: ChunkSource, *, sample_faces: int, in_memory_faces: int)
     lo = np.full(3, np.inf)
     hi = np.full(3, -np.inf)
     materials: dict[str, int] = {}
+    areas: dict[str, float] = {}
     for i, ch in enumerate(source()):
         material, v, f, n = validate_chunk(i, ch)
+        areas[material] = areas.get(material, 0.0) + mesh_area(v, f)
         in_v += v.shape[0]
         in_f += f.shape[0]
         materials[material] = materials.get(material, 0) + f.shape[0]
@@ -87,7 +90,12 @@ def scan_source(source: ChunkSource, *, sample_faces: int, in_memory_faces: int)
             n_piece += 1
     if in_f == 0:
         raise LucidInputError("mesh", "the scene has no faces to decimate")
-    return Scan(sample, held, stride, sample_f, in_v, in_f, np.stack([lo, hi]), materials)
+    return Scan(sample, held, stride, sample_f, in_v, in_f, np.stack([lo, hi]), materials, areas)
+
+
+def mesh_area(v: np.ndarray, f: np.ndarray) -> float:
+    """Surface area (m^2) of a triangle mesh."""
+    return 0.5 * float(np.linalg.norm(face_normals(v, f), axis=1).sum()) if f.shape[0] else 0.0
 
 
 @dataclass
@@ -106,6 +114,7 @@ class VoxelSearch:
     thin: float
     thin_materials: tuple[str, ...]
     guess: Optional[float] = None  # first voxel guess from the sample's area, m
+    fixed: dict[str, float] = field(default_factory=dict)  # rescued material groups -> their voxel (m)
     grid_cache: dict[float, Grid] = field(default_factory=dict)
     history: list[tuple[float, float]] = field(default_factory=list)
     n_evals: int = 0
@@ -113,18 +122,23 @@ class VoxelSearch:
     def grids(self, voxel: float) -> Callable[[str, float], Grid]:
         """The ``(material, instance extent m) -> Grid`` of a pass at ``voxel`` (m)."""
         def grid_for(material: str, extent: float) -> Grid:
+            if material in self.fixed:  # a rescued group: its own voxel, whatever the search tries
+                return self._grid(self.fixed[material])
             v = voxel * self.scale.get(material, 1.0)
             if self.thin > 0 and extent > 0 and v > self.thin * extent and material in self.thin_materials:
                 # a thin instance (rack beam, upright, mullion): the voxel halves until it is at most
                 # thin_fraction x the instance's thickness, so its faces do not collapse into holes.
                 # Power-of-two levels keep the number of groups (and grids) small.
                 v = v / 2.0 ** math.ceil(math.log2(v / (self.thin * extent)))
-            v = max(v, self.vmin)
-            g = self.grid_cache.get(v)
-            if g is None:
-                g = self.grid_cache[v] = Grid.make(self.scan.bbox, v, 6 * self.bins**2 + 1)
-            return g
+            return self._grid(v)
         return grid_for
+
+    def _grid(self, v: float) -> Grid:
+        v = max(v, self.vmin)
+        g = self.grid_cache.get(v)
+        if g is None:
+            g = self.grid_cache[v] = Grid.make(self.scan.bbox, v, 6 * self.bins**2 + 1)
+        return g
 
     def run(self, chunks, voxel: float, final: bool = False) -> dict[str, DecimatedMesh]:
         # normals are computed once, for the chosen result only; quadric positions only on full
@@ -349,8 +363,8 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     that move the surface by at most that much, open boundaries locked, one chunk at a time) and
     clusters only what is left above the budget: ``retain`` stays output / INPUT faces, and when the
     pre-pass alone is under budget the clustering only welds. Not applied at ``retain = 1.0`` (the
-    unsimplified twin). No material group vanishes: one left with under a quarter of the target
-    ratio is re-clustered alone at halved voxels until it keeps that (``rescued`` in the result). Raises
+    unsimplified twin). No material group vanishes: one left with under 10 % of its surface area
+    is re-clustered alone at halved voxels until it keeps that (``rescued`` in the result). Raises
     ``LucidInputError`` for a ratio outside (0, 1], a bad ``lossless_error_m``, an empty material
     group or malformed meshes.
     """
@@ -384,7 +398,20 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
     voxel, limited = sample_search(st, target, tolerance, max_voxel_m, say)
     voxel, meshes, passes, limited = full_passes(st, source, target, voxel, tolerance=tolerance, max_passes=max_passes,
                                                  max_voxel_m=max_voxel_m, limited=limited, say=say)
-    rescued = rescue_materials(st, source, meshes, voxel, target, say)
+    for _ in range(len(scan.materials)):
+        got = rescue_materials(st, source, meshes, voxel, target, say)
+        if not got or abs(count_faces(meshes) / scan.in_f / target - 1) <= tolerance or limited:
+            break
+        # the rescued groups keep their voxel; the others pay for their faces: search again (each round
+        # fixes at least one more group, so this ends)
+        say("ratio missed after keeping those material groups; searching the voxel again")
+        voxel, limited = sample_search(st, target, tolerance, max_voxel_m, say)
+        voxel, meshes, more, limited = full_passes(st, source, target, voxel, tolerance=tolerance,
+                                                   max_passes=max_passes, max_voxel_m=max_voxel_m, limited=limited,
+                                                   say=say)
+        passes += more
+    rescue_materials(st, source, meshes, voxel, target, say)  # the guarantee, even if the ratio is then missed
+    rescued = dict(st.fixed)
     finish_meshes(meshes, materials, voxel, say)
     for m, mesh in meshes.items():
         mesh.input_faces = materials.get(m, mesh.input_faces)
@@ -397,35 +424,35 @@ def decimate(source: ChunkSource, *, retain: float, normal_bins_per_axis: int = 
                             prepass=None if pre is None else pre.summary(), rescued=rescued)
 
 
-RESCUE_SHARE = 0.25  # a material group keeping under this share of the target ratio has (nearly) vanished
+RESCUE_AREA = 0.1  # a material group keeping under this share of its surface area has vanished
 
 
 def rescue_materials(st: VoxelSearch, source: ChunkSource, meshes: dict[str, DecimatedMesh], voxel: float,
                      target: float, say: Callable[[str], None]) -> dict[str, float]:
-    """Re-cluster every material group that the pass at ``voxel`` (m) left with fewer than
-    ``RESCUE_SHARE * target`` of its faces (none, or a few: it vanished), alone, at half its voxel,
-    then a quarter, ... (down to the weld) until it keeps that share; ``meshes`` is updated in place.
+    """Re-cluster every material group that the pass at ``voxel`` (m) left with less than
+    ``RESCUE_AREA`` of its surface area (none, or a few slivers: it vanished; a face count says
+    nothing here, a flat floor rightly keeps two triangles), alone, at half its voxel, then a quarter,
+    ... (down to the weld) until it keeps that share; ``meshes`` is updated in place.
     Why: a voxel the ratio search blew up to the scene's size (an unreachable ratio with the
     thin-part cap relaxed: the 81 m voxel of the small render scene at 20 %) merges a whole material
     into a few points, and a twin without the material's walls or racks is not a twin of this scene.
-    Returns {material: the voxel (m) it got}."""
+    The group keeps that voxel in later passes (``st.fixed``). Returns {material: the voxel (m) it got}."""
     out: dict[str, float] = {}
     for material, n_in in sorted(st.scan.materials.items()):
-        need = max(1, int(RESCUE_SHARE * target * n_in))
-        if material in meshes and meshes[material].n_faces >= need:
+        need = RESCUE_AREA * st.scan.areas.get(material, 0.0)
+        if material in meshes and meshes[material].n_faces and mesh_area(meshes[material].vertices,
+                                                                           meshes[material].faces) >= need:
             continue
-        scale = st.scale.get(material, 1.0)
-        while voxel * scale > st.vmin:
-            scale /= 2.0
-            st.scale[material] = scale
+        v = st.fixed.get(material, voxel * st.scale.get(material, 1.0))
+        while v > st.vmin:
+            v = max(v / 2.0, st.vmin)
+            st.fixed[material] = v
             chunks = st.scan.held if st.scan.held is not None else source()
             part = st.run((c for c in chunks if c[0] == material), voxel, final=True).get(material)
-            if part is not None and part.n_faces >= need or voxel * scale <= st.vmin:
-                if part is None or not part.n_faces:
-                    break
+            if part is not None and part.n_faces and (mesh_area(part.vertices, part.faces) >= need or v <= st.vmin):
                 meshes[material] = part
-                out[material] = max(voxel * scale, st.vmin)
-                say(f"material group '{material}' kept under {RESCUE_SHARE:g} x the target at voxel {voxel:.4g} m; "
-                    f"kept at {out[material]:.4g} m ({part.n_faces} faces)")
+                out[material] = v
+                say(f"material group '{material}' kept under {RESCUE_AREA:g} of its area at voxel {voxel:.4g} m; "
+                    f"kept at {v:.4g} m ({part.n_faces} faces)")
                 break
     return out
