@@ -78,6 +78,12 @@ def register(scene_app: typer.Typer) -> None:
                   f"{after['bytes'] / 1e6:>10.1f} MB (XML+PLY)")
         out.print(f"  retained {dec.ratio:.3f} of the faces (target {cfg.scene.retain}), voxel {dec.voxel_m:.4g} m, "
                   f"{len(dec.meshes)} materials, {report['seconds']:.1f} s")
+        if dec.prepass:
+            out.print(f"  lossless pre-pass (scene.lossless_prepass): {dec.prepass['input_faces']:,} -> "
+                      f"{dec.prepass['output_faces']:,} faces before the clustering")
+        if dec.rescued:
+            out.print(f"  [yellow]note:[/] material groups kept from vanishing at a finer voxel: "
+                      + ", ".join(f"{m} ({v:.3g} m)" for m, v in sorted(dec.rescued.items())))
         if dec.voxel_limited:
             out.print(f"  [yellow]note:[/] retain {cfg.scene.retain} needs voxels above scene.max_voxel_m = "
                       f"{dec.max_voxel_m:g} m on this scene; kept that resolution instead "
