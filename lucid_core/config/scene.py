@@ -57,8 +57,8 @@ class SceneConfig(Section):
     lossless_prepass: bool = Field(False, description="run the lossless pre-pass (coplanar and near-degenerate "
                                    "tessellation removed per mesh, open boundaries and materials kept) before the "
                                    "voxel clustering; retain stays output / input faces")
-    lossless_error_m: float = Field(0.001, gt=0, le=0.01, description="largest surface deviation (m) a pre-pass "
-                                    "collapse may cause (1 mm = λ/52 at 5.8 GHz)")
+    lossless_error_m: float = Field(0.002, gt=0, le=0.01, description="largest surface deviation (m) a pre-pass "
+                                    "collapse may cause (2 mm = λ/26 at 5.8 GHz; and 1 % of a thin part's thickness)")
     # ---- ingestion of third-party USD (issue 20)
     load_payloads: bool = Field(True, description="load payloads (USD's default); false = "
                                 "InitialLoadSet.LoadNone, payload geometry left out (CLI --no-payloads)")

@@ -5,7 +5,7 @@ round edges with a few segments and give cylinders 100+ sides. A global vertex c
 remove a panel's subdivision with a voxel as large as the subdivision, which erases the small real
 solids elsewhere in the scene. This pass runs *before* the clustering, one mesh chunk at a time
 (one instance: one material, so material borders are never touched), and removes only vertices
-whose removal moves the surface by at most ``error_m`` (m; and 0.5 % of a thin part's thickness): coplanar subdivisions (zero error)
+whose removal moves the surface by at most ``error_m`` (m; and 1 % of a thin part's thickness): coplanar subdivisions (zero error)
 and near-degenerate curvature tessellation. It is a deviation from the paper's pure clustering.
 
 How (meshoptimizer's ``simplify``, a quadric edge collapse that only ever collapses onto existing
@@ -36,7 +36,12 @@ from lucid_core.errors import LucidInputError
 from lucid_core.scene.decimate.mesh import ChunkSource, MeshChunk, validate_chunk
 
 WELD_M = 1e-6  # coincident-vertex tolerance of the weld (m): far below any tessellation the pass keeps
-REL_ERROR = 0.005  # a collapse moves the surface by at most this share of the part's thinnest extent
+# a collapse moves the surface by at most this share of the part's thinnest extent. 1 %: no extent of
+# any part (so no asset's bounding box) moves by more than 1 %, the render-detail bound; measured on the
+# small render warehouse at 10 % retention (docs/twin.md): 0.5 % and 1 mm left 214 k of 871 k faces to
+# the clustering (voxel 0.52 m), 1 % and 2 mm leave 172 k (voxel 0.22 m); 10 % would leave 128 k
+# (0.09 m) but moves a 12 mm pane's faces by 6 % of its thickness
+REL_ERROR = 0.01
 KEEP_SOURCE = 0.9  # a chunk the pass shrinks by under 10 % is passed on unchanged
 MAX_ERROR_M = 0.01  # above 1 cm (λ/5 at 5.8 GHz) the pass is no longer lossless for the radio: use retain
 
@@ -99,7 +104,7 @@ def simplify_chunk(vertices: np.ndarray, faces: np.ndarray, error_m: float) -> t
     lo, hi = v.min(axis=0), v.max(axis=0)
     ext = np.sort(hi - lo)
     thin = ext[ext > 1e-6]
-    # a 12 mm frame must not lose 1 mm of its thickness: the bound is relative on thin parts
+    # a 2 mm flange must not lose 1 mm of its thickness: the bound is relative on thin parts
     err = min(float(error_m), REL_ERROR * float(thin[0])) if thin.size else float(error_m)
     centre = 0.5 * (lo + hi)  # float32 positions: keep them near 0 for precision
     pos = np.ascontiguousarray(v - centre, dtype=np.float32)
