@@ -54,7 +54,7 @@ class SceneConfig(Section):
     # voxel can only remove it by being as large as the subdivision, which erases the small real
     # solids elsewhere. The pre-pass removes it first, losslessly up to lossless_error_m, and the
     # clustering then spends the budget (still output / input faces) on what is left.
-    lossless_prepass: bool = Field(False, description="run the lossless pre-pass (coplanar and near-degenerate "
+    lossless_prepass: bool = Field(True, description="run the lossless pre-pass (coplanar and near-degenerate "
                                    "tessellation removed per mesh, open boundaries and materials kept) before the "
                                    "voxel clustering; retain stays output / input faces")
     lossless_error_m: float = Field(0.002, gt=0, le=0.01, description="largest surface deviation (m) a pre-pass "
