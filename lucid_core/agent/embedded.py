@@ -24,36 +24,8 @@ from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
 
-# --------------------------------------------------------------------------------------------
-# vocabulary
-
-ROBOT = r"(?:mobile\s+robots?|robots?|amrs?|agvs?|ues?|bots?|vehicles?|units|machines|agents|carts)"
-COUNTW = (r"(?:robot\s+count|fleet\s+size|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles|units)"
-          r"|(?:active\s+)?(?:amr|robot|ue|agv)\s+count|headcount|fleet|count)")
-RATEW = (r"(?:data\s+rate|bit\s*rate|uplink\s+rate|uplink|rate|throughput|bandwidth|qos|quality\s+of\s+service"
-         r"|link\s+speed|mbps)")
-UNIT = (r"(?:gbit/s|gbps|gb/s|gigabits?(?:\s+per\s+second)?|mbit/s|mbits?/s|mbps|mb/s|megabits?(?:\s+per\s+second)?"
-        r"|mbits?|meg(?:s)?\b|kbit/s|kbps|kb/s|kilobits?(?:\s+per\s+second)?)")
-NUM = r"(-?\d+(?:\.\d+)?)"
-NEG = r"(?:don'?t|do\s+not|never|no|not|without|avoid|cannot|can'?t|mustn'?t|shouldn'?t|won'?t|nobody|none|neither|nor|refuse\s+to)"
-
-_UNITS_TO_MBPS = (("g", 1000.0), ("k", 0.001), ("m", 1.0))
-
-_NUMBER_WORDS = {
-    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
-    "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20,
-    "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
-}
-_TENS = {"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"}
-
-# Numbers attached to these nouns are labels, not quantities ("aisle 3", "robot 7", "at 3 pm").
-_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"
-# Place labels in the plural with a list: "rack rows 1 and 2", "aisles 3, 4 and 5", "docks 2-4" (a
-# scene-change request names what moved; those numbers are not robot counts or rates).
-_LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
-               r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
-_LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
+from lucid_core.agent.parse_vocab import (  # noqa: F401 (shared vocabulary)
+    ROBOT, COUNTW, RATEW, UNIT, NUM, NEG, _UNITS_TO_MBPS, _NUMBER_WORDS, _TENS, _LABEL_BEFORE, _LABEL_LIST, _LABEL_AFTER, _Found, _FR, _FRACTION, _frac, _to_mbps, _UP, _DOWN, _ADD, _ADD_WEAK, _REMOVE, _COND)
 
 # --------------------------------------------------------------------------------------------
 # normalisation
@@ -104,61 +76,6 @@ def normalise(text: str) -> str:
     t = re.sub(r"[ \t]+", " ", t)
     return t
 
-
-# --------------------------------------------------------------------------------------------
-# extraction
-
-
-@dataclass
-class _Found:
-    robots_abs: list[tuple[int, int]] = field(default_factory=list)       # (position, value)
-    robots_ops: list[tuple[int, str, float]] = field(default_factory=list)  # (position, op, value)
-    rate_abs: list[tuple[int, float, str]] = field(default_factory=list)  # (position, Mbit/s, qualifier)
-    rate_ops: list[tuple[int, str, float]] = field(default_factory=list)
-    used: list[tuple[int, int]] = field(default_factory=list)             # consumed spans
-    notes: list[str] = field(default_factory=list)
-    ambiguous: list[str] = field(default_factory=list)
-    conflicts: list[str] = field(default_factory=list)
-
-    def take(self, m: re.Match, g: int = 0) -> None:
-        self.used.append(m.span(g))
-
-    def is_used(self, pos: int) -> bool:
-        return any(a <= pos < b for a, b in self.used)
-
-
-# fractions as operators say them; number words are digits by now ("two thirds" -> "2 thirds")
-_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
-_FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
-             "one quarter": 0.25, "a fifth": 0.2}
-
-
-def _frac(s: str) -> float:
-    """The value of a fraction matched by ``_FR``."""
-    s = re.sub(r"\s+", " ", s.strip())
-    m = re.match(r"(\d) (thirds|quarters|fifths)", s)
-    if m:
-        return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5}[m.group(2)]
-    return _FRACTION[s]
-
-
-def _to_mbps(value: float, unit: str) -> float:
-    u = unit.strip().lower()
-    for prefix, scale in _UNITS_TO_MBPS:
-        if u.startswith(prefix):
-            return value * scale
-    return value
-
-
-_UP = r"(?:raise|increase|boost|bump|lift|push|up|grow|expand|scale\s+up|improve|extend|add|go\s+up)"
-_DOWN = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|scale\s+down|bring\s+down|go\s+down|degrade|knock|shave)"
-_ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
-# these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
-_ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
-             r"turn\s+on|commission|run|use|field|dispatch)")
-_REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
-           r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
-_COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 
 
 def _extract_rates(t: str, f: _Found) -> None:
