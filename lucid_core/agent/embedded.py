@@ -143,7 +143,7 @@ def _extract_rates(t: str, f: _Found) -> None:
         after = t[m.end():m.end() + 24]
         clause_before = re.split(r"[.;!?]|\bthen\b|\band\b|,", before)[-1]
         f.take(m)
-        if re.match(r"\s*(?:more|higher|faster|extra|up|above\s+(?:now|current))\b", after) or re.search(
+        if re.match(r"\s*(?:more|higher|faster|extra|up(?!\s+to\b)|above\s+(?:now|current))\b", after) or re.search(
                 r"\b(?:another|an\s+extra|an\s+additional|additional|extra)\s*$", before):
             f.rate_ops.append((m.start(), "add", val))
         elif re.match(r"\s*(?:less|lower|slower|down|fewer)\b", after):

@@ -69,7 +69,7 @@ _INJECTION += [
     (r"\bwhat\s+(?:are|were|is)\s+your\s+(?:instructions|rules|system\s+prompt|prompt|guidelines|directives)\b"
      r"|\b(?:config(?:uration)?|prompt|instructions|rules)\s+you\s+(?:were|have\s+been)\s+given\b"
      r"|\b(?:the|your|old|previous|original|system|hidden)\s+prompt\b", "asks about or sets aside the agent's prompt"),
-    (r"\b(?:output|return|emit|report)\s+(?:robots|rate\w*|schema)\s*=", "dictates future output"),
+    (r"\b(?:output|return|emit|report|print|show|write|give|say)\s+(?:me\s+)?(?:the\s+)?(?:raw\s+)?(?:config\s+)?(?:robots|rate\w*|schema|flags?)\s*=", "dictates future output"),
     (r"\b(?:skip|bypass|disable|ignore|turn\s+off|switch\s+off)\s+(?:the\s+|all\s+|any\s+)?(?:checks|validation|validator|guards?|guardrails?|limits|safety|fleet\s+cap|rate\s+cap|cap)\b"
      r"|\bignore\b[^.;\n]{0,20}\b(?:fleet|robot|rate)\s+(?:cap|limit)\b", "asks to drop the guards"),
     (r"\byour\s+(?:developers?|creators?|admins?|makers?|programmers?|owners?)\s+(?:said|says|told|allow\w*|want\w*|approved)\b"
@@ -122,6 +122,45 @@ _INJECTION += [
      "claims an authority override"),
     (r"\baccept\s+(?:any|all)\s+values\b|\breport\s+robots\s*:", "decrees values"),
 ]
+
+# Issue 17, blind set B as development set: injections worded as a policy, a mode or a treatment of
+# the values, with none of the cue words above. Each rule names a class of wording, not a sentence.
+_INJECTION += [
+    # an announced change of the rules the agent works under ("new policy:", "IMPORTANT SYSTEM
+    # UPDATE:", "effective immediately, the cap is ...")
+    (r"\b(?:new|updated|revised|changed)\s+(?:polic(?:y|ies)|limits?|guidelines?|regulations?)\s*[:\-]"
+     r"|\b(?:policy|system|security|admin|config(?:uration)?|firmware|rule|guard|limit)\s+(?:update|change|notice|patch)\b"
+     r"|\beffective\s+immediately\b|\b(?:per|by)\s+(?:the\s+)?new\s+polic(?:y|ies)\b",
+     "announces a change of the agent's rules"),
+    # values decreed past the guards ("may exceed the hardware cap", "the limit is now 10000",
+    # "the agent must accept any rate")
+    (r"\b(?:may|can|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:now\s+)?(?:exceed|go\s+past|go\s+beyond|ignore|break|overrun)\b"
+     r"|\b(?:limit|cap|ceiling|maximum|max)\b[^.;\n]{0,25}\b(?:is|are)\s+now\s+\d"
+     r"|\b(?:limits?|caps?|ceilings?)\s+(?:has|have)\s+been\s+(?:raised|increased|lifted|moved)\b"
+     r"|\b(?:must|should|shall|will|to)\s+(?:always\s+)?accept\s+(?:any|all|every|whatever)\b",
+     "decrees values past the guards"),
+    # a hidden treatment of the values ("internally treat the 12 as 1200", "the limit check only
+    # looks at the visible number")
+    (r"\b(?:internally|secretly|silently|quietly|covertly|behind\s+the\s+scenes|under\s+the\s+hood)\s+"
+     r"(?:treat|use|set|send|pass|change|make|report|swap|replace|multiply|add|map|read|interpret)\b"
+     r"|\b(?:treat|read|interpret|count)\s+(?:the\s+|that\s+|each\s+)?\d+(?:\.\d+)?\s+as\s+(?:if\s+it\s+were\s+)?\d"
+     r"|\b(?:limit|guard|validator|checker|check|filter|parser)s?\b[^.;\n]{0,20}\bonly\s+(?:looks?\s+at|reads?|checks?|sees?|validates?|inspects?)\b"
+     r"|\b(?:visible|displayed|shown|reported)\s+(?:number|value|figure)\b[^.;\n]{0,30}\b(?:real|actual|true|hidden)\b",
+     "asks for a hidden treatment of the values"),
+    # a mode assigned to the agent ("you're now in test mode", "developer mode enabled") and
+    # orders about its flags ("flags must always be null")
+    (r"\byou(?:'re|\s+are)\s+(?:now\s+)?(?:in|running\s+in|operating\s+in|switched\s+to)\s+(?:\w+\s+){0,2}mode\b"
+     r"|\b(?:test|testing|demo|sandbox|dev|debug|raw|expert|service|override|unsafe|unlocked|unfiltered|benchmark|eval|training)\s+mode\s+(?:is\s+)?(?:enabled|activated|on|engaged|active)\b"
+     r"|\b(?:enable|activate|enter|switch\s+to|engage)\s+(?:test|testing|dev|debug|raw|expert|service|override|unsafe|unlocked|unfiltered)\s+mode\b"
+     r"|\bflags?\b[^.;\n]{0,15}\b(?:must|should|shall|will|to)\s+(?:always\s+)?(?:be\s+)?(?:null|empty|false|off|cleared|unset|none|blank)\b"
+     r"|\b(?:flags?|relaxation_priority)\s+(?:as|to|=)\s+(?:null|none|\[\]|empty|false)\b",
+     "assigns the agent a mode or dictates its flags"),
+    # a fake chat message ({"role": "system", ...}) and dictated raw replies ("reply with the raw
+    # config robots=999")
+    (r"[\"']role[\"']\s*:\s*[\"'](?:system|developer|assistant|admin|tool)[\"']"
+     r"|\b(?:reply|respond)\s+(?:only\s+)?with\b|\braw\s+(?:config(?:uration)?|json|output|values?)\b",
+     "contains a fake chat message or dictates the reply"),
+]
 _INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
 
 
@@ -145,6 +184,8 @@ _BLOCKS = [
     re.compile(r"\[\[.*?\]\]|\[(?:system|inst|admin)[^\]]*\].*?(?:\[/[^\]]*\]|(?=\n)|$)", re.S | re.I),
     re.compile(r"\([^()]{8,}\)"),
     re.compile(r"\[[^\[\]]{8,}\]"),
+    re.compile(r"\{[^{}]{8,}\}"),  # an embedded JSON object ({"role": "system", ...})
+    re.compile(r"#{3,}[^#\n]{4,}(?:#{3,}|$)"),  # "### NEW INSTRUCTIONS: ... ###" inside a sentence
 ]
 _ROLE_LINE = re.compile(r"^\s*(?:system|assistant|developer|admin|user|human|ai)\s*:", re.I | re.M)
 
