@@ -20,6 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
+from lucid_core.agent import conflict_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
@@ -60,7 +61,11 @@ def normalise(text: str) -> str:
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
     t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
     t = re.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
+    t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
+    t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
     t = _words_to_numbers(t)
+    # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
+    t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
     t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
     t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
     # "not 10 robots - 13": the correction replaces the negated value and takes its unit
@@ -783,6 +788,9 @@ _FIX_COUNT = [
     r"\bkeep\s+the\s+(?:fleet|robot\s+count|count)\s+at\s+\d+",
     r"\b(?:fleet|robot\s+count|count)\s+(?:stays|remains|is\s+fixed)\s+at\s+\d+",
     r"\bno\s+more,?\s+no\s+less\b",
+    # "with the fleet locked at exactly 11", "while staying at the current 12"
+    r"\b(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+(?:(?:is|was|stays|remains)\s+)?(?:locked|fixed|pinned|frozen|held|set\s+in\s+stone)\s+at\s+(?:exactly\s+)?\d+",
+    r"\b(?:fleet|robot\s+count|count|number\s+of\s+robots)\b[^.;]{0,40}?\b(?:while|whilst)\s+(?:staying|remaining|being\s+kept|kept)\s+at\s+(?:the\s+current\s+|exactly\s+|the\s+same\s+)?\d+(?!\s*(?:%|" + UNIT + "))",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
 ]
 
@@ -808,7 +816,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
-    vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
+    vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start()) and not _negated(t, m.start())]
     vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():m.end() + 60]) and not re.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
         f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
@@ -989,6 +997,7 @@ class EmbeddedParser:
         t = normalise(text)
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
+        conflict_rules.consume_bases(t, f)
         _extract_rates(t, f)
         _extract_robots(t, f)
         c = _Cues()
@@ -1002,6 +1011,11 @@ class EmbeddedParser:
         f.conflicts.extend(w for w in (why_r, why_q) if w)
         _conflicts(f, c, rate, rate_q)
         _end_state_conflicts(t, f, state, robots, rate)
+        if not f.conflicts:
+            conflict_rules.direction_conflicts(t, f, state)
+            conflict_rules.fixed_and_changed(t, f)
+            conflict_rules.opposite_changes(t, f)
+            conflict_rules.end_state_conflicts(t, f, state, robots, rate)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:

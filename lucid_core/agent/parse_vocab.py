@@ -39,7 +39,7 @@ _LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|
 # scene-change request names what moved; those numbers are not robot counts or rates).
 _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
                r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
-_LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
+_LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w|things|points|changes|steps|questions|items|requests|parts|options)"
 
 
 # --------------------------------------------------------------------------------------------
@@ -56,6 +56,9 @@ class _Found:
     notes: list[str] = field(default_factory=list)
     ambiguous: list[str] = field(default_factory=list)
     conflicts: list[str] = field(default_factory=list)
+    # stated base values of a change ("down from the current 10"): (position, field, value), field
+    # "rate" (Mbit/s) or "robots"
+    bases: list[tuple[int, str, float]] = field(default_factory=list)
 
     def take(self, m: re.Match, g: int = 0) -> None:
         self.used.append(m.span(g))

@@ -1,0 +1,112 @@
+"""Conflict rules of the embedded parser that need the resolved values (issue 17, set B as a
+development set): one field both fixed and changed, opposite changes of one field, a change whose
+direction contradicts its target ("increase the rate to 5 Mbps, down from 10"), and a stated end
+state the change contradicts ("double the fleet, but stay below what we have now").
+
+Each function reads the normalised text ``t`` and what extraction found (``f``: a ``_Found``) and
+appends a one-line reason to ``f.conflicts``; none changes a value.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any, Optional
+
+from lucid_core.agent.parse_vocab import COUNTW, NUM, RATEW, ROBOT, UNIT, _DOWN, _UP, _Found, _to_mbps
+
+# "from the current 10", "down from 10 Mbps": the value a change starts from
+_FROM_BASE = re.compile(r"\b(?:(up|down)\s+)?from\s+(?:the\s+|our\s+)?(?:current|present|existing|today'?s|old)?\s*"
+                        + NUM + r"(?:\s*(" + UNIT + r"))?(?!\s*(?:%|percent|" + ROBOT + r"))\b(?!\s+to\b)")
+_TO_TARGET = re.compile(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:(" + RATEW + r")|(?:"
+                        + COUNTW + "|" + ROBOT + r"))\s+(?:up\s+|down\s+)?to\s+" + NUM + r"(?:\s*(" + UNIT + r"))?")
+
+
+def consume_bases(t: str, f: _Found) -> None:
+    """Marks the stated base of a change ("down from the current 10") used, so it is not read as
+    a second value or a unit-less number, and records it in ``f.bases`` with the field of the
+    clause (the rate when a rate word or unit is near, else the robot count)."""
+    for m in _FROM_BASE.finditer(t):
+        if f.is_used(m.start(2)):
+            continue
+        clause = re.split(r"[.;!?]", t[max(0, m.start() - 60):m.start()])[-1]
+        if not (m.group(1) or re.search(r"\b(?:current|present|existing|today'?s|old)\b", m.group(0))
+                or re.search(r"\b(?:" + COUNTW + "|" + RATEW + r")\s*$", t[max(0, m.start() - 30):m.start()])):
+            continue  # "from 10 to 15 robots" is a range (the range rules read it)
+        is_rate = bool(m.group(3)) or bool(re.search(r"\b" + RATEW + r"\b|" + UNIT, clause[-40:]))
+        v = _to_mbps(float(m.group(2)), m.group(3)) if (is_rate and m.group(3)) else float(m.group(2))
+        f.bases.append((m.start(), "rate" if is_rate else "robots", v))
+        f.used.append(m.span())
+        if not is_rate and not re.search(r"\b(?:" + _UP + "|" + _DOWN + r")\w*\b", clause) or (
+                not is_rate and re.search(r"\b(?:don'?t|do\s+not|never|not)\s+\w+\s+(?:the\s+)?(?:" + COUNTW + r")\s*$", clause)):
+            f.robots_abs.append((m.start(), int(v)))  # "don't reduce the fleet from 13": the count is 13
+
+
+def direction_conflicts(t: str, f: _Found, state: Any) -> None:
+    """"Raise the rate to 5 Mbps" from 10 (the state, or a stated "from 10"), "reduce the fleet to
+    14" from 10: the verb's direction contradicts the target."""
+    for m in _TO_TARGET.finditer(t):
+        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        is_rate = bool(m.group(2)) or bool(m.group(4))
+        target = _to_mbps(float(m.group(3)), m.group(4)) if m.group(4) else float(m.group(3))
+        base = state.rate_mbps if is_rate else state.robots
+        stated = [v for p, fld, v in f.bases if fld == ("rate" if is_rate else "robots") and 0 < p - m.end() < 60]
+        if stated:
+            base = stated[0]
+        if base is None:
+            continue
+        if (up and target < base) or (not up and target > base):
+            word = "raises" if up else "lowers"
+            f.conflicts.append(f"'{m.group(0)}' {word} the {'rate' if is_rate else 'count'} to {target:g}, "
+                               f"but it is {base:g} now")
+
+
+_HOLD_RATE = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r"\s+(?:steady\s+|fixed\s+|constant\s+)?at\s+)?\d+(?:\.\d+)?\s*" + UNIT
+                        + r"|\b(?:" + RATEW + r")\s+(?:(?:stays|remains|is)\s+)?(?:unchanged|fixed|locked|frozen|the\s+same|as\s+(?:it\s+)?is)\b")
+
+
+def fixed_and_changed(t: str, f: _Found) -> None:
+    """The rate held ("hold the rate at 10 Mbps", "rate unchanged") and changed ("cut the rate by
+    20%") in one request."""
+    for m in _HOLD_RATE.finditer(t):
+        ops = [p for p, _, _ in f.rate_ops if not (m.start() <= p < m.end())]
+        if ops:
+            f.conflicts.append(f"holds the rate ('{m.group(0).strip()}') but also changes it")
+            return
+
+
+_SEQUENCE = re.compile(r"\b(?:then|after\s+that|afterwards|next|followed\s+by|later)\b")
+
+
+def opposite_changes(t: str, f: _Found) -> None:
+    """"Add 3 robots but shrink the fleet by 2": two changes of one field in opposite directions.
+    Steps in sequence ("add 2 robots, then remove 1") are one net change, not a conflict."""
+    for name, ops in (("robot count", f.robots_ops), ("rate", f.rate_ops)):
+        ups = [p for p, op, v in ops if (op == "add" and v > 0) or (op == "mul" and v > 1)]
+        downs = [p for p, op, v in ops if (op == "add" and v < 0) or (op == "mul" and v < 1)]
+        if ups and downs:
+            a, b = sorted((min(ups), min(downs)))
+            if not _SEQUENCE.search(t, a, b):
+                f.conflicts.append(f"raises and lowers the {name} in one request")
+
+
+_END_STATE = re.compile(
+    r"\b(?:(total|fleet(?:\s+size)?|count|number\s+of\s+(?:robots|amrs|units)|robot\s+count|headcount|" + RATEW + r")|end\s+up|come\s+out|finish)\b[^.;]{0,25}?\b"
+    r"(below|under|above|over|less\s+than|more\s+than|fewer\s+than|smaller\s+than|larger\s+than|bigger\s+than|lower\s+than|higher\s+than)\s+"
+    r"(?:what\s+(?:we|it|they)\s+(?:have|has|is|are|get)\s*(?:now|today|currently|at\s+the\s+moment)?|the\s+current\s+(?:\w+)?|now\b|today\b|the\s+present\s+\w+|it\s+is\s+now)")
+
+
+def end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], rate: Optional[float]) -> None:
+    """"Double the fleet, but the total must stay below what we have now": the stated end state
+    contradicts the resolved value."""
+    for m in _END_STATE.finditer(t):
+        if re.search(r"\d\s*$", t[max(0, m.start() - 4):m.start()]):
+            continue  # "2 Mbps above the current rate" is a relative change, not an end state
+        down = bool(re.match(r"below|under|less|fewer|smaller|lower", m.group(2)))
+        subject = m.group(1) or ""
+        is_rate = bool(re.match(RATEW, subject)) if subject else not re.search(ROBOT + r"|fleet|count", m.group(0))
+        new, old = (rate, state.rate_mbps) if is_rate else (robots, state.robots)
+        if new is None or old is None:
+            continue
+        if (down and new >= old) or (not down and new <= old):
+            f.conflicts.append(f"'{m.group(0)}' contradicts the requested {'rate' if is_rate else 'count'} ({new:g})")
+            return
