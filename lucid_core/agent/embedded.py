@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import conflict_rules
+from lucid_core.agent import conflict_rules, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
@@ -55,7 +55,7 @@ def normalise(text: str) -> str:
     """Lower case, plain quotes/dashes, number words as digits, single spaces."""
     t = text.lower()
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
-                                   "\u2013": "-", "\u2014": " - ", "\u00a0": " "}))
+                                   "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
@@ -998,8 +998,10 @@ class EmbeddedParser:
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
         conflict_rules.consume_bases(t, f)
+        relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         _extract_robots(t, f)
+        relative_rules.extract_multiples(t, f)
         c = _Cues()
         _objective_cues(t, c)
         _priority_cues(t, f, c)

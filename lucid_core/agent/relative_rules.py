@@ -1,0 +1,183 @@
+"""Relative-change rules of the embedded parser added for issue 17 (set B as a development set).
+
+Wordings the older rules in ``embedded`` miss, each a class: a comparative after the amount
+("two more Mbps each", "go 20% lower on the rate", "4 Mbps below the current rate"), signed
+shorthand ("rate +50%, robots -2"), multiples of the current value ("twice the current fleet",
+"set the rate to 1.5 times what it is now", "at half the rate"), the field as the subject ("the
+fleet has to grow by 4") and a pronoun for the field ("grow the fleet by 2 and shrink it by 1").
+
+``extract_relative`` runs before the older rules and ``extract_multiples`` after them; the spans
+each reads are marked used in ``f``, so no other rule reads them again. Rates are in Mbit/s; a factor is an ``("mul", x)`` operation and
+a step an ``("add", dx)`` one, resolved against the operating state later.
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT, _DOWN, _FR, _UP, _Found, _frac, _to_mbps
+
+_N = r"(\d+(?:\.\d+)?)"
+_FIELD_ROBOTS = r"(?:" + COUNTW + "|" + ROBOT + r"|fleet)"
+_MORE = r"(?:more|extra|additional|higher|faster|above|over)"
+_LESS = r"(?:fewer|less|lower|slower|below|under)"
+
+
+def _field_near(t: str, a: int, b: int) -> str | None:
+    """The field named nearest to ``t[a:b]`` in its clause: "rate", "robots" or None."""
+    clause_a = max(0, a - 40)
+    before = re.split(r"[.;,!?]|\band\b|\bthen\b", t[clause_a:a])[-1]
+    after = re.split(r"[.;,!?]|\band\b|\bthen\b", t[b:b + 30])[0]
+    hits = []
+    for txt, near in ((before, lambda m, s=before: len(s) - m.end()), (after, lambda m: m.start())):
+        for m in re.finditer(r"\b(?:" + RATEW + r"|speed)\b", txt):
+            hits.append((near(m), "rate"))
+        for m in re.finditer(r"\b" + _FIELD_ROBOTS + r"\b", txt):
+            hits.append((near(m), "robots"))
+    return min(hits)[1] if hits else None
+
+
+def _comparative_amounts(t: str, f: _Found) -> None:
+    """"two more Mbps each", "3 Mbps below the current rate", "20% lower on the rate", "take the
+    rate 10% higher": a step or a factor whose sign the comparative gives."""
+    for m in re.finditer(r"(?<![\w.])" + _N + r"\s+(" + _MORE + "|" + _LESS + r")\s+(" + UNIT + r")", t):
+        if f.is_used(m.start(1)):
+            continue
+        sign = -1 if re.match(_LESS, m.group(2)) else 1
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(3))))
+        f.take(m)
+    for m in re.finditer(r"(?<![\w.])" + _N + r"\s*(" + UNIT + r")\s+(" + _MORE + "|" + _LESS + r")(?:\s+than)?\s+(?:the\s+|our\s+)?"
+                         r"(?:current|present|existing|today'?s|what\s+(?:it\s+is|they\s+get|we\s+have))", t):
+        if f.is_used(m.start(1)):
+            continue
+        sign = -1 if re.match(_LESS, m.group(3)) else 1
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(2))))
+        f.take(m)
+    for m in re.finditer(r"(?<![\w.])" + _N + r"\s*(?:%|percent)\s+(" + _MORE + "|" + _LESS + r"|up|down|bigger|smaller|larger)\b", t):
+        if f.is_used(m.start(1)):
+            continue
+        fld = _field_near(t, m.start(), m.end())
+        if fld is None:
+            continue
+        up = not re.match(_LESS + r"|down|smaller", m.group(2))
+        x = float(m.group(1)) / 100
+        (f.rate_ops if fld == "rate" else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
+        f.take(m)
+
+
+def _signed_shorthand(t: str, f: _Found) -> None:
+    """"rate +50%", "robots -2", "+3 robots", "bandwidth -2 mbps": a signed change."""
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])\s*" + _N + r"\s*(%|percent|" + UNIT + r")?(?![\w.])", t):
+        if f.is_used(m.start(3)):
+            continue
+        sign = 1 if m.group(2) == "+" else -1
+        v, unit = float(m.group(3)), m.group(4)
+        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        if unit in ("%", "percent"):
+            (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
+        elif is_rate:
+            if not unit and not re.search(UNIT, t):
+                continue  # "rate +2" with no unit anywhere: left for the ambiguity rules
+            f.rate_ops.append((m.start(), "add", sign * (_to_mbps(v, unit) if unit else v)))
+        elif not unit:
+            f.robots_ops.append((m.start(), "add", sign * v))
+        else:
+            continue
+        f.take(m)
+    for m in re.finditer(r"(?:^|(?<=[\s,;:(]))([+-])" + _N + r"\s+(" + ROBOT + r")\b", t):
+        if not f.is_used(m.start(2)):
+            f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "+" else -1) * float(m.group(2))))
+            f.take(m)
+
+
+_FACTOR = r"(twice|double|thrice|half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths)|\d+(?:\.\d+)?\s*(?:times|x))"
+_CURRENT = (r"(?:what\s+(?:it\s+is|it'?s|they\s+(?:are|get)|we\s+(?:have|run))\s*(?:now|today|currently|at\s+the\s+moment)?"
+            r"|(?:its|the|their|our)\s+(?:current|present|existing|today'?s)\s*(?:value|level|one|setting|figure|" + RATEW + "|" + _FIELD_ROBOTS + r")?"
+            r"|(?:the\s+)?current\s+(?:one|value|level))")
+
+
+def _factor(s: str) -> float:
+    s = re.sub(r"\s+", " ", s.strip())
+    if s in ("twice", "double"):
+        return 2.0
+    if s == "thrice":
+        return 3.0
+    m = re.match(r"(\d+(?:\.\d+)?)\s*(?:times|x)$", s)
+    if m:
+        return float(m.group(1))
+    return _frac(s)
+
+
+def _multiples(t: str, f: _Found) -> None:
+    """"twice the current fleet", "3 times the current number of robots", "at half the rate", "a
+    third of the rate", "set the rate to 1.5 times what it is now": a factor on that field."""
+    # "<factor> (of) the (current) <field>"
+    for m in re.finditer(r"\b" + _FACTOR + r"\s+(?:of\s+)?(?:the\s+|our\s+)?(?:current\s+|present\s+|existing\s+|today'?s\s+)?(?:per[- ]robot\s+)?("
+                         + RATEW + "|" + _FIELD_ROBOTS + r")\b", t):
+        if f.is_used(m.start()):
+            continue
+        if re.match(r"half|a\s+half", m.group(1)) and not re.search(r"\b(?:at|with|on|to|run|use|give)\s+$", t[max(0, m.start() - 6):m.start()]):
+            continue  # "half the robots" as a factor is the older rules' (cut/keep half the robots)
+        x = _factor(m.group(1))
+        is_rate = bool(re.match(RATEW, m.group(2))) and not re.match(_FIELD_ROBOTS, m.group(2))
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
+        f.take(m)
+    # "<field> (set) to <factor> <current>"
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:to\s+|at\s+|becomes?\s+|is\s+)?" + _FACTOR + r"\s+(?:of\s+)?" + _CURRENT, t):
+        if f.is_used(m.start(2)):
+            continue
+        x = _factor(m.group(2))
+        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
+        f.take(m)
+
+
+_GROW = r"(?:grow|rise|increase|go\s+up|climb|expand|swell|gain|get\s+bigger|get\s+larger)"
+_SHRINK = r"(?:shrink|drop|fall|decrease|go\s+down|come\s+down|decline|lose|get\s+smaller)"
+
+
+def _subject_changes(t: str, f: _Found) -> None:
+    """"the fleet has to grow by 4", "the rate should drop by 2 Mbps", "grow the fleet by 2 and
+    shrink it by 1": the field is the subject of the change, or a pronoun for it."""
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:has\s+to|have\s+to|must|should|needs?\s+to|will|can|to|is\s+to|is\s+going\s+to|may)?\s*(?:\w+\s+)?("
+                         + _GROW + "|" + _SHRINK + r")\w*\s+by\s+" + _N + r"\s*(%|percent|" + UNIT + r")?", t):
+        if f.is_used(m.start(3)):
+            continue
+        sign = -1 if re.match(_SHRINK, m.group(2)) else 1
+        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        _apply(f, m, is_rate, sign, float(m.group(3)), m.group(4))
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + "|" + _GROW + "|" + _SHRINK + r")\w*\s+(?:it|them|that)\s+(?:up\s+|down\s+)?by\s+" + _N + r"\s*(%|percent|" + UNIT + r")?", t):
+        if f.is_used(m.start(2)):
+            continue
+        fld = _field_near(t, m.start(), m.start())
+        if fld is None:
+            continue
+        up = bool(re.match(_UP + "|" + _GROW, m.group(1))) and not re.match(_DOWN + "|" + _SHRINK, m.group(1))
+        _apply(f, m, fld == "rate", 1 if up else -1, float(m.group(2)), m.group(3))
+
+
+def _apply(f: _Found, m: re.Match, is_rate: bool, sign: int, v: float, unit: str | None) -> None:
+    if unit in ("%", "percent"):
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
+    elif is_rate:
+        if not unit:
+            return  # a rate step without its unit stays for the ambiguity rules
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(v, unit)))
+    elif unit:
+        return
+    else:
+        f.robots_ops.append((m.start(), "add", sign * v))
+    f.take(m)
+
+
+def extract_relative(t: str, f: _Found) -> None:
+    """Runs the step rules of this module on the normalised text ``t`` (before the older rules)."""
+    _signed_shorthand(t, f)
+    _comparative_amounts(t, f)
+    _subject_changes(t, f)
+
+
+def extract_multiples(t: str, f: _Found) -> None:
+    """Runs the multiple-of-the-current-value rules (after the older rules, which read "double the
+    rate" and "a third of the fleet" themselves; their spans are skipped here)."""
+    _multiples(t, f)
