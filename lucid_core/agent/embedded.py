@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import conflict_rules, relative_rules
+from lucid_core.agent import conflict_rules, objective_rules, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
@@ -381,13 +381,17 @@ def _robots_absolute(t: str, f: _Found) -> None:
 _COUNT_CUE_BEFORE = re.compile(
     r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
-    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to)\s*[:,(]?\s*)$")
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
+    r"|(?:keep|keeping|hold|holding|with|run|running|retain|stick\s+with|stay\s+at|remain\s+at)\s+(?:the|our|all)\s+(?:current|present|existing)"
+    r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with))\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
+    r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
 _COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b")
-_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
+_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
+                             r"|at\s+(?:the\s+)?(?:very\s+)?most|tops|or\s+(?:fewer|less)|in\s+total)\b")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 
@@ -407,8 +411,9 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
             continue
-        if re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
-                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before)):
+        starting = re.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)
+        if not starting and (re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
+                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before))):
             continue  # "12 robots at 9", "set the uplink to 12000": a rate without its unit
         if _COUNT_CUE_BEFORE.search(before) or _COUNT_CUE_AFTER.match(t, m.end()):
             f.robots_abs.append((m.start(), int(v)))
@@ -708,6 +713,7 @@ def _objective_cues(t: str, c: _Cues) -> None:
     "maximum of 12 robots" is a bound, not an objective."""
     mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
     mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
+    mr, mc = objective_rules.extra_objectives(t, mr, mc)
     if not mc:
         mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
@@ -727,7 +733,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     """Fills ``c.keep_*`` / ``c.relax_*`` from ``t`` and the changes in ``f``: a negated relax cue
     becomes a keep cue ("don't lower the rate"); a relax-looking order ("lower the rate to 10
     Mbps") is no cue; "X rather than Y" keeps Y; "prefer X over Y" orders Y after X."""
-    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t)]
+    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not re.search(r"\bper\s*$", t[max(0, p - 5):p])]
     keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)]
     relax_q = _any(_RELAX_RATE, t)
     relax_r = _any(_RELAX_ROBOTS, t)

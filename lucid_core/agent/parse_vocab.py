@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 # vocabulary
 
 ROBOT = r"(?:mobile\s+robots?|robots?|amrs?|agvs?|ues?|bots?|vehicles?|units|machines|agents|carts)"
-COUNTW = (r"(?:robot\s+count|fleet\s+size|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles|units)"
+COUNTW = (r"(?:robot\s+count|fleet\s+size|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles|units|heads|bots|machines|carts)"
           r"|(?:active\s+)?(?:amr|robot|ue|agv)\s+count|headcount|fleet|count)")
 RATEW = (r"(?:data\s+rate|bit\s*rate|uplink\s+rate|uplink|rate|throughput|bandwidth|qos|quality\s+of\s+service"
          r"|link\s+speed|mbps)")

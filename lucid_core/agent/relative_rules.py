@@ -37,6 +37,14 @@ def _field_near(t: str, a: int, b: int) -> str | None:
     return min(hits)[1] if hits else None
 
 
+def _antecedent(t: str, pos: int) -> str | None:
+    """The field a pronoun at ``pos`` stands for: the last field named before it in its sentence."""
+    sentence = re.split(r"[.;!?]", t[max(0, pos - 80):pos])[-1]
+    hits = [(m.start(), "rate") for m in re.finditer(r"\b(?:" + RATEW + r"|speed)\b", sentence)]
+    hits += [(m.start(), "robots") for m in re.finditer(r"\b" + _FIELD_ROBOTS + r"\b", sentence)]
+    return max(hits)[1] if hits else None
+
+
 def _comparative_amounts(t: str, f: _Found) -> None:
     """"two more Mbps each", "3 Mbps below the current rate", "20% lower on the rate", "take the
     rate 10% higher": a step or a factor whose sign the comparative gives."""
@@ -149,7 +157,7 @@ def _subject_changes(t: str, f: _Found) -> None:
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + "|" + _GROW + "|" + _SHRINK + r")\w*\s+(?:it|them|that)\s+(?:up\s+|down\s+)?by\s+" + _N + r"\s*(%|percent|" + UNIT + r")?", t):
         if f.is_used(m.start(2)):
             continue
-        fld = _field_near(t, m.start(), m.start())
+        fld = _antecedent(t, m.start())
         if fld is None:
             continue
         up = bool(re.match(_UP + "|" + _GROW, m.group(1))) and not re.match(_DOWN + "|" + _SHRINK, m.group(1))

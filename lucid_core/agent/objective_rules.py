@@ -1,0 +1,65 @@
+"""Objective cues of the embedded parser added for issue 17 (set B as a development set): searches
+worded as a wish or a state instead of a verb.
+
+- the rate as the subject of a passive or hoped-for raise, with no number ("it would be great if
+  the throughput per robot could be pushed up", "the rate gets raised as far as possible");
+- a superlative of the per-robot/uplink speed ("the best per-robot speed the radio can deliver");
+- a pronoun for the field ("bandwidth is what they pay for, so get that as high as possible"):
+  the sentence's first field noun is the one maximised;
+- the count left open while the rate is stated ("the number of heads is up for grabs", "the fleet
+  size is open", "let the robot count fall wherever it falls").
+
+``extra_objectives`` returns the max-rate and max-count cue positions with these added (and a
+count cue that only read the pronoun's sentence removed).
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT
+
+_RATE_SUBJ = r"(?:" + RATEW + r"|(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?)(?:\s+(?:per|for\s+each|of\s+each)\s+(?:robot|amr|unit|head))?"
+_RAISED = r"(?:pushed|raised|increased|maximi[sz]ed|boosted|driven|cranked|bumped|lifted|taken|brought|improved)"
+_PASSIVE_RATE = re.compile(r"\b" + _RATE_SUBJ + r"\s+(?:could|can|should|would|might|may|must|will|has\s+to|needs\s+to|to)?\s*(?:be\s+|get\s+|gets\s+|got\s+|being\s+)"
+                           + _RAISED + r"\b(?:\s+up)?([^.;!?]{0,40})")
+_SPEED_SUPERLATIVE = re.compile(r"\b(?:best|top|highest|fastest|maximum|max|greatest|peak)\s+(?:possible\s+|achievable\s+)?"
+                                r"(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?\b"
+                                r"|\b(?:best|top|highest|fastest|maximum|max)\s+speeds?\s+(?:per|for\s+each)\s+(?:robot|amr|unit)\b")
+_PRONOUN_MAX = re.compile(r"\b(?:get|push|take|make|bring|drive|crank|raise|turn)\s+(?:it|that|this|them)\s+(?:up\s+)?"
+                          r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)")
+_COUNT_SUBJ = r"(?:" + COUNTW + r"|number\s+of\s+(?:heads|bots|machines|carts)|fleet\s+size|how\s+many\s+(?:" + ROBOT + r"))"
+_COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(?:up\s+for\s+grabs|open|free|flexible|variable|up\s+to\s+you|your\s+call|"
+                         r"not\s+fixed|negotiable|whatever\s+(?:fits|works))\b"
+                         r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
+                         r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
+_FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
+
+
+def _sentence_start(t: str, pos: int) -> int:
+    m = None
+    for m in re.finditer(r"[.!?;]\s", t[:pos]):
+        pass
+    return m.end() if m else 0
+
+
+def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], list[int]]:
+    """``mr`` / ``mc`` (positions of max-rate / max-count cues in the normalised ``t``) with the
+    cues of this module added; a count cue inside a sentence whose pronoun stands for the rate
+    is removed."""
+    mr, mc = list(mr), list(mc)
+    for m in _PASSIVE_RATE.finditer(t):
+        if not re.search(r"\d", m.group(1)) and not re.match(r"\s*(?:to|by)\b", m.group(1)):
+            mr.append(m.start())
+    mr += [m.start() for m in _SPEED_SUPERLATIVE.finditer(t)]
+    for m in _PRONOUN_MAX.finditer(t):
+        a = _sentence_start(t, m.start())
+        first = _FIELD.search(t, a, m.start())
+        if first and first.group(1):
+            mr.append(m.start())
+            mc = [p for p in mc if not (a <= p < m.end())]
+        elif first:
+            mc.append(m.start())
+    if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
+        mc += [m.start() for m in _COUNT_OPEN.finditer(t)]  # the rate is stated: the open count is searched
+    return mr, mc
