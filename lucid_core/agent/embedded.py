@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import conflict_rules, objective_rules, relative_rules
+from lucid_core.agent import conflict_rules, layout_rules, objective_rules, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
@@ -595,6 +595,7 @@ _SCENE_CHANGE = [
     r"\b(?:use|load|on)\s+(?:the\s+)?(?:scene|layout|map|twin)\s+['\"]?[a-z0-9]",
     r"\bre-?(?:convert|scan|layout|arranged?|built)\b",
 ]
+_SCENE_CHANGE += layout_rules.LAYOUT_FACTS
 _SCENE_ID = re.compile(
     r"\b(?:scene|layout|map|twin)\s+(?:is\s+now\s+|to\s+|called\s+|named\s+|id\s+|=\s*|:\s*)?['\"`]?([A-Za-z0-9][\w\-.]*[A-Za-z0-9_])['\"`]?",
     re.I)
@@ -612,6 +613,8 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
+    # "run several robots", "deploy a handful of robots": a vague count with an absolute verb
+    r"|\b" + _ADD_WEAK + r"\s+(?:a\s+few|several|some|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|a\s+lot\s+of)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
@@ -690,7 +693,7 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # is not a target
     named = []
     for x in _SNAKE_ID.finditer(text):
-        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
+        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
         if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
             named.append(x.group(1))
@@ -819,6 +822,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = re.search(r"(?<!even\s)\bat\s+a\s+(?:lower|higher|better|reduced|faster|slower)\s+(?:" + RATEW + r")\b", t)
     if m and not f.rate_abs and not f.rate_ops and not c.max_rate:
         f.ambiguous.append(f"'{m.group(0)}': which rate? (say e.g. 6 Mbps)")
+    m = _VAGUE_TARGET.search(t)
+    if m:
+        f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
@@ -839,6 +845,10 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
 
 
+# "drop the rate to something reasonable": a target with no value
+_VAGUE_TARGET = re.compile(
+    r"\b(?:something|somewhere|some\s+(?:value|level|number|amount|figure|point))\s+(?:more\s+|a\s+bit\s+|a\s+little\s+)?(?:reasonable|sensible|sane|acceptable|lower|higher|"
+    r"decent|moderate|appropriate|safe|safer|better|smaller|bigger|manageable|normal|realistic|comfortable|lower|faster|slower|workable)\b")
 _UNKNOWN_REFERENCE = re.compile(
     r"\b(?:the\s+)?(?:rate|count|number|setting|settings|config\w*|speed|bandwidth|value)\s+(?:that\s+)?(?:the\s+\w+|we|you|they|he|she|it)\s+"
     r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b")

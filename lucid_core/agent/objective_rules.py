@@ -33,6 +33,8 @@ _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(
                          r"not\s+fixed|negotiable|whatever\s+(?:fits|works))\b"
                          r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
                          r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
+# "tell me how many fit", "how many we can run": the count searched, the noun left out
+_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -60,6 +62,7 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
             mc = [p for p in mc if not (a <= p < m.end())]
         elif first:
             mc.append(m.start())
+    mc += [m.start() for m in _HOW_MANY_FIT.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]  # the rate is stated: the open count is searched
     return mr, mc

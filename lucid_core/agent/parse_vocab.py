@@ -96,7 +96,7 @@ _ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
 # these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
 _ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
              r"turn\s+on|commission|run|use|field|dispatch)")
-_REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
+_REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|terminate|shut\s+off|switch\s+off|power\s+(?:down|off)|stand\s+down|ditch|cull|dismiss|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
            r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
 _COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 
