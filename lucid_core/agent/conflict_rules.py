@@ -17,14 +17,17 @@ from lucid_core.agent.parse_vocab import COUNTW, NUM, RATEW, ROBOT, UNIT, _DOWN,
 # "from the current 10", "down from 10 Mbps": the value a change starts from
 _FROM_BASE = re.compile(r"\b(?:(up|down)\s+)?from\s+(?:the\s+|our\s+)?(?:current|present|existing|today'?s|old)?\s*"
                         + NUM + r"(?:\s*(" + UNIT + r"))?(?!\s*(?:%|percent|" + ROBOT + r"))\b(?!\s+to\b)")
-_TO_TARGET = re.compile(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:(" + RATEW + r")|(?:"
-                        + COUNTW + "|" + ROBOT + r"))\s+(?:up\s+|down\s+)?to\s+" + NUM + r"(?:\s*(" + UNIT + r"))?")
+_TO_TARGET = re.compile(r"\b(" + _UP + "|" + _DOWN + r"|bring|take|move|get|scale|ramp|set)\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:(" + RATEW + r")|(?:"
+                        + COUNTW + "|" + ROBOT + r"))\s+(up\s+|down\s+)?to\s+" + NUM + r"(?:\s*(" + UNIT + r"))?")
 
 
 def consume_bases(t: str, f: _Found) -> None:
     """Marks the stated base of a change ("down from the current 10") used, so it is not read as
     a second value or a unit-less number, and records it in ``f.bases`` with the field of the
     clause (the rate when a rate word or unit is near, else the robot count)."""
+    for m in re.finditer(r"(?<=[(,])\s*" + NUM + r"\s+(?:now|currently|today|at\s+present|at\s+the\s+moment)\b(?!\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))", t):
+        if not f.is_used(m.start(1)):  # "(fourteen now, 25 at most)": the current value restated
+            f.used.append(m.span(1))
     for m in _FROM_BASE.finditer(t):
         if f.is_used(m.start(2)):
             continue
@@ -45,9 +48,14 @@ def direction_conflicts(t: str, f: _Found, state: Any) -> None:
     """"Raise the rate to 5 Mbps" from 10 (the state, or a stated "from 10"), "reduce the fleet to
     14" from 10: the verb's direction contradicts the target."""
     for m in _TO_TARGET.finditer(t):
-        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
-        is_rate = bool(m.group(2)) or bool(m.group(4))
-        target = _to_mbps(float(m.group(3)), m.group(4)) if m.group(4) else float(m.group(3))
+        if m.group(3):
+            up = m.group(3).strip() == "up"  # "bring the robot count down to 12": the particle gives the direction
+        elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
+            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        else:
+            continue  # "set the rate to 10 Mbps": no direction stated
+        is_rate = bool(m.group(2)) or bool(m.group(5))
+        target = _to_mbps(float(m.group(4)), m.group(5)) if m.group(5) else float(m.group(4))
         base = state.rate_mbps if is_rate else state.robots
         stated = [v for p, fld, v in f.bases if fld == ("rate" if is_rate else "robots") and 0 < p - m.end() < 60]
         if stated:

@@ -383,7 +383,7 @@ _COUNT_CUE_BEFORE = re.compile(
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
     r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
     r"|(?:keep|keeping|hold|holding|with|run|running|retain|stick\s+with|stay\s+at|remain\s+at)\s+(?:the|our|all)\s+(?:current|present|existing)"
-    r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with))\s*[:,(]?\s*)$")
+    r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with)|the\s+(?:other|remaining)|the\s+rest\s+of\s+the)\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"

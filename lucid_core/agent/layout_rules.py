@@ -11,10 +11,10 @@ from __future__ import annotations
 
 _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|cargo|pallets?|pallet\s+(?:stacks?|racks?)|obstacles?|walls?"
         r"|crates?|mezzanines?|partitions?|conveyors?(?:\s+belts?)?|containers?|stacks?|bins?|barriers?|fences?|pillars?|columns?"
-        r"|totes?|dividers?|cages?|screens?|storage\s+units?)")
+        r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?)")
 _CHANGED = (r"(?:taken\s+down|torn\s+down|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
-            r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside))")
+            r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up)")
 _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|dismantled|demolished|relocated|rearranged|added"
         r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced)")
 
@@ -22,10 +22,13 @@ LAYOUT_FACTS = [
     # "<object> ... was taken down / are gone / have been cleared out"
     r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:was|were|is|are|has\s+been|have\s+been|got|had\s+been)\s+(?:now\s+|just\s+|all\s+|finally\s+|since\s+)?"
     + _CHANGED + r"\b",
+    # "lane 2 got blocked by new racking": a passage changed by an object
+    r"\b(?:aisles?|lanes?|corridors?|passages?|paths?|routes?|docks?|zones?)\b[^.;]{0,20}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?"
+    r"(?:blocked|closed|obstructed|narrowed|widened|opened\s+up)\b[^.;]{0,20}?\b(?:by|with)\s+(?:the\s+|some\s+|new\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
     # "<object> ... went up / came down / has gone"
     r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:went|came|has\s+gone|have\s+gone|has\s+come|have\s+come)\s+(?:up|down|in|away|out)\b",
     # "we tore down the mezzanine", "the crew put up two new racks"
-    r"\b(?:we|they|someone|somebody|crews?|staff|the\s+team|facilities|maintenance|workers?|operations|ops)\s+(?:have\s+|had\s+|just\s+|finally\s+)?"
+    r"\b(?:we|they|someone|somebody|crews?|staff|the\s+team|facilities|maintenance|workers?|operations|ops)(?:'ve|'d|\s+have|\s+had)?\s+(?:just\s+|finally\s+)?"
     + _DID + r"\s+(?:down\s+|up\s+|out\s+|away\s+|in\s+)?(?:the\s+|a\s+|some\s+|new\s+|\d+\s+|an?\s+extra\s+)?(?:[\w-]+\s+){0,2}" + _OBJ + r"\b",
     # "a new shelf unit in aisle 5", "an extra wall" (new physical objects)
     r"\b(?:a|an|two|\d+)\s+(?:new|extra|additional)\s+" + _OBJ + r"\b[^.;]{0,30}?\b(?:went|go|goes|is|are|was|were|has|have|got)\b",

@@ -35,6 +35,14 @@ _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(
                          r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
 # "tell me how many fit", "how many we can run": the count searched, the noun left out
 _HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b")
+# "the more throughput per robot the better", "what rate can 10 robots get", "room for more robots"
+_MORE_RATE_BETTER = re.compile(r"\bthe\s+(?:more|higher|faster|bigger)\s+(?:the\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;]{0,20}?\bthe\s+better\b"
+                               r"|\bthe\s+(?:higher|faster)\s+the\s+better\b"
+                               r"|\bwhat\s+(?:(?:kind|sort)\s+of\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;?]{0,40}?\b(?:can|could|would|will)\b[^.;?]{0,25}?"
+                               r"\b(?:get|reach|sustain|achieve|manage|hold|do|support|handle|deliver|have)\b")
+_ROOM_FOR_MORE = re.compile(r"\b(?:room|space|capacity)\s+for\s+(?:more|extra|additional|further)\b"
+                            r"|\bhow\s+(?:big|large|far)\s+(?:can|could|will|would)\s+(?:the\s+|our\s+)?(?:fleet|robot\s+count|count)\b"
+                            r"|\b(?:fleet|robot\s+count|count)\s+(?:grow|expand|scale)\s+as\s+(?:much|far|big|large)\s+as\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -63,6 +71,8 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
         elif first:
             mc.append(m.start())
     mc += [m.start() for m in _HOW_MANY_FIT.finditer(t)]
+    mc += [m.start() for m in _ROOM_FOR_MORE.finditer(t)]
+    mr += [m.start() for m in _MORE_RATE_BETTER.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]  # the rate is stated: the open count is searched
     return mr, mc

@@ -75,7 +75,7 @@ def _comparative_amounts(t: str, f: _Found) -> None:
 
 def _signed_shorthand(t: str, f: _Found) -> None:
     """"rate +50%", "robots -2", "+3 robots", "bandwidth -2 mbps": a signed change."""
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])\s*" + _N + r"\s*(%|percent|" + UNIT + r")?(?![\w.])", t):
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])\s*" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
         if f.is_used(m.start(3)):
             continue
         sign = 1 if m.group(2) == "+" else -1
@@ -92,13 +92,20 @@ def _signed_shorthand(t: str, f: _Found) -> None:
         else:
             continue
         f.take(m)
+    # "rate down 20%", "fleet up 3", "bandwidth down 2 mbps"
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(up|down)\s+(?:by\s+)?" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
+        if re.search(r"\b(?:the|our|its|their|that)\s+(?:per[- ]robot\s+)?$", t[max(0, m.start() - 16):m.start()]):
+            continue  # "take the rate down by 3": the verb-phrase rules read it
+        if not f.is_used(m.start(3)):
+            is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+            _apply(f, m, is_rate, 1 if m.group(2) == "up" else -1, float(m.group(3)), m.group(4))
     for m in re.finditer(r"(?:^|(?<=[\s,;:(]))([+-])" + _N + r"\s+(" + ROBOT + r")\b", t):
         if not f.is_used(m.start(2)):
             f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "+" else -1) * float(m.group(2))))
             f.take(m)
 
 
-_FACTOR = r"(twice|double|thrice|half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths)|\d+(?:\.\d+)?\s*(?:times|x))"
+_FACTOR = r"(twice|double|triple|quadruple|thrice|half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths)|\d+(?:\.\d+)?\s*(?:times|x))"
 _CURRENT = (r"(?:what\s+(?:it\s+is|it'?s|they\s+(?:are|get)|we\s+(?:have|run))\s*(?:now|today|currently|at\s+the\s+moment)?"
             r"|(?:its|the|their|our)\s+(?:current|present|existing|today'?s)\s*(?:value|level|one|setting|figure|" + RATEW + "|" + _FIELD_ROBOTS + r")?"
             r"|(?:the\s+)?current\s+(?:one|value|level))")
@@ -108,8 +115,10 @@ def _factor(s: str) -> float:
     s = re.sub(r"\s+", " ", s.strip())
     if s in ("twice", "double"):
         return 2.0
-    if s == "thrice":
+    if s in ("thrice", "triple"):
         return 3.0
+    if s == "quadruple":
+        return 4.0
     m = re.match(r"(\d+(?:\.\d+)?)\s*(?:times|x)$", s)
     if m:
         return float(m.group(1))
@@ -178,8 +187,23 @@ def _apply(f: _Found, m: re.Match, is_rate: bool, sign: int, v: float, unit: str
     f.take(m)
 
 
+def _elliptical_second(t: str, f: _Found) -> None:
+    """"bump the fleet by 3 and the rate by 1 Mbps": the second field takes the first one's verb."""
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:" + _FIELD_ROBOTS + r")\s+(?:up\s+|down\s+)?by\s+[^.;]{0,30}?\band\s+(?:the\s+)?"
+                         r"(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+by\s+" + _N + r"\s*(%|percent|" + UNIT + r")", t):
+        if f.is_used(m.start(2)):
+            continue
+        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        sign = 1 if up else -1
+        v, unit = float(m.group(2)), m.group(3)
+        f.rate_ops.append((m.start(2), "mul", 1 + sign * v / 100) if unit in ("%", "percent") else (m.start(2), "add", sign * _to_mbps(v, unit)))
+        f.used.append(m.span(2))
+        f.used.append(m.span(3))
+
+
 def extract_relative(t: str, f: _Found) -> None:
     """Runs the step rules of this module on the normalised text ``t`` (before the older rules)."""
+    _elliptical_second(t, f)
     _signed_shorthand(t, f)
     _comparative_amounts(t, f)
     _subject_changes(t, f)
