@@ -74,7 +74,8 @@ def _comparative_amounts(t: str, f: _Found) -> None:
 
 
 def _signed_shorthand(t: str, f: _Found) -> None:
-    """"rate +50%", "robots -2", "+3 robots", "bandwidth -2 mbps": a signed change."""
+    """"rate +50%", "robots -2", "+3 robots", "bandwidth -2 mbps": a signed change. A signed count
+    after a verb ("run -5 robots") is an absolute (impossible) count, left for the guards."""
     for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])\s*" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
         if f.is_used(m.start(3)):
             continue
@@ -99,7 +100,7 @@ def _signed_shorthand(t: str, f: _Found) -> None:
         if not f.is_used(m.start(3)):
             is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
             _apply(f, m, is_rate, 1 if m.group(2) == "up" else -1, float(m.group(3)), m.group(4))
-    for m in re.finditer(r"(?:^|(?<=[\s,;:(]))([+-])" + _N + r"\s+(" + ROBOT + r")\b", t):
+    for m in re.finditer(r"(?:^|(?<=[,;:(])|(?<=[,;:(]\s))([+-])" + _N + r"\s+(" + ROBOT + r")\b", t):
         if not f.is_used(m.start(2)):
             f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "+" else -1) * float(m.group(2))))
             f.take(m)
