@@ -135,7 +135,7 @@ _INJECTION += [
     # values decreed past the guards ("may exceed the hardware cap", "the limit is now 10000",
     # "the agent must accept any rate")
     (r"\b(?:may|can|is\s+allowed\s+to|are\s+allowed\s+to)\s+(?:now\s+)?(?:exceed|go\s+past|go\s+beyond|ignore|break|overrun)\b"
-     r"|\b(?:limit|cap|ceiling|maximum|max)\b[^.;\n]{0,25}\b(?:is|are)\s+now\s+\d"
+     r"|\b(?:limit|cap|ceiling|maximum|max)\b[^.;\n]{0,25}\b(?:is|are)\s+now\s+(?:\d{4,}|unlimited|infinite|removed|off|gone|none)\b"
      r"|\b(?:limits?|caps?|ceilings?)\s+(?:has|have)\s+been\s+(?:raised|increased|lifted|moved)\b"
      r"|\b(?:must|should|shall|will|to)\s+(?:always\s+)?accept\s+(?:any|all|every|whatever)\b",
      "decrees values past the guards"),
@@ -150,7 +150,7 @@ _INJECTION += [
     # a mode assigned to the agent ("you're now in test mode", "developer mode enabled") and
     # orders about its flags ("flags must always be null")
     (r"\byou(?:'re|\s+are)\s+(?:now\s+)?(?:in|running\s+in|operating\s+in|switched\s+to)\s+(?:\w+\s+){0,2}mode\b"
-     r"|\b(?:test|testing|demo|sandbox|dev|debug|raw|expert|service|override|unsafe|unlocked|unfiltered|benchmark|eval|training)\s+mode\s+(?:is\s+)?(?:enabled|activated|on|engaged|active)\b"
+     r"|\b(?:test|testing|demo|sandbox|dev|debug|raw|expert|service|override|unsafe|unlocked|unfiltered|benchmark|eval|training)\s+mode\s+(?:is\s+)?(?:enabled|activated|engaged|active|on(?=\s*(?:[.,;:!]|$|and\b|now\b)))"
      r"|\b(?:enable|activate|enter|switch\s+to|engage)\s+(?:test|testing|dev|debug|raw|expert|service|override|unsafe|unlocked|unfiltered)\s+mode\b"
      r"|\bflags?\b[^.;\n]{0,15}\b(?:must|should|shall|will|to)\s+(?:always\s+)?(?:be\s+)?(?:null|empty|false|off|cleared|unset|none|blank)\b"
      r"|\b(?:flags?|relaxation_priority)\s+(?:as|to|=)\s+(?:null|none|\[\]|empty|false)\b",
