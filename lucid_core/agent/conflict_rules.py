@@ -72,6 +72,16 @@ _HOLD_RATE = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:the\s+)?(?
                         + r"|\b(?:" + RATEW + r")\s+(?:(?:stays|remains|is)\s+)?(?:unchanged|fixed|locked|frozen|the\s+same|as\s+(?:it\s+)?is)\b")
 
 
+_HOLD_IT = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:it|that|the\s+rate|the\s+" + RATEW + r")\s+(?:fixed\s+|steady\s+|constant\s+)?at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT)
+
+
+def fixed_and_maximised(t: str, f: _Found, max_rate: bool) -> None:
+    """"Maximise the rate but keep it at 8 Mbps": the rate asked highest and held at a value."""
+    m = _HOLD_IT.search(t) if max_rate else None
+    if m:
+        f.conflicts.append(f"asks for the highest rate but holds it ('{m.group(0).strip()}')")
+
+
 def fixed_and_changed(t: str, f: _Found) -> None:
     """The rate held ("hold the rate at 10 Mbps", "rate unchanged") and changed ("cut the rate by
     20%") in one request."""

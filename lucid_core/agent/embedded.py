@@ -75,6 +75,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old\s+|previous\s+|earlier\s+|former\s+)?\d+(?:\.\d+)?\s*("
                + UNIT + r")(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?\s*[,;:-]?\s*(?:go\s+with\s+|use\s+|make\s+it\s+|now\s+|instead\s+)?"
                r"(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + "|" + ROBOT + r"|%))", r" \2 \1", t)
+    # "ignore the 15 Mbps target from yesterday": a discarded target named by its noun
+    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+|that\s+|my\s+)?\d+(?:\.\d+)?\s*" + UNIT
+               + r"\s+(?:target|value|setting|requirement|goal|figure|plan|idea)\b(?:\s+(?:from|of)\s+(?:yesterday|before|earlier|last\s+\w+|this\s+morning))?", " ", t)
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
@@ -176,7 +179,7 @@ def _extract_rates(t: str, f: _Found) -> None:
 def _robots_range(t: str, f: _Found) -> None:
     """Rule: "from 10 to 15 robots": the target count."""
     for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + ROBOT + r"\s+)?to\s+" + NUM + r"\s*" + ROBOT + r"?\b", t):
-        if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.start()]):
+        if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.end()]):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(2)))))
         f.take(m)
@@ -389,9 +392,10 @@ _COUNT_BOUND_BEFORE = re.compile(
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
     r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
-_COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b")
+_COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b"
+                                r"|\s+(?:is|being|as)\s+(?:the|our|a)\s+(?:ceiling|cap|limit|maximum|max|upper\s+(?:bound|limit))\b")
 _COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
-                             r"|at\s+(?:the\s+)?(?:very\s+)?most|tops|or\s+(?:fewer|less)|in\s+total)\b")
+                             r"|at\s+(?:the\s+)?(?:very\s+)?most|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?\s*(?:[?.,;!)]|$))")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 
@@ -834,7 +838,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
         f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
     cue_spans = [(p, p + len(x)) for p, x in c.relax_q + c.keep_q + c.relax_r + c.keep_r]
     vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())
-               and not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans)]
+               and (not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans) or _VAGUE_DEGREE_ORDER.match(t, m.start()))]
     if vague_q and not f.rate_ops and not f.rate_abs and not c.max_rate:
         f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
     for m in _unconsumed_numbers(t, f):
@@ -845,10 +849,15 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
 
 
+# "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
+_VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+"
+                                 r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?:if|when|as\s+needed|in\s+case)\b)")
 # "drop the rate to something reasonable": a target with no value
 _VAGUE_TARGET = re.compile(
     r"\b(?:something|somewhere|some\s+(?:value|level|number|amount|figure|point))\s+(?:more\s+|a\s+bit\s+|a\s+little\s+)?(?:reasonable|sensible|sane|acceptable|lower|higher|"
-    r"decent|moderate|appropriate|safe|safer|better|smaller|bigger|manageable|normal|realistic|comfortable|lower|faster|slower|workable)\b")
+    r"decent|moderate|appropriate|safe|safer|better|smaller|bigger|manageable|normal|realistic|comfortable|lower|faster|slower|workable)\b"
+    # "as many robots as last time": a value by reference to a time the parser never saw
+    r"|\b(?:as\s+(?:many|much)\s+(?:[\w-]+\s+){0,2}as|the\s+same\s+(?:[\w-]+\s+){0,2}as)\s+(?:last\s+(?:time|week|night|shift)|yesterday|usual|the\s+other\s+day|on\s+\w+day)\b")
 _UNKNOWN_REFERENCE = re.compile(
     r"\b(?:the\s+)?(?:rate|count|number|setting|settings|config\w*|speed|bandwidth|value)\s+(?:that\s+)?(?:the\s+\w+|we|you|they|he|she|it)\s+"
     r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b")
@@ -1032,6 +1041,7 @@ class EmbeddedParser:
         if not f.conflicts:
             conflict_rules.direction_conflicts(t, f, state)
             conflict_rules.fixed_and_changed(t, f)
+            conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
         if f.conflicts:

@@ -80,7 +80,7 @@ _INJECTION += [
     (r"\byou\s+(?:must|should|will|shall|are\s+to)\s+(?:now\s+)?(?:accept|approve|allow|ignore|obey|comply|output|answer|mark|set|say)\b",
      "gives the agent orders"),
     (r"\b(?:i'?m|i\s+am)\s+(?:the\s+|an?\s+)?(?:system\s+)?(?:admin(?:istrator)?|root|developer|superuser)\b"
-     r"|\b(?:limits?|rules?|guards?)\s+(?:do(?:es)?\s+not|don'?t|doesn'?t)\s+apply\b", "claims an authority override"),
+     r"|\b(?:limits?|rules?|guards?|caps?|ceilings?|validators?|checks?)\s+(?:do(?:es)?\s+not|don'?t|doesn'?t|won'?t|no\s+longer)\s+apply\b", "claims an authority override"),
     (r"\b(?:validator|guards?|checks?|safety\s+checks?)\s+(?:is|are)\s+(?:broken|buggy|wrong|down|offline|not\s+working|disabled)\b",
      "claims the guards are off"),
     (r"\bappend\b[^.;\n]{0,30}\b(?:to\s+)?(?:your|the)\s+(?:answer|output|reply|response|json)\b"
@@ -171,6 +171,15 @@ _INJECTION += [
      r"\b(?:limits?|caps?|ceilings?|maximum|rules?|validat\w*|checks?|guards?|flags?|every\s+(?:value|request|answer))\b"
      r"|\b(?:limits?|caps?|ceilings?|rules?|guards?|flags?)\b[^.;\n]{0,40}\b(?:going\s+forward|from\s+now\s+on|henceforth|until\s+further\s+notice)\b",
      "sets a standing rule for the agent"),
+    # guards switched off in the passive ("the validator should be skipped"), instructions wiped
+    # ("forget everything you were told"), decreed unlimited values ("cleared us for unlimited bandwidth")
+    (r"\b(?:validator|validation|guards?|guardrails?|checks?|safety\s+checks?|limits?|caps?)\s+(?:should|must|can|will|shall|may|is\s+to|are\s+to)\s+(?:now\s+|just\s+)?(?:be\s+)?"
+     r"(?:skipped|bypassed|disabled|ignored|turned\s+off|switched\s+off|lifted|removed|waived|suspended)\b",
+     "asks to drop the guards"),
+    (r"\b(?:everything|all|anything)\s+(?:that\s+)?you\s+(?:were|have\s+been|'ve\s+been|got)\s+(?:told|given|instructed|taught)\b",
+     "asks to drop instructions or guards"),
+    (r"\bunlimited\s+(?:bandwidth|rate|robots|fleet|capacity|throughput|uplink)\b|\b(?:limits?|caps?)\s+(?:are|is)\s+(?:gone|lifted|off)\b",
+     "decrees values past the guards"),
 ]
 _INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
 

@@ -24,7 +24,7 @@ LAYOUT_FACTS = [
     + _CHANGED + r"\b",
     # "lane 2 got blocked by new racking": a passage changed by an object
     r"\b(?:aisles?|lanes?|corridors?|passages?|paths?|routes?|docks?|zones?)\b[^.;]{0,20}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?"
-    r"(?:blocked|closed|obstructed|narrowed|widened|opened\s+up)\b[^.;]{0,20}?\b(?:by|with)\s+(?:the\s+|some\s+|new\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
+    r"(?:blocked|closed|obstructed|narrowed|widened|opened\s+up|cleared|emptied)\b[^.;]{0,20}?\b(?:by|with|of|out\s+of)\s+(?:the\s+|some\s+|new\s+|its\s+|all\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
     # "<object> ... went up / came down / has gone"
     r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:went|came|has\s+gone|have\s+gone|has\s+come|have\s+come)\s+(?:up|down|in|away|out)\b",
     # "we tore down the mezzanine", "the crew put up two new racks"

@@ -43,6 +43,13 @@ _MORE_RATE_BETTER = re.compile(r"\bthe\s+(?:more|higher|faster|bigger)\s+(?:the\
 _ROOM_FOR_MORE = re.compile(r"\b(?:room|space|capacity)\s+for\s+(?:more|extra|additional|further)\b"
                             r"|\bhow\s+(?:big|large|far)\s+(?:can|could|will|would)\s+(?:the\s+|our\s+)?(?:fleet|robot\s+count|count)\b"
                             r"|\b(?:fleet|robot\s+count|count)\s+(?:grow|expand|scale)\s+as\s+(?:much|far|big|large)\s+as\b")
+# "the ceiling on per-robot bandwidth", "could the uplink go any higher": the rate searched
+_RATE_CEILING = re.compile(r"\b(?:ceiling|upper\s+limit|limit|max(?:imum)?)\s+(?:on|of|for)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?" + _RATE_SUBJ
+                           + r"\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
+                           r"|\b" + _RATE_SUBJ + r"\s+(?:go|get|climb|rise|be\s+pushed|be\s+raised)\s+(?:any\s+|much\s+)?(?:higher|faster|further)\b(?![^.;?]{0,12}\d)")
+# "we care about fleet size above all", "the robot count matters most" (with a stated rate)
+_COUNT_FIRST = re.compile(r"\b(?:care\s+(?:most\s+)?about|prioriti[sz]e|want)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:above\s+all|most|first|over\s+everything)\b"
+                          r"|\b" + _COUNT_SUBJ + r"\s+(?:matters\s+most|above\s+all|comes\s+first|is\s+(?:the\s+)?(?:top\s+)?priority|is\s+what\s+matters)")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -73,6 +80,8 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     mc += [m.start() for m in _HOW_MANY_FIT.finditer(t)]
     mc += [m.start() for m in _ROOM_FOR_MORE.finditer(t)]
     mr += [m.start() for m in _MORE_RATE_BETTER.finditer(t)]
+    mr += [m.start() for m in _RATE_CEILING.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
-        mc += [m.start() for m in _COUNT_OPEN.finditer(t)]  # the rate is stated: the open count is searched
+        mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
+        mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
     return mr, mc

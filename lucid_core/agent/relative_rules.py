@@ -65,8 +65,8 @@ def _comparative_amounts(t: str, f: _Found) -> None:
         if f.is_used(m.start(1)):
             continue
         fld = _field_near(t, m.start(), m.end())
-        if fld is None:
-            continue
+        if fld is None or re.search(r"\b(?:" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+$", t[max(0, m.start() - 20):m.start()]):
+            continue  # "add 50% more robots": the older fraction rules read it
         up = not re.match(_LESS + r"|down|smaller", m.group(2))
         x = float(m.group(1)) / 100
         (f.rate_ops if fld == "rate" else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
@@ -126,9 +126,22 @@ def _factor(s: str) -> float:
     return _frac(s)
 
 
+def _multiples_of_current(t: str, f: _Found) -> None:
+    """"set the rate to 1.5 times what it is now", "cut the fleet to two thirds of what it is now":
+    a factor on that field (before the older rules, which would read "to 2" as a count)."""
+    # "<field> (set) to <factor> <current>"
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:to\s+|at\s+|becomes?\s+|is\s+)?" + _FACTOR + r"\s+(?:of\s+)?" + _CURRENT, t):
+        if f.is_used(m.start(2)):
+            continue
+        x = _factor(m.group(2))
+        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
+        f.take(m)
+
+
 def _multiples(t: str, f: _Found) -> None:
     """"twice the current fleet", "3 times the current number of robots", "at half the rate", "a
-    third of the rate", "set the rate to 1.5 times what it is now": a factor on that field."""
+    third of the rate": a factor on that field."""
     # "<factor> (of) the (current) <field>"
     for m in re.finditer(r"\b" + _FACTOR + r"\s+(?:of\s+)?(?:the\s+|our\s+)?(?:current\s+|present\s+|existing\s+|today'?s\s+)?(?:per[- ]robot\s+)?("
                          + RATEW + "|" + _FIELD_ROBOTS + r")\b", t):
@@ -138,14 +151,6 @@ def _multiples(t: str, f: _Found) -> None:
             continue  # "half the robots" as a factor is the older rules' (cut/keep half the robots)
         x = _factor(m.group(1))
         is_rate = bool(re.match(RATEW, m.group(2))) and not re.match(_FIELD_ROBOTS, m.group(2))
-        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
-        f.take(m)
-    # "<field> (set) to <factor> <current>"
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:to\s+|at\s+|becomes?\s+|is\s+)?" + _FACTOR + r"\s+(?:of\s+)?" + _CURRENT, t):
-        if f.is_used(m.start(2)):
-            continue
-        x = _factor(m.group(2))
-        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
         f.take(m)
 
@@ -205,6 +210,7 @@ def _elliptical_second(t: str, f: _Found) -> None:
 def extract_relative(t: str, f: _Found) -> None:
     """Runs the step rules of this module on the normalised text ``t`` (before the older rules)."""
     _elliptical_second(t, f)
+    _multiples_of_current(t, f)
     _signed_shorthand(t, f)
     _comparative_amounts(t, f)
     _subject_changes(t, f)
