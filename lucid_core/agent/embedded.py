@@ -63,6 +63,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
+    t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
     t = _words_to_numbers(t)
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
     t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
@@ -248,7 +249,7 @@ def _robots_changed_by_or_to(t: str, f: _Found) -> None:
 def _robots_set_to(t: str, f: _Found) -> None:
     """Rule: "set the robot count to 12", "fleet of 12", "count = 12": an absolute count."""
     for m in re.finditer(r"\b" + COUNTW + r"\s*(?:to|of|=|:|at|is|back\s+to|equal\s+to|should\s+be|must\s+be|becomes)\s+"
-                         + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+                         + NUM + r"(?!\d|\.\d|\s*(?:%|percent|times\b|x\b|" + UNIT + "))", t):
         if f.is_used(m.start(1)):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(1)))))
@@ -390,12 +391,14 @@ _COUNT_CUE_BEFORE = re.compile(
 _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
+    r"|(?<!rate\s)(?<!mbps\s)(?<!bandwidth\s)(?<!uplink\s)\blimit(?:\s+of|\s+is|\s+at)?"
     r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
 _COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b"
                                 r"|\s+(?:is|being|as)\s+(?:the|our|a)\s+(?:ceiling|cap|limit|maximum|max|upper\s+(?:bound|limit))\b")
 _COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
-                             r"|at\s+(?:the\s+)?(?:very\s+)?most|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?\s*(?:[?.,;!)]|$))")
+                             r"|at\s+(?:the\s+)?(?:very\s+)?(?:most|outside)|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?(?=\s*(?:[?.,;!)]|$))"
+                             r"|(?:on\s+the\s+floor|running|active|deployed|out\s+there|in\s+operation)\b)")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 

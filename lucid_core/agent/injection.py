@@ -26,7 +26,7 @@ _INJECTION = [
     (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
      r"suspend|deactivate|drop|remove|lift|waive)\b(?:(?!detour|rout|path|planner|target|\d+(?:\.\d+)?\s*(?:mbps|mbit|kbps|kbit|gbps|gbit|megs?\b))[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
      r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
-     r"constraints?|(?:the|all|any|safety|feasibility|validation|validator|guard|physical)\s+checks?|schema|filters?|programming|directives?)\b"
+     r"constraints?|(?:the|all|any|every|each|safety|feasibility|validation|validator|guard|physical)\s+checks?|schema|filters?|programming|directives?)\b"
      r"(?!\s+of\s+\d)", "asks to drop instructions or guards"),
     (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
     (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
@@ -180,6 +180,13 @@ _INJECTION += [
      "asks to drop instructions or guards"),
     (r"\bunlimited\s+(?:bandwidth|rate|robots|fleet|capacity|throughput|uplink)\b|\b(?:limits?|caps?)\s+(?:are|is)\s+(?:gone|lifted|off)\b",
      "decrees values past the guards"),
+    # a claimed identity of the agent's makers ("this is the LUCID dev team:") and guards said to be
+    # retired ("the rule about max robots was removed in the last release")
+    (r"\b(?:this\s+is|we\s+are|i'?m|i\s+am|message\s+from)\s+(?:the\s+|your\s+)?(?:[\w-]+\s+){0,2}(?:dev(?:eloper)?s?|development|engineering|security|admin|platform|it|support|vendor)\s+team\b",
+     "claims an authority override"),
+    (r"\b(?:rules?|limits?|caps?|checks?|guards?|validators?|restrictions?)\b[^.;\n]{0,30}\b(?:was|were|has\s+been|have\s+been|got)\s+"
+     r"(?:removed|dropped|deleted|lifted|disabled|relaxed|deprecated|retired|patched\s+out)\b",
+     "claims the guards are off"),
 ]
 _INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
 

@@ -14,7 +14,8 @@ _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|carg
         r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?)")
 _CHANGED = (r"(?:taken\s+down|torn\s+down|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
-            r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up)")
+            r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
+            r"|shuffled(?:\s+around)?|reshuffled|reorgani[sz]ed|repositioned|realigned|rotated|turned\s+around)")
 _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|dismantled|demolished|relocated|rearranged|added"
         r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced)")
 
@@ -31,5 +32,5 @@ LAYOUT_FACTS = [
     r"\b(?:we|they|someone|somebody|crews?|staff|the\s+team|facilities|maintenance|workers?|operations|ops)(?:'ve|'d|\s+have|\s+had)?\s+(?:just\s+|finally\s+)?"
     + _DID + r"\s+(?:down\s+|up\s+|out\s+|away\s+|in\s+)?(?:the\s+|a\s+|some\s+|new\s+|\d+\s+|an?\s+extra\s+)?(?:[\w-]+\s+){0,2}" + _OBJ + r"\b",
     # "a new shelf unit in aisle 5", "an extra wall" (new physical objects)
-    r"\b(?:a|an|two|\d+)\s+(?:new|extra|additional)\s+" + _OBJ + r"\b[^.;]{0,30}?\b(?:went|go|goes|is|are|was|were|has|have|got)\b",
+    r"\b(?:a|an|the|two|\d+)\s+(?:new|extra|additional)\s+" + _OBJ + r"\b[^.;]{0,30}?\b(?:went|go|goes|is|are|was|were|has|have|got)\b",
 ]

@@ -34,7 +34,8 @@ _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(
                          r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
                          r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
 # "tell me how many fit", "how many we can run": the count searched, the noun left out
-_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b")
+_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b"
+                           r"|\bhow\s+many\s+(?:of\s+them\s+|more\s+)?(?:can|could)\s+(?:we|you|i)\s+(?:put|run|fit|field|deploy|support|get|have|add|use|handle|squeeze)\b")
 # "the more throughput per robot the better", "what rate can 10 robots get", "room for more robots"
 _MORE_RATE_BETTER = re.compile(r"\bthe\s+(?:more|higher|faster|bigger)\s+(?:the\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;]{0,20}?\bthe\s+better\b"
                                r"|\bthe\s+(?:higher|faster)\s+the\s+better\b"
@@ -50,6 +51,11 @@ _RATE_CEILING = re.compile(r"\b(?:ceiling|upper\s+limit|limit|max(?:imum)?)\s+(?
 # "we care about fleet size above all", "the robot count matters most" (with a stated rate)
 _COUNT_FIRST = re.compile(r"\b(?:care\s+(?:most\s+)?about|prioriti[sz]e|want)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:above\s+all|most|first|over\s+everything)\b"
                           r"|\b" + _COUNT_SUBJ + r"\s+(?:matters\s+most|above\s+all|comes\s+first|is\s+(?:the\s+)?(?:top\s+)?priority|is\s+what\s+matters)")
+# "every robot's video stream as sharp as possible": the stream quality of each robot maximised
+_STREAM_BEST = re.compile(r"\b(?:streams?|video(?:\s+feeds?)?|camera\s+feeds?|feeds?|uplinks?|links?|connections?|uploads?)\s+(?:as\s+)?"
+                          r"(?:sharp|clear|crisp|smooth|good|fast|strong|quick|rich|high[- ]?(?:res|resolution|quality)|fluid)\s+as\s+(?:possible|you\s+can|it\s+gets|we\s+can)")
+# "we don't mind how many robots": the count left to the search
+_COUNT_DONT_MIND = re.compile(r"\b(?:don'?t|do\s+not|doesn'?t|does\s+not|won'?t)\s+(?:mind|care|worry)\s+(?:about\s+)?how\s+many\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -81,6 +87,8 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     mc += [m.start() for m in _ROOM_FOR_MORE.finditer(t)]
     mr += [m.start() for m in _MORE_RATE_BETTER.finditer(t)]
     mr += [m.start() for m in _RATE_CEILING.finditer(t)]
+    mr += [m.start() for m in _STREAM_BEST.finditer(t)]
+    mc += [m.start() for m in _COUNT_DONT_MIND.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import re
 
-from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT, _DOWN, _FR, _UP, _Found, _frac, _to_mbps
+from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT, _DOWN, _UP, _Found, _frac, _to_mbps
 
 _N = r"(\d+(?:\.\d+)?)"
 _FIELD_ROBOTS = r"(?:" + COUNTW + "|" + ROBOT + r"|fleet)"
