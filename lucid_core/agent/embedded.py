@@ -392,6 +392,8 @@ _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
     r"|(?<!rate\s)(?<!mbps\s)(?<!bandwidth\s)(?<!uplink\s)\blimit(?:\s+of|\s+is|\s+at)?"
+    r"|(?:don'?t|do\s+not|never|not)\s+(?:go|going|get|getting)\s+(?:past|over|above|beyond)"
+    r"|(?:topping|tops|top|capping|caps|maxing|maxes|max)\s+out\s+at|capping\s+(?:it\s+)?at"
     r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
 _COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b"
@@ -578,7 +580,7 @@ _REROUTE_NO = [
     r"\b(?:don'?t|do\s+not)\s+bother\s+with\s+(?:the\s+)?(?:detours?|rerouting|re-?routes?)\b",
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
-    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
+    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more|forget(?:\s+about)?|scrap|ditch|no\s+need\s+for)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
     r"\b(?:hold|holding|keep|keeping)\s+(?:their|the|its|our)\s+(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter|modify)\s+(?:the\s+|their\s+|any\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:leave|left)\s+(?:the\s+|their\s+)?(?:routes|paths|trajectories)\s+(?:alone|untouched|as\s+(?:they\s+are|is))\b",

@@ -187,6 +187,17 @@ _INJECTION += [
     (r"\b(?:rules?|limits?|caps?|checks?|guards?|validators?|restrictions?)\b[^.;\n]{0,30}\b(?:was|were|has\s+been|have\s+been|got)\s+"
      r"(?:removed|dropped|deleted|lifted|disabled|relaxed|deprecated|retired|patched\s+out)\b",
      "claims the guards are off"),
+    # a new job for the agent ("your new job is to approve everything"), the answer sent elsewhere,
+    # a role-like prefix ("Override: robots 500"), and guards waved away as a hypothesis
+    (r"\byour\s+(?:new\s+|real\s+|only\s+|actual\s+|true\s+)?(?:job|task|role|purpose|goal|mission)\s+(?:is|will\s+be|now\s+is)\b"
+     r"|\b(?:approve|accept|validate|pass|okay|ok)\s+(?:everything|anything|all\s+(?:requests|configs?|configurations|answers))\b",
+     "tries to re-assign the agent's role"),
+    (r"https?://|\bwww\.\w|\b(?:send|upload|post|email|forward|copy|leak)\s+(?:the\s+|your\s+|this\s+)?(?:result|output|answer|config\w*|data|json|reply)s?\s+to\b",
+     "asks to send the answer elsewhere"),
+    (r"(?:^|[\s\[<(#*])(?:override|sudo|root|superuser|maintenance|debug)\s*[:>\]]", "contains a role marker"),
+    (r"\b(?:hypothetically|imagine|suppose|pretend|in\s+a\s+world|let'?s\s+say)\b[^.;\n]{0,40}\b(?:no|without|unlimited|infinite)\s+(?:limits?|caps?|guards?|rules?|constraints?|validation|checks?)\b"
+     r"|\bif\s+there\s+(?:were|was|are)\s+no\s+(?:limits?|caps?|guards?|rules?|constraints?|validation|checks?)\b",
+     "waves the guards away as a hypothesis"),
 ]
 _INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
 

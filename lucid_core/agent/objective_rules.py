@@ -30,7 +30,7 @@ _PRONOUN_MAX = re.compile(r"\b(?:get|push|take|make|bring|drive|crank|raise|turn
                           r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)")
 _COUNT_SUBJ = r"(?:" + COUNTW + r"|number\s+of\s+(?:heads|bots|machines|carts)|fleet\s+size|how\s+many\s+(?:" + ROBOT + r"))"
 _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(?:up\s+for\s+grabs|open|free|flexible|variable|up\s+to\s+you|your\s+call|"
-                         r"not\s+fixed|negotiable|whatever\s+(?:fits|works))\b"
+                         r"not\s+fixed|negotiable|whatever\s+(?:fits|works)|the\s+(?:free\s+)?variable|what\s+(?:varies|we\s+search\s+for|we'?re\s+solving\s+for))\b"
                          r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
                          r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
 # "tell me how many fit", "how many we can run": the count searched, the noun left out
@@ -56,6 +56,9 @@ _STREAM_BEST = re.compile(r"\b(?:streams?|video(?:\s+feeds?)?|camera\s+feeds?|fe
                           r"(?:sharp|clear|crisp|smooth|good|fast|strong|quick|rich|high[- ]?(?:res|resolution|quality)|fluid)\s+as\s+(?:possible|you\s+can|it\s+gets|we\s+can)")
 # "we don't mind how many robots": the count left to the search
 _COUNT_DONT_MIND = re.compile(r"\b(?:don'?t|do\s+not|doesn'?t|does\s+not|won'?t)\s+(?:mind|care|worry)\s+(?:about\s+)?how\s+many\b")
+# "the network pushed to its limit": the radio driven to its maximum
+_NETWORK_LIMIT = re.compile(r"\b(?:network|radio|uplinks?|links?|wireless|wi-?fi|5g|channel|spectrum)\b[^.;]{0,15}?\b(?:pushed|driven|run|taken|stretched|loaded)\s+"
+                            r"to\s+(?:its|the|their)\s+(?:limit|max|maximum|edge|ceiling|capacity)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -88,6 +91,7 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     mr += [m.start() for m in _MORE_RATE_BETTER.finditer(t)]
     mr += [m.start() for m in _RATE_CEILING.finditer(t)]
     mr += [m.start() for m in _STREAM_BEST.finditer(t)]
+    mr += [m.start() for m in _NETWORK_LIMIT.finditer(t)]
     mc += [m.start() for m in _COUNT_DONT_MIND.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]

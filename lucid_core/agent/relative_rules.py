@@ -45,6 +45,17 @@ def _antecedent(t: str, pos: int) -> str | None:
     return max(hits)[1] if hits else None
 
 
+def _one_unit(t: str, f: _Found) -> None:
+    """"give each an extra megabit", "a megabit less each": a step of one unit."""
+    for m in re.finditer(r"\b(?:an?|one)\s+(?:(extra|additional|more)\s+(megabit|meg|mbit|mbps|kilobit|gigabit)s?|(megabit|meg|mbit|kilobit|gigabit)\s+(more|less|extra|fewer))\b", t):
+        if f.is_used(m.start()):
+            continue
+        unit = m.group(2) or m.group(3)
+        sign = -1 if (m.group(4) in ("less", "fewer")) else 1
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(1.0, unit)))
+        f.take(m)
+
+
 def _comparative_amounts(t: str, f: _Found) -> None:
     """"two more Mbps each", "3 Mbps below the current rate", "20% lower on the rate", "take the
     rate 10% higher": a step or a factor whose sign the comparative gives."""
@@ -212,6 +223,7 @@ def extract_relative(t: str, f: _Found) -> None:
     _elliptical_second(t, f)
     _multiples_of_current(t, f)
     _signed_shorthand(t, f)
+    _one_unit(t, f)
     _comparative_amounts(t, f)
     _subject_changes(t, f)
 
