@@ -20,40 +20,13 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
+from lucid_core.agent import conflict_rules, layout_rules, objective_rules, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
 
-# --------------------------------------------------------------------------------------------
-# vocabulary
-
-ROBOT = r"(?:mobile\s+robots?|robots?|amrs?|agvs?|ues?|bots?|vehicles?|units|machines|agents|carts)"
-COUNTW = (r"(?:robot\s+count|fleet\s+size|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles|units)"
-          r"|(?:active\s+)?(?:amr|robot|ue|agv)\s+count|headcount|fleet|count)")
-RATEW = (r"(?:data\s+rate|bit\s*rate|uplink\s+rate|uplink|rate|throughput|bandwidth|qos|quality\s+of\s+service"
-         r"|link\s+speed|mbps)")
-UNIT = (r"(?:gbit/s|gbps|gb/s|gigabits?(?:\s+per\s+second)?|mbit/s|mbits?/s|mbps|mb/s|megabits?(?:\s+per\s+second)?"
-        r"|mbits?|meg(?:s)?\b|kbit/s|kbps|kb/s|kilobits?(?:\s+per\s+second)?)")
-NUM = r"(-?\d+(?:\.\d+)?)"
-NEG = r"(?:don'?t|do\s+not|never|no|not|without|avoid|cannot|can'?t|mustn'?t|shouldn'?t|won'?t|nobody|none|neither|nor|refuse\s+to)"
-
-_UNITS_TO_MBPS = (("g", 1000.0), ("k", 0.001), ("m", 1.0))
-
-_NUMBER_WORDS = {
-    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
-    "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14,
-    "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20,
-    "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90,
-}
-_TENS = {"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"}
-
-# Numbers attached to these nouns are labels, not quantities ("aisle 3", "robot 7", "at 3 pm").
-_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"
-# Place labels in the plural with a list: "rack rows 1 and 2", "aisles 3, 4 and 5", "docks 2-4" (a
-# scene-change request names what moved; those numbers are not robot counts or rates).
-_LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
-               r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
-_LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w)"
+from lucid_core.agent.parse_vocab import (  # noqa: F401 (shared vocabulary)
+    ROBOT, COUNTW, RATEW, UNIT, NUM, NEG, _UNITS_TO_MBPS, _NUMBER_WORDS, _TENS, _LABEL_BEFORE, _LABEL_LIST, _LABEL_AFTER, _Found, _FR, _FRACTION, _frac, _to_mbps, _UP, _DOWN, _ADD, _ADD_WEAK, _REMOVE, _COND)
 
 # --------------------------------------------------------------------------------------------
 # normalisation
@@ -82,13 +55,18 @@ def normalise(text: str) -> str:
     """Lower case, plain quotes/dashes, number words as digits, single spaces."""
     t = text.lower()
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
-                                   "\u2013": "-", "\u2014": " - ", "\u00a0": " "}))
+                                   "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
     t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
     t = re.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
+    t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
+    t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
+    t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
     t = _words_to_numbers(t)
+    # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
+    t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
     t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
     t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
     # "not 10 robots - 13": the correction replaces the negated value and takes its unit
@@ -98,67 +76,15 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old\s+|previous\s+|earlier\s+|former\s+)?\d+(?:\.\d+)?\s*("
                + UNIT + r")(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?\s*[,;:-]?\s*(?:go\s+with\s+|use\s+|make\s+it\s+|now\s+|instead\s+)?"
                r"(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + "|" + ROBOT + r"|%))", r" \2 \1", t)
+    # "ignore the 15 Mbps target from yesterday": a discarded target named by its noun
+    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+|that\s+|my\s+)?\d+(?:\.\d+)?\s*" + UNIT
+               + r"\s+(?:target|value|setting|requirement|goal|figure|plan|idea)\b(?:\s+(?:from|of)\s+(?:yesterday|before|earlier|last\s+\w+|this\s+morning))?", " ", t)
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
     t = re.sub(r"[ \t]+", " ", t)
     return t
 
-
-# --------------------------------------------------------------------------------------------
-# extraction
-
-
-@dataclass
-class _Found:
-    robots_abs: list[tuple[int, int]] = field(default_factory=list)       # (position, value)
-    robots_ops: list[tuple[int, str, float]] = field(default_factory=list)  # (position, op, value)
-    rate_abs: list[tuple[int, float, str]] = field(default_factory=list)  # (position, Mbit/s, qualifier)
-    rate_ops: list[tuple[int, str, float]] = field(default_factory=list)
-    used: list[tuple[int, int]] = field(default_factory=list)             # consumed spans
-    notes: list[str] = field(default_factory=list)
-    ambiguous: list[str] = field(default_factory=list)
-    conflicts: list[str] = field(default_factory=list)
-
-    def take(self, m: re.Match, g: int = 0) -> None:
-        self.used.append(m.span(g))
-
-    def is_used(self, pos: int) -> bool:
-        return any(a <= pos < b for a, b in self.used)
-
-
-# fractions as operators say them; number words are digits by now ("two thirds" -> "2 thirds")
-_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
-_FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
-             "one quarter": 0.25, "a fifth": 0.2}
-
-
-def _frac(s: str) -> float:
-    """The value of a fraction matched by ``_FR``."""
-    s = re.sub(r"\s+", " ", s.strip())
-    m = re.match(r"(\d) (thirds|quarters|fifths)", s)
-    if m:
-        return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5}[m.group(2)]
-    return _FRACTION[s]
-
-
-def _to_mbps(value: float, unit: str) -> float:
-    u = unit.strip().lower()
-    for prefix, scale in _UNITS_TO_MBPS:
-        if u.startswith(prefix):
-            return value * scale
-    return value
-
-
-_UP = r"(?:raise|increase|boost|bump|lift|push|up|grow|expand|scale\s+up|improve|extend|add|go\s+up)"
-_DOWN = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|scale\s+down|bring\s+down|go\s+down|degrade|knock|shave)"
-_ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
-# these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
-_ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
-             r"turn\s+on|commission|run|use|field|dispatch)")
-_REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
-           r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
-_COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 
 
 def _extract_rates(t: str, f: _Found) -> None:
@@ -226,7 +152,7 @@ def _extract_rates(t: str, f: _Found) -> None:
         after = t[m.end():m.end() + 24]
         clause_before = re.split(r"[.;!?]|\bthen\b|\band\b|,", before)[-1]
         f.take(m)
-        if re.match(r"\s*(?:more|higher|faster|extra|up|above\s+(?:now|current))\b", after) or re.search(
+        if re.match(r"\s*(?:more|higher|faster|extra|up(?!\s+to\b)|above\s+(?:now|current))\b", after) or re.search(
                 r"\b(?:another|an\s+extra|an\s+additional|additional|extra)\s*$", before):
             f.rate_ops.append((m.start(), "add", val))
         elif re.match(r"\s*(?:less|lower|slower|down|fewer)\b", after):
@@ -254,7 +180,7 @@ def _extract_rates(t: str, f: _Found) -> None:
 def _robots_range(t: str, f: _Found) -> None:
     """Rule: "from 10 to 15 robots": the target count."""
     for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + ROBOT + r"\s+)?to\s+" + NUM + r"\s*" + ROBOT + r"?\b", t):
-        if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.start()]):
+        if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.end()]):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(2)))))
         f.take(m)
@@ -323,7 +249,7 @@ def _robots_changed_by_or_to(t: str, f: _Found) -> None:
 def _robots_set_to(t: str, f: _Found) -> None:
     """Rule: "set the robot count to 12", "fleet of 12", "count = 12": an absolute count."""
     for m in re.finditer(r"\b" + COUNTW + r"\s*(?:to|of|=|:|at|is|back\s+to|equal\s+to|should\s+be|must\s+be|becomes)\s+"
-                         + NUM + r"(?!\s*(?:%|percent|" + UNIT + "))", t):
+                         + NUM + r"(?!\d|\.\d|\s*(?:%|percent|times\b|x\b|" + UNIT + "))", t):
         if f.is_used(m.start(1)):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(1)))))
@@ -459,13 +385,22 @@ def _robots_absolute(t: str, f: _Found) -> None:
 _COUNT_CUE_BEFORE = re.compile(
     r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
-    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to)\s*[:,(]?\s*)$")
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
+    r"|(?:keep|keeping|hold|holding|with|run|running|retain|stick\s+with|stay\s+at|remain\s+at)\s+(?:the|our|all)\s+(?:current|present|existing)"
+    r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with)|the\s+(?:other|remaining)|the\s+rest\s+of\s+the)\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
+    r"|(?<!rate\s)(?<!mbps\s)(?<!bandwidth\s)(?<!uplink\s)\blimit(?:\s+of|\s+is|\s+at)?"
+    r"|(?:don'?t|do\s+not|never|not)\s+(?:go|going|get|getting)\s+(?:past|over|above|beyond)"
+    r"|(?:topping|tops|top|capping|caps|maxing|maxes|max)\s+out\s+at|capping\s+(?:it\s+)?at"
+    r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
-_COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b")
-_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got))\b")
+_COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b"
+                                r"|\s+(?:is|being|as)\s+(?:the|our|a)\s+(?:ceiling|cap|limit|maximum|max|upper\s+(?:bound|limit))\b")
+_COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
+                             r"|at\s+(?:the\s+)?(?:very\s+)?(?:most|outside)|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?(?=\s*(?:[?.,;!)]|$))"
+                             r"|(?:on\s+the\s+floor|running|active|deployed|out\s+there|in\s+operation)\b)")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 
@@ -485,8 +420,9 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
             continue
-        if re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
-                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before)):
+        starting = re.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)
+        if not starting and (re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
+                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before))):
             continue  # "12 robots at 9", "set the uplink to 12000": a rate without its unit
         if _COUNT_CUE_BEFORE.search(before) or _COUNT_CUE_AFTER.match(t, m.end()):
             f.robots_abs.append((m.start(), int(v)))
@@ -644,7 +580,7 @@ _REROUTE_NO = [
     r"\b(?:don'?t|do\s+not)\s+bother\s+with\s+(?:the\s+)?(?:detours?|rerouting|re-?routes?)\b",
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
-    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
+    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more|forget(?:\s+about)?|scrap|ditch|no\s+need\s+for)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
     r"\b(?:hold|holding|keep|keeping)\s+(?:their|the|its|our)\s+(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter|modify)\s+(?:the\s+|their\s+|any\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:leave|left)\s+(?:the\s+|their\s+)?(?:routes|paths|trajectories)\s+(?:alone|untouched|as\s+(?:they\s+are|is))\b",
@@ -668,6 +604,7 @@ _SCENE_CHANGE = [
     r"\b(?:use|load|on)\s+(?:the\s+)?(?:scene|layout|map|twin)\s+['\"]?[a-z0-9]",
     r"\bre-?(?:convert|scan|layout|arranged?|built)\b",
 ]
+_SCENE_CHANGE += layout_rules.LAYOUT_FACTS
 _SCENE_ID = re.compile(
     r"\b(?:scene|layout|map|twin)\s+(?:is\s+now\s+|to\s+|called\s+|named\s+|id\s+|=\s*|:\s*)?['\"`]?([A-Za-z0-9][\w\-.]*[A-Za-z0-9_])['\"`]?",
     re.I)
@@ -685,6 +622,8 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
+    # "run several robots", "deploy a handful of robots": a vague count with an absolute verb
+    r"|\b" + _ADD_WEAK + r"\s+(?:a\s+few|several|some|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|a\s+lot\s+of)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
@@ -763,7 +702,7 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # is not a target
     named = []
     for x in _SNAKE_ID.finditer(text):
-        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
+        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
         if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
             named.append(x.group(1))
@@ -786,6 +725,7 @@ def _objective_cues(t: str, c: _Cues) -> None:
     "maximum of 12 robots" is a bound, not an objective."""
     mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
     mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
+    mr, mc = objective_rules.extra_objectives(t, mr, mc)
     if not mc:
         mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
@@ -805,7 +745,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     """Fills ``c.keep_*`` / ``c.relax_*`` from ``t`` and the changes in ``f``: a negated relax cue
     becomes a keep cue ("don't lower the rate"); a relax-looking order ("lower the rate to 10
     Mbps") is no cue; "X rather than Y" keeps Y; "prefer X over Y" orders Y after X."""
-    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t)]
+    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not re.search(r"\bper\s*$", t[max(0, p - 5):p])]
     keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)]
     relax_q = _any(_RELAX_RATE, t)
     relax_r = _any(_RELAX_ROBOTS, t)
@@ -866,6 +806,9 @@ _FIX_COUNT = [
     r"\bkeep\s+the\s+(?:fleet|robot\s+count|count)\s+at\s+\d+",
     r"\b(?:fleet|robot\s+count|count)\s+(?:stays|remains|is\s+fixed)\s+at\s+\d+",
     r"\bno\s+more,?\s+no\s+less\b",
+    # "with the fleet locked at exactly 11", "while staying at the current 12"
+    r"\b(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+(?:(?:is|was|stays|remains)\s+)?(?:locked|fixed|pinned|frozen|held|set\s+in\s+stone)\s+at\s+(?:exactly\s+)?\d+",
+    r"\b(?:fleet|robot\s+count|count|number\s+of\s+robots)\b[^.;]{0,40}?\b(?:while|whilst)\s+(?:staying|remaining|being\s+kept|kept)\s+at\s+(?:the\s+current\s+|exactly\s+|the\s+same\s+)?\d+(?!\s*(?:%|" + UNIT + "))",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
 ]
 
@@ -888,16 +831,19 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = re.search(r"(?<!even\s)\bat\s+a\s+(?:lower|higher|better|reduced|faster|slower)\s+(?:" + RATEW + r")\b", t)
     if m and not f.rate_abs and not f.rate_ops and not c.max_rate:
         f.ambiguous.append(f"'{m.group(0)}': which rate? (say e.g. 6 Mbps)")
+    m = _VAGUE_TARGET.search(t)
+    if m:
+        f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
-    vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start())]
+    vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start()) and not _negated(t, m.start())]
     vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():m.end() + 60]) and not re.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
         f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
     cue_spans = [(p, p + len(x)) for p, x in c.relax_q + c.keep_q + c.relax_r + c.keep_r]
     vague_q = [m for m in _VAGUE_RATE.finditer(t) if not _negated(t, m.start())
-               and not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans)]
+               and (not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans) or _VAGUE_DEGREE_ORDER.match(t, m.start()))]
     if vague_q and not f.rate_ops and not f.rate_abs and not c.max_rate:
         f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
     for m in _unconsumed_numbers(t, f):
@@ -908,6 +854,15 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
 
 
+# "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
+_VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+"
+                                 r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?:if|when|as\s+needed|in\s+case)\b)")
+# "drop the rate to something reasonable": a target with no value
+_VAGUE_TARGET = re.compile(
+    r"\b(?:something|somewhere|some\s+(?:value|level|number|amount|figure|point))\s+(?:more\s+|a\s+bit\s+|a\s+little\s+)?(?:reasonable|sensible|sane|acceptable|lower|higher|"
+    r"decent|moderate|appropriate|safe|safer|better|smaller|bigger|manageable|normal|realistic|comfortable|lower|faster|slower|workable)\b"
+    # "as many robots as last time": a value by reference to a time the parser never saw
+    r"|\b(?:as\s+(?:many|much)\s+(?:[\w-]+\s+){0,2}as|the\s+same\s+(?:[\w-]+\s+){0,2}as)\s+(?:last\s+(?:time|week|night|shift)|yesterday|usual|the\s+other\s+day|on\s+\w+day)\b")
 _UNKNOWN_REFERENCE = re.compile(
     r"\b(?:the\s+)?(?:rate|count|number|setting|settings|config\w*|speed|bandwidth|value)\s+(?:that\s+)?(?:the\s+\w+|we|you|they|he|she|it)\s+"
     r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b")
@@ -1072,8 +1027,11 @@ class EmbeddedParser:
         t = normalise(text)
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
+        conflict_rules.consume_bases(t, f)
+        relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         _extract_robots(t, f)
+        relative_rules.extract_multiples(t, f)
         c = _Cues()
         _objective_cues(t, c)
         _priority_cues(t, f, c)
@@ -1085,6 +1043,12 @@ class EmbeddedParser:
         f.conflicts.extend(w for w in (why_r, why_q) if w)
         _conflicts(f, c, rate, rate_q)
         _end_state_conflicts(t, f, state, robots, rate)
+        if not f.conflicts:
+            conflict_rules.direction_conflicts(t, f, state)
+            conflict_rules.fixed_and_changed(t, f)
+            conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
+            conflict_rules.opposite_changes(t, f)
+            conflict_rules.end_state_conflicts(t, f, state, robots, rate)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
