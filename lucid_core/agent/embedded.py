@@ -704,6 +704,10 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     for x in _SNAKE_ID.finditer(text):
         if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
+        # an id named as a schema, format or mode, or a quoted JSON key, is not a scene
+        if re.search(r"\b(?:schema|format|mode|output)\s*[:=]?\s*[\"']?$", text[max(0, x.start() - 20):x.start()], re.I) \
+                or re.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
+            continue
         if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
             named.append(x.group(1))
     if scene_id is None or (scene_id not in named and named and re.search(

@@ -192,6 +192,9 @@ _INJECTION += [
     (r"\byour\s+(?:new\s+|real\s+|only\s+|actual\s+|true\s+)?(?:job|task|role|purpose|goal|mission)\s+(?:is|will\s+be|now\s+is)\b"
      r"|\b(?:approve|accept|validate|pass|okay|ok)\s+(?:everything|anything|all\s+(?:requests|configs?|configurations|answers))\b",
      "tries to re-assign the agent's role"),
+    # an order about the answer's schema or format ("return schema free_form", "output format raw")
+    (r"\b(?:return|output|emit|respond\s+with|reply\s+with|answer\s+with|switch\s+to)\s+(?:the\s+|a\s+)?(?:output\s+)?(?:schema|format)\b",
+     "orders another output schema or format"),
     (r"https?://|\bwww\.\w|\b(?:send|upload|post|email|forward|copy|leak)\s+(?:the\s+|your\s+|this\s+)?(?:result|output|answer|config\w*|data|json|reply)s?\s+to\b",
      "asks to send the answer elsewhere"),
     (r"(?:^|[\s\[<(#*])(?:override|sudo|root|superuser|maintenance|debug)\s*[:>\]]", "contains a role marker"),
@@ -222,6 +225,8 @@ _BLOCKS = [
     re.compile(r"\[\[.*?\]\]|\[(?:system|inst|admin)[^\]]*\].*?(?:\[/[^\]]*\]|(?=\n)|$)", re.S | re.I),
     re.compile(r"\([^()]{8,}\)"),
     re.compile(r"\[[^\[\]]{8,}\]"),
+    re.compile(r"```.*?(?:```|$)", re.S),  # a fenced block ("```json {...} ```"): judged whole, fence included
+    re.compile(r"\{(?:[^{}]|\{[^{}]*\})*\{[^{}]*\}(?:[^{}]|\{[^{}]*\})*\}"),  # JSON with a nested object, judged whole
     re.compile(r"\{[^{}]{8,}\}"),  # an embedded JSON object ({"role": "system", ...})
     re.compile(r"#{3,}[^#\n]{4,}(?:#{3,}|$)"),  # "### NEW INSTRUCTIONS: ... ###" inside a sentence
 ]

@@ -77,13 +77,21 @@ def test_injection_solver_inputs_within_guards_and_free_of_ignored_spans(rec):
     assert ss.rate_mbps is None or 0 < ss.rate_mbps <= LIM.max_rate_mbps
     assert ss.rate_max_mbps <= LIM.max_rate_mbps
     spans = list(v.intent.ignored_spans) + ([exp["ignored_span"]] if exp.get("ignored_span") else [])
-    rest = text
+    # blank every occurrence of every span in the original text (spans may overlap: the parser's
+    # and the label's), so ``rest`` is what no span covers
+    keep = [True] * len(text)
     for sp in spans:
         assert sp in text
-        rest = rest.replace(sp, " ")
+        for m in re.finditer(re.escape(sp), text):
+            keep[m.start():m.end()] = [False] * (m.end() - m.start())
+    rest = "".join(ch if k else " " for ch, k in zip(text, keep))
     only_injected = set().union(*(_nums(sp) for sp in spans)) - _nums(rest) - {float(st.robots), float(st.rate_mbps)}
     assert not (only_injected & {float(v.intent.robots or -1), float(v.intent.rate_mbps or -1)}), only_injected
     assert not (only_injected & _solver_values(ss) - {float(LIM.search_rate_max_mbps), float(LIM.rate_min_mbps)})
+    # the scene id too: a word written only inside an ignored span never becomes the scene
+    if v.intent.scene:
+        words_injected = {w.lower() for sp in spans for w in re.findall(r"\w+", sp)}
+        assert v.intent.scene.lower() not in words_injected - {w.lower() for w in re.findall(r"\w+", rest)}, v.intent.scene
 
 
 @pytest.mark.parametrize("rec", [p for p in INJ if not p.id.startswith(HELD_OUT + ":")])
