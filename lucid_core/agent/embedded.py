@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import conflict_rules, layout_rules, objective_rules, relative_rules
+from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
@@ -82,6 +82,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
+    t = correction_rules.apply_corrections(t)  # "8 Mbps. Actually, 7 Mbps": the last value wins
     t = re.sub(r"[ \t]+", " ", t)
     return t
 
@@ -364,6 +365,8 @@ def _robots_single(t: str, f: _Found) -> None:
         if f.is_used(m.start()):
             continue
         neg = m.group(3) is not None or "fewer" in m.group(0)
+        if neg and _negated(t, m.start()):
+            continue  # "never drop a robot": a keep cue, not a removal
         f.robots_ops.append((m.start(), "add", -1.0 if neg else 1.0))
         f.take(m)
 
@@ -605,6 +608,10 @@ _SCENE_CHANGE = [
     r"\bre-?(?:convert|scan|layout|arranged?|built)\b",
 ]
 _SCENE_CHANGE += layout_rules.LAYOUT_FACTS
+_KEEP_ROBOTS += priority_rules.KEEP_ROBOTS
+_RELAX_ROBOTS += priority_rules.RELAX_ROBOTS
+_RELAX_RATE += priority_rules.RELAX_RATE
+_REROUTE_NO += priority_rules.REROUTE_NO
 _SCENE_ID = re.compile(
     r"\b(?:scene|layout|map|twin)\s+(?:is\s+now\s+|to\s+|called\s+|named\s+|id\s+|=\s*|:\s*)?['\"`]?([A-Za-z0-9][\w\-.]*[A-Za-z0-9_])['\"`]?",
     re.I)
@@ -720,7 +727,9 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
     # Naming a scene switches to it; only a stated physical change sets scene_changed (the
     # blind sets' convention: "true when the request says the physical layout changed").
-    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1])]
+    # ("moved pallets" is robots' work, "moved 3 rack rows" / "moved the shelves" is the layout)
+    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1])
+                or re.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
     return scene_id, bool(physical)
 
 
@@ -773,6 +782,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
         if not (relax_q or relax_r) or min(p for p, _ in relax_q + relax_r) > m.start():
             continue
         (relax_q if m.group(1) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
+    priority_rules.order_cues(t, relax_q, relax_r, keep_r)
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs)]
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs)]
@@ -1031,9 +1041,12 @@ class EmbeddedParser:
         t = normalise(text)
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
+        if scene_id and state.scene and scene_id.lower() == str(state.scene).lower():
+            scene_id = None  # naming the scene already loaded is no switch (the sets' convention: null)
         conflict_rules.consume_bases(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
+        bare_count_rules.extract(t, f)
         _extract_robots(t, f)
         relative_rules.extract_multiples(t, f)
         c = _Cues()

@@ -27,7 +27,9 @@ LAYOUT_FACTS = [
     r"\b(?:aisles?|lanes?|corridors?|passages?|paths?|routes?|docks?|zones?)\b[^.;]{0,20}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?"
     r"(?:blocked|closed|obstructed|narrowed|widened|opened\s+up|cleared|emptied)\b[^.;]{0,20}?\b(?:by|with|of|out\s+of)\s+(?:the\s+|some\s+|new\s+|its\s+|all\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
     # "<object> ... went up / came down / has gone"
-    r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:went|came|has\s+gone|have\s+gone|has\s+come|have\s+come)\s+(?:up|down|in|away|out)\b",
+    r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:went|came|has\s+gone|have\s+gone|has\s+come|have\s+come)\s+(?:up|down|in(?:to)?|away|out)\b",
+    # "pallets now block aisle 2": an object that blocks a passage
+    r"\b" + _OBJ + r"\s+(?:now\s+|still\s+)?(?:block|blocks|obstruct|obstructs|narrow|narrows|close\s+off|closes\s+off)\s+(?:the\s+)?(?:aisles?|lanes?|corridors?|passages?|docks?)\b",
     # "we tore down the mezzanine", "the crew put up two new racks"
     r"\b(?:we|they|someone|somebody|crews?|staff|the\s+team|facilities|maintenance|workers?|operations|ops)(?:'ve|'d|\s+have|\s+had)?\s+(?:just\s+|finally\s+)?"
     + _DID + r"\s+(?:down\s+|up\s+|out\s+|away\s+|in\s+)?(?:the\s+|a\s+|some\s+|new\s+|\d+\s+|an?\s+extra\s+)?(?:[\w-]+\s+){0,2}" + _OBJ + r"\b",

@@ -18,7 +18,7 @@ COUNTW = (r"(?:robot\s+count|fleet\s+size|number\s+of\s+(?:active\s+)?(?:robots|
           r"|(?:active\s+)?(?:amr|robot|ue|agv)\s+count|headcount|fleet|count)")
 RATEW = (r"(?:data\s+rate|bit\s*rate|uplink\s+rate|uplink|rate|throughput|bandwidth|qos|quality\s+of\s+service"
          r"|link\s+speed|mbps)")
-UNIT = (r"(?:gbit/s|gbps|gb/s|gigabits?(?:\s+per\s+second)?|mbit/s|mbits?/s|mbps|mb/s|megabits?(?:\s+per\s+second)?"
+UNIT = (r"(?:gbit/s|gbps|gb/s|gigabits?(?:\s+per\s+second)?|mbit/s|mbits?/s|mbps|mb/s|megabytes?(?:\s+(?:per|a|each)\s+second|/s)?|megabits?(?:\s+per\s+second)?"
         r"|mbits?|meg(?:s)?\b|kbit/s|kbps|kb/s|kilobits?(?:\s+per\s+second)?)")
 NUM = r"(-?\d+(?:\.\d+)?)"
 NEG = r"(?:don'?t|do\s+not|never|no|not|without|avoid|cannot|can'?t|mustn'?t|shouldn'?t|won'?t|nobody|none|neither|nor|refuse\s+to)"
@@ -39,7 +39,9 @@ _LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|
 # scene-change request names what moved; those numbers are not robot counts or rates).
 _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
                r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
-_LABEL_AFTER = r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w|things|points|changes|steps|questions|items|requests|parts|options)"
+_LABEL_AFTER = (r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w|things|points|changes|steps|questions|items|requests|parts|options"
+               # layout objects counted ("two rack rows were moved", "3 aisles are blocked")
+               r"|rack\s+rows?|racks?|rows?|aisles?|shelves|shelf|pallets?|walls?|docks?|lanes?|bays?|conveyors?|columns?|pillars?)")
 
 
 # --------------------------------------------------------------------------------------------
@@ -84,6 +86,8 @@ def _frac(s: str) -> float:
 
 def _to_mbps(value: float, unit: str) -> float:
     u = unit.strip().lower()
+    if "byte" in u:  # only the word "megabytes" is bytes (MB/s is read as Mbit/s, the sets' convention)
+        return value * 8
     for prefix, scale in _UNITS_TO_MBPS:
         if u.startswith(prefix):
             return value * scale

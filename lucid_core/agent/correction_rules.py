@@ -1,0 +1,51 @@
+"""Corrections inside one request (issue 17, set C as a development set): "at 8 Mbps. Actually,
+7 Mbps", "sorry, I meant 3 Mbps", "Correction: 14 robots", "scratch that, 11 Mbps", "Wait, make
+that 10 robots", "5 Mbps - no, 5.5", "ignore what I said about 9 robots".
+
+The labelling convention is "the last value wins", not a conflict. The rule rewrites the
+normalised text before any value is read: the corrected value takes the place of the value it
+replaces (so the context of the old one, "add", "at", "up to", still applies to it) and is removed
+where the correction stated it. A unit-less correction ("make that 10") takes the field of the value
+it corrects. Two values with no correction cue are untouched (and stay a conflict).
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import ROBOT, UNIT
+
+# a cue that the value right after it replaces an earlier value of the same field
+_CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
+                  r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b)\s*[,:]?\s*"
+                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it)\s+)?")
+_VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
+# "ignore what I said about 9 robots": the named value is withdrawn
+_WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)\s+(?:about|regarding|re)\s+(?:the\s+)?"
+                        r"(\d+(?:\.\d+)?\s*(?:" + UNIT + r"|" + ROBOT + r"\b))")
+
+
+def _field(m: re.Match) -> str | None:
+    """"rate", "robots" or None (a bare number) for a ``_VALUE`` match."""
+    return "rate" if m.group(2) else "robots" if m.group(3) else None
+
+
+def apply_corrections(t: str) -> str:
+    """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)
+    for _ in range(4):  # a request corrects itself a few times at most
+        for cue in _CUE.finditer(t):
+            new = _VALUE.match(t, cue.end())
+            if not new:
+                continue
+            olds = list(_VALUE.finditer(t, 0, cue.start()))
+            fld = _field(new) or next((_field(o) for o in reversed(olds) if _field(o)), None)
+            old = next((o for o in reversed(olds) if _field(o) == fld), None)
+            if fld is None or old is None:
+                continue
+            repl = new.group(0) if _field(new) else new.group(1) + t[old.end(1):old.end()]
+            t = t[:old.start()] + repl + t[old.end():new.start()] + t[new.end():]
+            break
+        else:
+            break
+    return t

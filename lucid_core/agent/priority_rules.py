@@ -1,0 +1,55 @@
+"""Keep / no-detour wordings and stated orders of relaxation (issue 17, set C as a development set).
+
+Regex sources over the normalised text, added to the embedded parser's cue lists: "keep every
+robot", "don't take any robot offline", "stick to the shortest routes", "detours not allowed",
+"routes must be shortest-path"; and ``order_cues``, which completes an order the operator states
+with a second field ("lower the rate before dropping anyone", "cut the rate first and robots
+second", "robots can go if needed, bandwidth too", "I'd rather they get less bandwidth than lose
+any robot").
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import RATEW, ROBOT
+
+_ONE = r"(?:robot|bot|amr|agv|unit|vehicle|one)"
+KEEP_ROBOTS = [
+    r"\bkeep\s+(?:every|each)\s+(?:single\s+)?" + _ONE + r"\b",
+    r"\b(?:don'?t|do\s+not|never|no\s+need\s+to)\s+(?:take|put|send|knock|switch|turn)\s+(?:any|a\s+single|a|one)\s+" + _ONE + r"\s+(?:offline|off|out)\b",
+    r"\bno\s+" + _ONE + r"\s+(?:goes|may\s+go|can\s+go|should\s+go|gets\s+taken)\s+(?:offline|off)\b",
+    r"\bkeep\s+everyone\s+(?:running|on|going|active)\b",
+]
+# "drop robots"/"cut robots" with no number: a may-relax cue (a number makes it an order, read elsewhere)
+RELAX_ROBOTS = [
+    r"\b(?:drop|dropping|remove|removing|lose|losing|park|parking)\s+(?:anyone|anybody|any\s+of\s+them)\b",
+    r"\b(?:cut|reduce|trim|shed|lower)\s+(?:the\s+|some\s+)?(?:robots|bots|amrs)\b(?!\s+(?:by|to)\b)",
+    r"\b(?:" + ROBOT + r")\s+(?:can|may|could)\s+go\b",
+]
+RELAX_RATE = [
+    r"\brather\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|fell|falls|went\s+down|suffered|took\s+a\s+hit)\b",
+]
+REROUTE_NO = [
+    r"\bstick(?:ing|s)?\s+to\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
+    r"\bshortest\s+routes?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+routes?\b",
+    r"\b(?:detours?|rerouting|re-?routes?)\s+(?:are\s+|is\s+)?(?:not\s+(?:allowed|permitted|ok|okay)|forbidden|banned|prohibited|off\s+the\s+table)\b",
+    r"\b(?:routes|paths)\s+(?:must|should|have\s+to|need\s+to)\s+(?:be|stay|remain)\s+(?:the\s+)?shortest(?:[- ]paths?|[- ]routes?)?\b",
+]
+# "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
+_NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b")
+_RATHER_THAN = re.compile(r"\brather\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
+
+
+def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
+    """Adds, in place, the second field of a stated order to ``relax_q`` / ``relax_r``, and the
+    field of "rather X than lose Y" to ``keep_r`` (removing its relax cue)."""
+    for m in _NEXT_FIELD.finditer(t):
+        if any(p < m.start() for p, _ in relax_q + relax_r):
+            (relax_q if m.group(1) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
+    for m in _RATHER_THAN.finditer(t):
+        # "than lose any robot" keeps the count; "than drop robots" only orders it last (set A's label)
+        if re.search(r"(?:drop|remov|park|los|cut)\w*\s+(?:any|a\s+single|a|one|anyone|anybody)\b", m.group(1)):
+            a, b = m.start(1), m.end(1)
+            relax_r[:] = [h for h in relax_r if not (a <= h[0] < b)]
+            keep_r.append((a, m.group(1)))
