@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_rules
+from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
 from lucid_core.agent.state import OperatingState
@@ -1044,6 +1044,7 @@ class EmbeddedParser:
         if scene_id and state.scene and scene_id.lower() == str(state.scene).lower():
             scene_id = None  # naming the scene already loaded is no switch (the sets' convention: null)
         conflict_rules.consume_bases(t, f)
+        relative_extra.extract(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)

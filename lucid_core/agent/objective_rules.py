@@ -45,7 +45,7 @@ _ROOM_FOR_MORE = re.compile(r"\b(?:room|space|capacity)\s+for\s+(?:more|extra|ad
                             r"|\bhow\s+(?:big|large|far)\s+(?:can|could|will|would)\s+(?:the\s+|our\s+)?(?:fleet|robot\s+count|count)\b"
                             r"|\b(?:fleet|robot\s+count|count)\s+(?:grow|expand|scale)\s+as\s+(?:much|far|big|large)\s+as\b")
 # "the ceiling on per-robot bandwidth", "could the uplink go any higher": the rate searched
-_RATE_CEILING = re.compile(r"\b(?:ceiling|upper\s+limit|limit|max(?:imum)?)\s+(?:on|of|for)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?" + _RATE_SUBJ
+_RATE_CEILING = re.compile(r"\b(?:ceiling|upper\s+limit|limit|max(?:imum)?)\s+(?:on|of|for)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?" + _RATE_SUBJ
                            + r"\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
                            r"|\b" + _RATE_SUBJ + r"\s+(?:go|get|climb|rise|be\s+pushed|be\s+raised)\s+(?:any\s+|much\s+)?(?:higher|faster|further)\b(?![^.;?]{0,12}\d)")
 # "we care about fleet size above all", "the robot count matters most" (with a stated rate)
@@ -59,6 +59,13 @@ _COUNT_DONT_MIND = re.compile(r"\b(?:don'?t|do\s+not|doesn'?t|does\s+not|won'?t)
 # "the network pushed to its limit": the radio driven to its maximum
 _NETWORK_LIMIT = re.compile(r"\b(?:network|radio|uplinks?|links?|wireless|wi-?fi|5g|channel|spectrum)\b[^.;]{0,15}?\b(?:pushed|driven|run|taken|stretched|loaded)\s+"
                             r"to\s+(?:its|the|their)\s+(?:limit|max|maximum|edge|ceiling|capacity)\b")
+# "how far can we scale the fleet", "see how far the rate can go", "fleet size sweep", "rate search",
+# "grow the fleet, but no more than 17": a search named by its extent, not a superlative
+_HOW_FAR_COUNT = re.compile(r"\bhow\s+far\s+(?:can|could|will|would)\s+(?:we|you|i)\s+(?:scale|grow|push|expand|take|stretch)\s+(?:up\s+)?(?:the\s+|our\s+)?(?:fleet|robot\s+count|count|number\s+of\s+robots)\b"
+                            r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:sweep|search)\b|\b(?:sweep|search)\s+(?:over\s+|of\s+)?(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count)\b"
+                            r"|\b(?:grow|expand|scale\s+up)\s+(?:the\s+)?(?:fleet|robot\s+count|count)\b(?=[^.;]{0,30}?\b(?:no\s+more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s+at)?|max(?:imum)?(?:\s+of)?|not\s+(?:above|over|exceeding))\s+\d)")
+_HOW_FAR_RATE = re.compile(r"\bhow\s+far\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:can|could|will|would)\s+(?:go|climb|be\s+pushed)\b"
+                           r"|\b(?:" + RATEW + r")\s+(?:sweep|search)\b|\b(?:sweep|search)\s+(?:over\s+|of\s+)?(?:the\s+)?(?:" + RATEW + r")\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -93,6 +100,8 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     mr += [m.start() for m in _STREAM_BEST.finditer(t)]
     mr += [m.start() for m in _NETWORK_LIMIT.finditer(t)]
     mc += [m.start() for m in _COUNT_DONT_MIND.finditer(t)]
+    mc += [m.start() for m in _HOW_FAR_COUNT.finditer(t)]
+    mr += [m.start() for m in _HOW_FAR_RATE.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
