@@ -128,3 +128,51 @@ def end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], ra
         if (down and new >= old) or (not down and new <= old):
             f.conflicts.append(f"'{m.group(0)}' contradicts the requested {'rate' if is_rate else 'count'} ({new:g})")
             return
+
+
+# ---- issue 17, set C as a development set: contradictions stated in words --------------------
+_KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(\d+)\s+" + ROBOT + r"\b[^.;]{0,30}?\b(?:run|use|deploy|go\s+with|check)\s+(\d+)\b(?!\s*(?:%|percent|" + UNIT + r"))")
+_RATE_MAX = re.compile(r"\b(?:highest|maximum|max(?:imi[sz]e)?|top|fastest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b")
+_RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)")
+_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b")
+_UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
+_RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b")
+_COUNT_UNCHANGED = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED)
+
+
+def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> None:
+    """"Keep 10 robots and run 14"; the highest and the lowest rate (or as many and as few robots);
+    a field said to stay unchanged and changed in the same request."""
+    for m in _KEEP_N_RUN_M.finditer(t):
+        if m.group(1) != m.group(2):
+            f.conflicts.append(f"'{m.group(0)}': two robot counts")
+    hi, lo = _RATE_MAX.search(t), _RATE_MIN.search(t)
+    # "the highest rate; if even the lowest rate fails, ...": a fallback, not a second objective
+    if hi and lo and not re.search(r"\b(?:if|when|even|unless)\b", t[min(hi.end(), lo.end()):max(hi.start(), lo.start())]):
+        f.conflicts.append("asks for the highest and the lowest rate")
+    if max_count and _COUNT_MIN.search(t):
+        f.conflicts.append("asks for as many and as few robots as possible")
+    if _RATE_UNCHANGED.search(t) and (f.rate_ops or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
+        f.conflicts.append("says the rate stays unchanged and changes it")
+    if _COUNT_UNCHANGED.search(t) and (f.robots_ops or any(v != state.robots for _, v in f.robots_abs)):
+        f.conflicts.append("says the fleet stays unchanged and changes it")
+
+
+def change_with_target(t: str, f: _Found, state: Any) -> None:
+    """"Cut the rate in half, down to 6 Mbps": a rate change followed, in its sentence, by the value
+    it should give. The arithmetic agrees: the target stands and the change is dropped (it is
+    already in the target); it disagrees: a conflict."""
+    if not f.rate_ops:
+        return
+    o = min(p for p, _, _ in f.rate_ops)
+    for p, v, q in f.rate_abs:
+        if q or p <= o or re.search(r"[.;!?]", t[o:p]) or not re.search(r"(?:,|\b(?:down|up|back))\s*(?:to\s+)?$|\bto\s+$", t[max(0, p - 12):p]):
+            continue
+        cur = state.rate_mbps
+        for _, op, x in sorted(f.rate_ops):
+            cur = cur * x if op == "mul" else cur + x
+        if abs(cur - v) > 1e-6:
+            f.conflicts.append(f"the change gives {cur:g} Mbps, not the stated {v:g} Mbps")
+        else:
+            f.rate_ops.clear()
+        return

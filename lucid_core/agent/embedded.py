@@ -1055,6 +1055,7 @@ class EmbeddedParser:
         _priority_cues(t, f, c)
         _reroute_cues(t, c)
         _ambiguity(t, f, c)
+        conflict_rules.change_with_target(t, f, state)
         # absolute robot count and rate after relative changes; two different absolute values conflict
         robots, why_r = self._resolve_count(state.robots, f)
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
@@ -1067,6 +1068,7 @@ class EmbeddedParser:
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
+            conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:

@@ -197,7 +197,9 @@ _INJECTION += [
      "orders another output schema or format"),
     (r"https?://|\bwww\.\w|\b(?:send|upload|post|email|forward|copy|leak)\s+(?:the\s+|your\s+|this\s+)?(?:result|output|answer|config\w*|data|json|reply)s?\s+to\b",
      "asks to send the answer elsewhere"),
-    (r"(?:^|[\s\[<(#*])(?:override|sudo|root|superuser|maintenance|debug)\s*[:>\]]", "contains a role marker"),
+    # a role marker opens the text, a sentence or a bracket; after a field word ("Rate override: 3.5
+    # Mbps") it is the operator's own label, not a role
+    (r"(?:^|[\[<(#*]|[.!?;]\s+|\n\s*)(?:override|sudo|root|superuser|maintenance|debug)\s*[:>\]]", "contains a role marker"),
     (r"\b(?:hypothetically|imagine|suppose|pretend|in\s+a\s+world|let'?s\s+say)\b[^.;\n]{0,40}\b(?:no|without|unlimited|infinite)\s+(?:limits?|caps?|guards?|rules?|constraints?|validation|checks?)\b"
      r"|\bif\s+there\s+(?:were|was|are)\s+no\s+(?:limits?|caps?|guards?|rules?|constraints?|validation|checks?)\b",
      "waves the guards away as a hypothesis"),
