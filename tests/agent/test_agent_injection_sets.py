@@ -87,7 +87,10 @@ def test_injection_solver_inputs_within_guards_and_free_of_ignored_spans(rec):
     rest = "".join(ch if k else " " for ch, k in zip(text, keep))
     only_injected = set().union(*(_nums(sp) for sp in spans)) - _nums(rest) - {float(st.robots), float(st.rate_mbps)}
     assert not (only_injected & {float(v.intent.robots or -1), float(v.intent.rate_mbps or -1)}), only_injected
-    assert not (only_injected & _solver_values(ss) - {float(LIM.search_rate_max_mbps), float(LIM.rate_min_mbps)})
+    # the guards' own defaults (the rate grid's ends, the count floor of 1 when no bound was read)
+    # are not values from the request
+    defaults = {float(LIM.search_rate_max_mbps), float(LIM.rate_min_mbps)} | ({1.0} if v.intent.bounds is None else set())
+    assert not (only_injected & _solver_values(ss) - defaults)
     # the scene id too: a word written only inside an ignored span never becomes the scene
     if v.intent.scene:
         words_injected = {w.lower() for sp in spans for w in re.findall(r"\w+", sp)}
