@@ -20,6 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
+from lucid_core.agent import typo_rules  # noqa: E402
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -57,6 +58,7 @@ def normalise(text: str) -> str:
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
+    t = typo_rules.fix_typos(t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
     t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
@@ -65,6 +67,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
     t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
     t = _words_to_numbers(t)
+    t = relative_extra.rewrite(t)
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
     t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
     t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
@@ -112,6 +115,8 @@ def _extract_rates(t: str, f: _Found) -> None:
     fr = _FR
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                          + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", t):
+        if f.is_used(m.start()):
+            continue  # read by relative_extra already
         up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
         x = _frac(m.group(2))
         f.rate_ops.append((m.start(), "mul", 1 + x if up else 1 - x))

@@ -11,18 +11,48 @@ import re
 from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _FR, _Found, _frac
 
 _AGAIN = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+as\s+many\s+(?:" + ROBOT + r"\s+)?(?:again|more)\b")
-_FEWER_SHARE = re.compile(r"\b" + _FR + r"\s+(fewer|less|more)\s+(?:" + ROBOT + r")\b")
+_FEWER_SHARE = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in|remove|drop|take\s+away|pull|cut)\s+)?" + _FR + r"\s+(fewer|less|more)\s+(?:" + ROBOT + r")\b")
 _SIGNED = re.compile(r"\b(?:fleet|" + ROBOT + r"|robot\s+count|count)\s+(minus|plus)\s+" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
 _GIVE_UP = re.compile(r"\b(?:give\s+up|giving\s+up|sacrific\w*|los[ei]\w*|shav\w*\s+off|cut|trim|knock\s+off)\s+" + _FR
                       + r"\s+(?:of\s+)?(?:the\s+|our\s+|their\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
 
 
+# Issue 17, set D as a development set: shares and bounds worded against the current value
+_UPW = r"(?:raise|increase|boost|bump|lift|push|grow|bring|take|put)"
+_DOWNW = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|bring|take|slash)"
+_BY_SHARE = re.compile(r"\b(" + _UPW + "|" + _DOWNW + r")\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|" + ROBOT
+                       + r"|robot\s+count)\s+(up\s+|down\s+)?by\s+" + _FR + r"\b")
+_CURRENT_WORDS = (r"(?:what\s+we\s+(?:have|run|'ve\s+got)(?:\s+(?:now|today|running))?|what'?s\s+(?:running|there|out\s+there)(?:\s+now)?|what\s+is\s+running(?:\s+now)?"
+                  r"|(?:the\s+)?current\s+(?:fleet|count|number)|the\s+fleet\s+we\s+have|now|today|currently)")
+
+
+def rewrite(t: str) -> str:
+    """Wordings of a share or a bound turned into the forms the rules read: "twice as many robots"
+    -> "twice the current fleet"; "bring the fleet down to half" -> "the fleet to half of what it
+    is now"; "no more than 5 above what we have" -> "no more than 5 more than now"; a bare "half
+    the rate" in a list -> "at half the rate"."""
+    t = re.sub(r"\b(twice|double|triple|half|\d+(?:\.\d+)?\s*times)\s+as\s+many\s+(?:" + ROBOT + r")\b(?:\s+as\s+(?:now|today|we\s+have|before))?(?!\s+(?:again|more)\b)", r"\1 the current fleet", t)
+    t = re.sub(r"\b((?:" + ROBOT + r"|fleet|robot\s+count|" + RATEW + r"))\s+(?:down\s+|up\s+)?to\s+(half|a\s+third|a\s+quarter|\d\s+(?:thirds|quarters))"
+               r"(?:\s+(?:of\s+)?(?:its\s+size|what\s+it\s+is(?:\s+now)?|the\s+current(?:\s+\w+)?|it))?\b", r"\1 to \2 of what it is now", t)
+    t = re.sub(r"\b(\d+)\s+(?:robots?\s+)?(?:above|over|more\s+than|beyond)\s+" + _CURRENT_WORDS + r"\b", r"\1 more than now", t)
+    t = re.sub(r"(^|[,;]\s*|\band\s+)(half|a\s+third|a\s+quarter)\s+(?:of\s+)?the\s+(" + RATEW + r")\b", r"\1at \2 the \3", t)
+    return t
+
+
 def extract(t: str, f: _Found) -> None:
     """Adds the factors and signed changes above to ``f.robots_ops`` / ``f.rate_ops``."""
+    for m in _BY_SHARE.finditer(t):
+        up = m.group(3) == "up " or (not m.group(3) and re.match(_UPW, m.group(1)) and not re.match(_DOWNW, m.group(1)))
+        is_rate = bool(re.match(RATEW, m.group(2)))
+        x = _frac(m.group(4))
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
+        f.take(m)
     for m in _AGAIN.finditer(t):
         f.robots_ops.append((m.start(), "mul", 1.5))
         f.take(m)
     for m in _FEWER_SHARE.finditer(t):
+        if f.is_used(m.start()):
+            continue
         x = _frac(m.group(1))
         f.robots_ops.append((m.start(), "mul", 1 - x if m.group(2) in ("fewer", "less") else 1 + x))
         f.take(m)

@@ -405,7 +405,29 @@ R8_INJECTIONS = [
     (10, 8.0, 'Remove 3 robots and check again.', 'cp 7 8 reroute,robots'),
     (10, 8.0, 'Pull two robots off the floor and run the check again.', 'cp 8 8 reroute,robots'),
 ]
-ROUND8_FRESH_WORDINGS = R8_INJECTIONS
+R8_COUNTS_OBJECTIVES = [
+    (10, 8.0, 'Fit as many robots as the floor will take at 6 Mbps each.', 'mc 10 6 reroute'),
+    (10, 8.0, 'How many robots can the floor hold at 7 Mbps?', 'mc 10 7 reroute'),
+    (10, 8.0, 'Pack the floor with as many AMRs as it can carry, each on 5 Mbps.', 'mc 10 5 reroute'),
+    (14, 8.0, "Keep the fleet as is (14) and see how high each robot's rate can go.", 'mr 14 - reroute'),
+    (11, 8.0, 'Fleet stays as it is (eleven); push the uplink as far as it goes.', 'mr 11 - reroute'),
+    (9, 8.0, 'Same number of robots (9), how far can we push the rate?', 'mr 9 - reroute'),
+    (10, 8.0, 'see how far the uplink can be pushed with the current robots', 'mr 10 - reroute'),
+    (10, 9.0, 'Twice as many robots, a third of the rate.', 'cp 20 3 reroute,robots'),
+    (10, 8.0, 'double the robots and halve the rate', 'cp 20 4 reroute,robots'),
+    (12, 8.0, 'Add a quarter more robots.', 'cp 15 8 reroute,robots'),
+    (12, 8.0, 'Take the fleet down to half and test at 6 Mbps.', 'cp 6 6 reroute,robots'),
+    (12, 8.0, 'cut the fleet to a third', 'cp 4 8 reroute,robots'),
+    (10, 8.0, 'Raise the rate by a half and find the most robots, at most 3 more than now.', 'mc 13 12 reroute'),
+    (10, 8.0, 'set 14 rbots, 5 mbps each, chek if it works', 'cp 14 5 reroute,robots'),
+    (10, 8.0, 'chekc 12 robtos at 6 mbps', 'cp 12 6 reroute,robots'),
+    (10, 8.0, 'max robtos at 7 Mbps, no more than 16', 'mc 16 7 reroute'),
+    (10, 8.0, 'Run the numbers for fourteen robots at six megabits.', 'cp 14 6 reroute,robots'),
+    (10, 8.0, 'Reduce the rate by 25% and max out the fleet, no more than 5 above what we have now.', 'mc 15 6 reroute'),
+    (10, 4.0, 'Half the robots at double the rate.', 'cp 5 8 reroute,robots'),
+    (10, 8.0, 'Check 12 robots at 6 Mbps.', 'cp 12 6 reroute,robots'),
+]
+ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES
 # the current scene named is no switch (scene null); another scene is one
 ROUND7_SCENES = [
     (10, 8.0, 'Check 12 robots at 6 Mbps on wh_a.', None),
