@@ -19,7 +19,7 @@ _RATE_HELD = re.compile(r"\b(?:(?:hold|holding|keep|keeping|fix|lock|pin|leave|f
                         + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))")
 _COUNT_HELD = re.compile(r"\b(?:the\s+)?(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\s+(?:stay|stays|remain|remains|held|fixed|locked)\s+at\s+"
                          + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))"
-                         r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\b[^.;:\d()]{0,25}\(\s*" + NUM + r"\s*\)")
+                         r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\b[^.;:\d()]{0,40}\(\s*" + NUM + r"\s*\)")
 
 
 def extract(t: str, f: _Found) -> None:

@@ -400,7 +400,7 @@ _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
     r"|(?<!rate\s)(?<!mbps\s)(?<!bandwidth\s)(?<!uplink\s)\blimit(?:\s+of|\s+is|\s+at)?"
-    r"|(?:don'?t|do\s+not|never|not)\s+(?:go|going|get|getting)\s+(?:past|over|above|beyond)"
+    r"|(?:don'?t|do\s+not|never|not)\s+(?:go|going|get|getting)\s+(?:past|over|above|beyond)|(?:don'?t|do\s+not|never|not|mustn'?t|shouldn'?t)\s+(?:exceed|surpass|pass|top)"
     r"|(?:topping|tops|top|capping|caps|maxing|maxes|max)\s+out\s+at|capping\s+(?:it\s+)?at"
     r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
@@ -423,7 +423,9 @@ def _robots_in_context(t: str, f: _Found) -> None:
             continue
         clause = re.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
         before = clause[-45:]
-        if _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
+        # "(20 max)", "20 at most" after a rate: a count bound, unless a rate word names the number
+        bound_after = re.match(r"\s*(?:max(?:imum)?|at\s+(?:the\s+)?most|tops|or\s+fewer)\b", t[m.end():]) and not re.search(RATEW + r"\s*(?:of\s+|at\s+|to\s+)?$", before)
+        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))

@@ -66,6 +66,17 @@ _HOW_FAR_COUNT = re.compile(r"\bhow\s+far\s+(?:can|could|will|would)\s+(?:we|you
                             r"|\b(?:grow|expand|scale\s+up)\s+(?:the\s+)?(?:fleet|robot\s+count|count)\b(?=[^.;]{0,30}?\b(?:no\s+more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s+at)?|max(?:imum)?(?:\s+of)?|not\s+(?:above|over|exceeding))\s+\d)")
 _HOW_FAR_RATE = re.compile(r"\bhow\s+far\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:can|could|will|would)\s+(?:go|climb|be\s+pushed)\b"
                            r"|\b(?:" + RATEW + r")\s+(?:sweep|search)\b|\b(?:sweep|search)\s+(?:over\s+|of\s+)?(?:the\s+)?(?:" + RATEW + r")\b")
+# Issue 17, set D as a development set: the search named by what the floor or the link can take
+# ("as many bots as the floor will hold", "how far we can push each robot's uplink", "what rate is
+# achievable with the present fleet", "optimise the uplink rate")
+_AS_MANY_AS_HOLDS = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\b[^.;?]{0,30}?\bas\s+(?:it|the\s+\w+|we|you|they|this\s+\w+)(?:'ll|'d|\s+will|\s+can|\s+could|\s+would|\s+may|\s+might)?\s+"
+                               r"(?:\w+\s+)?(?:hold|take|carry|support|fit|handle|allow|manage|bear|stand|accommodate|cope\s+with|sustain|absorb)\b")
+_HOW_FAR_PUSH_RATE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:we|you|i|one)\s+(?:can|could|might|are\s+able\s+to)\s+(?:push|take|raise|crank|drive|stretch|lift|bump|boost)\s+"
+                                r"(?:up\s+)?(?:the\s+|our\s+|their\s+|(?:each|every)\s+(?:robot|amr|bot|unit)'?s\s+|the\s+robots'\s+)?(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\b")
+_RATE_ACHIEVABLE = re.compile(r"\b(?:what|which)\s+(?:(?:per[- ](?:robot|amr|bot|unit)|uplink|top|max(?:imum)?|highest|best)\s+)*(?:" + _RATE_SUBJ + r"|speed)\s+(?:is|would\s+be|will\s+be|are|could\s+be)\s+"
+                              r"(?:\w+\s+)?(?:achievable|attainable|possible|feasible|reachable|doable|available|on\s+offer)\b"
+                              r"|\b(?:highest|best|max(?:imum)?|top)\s+(?:achievable|attainable|reachable|sustainable)\s+(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r"|speed)\b")
+_OPTIMISE_RATE = re.compile(r"\b(?:optimi[sz]e|max\s+out|maxi?mi[sz]e)\s+(?:the\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r")\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -102,6 +113,10 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     mc += [m.start() for m in _COUNT_DONT_MIND.finditer(t)]
     mc += [m.start() for m in _HOW_FAR_COUNT.finditer(t)]
     mr += [m.start() for m in _HOW_FAR_RATE.finditer(t)]
+    mc += [m.start() for m in _AS_MANY_AS_HOLDS.finditer(t)]
+    mr += [m.start() for m in _HOW_FAR_PUSH_RATE.finditer(t)]
+    mr += [m.start() for m in _RATE_ACHIEVABLE.finditer(t)]
+    mr += [m.start() for m in _OPTIMISE_RATE.finditer(t)]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
