@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import typo_rules  # noqa: E402
+from lucid_core.agent import order_rules, typo_rules  # noqa: E402
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -1083,9 +1083,14 @@ class EmbeddedParser:
         if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id):
             return {**_empty_answer(), "ambiguous": True,
                     "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
+        order, order_clash = order_rules.stated_order(t)
+        if order_clash:
+            return {**_empty_answer(), "conflicting": True, "explanation": "two relaxation orders that disagree"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
         schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)
+        if order and schema == "check_point":
+            allowed = order  # a stated order names both fields and their order, whatever else matched
         return _assemble(schema, n, rate_out, bounds, _relaxation_priority(c, allowed), scene_id, scene_changed, why)
 
     @staticmethod

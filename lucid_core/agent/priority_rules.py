@@ -20,6 +20,11 @@ KEEP_ROBOTS = [
     r"\b(?:don'?t|do\s+not|never|no\s+need\s+to)\s+(?:take|put|send|knock|switch|turn)\s+(?:any|a\s+single|a|one)\s+" + _ONE + r"\s+(?:offline|off|out)\b",
     r"\bno\s+" + _ONE + r"\s+(?:goes|may\s+go|can\s+go|should\s+go|gets\s+taken)\s+(?:offline|off)\b",
     r"\bkeep\s+everyone\s+(?:running|on|going|active)\b",
+    # issue 17, set D: "keep all of them moving", "losing robots is not ok", "the robots can't"
+    r"\bkeep\s+all\s+(?:of\s+)?(?:them|the\s+robots|robots|bots|amrs|the\s+fleet)\b",
+    r"\b(?:losing|dropping|removing|cutting|pulling|parking)\s+(?:any\s+)?(?:robots?|bots?|amrs?|units)\s+(?:is|isn'?t|would\s+be)\s+(?:not\b|n'?t\b|out\b|unacceptable|a\s+no)",
+    r"\b(?:the\s+)?(?:robots|fleet|bots|amrs)\s+(?:can'?t|cannot|can\s+not|mustn'?t|must\s+not|won'?t)(?=\s*(?:[.;,!]|$|\s+(?:go|change|shrink|drop|be\s+(?:cut|reduced|dropped))\b))",
+    r"\b(?:don'?t|do\s+not|never|can'?t|cannot|mustn'?t)\s+(?:lose|drop|cut|remove|park|pull)\s+(?:anyone|anybody|a\s+single\s+\w+|any\s+(?:of\s+them|robots?|bots?|amrs?))\b",
 ]
 # "drop robots"/"cut robots" with no number: a may-relax cue (a number makes it an order, read elsewhere)
 RELAX_ROBOTS = [
@@ -27,14 +32,21 @@ RELAX_ROBOTS = [
     r"\b(?:cut|reduce|trim|shed|lower)\s+(?:the\s+|some\s+)?(?:robots|bots|amrs)\b(?!\s+(?:by|to)\b)",
     r"\b(?:" + ROBOT + r")\s+(?:can|may|could)\s+go\b",
 ]
+_LOWERV = r"(?:shave|trim|lower|reduce|cut|drop|sacrifice|give\s+up|lose|dial\s+down|bring\s+down|turn\s+down|nudge\s+down|knock\s+down|scale\s+back)"
 RELAX_RATE = [
     r"\brather\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|fell|falls|went\s+down|suffered|took\s+a\s+hit)\b",
+    # issue 17, set D: the rate given up as a permission ("fine to shave the rate", "trimming the
+    # rate is acceptable", "the rate can slide / give a little / come down")
+    r"\b(?:fine|ok|okay|alright|all\s+right|acceptable|happy|allowed|free)\s+(?:to|if\s+(?:we|you))\s+" + _LOWERV + r"\s+(?:the\s+|some\s+|a\s+bit\s+of\s+(?:the\s+)?)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
+    r"\b(?:shaving|trimming|lowering|reducing|cutting|dropping|sacrificing)\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|allowed|alright)\b",
+    r"\b(?:" + RATEW + r")\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:give|slide|slip|drop|dip|come\s+down|go\s+down|fall|suffer|take\s+a\s+hit|flex|bend|be\s+(?:lowered|reduced|cut|trimmed|shaved|sacrificed))\b",
 ]
 REROUTE_NO = [
     r"\bstick(?:ing|s)?\s+to\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
     r"\bshortest\s+routes?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+routes?\b",
     r"\b(?:detours?|rerouting|re-?routes?)\s+(?:are\s+|is\s+)?(?:not\s+(?:allowed|permitted|ok|okay)|forbidden|banned|prohibited|off\s+the\s+table)\b",
     r"\b(?:routes|paths)\s+(?:must|should|have\s+to|need\s+to)\s+(?:be|stay|remain)\s+(?:the\s+)?shortest(?:[- ]paths?|[- ]routes?)?\b",
+    r"\b(?:must\s+not|mustn'?t|can'?t|cannot|shouldn'?t|should\s+not|may\s+not|won'?t|isn'?t\s+allowed\s+to|is\s+not\s+allowed\s+to)\s+(?:take|use|make|do|plan)\s+(?:any\s+)?(?:detours?|re-?routes?|longer\s+(?:routes?|paths?))\b",
 ]
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
 _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b")

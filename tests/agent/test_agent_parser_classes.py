@@ -427,7 +427,24 @@ R8_COUNTS_OBJECTIVES = [
     (10, 4.0, 'Half the robots at double the rate.', 'cp 5 8 reroute,robots'),
     (10, 8.0, 'Check 12 robots at 6 Mbps.', 'cp 12 6 reroute,robots'),
 ]
-ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES
+R8_PRIORITIES = [
+    (10, 8.0, 'Check 12 robots at 7 Mbps; if it fails, rate first, then robots.', 'cp 12 7 reroute,rate,robots'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps. Priority if it breaks: fleet first, then rate.', 'cp 12 7 reroute,robots,rate'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps, prefer lowering the rate over removing robots.', 'cp 12 7 reroute,rate,robots'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps; prefer cutting robots over cutting the rate.', 'cp 12 7 reroute,robots,rate'),
+    (10, 8.0, "Check 12 robots at 7 Mbps; it's okay to trim the rate, but keep every robot.", 'cp 12 7 reroute,rate'),
+    (10, 8.0, "Check 12 robots at 7 Mbps; the rate can give a little, the robots can't.", 'cp 12 7 reroute,rate'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps, trimming the rate is acceptable, losing robots is not.', 'cp 12 7 reroute,rate'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps; if it fails, take robots away before touching the rate.', 'cp 12 7 reroute,robots,rate'),
+    (10, 8.0, "Check 12 robots at 7 Mbps. Don't lose anyone, the rate can come down.", 'cp 12 7 reroute,rate'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps; fine to lower the bandwidth, keep all robots.', 'cp 12 7 reroute,rate'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps; sacrifice rate before robots.', 'cp 12 7 reroute,rate,robots'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps; if infeasible, lower the rate first and then drop robots.', 'cp 12 7 reroute,rate,robots'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps; relax the rate, then the fleet.', 'cp 12 7 reroute,rate,robots'),
+    (10, 8.0, 'Rate: 7 Mbps. Robots: 12. Fallback order: rate, then fleet.', 'cp 12 7 reroute,rate,robots'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps.', 'cp 12 7 reroute,robots'),
+]
+ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES + R8_PRIORITIES
 # the current scene named is no switch (scene null); another scene is one
 ROUND7_SCENES = [
     (10, 8.0, 'Check 12 robots at 6 Mbps on wh_a.', None),

@@ -1,0 +1,50 @@
+"""A stated order of relaxation, read without depending on its word order (issue 17, set D as a
+development set).
+
+"rate first, then fleet", "Priority if it breaks: fleet first, then rate", "prefer dropping the
+rate over pulling robots", "take robots away before touching the rate", "relax the rate, then the
+fleet", "fallback order: rate, then fleet". Each pattern names the two fields (rate words and
+robot words, any synonym) and a relation word (first/then, over, before); whichever verb the
+operator uses around them. ``stated_order`` returns the fields in the order they may be given up,
+or None; two stated orders that disagree are a conflict (the caller flags it).
+"""
+
+from __future__ import annotations
+
+import re
+
+_RATE = r"(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bit\s*rate|data\s+rate|mbps|speed|qos)"
+_FLEET = r"(?:robots?|fleet(?:\s+size)?|robot\s+count|bots?|amrs?|count|headcount|units|vehicles)"
+_F = r"(" + _RATE + "|" + _FLEET + r")"
+_VERB = r"(?:\w+(?:ing|e|t|p|n|d|k)?\s+)?"  # an optional verb before a field ("dropping", "cut", "touching")
+_THE = r"(?:the\s+|our\s+|some\s+|any\s+|a\s+few\s+)?"
+_ORDERS = [
+    # "rate first, then fleet", "lower the rate first and then drop robots"
+    re.compile(r"\b" + _F + r"\s+(?:\w+\s+)?first\b[^.;]{0,25}?\b(?:then|and\s+then|after\s+that|next|second(?:ly)?|before)\s+" + _VERB + _THE + _F + r"\b"),
+    # "fallback order: rate, then fleet", "priority: robots > rate"
+    re.compile(r"\b(?:order|priority|priorities|fallback|relaxation)\b[^.;:]{0,25}:\s*" + _F + r"\s*(?:,\s*then|,|then|>|->|before|and\s+then)\s*" + _VERB + _THE + _F + r"\b"),
+    # "prefer dropping the rate over pulling robots", "prefer cutting robots to cutting the rate"
+    re.compile(r"\bprefer\w*\s+" + _VERB + _THE + _F + r"\s+(?:\w+\s+)?(?:over|to|rather\s+than|before|ahead\s+of)\s+" + _VERB + _THE + _F + r"\b"),
+    # "take robots away before touching the rate", "sacrifice rate before robots", "relax the rate, then the fleet"
+    re.compile(r"\b(?:relax|lower|cut|drop|reduce|trim|shave|sacrifice|take|pull|remove|give\s+up|shed|bring\s+down)\w*\s+" + _THE + _F
+               + r"(?:\s+(?:away|down|off|out))?\s*(?:first\s*)?,?\s*(?:before|ahead\s+of|and\s+then|then|,\s*then)\s+" + _VERB + _THE + _F + r"\b"),
+]
+
+
+def _field(s: str) -> str:
+    return "rate" if re.match(_RATE, s) else "robots"
+
+
+def stated_order(t: str) -> tuple[list[str] | None, bool]:
+    """(the fields in the order the normalised ``t`` allows them to be relaxed, or None; whether
+    two stated orders disagree)."""
+    found = []
+    for rx in _ORDERS:
+        for m in rx.finditer(t):
+            a, b = _field(m.group(1)), _field(m.group(2))
+            if a != b:
+                found.append((m.start(), [a, b]))
+    if not found:
+        return None, False
+    orders = {tuple(o) for _, o in found}
+    return min(found)[1], len(orders) > 1
