@@ -17,8 +17,10 @@ from lucid_core.agent.parse_vocab import ROBOT, UNIT
 
 # a cue that the value right after it replaces an earlier value of the same field
 _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
-                  r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b)\s*[,:]?\s*"
-                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it)\s+)?")
+                  r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b"
+                  # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
+                  r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b)\s*[,:]?\s*"
+                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
 # "ignore what I said about 9 robots": the named value is withdrawn
 _WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)\s+(?:about|regarding|re)\s+(?:the\s+)?"
@@ -26,8 +28,16 @@ _WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:sa
 
 
 def _field(m: re.Match) -> str | None:
-    """"rate", "robots" or None (a bare number) for a ``_VALUE`` match."""
-    return "rate" if m.group(2) else "robots" if m.group(3) else None
+    """"rate", "robots" or None (a bare number) for a ``_VALUE`` match; a bare number after its
+    field as a label ("robots at 12", "rate: 5") has that field."""
+    if m.group(2):
+        return "rate"
+    if m.group(3):
+        return "robots"
+    before = m.string[max(0, m.start() - 20):m.start()]
+    if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=)\s*$", before):
+        return "robots"
+    return None
 
 
 def apply_corrections(t: str) -> str:

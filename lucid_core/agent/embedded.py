@@ -699,6 +699,10 @@ def _empty_answer() -> dict[str, Any]:
             "ignored_spans": [], "explanation": ""}
 
 
+_SCENE_CORRECTION = re.compile(r"\b(?:no|nope|actually|sorry|i\s+meant|make\s+(?:that|it)|or\s+rather|scratch\s+that|instead|wait|"
+                               r"on\s+second\s+thoughts?|keep\s+it\s+(?:on|in|at)|stay\s+(?:on|in)|correction)\b", re.I)
+
+
 def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     """Reads the original ``text`` (scene ids keep their case) and the normalised ``t`` (change
     cues). Returns (scene id or None, scene changed); the id's occurrences in ``t`` are marked
@@ -728,6 +732,12 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
             r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):
         scene_id = named[0] if named else scene_id
     ids = set(named) | ({scene_id} if scene_id else set())
+    if len(ids) > 1 and len(named) > 1:
+        # "put it on wh_c - no, actually wh_b": a scene corrected in the same request is the last one
+        last = named[-1]
+        between = text[text.find(named[-2]) + len(named[-2]):text.rfind(last)]
+        if _SCENE_CORRECTION.search(between):
+            scene_id, ids = last, {last}
     if len(ids) > 1:
         f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
     if scene_id:

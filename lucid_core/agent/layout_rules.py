@@ -35,4 +35,12 @@ LAYOUT_FACTS = [
     + _DID + r"\s+(?:down\s+|up\s+|out\s+|away\s+|in\s+)?(?:the\s+|a\s+|some\s+|new\s+|\d+\s+|an?\s+extra\s+)?(?:[\w-]+\s+){0,2}" + _OBJ + r"\b",
     # "a new shelf unit in aisle 5", "an extra wall" (new physical objects)
     r"\b(?:a|an|the|two|\d+)\s+(?:new|extra|additional)\s+" + _OBJ + r"\b[^.;]{0,30}?\b(?:went|go|goes|is|are|was|were|has|have|got)\b",
+    # issue 17, set D: an object that narrowed / blocked a passage ("the new conveyor narrowed aisle
+    # 4"), a passage that now has an object ("aisle 6 now has a pallet wall"), the plan itself
+    # said to have changed ("changed the floor plan", "the layout is different")
+    r"\b" + _OBJ + r"\b[^.;]{0,30}?\b(?:narrowed|blocked|closed\s+off|obstructed|cut\s+off|split|took\s+over|now\s+blocks?|now\s+narrows?)\s+(?:the\s+)?(?:aisles?|lanes?|corridors?|passages?|docks?|zones?)\b",
+    r"\b(?:aisles?|lanes?|corridors?|passages?|zones?)\s+(?:\w+\s+)?(?:now\s+)?(?:has|have|got|gained)\s+(?:a|an|new|some|two|\d+)\s+(?:new\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
+    # (the subject word opens the match: a hit that opens with "change" is read as a scene switch)
+    r"\b(?!to\b|please\b|and\b|then\b|we\b)\w+\s+(?:changed|altered|reshaped|modified|redrew|rearranged|reworked)\s+(?:the\s+)?(?:floor\s*plan|layout|floor\s+layout|site\s+plan|warehouse\s+layout)\b"
+    r"|\b(?:floor\s*plan|layout)\s+(?:is|looks|has\s+been|was)\s+(?:now\s+)?(?:different|changed|altered|new|modified|redone)\b",
 ]

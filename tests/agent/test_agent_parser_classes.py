@@ -444,7 +444,24 @@ R8_PRIORITIES = [
     (10, 8.0, 'Rate: 7 Mbps. Robots: 12. Fallback order: rate, then fleet.', 'cp 12 7 reroute,rate,robots'),
     (10, 8.0, 'Check 12 robots at 7 Mbps.', 'cp 12 7 reroute,robots'),
 ]
-ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES + R8_PRIORITIES
+R8_CORRECTIONS = [
+    (10, 8.0, 'Put it on wh_c - no, actually wh_b - and check 10 robots at 6 Mbps.', 'cp 10 6 reroute,robots'),
+    (10, 8.0, 'Use wh_b, sorry, wh_c, with 12 robots at 5 Mbps.', 'cp 12 5 reroute,robots'),
+    (10, 8.0, 'Check 12 robots at 6 Mbps, on second thought make it 10 robots.', 'cp 10 6 reroute,robots'),
+    (10, 8.0, 'Robots at 14, rate at 6 Mbps; on second thought, 12 robots.', 'cp 12 6 reroute,robots'),
+    (10, 8.0, 'Rate 7 Mbps, 12 robots, then on reflection 11 robots.', 'cp 11 7 reroute,robots'),
+    (10, 8.0, 'Top rate for 12 robots - on second thought, 13.', 'mr 13 - reroute'),
+    (10, 8.0, 'Run 12 robots at 5 Mbps. Hmm, on second thoughts, 6 Mbps.', 'cp 12 6 reroute,robots'),
+    (10, 8.0, 'Check 9 robots at 7 Mbps, or rather 8 robots.', 'cp 8 7 reroute,robots'),
+    (10, 8.0, 'Check 9 robots at 7 Mbps - make that 6 Mbps.', 'cp 9 6 reroute,robots'),
+    (10, 8.0, 'Check 9 robots at 7 Mbps, no wait, 10 robots.', 'cp 10 7 reroute,robots'),
+    (10, 8.0, 'Check 9 robots at 7 Mbps; change of plan: 11 robots.', 'cp 11 7 reroute,robots'),
+    (10, 8.0, 'The new conveyor narrowed aisle 4. Rerun the current setup.', 'cp 10 8 reroute,robots sc'),
+    (10, 8.0, 'A new mezzanine went in over zone B; how many robots fit at 6 Mbps now, at most 14?', 'mc 14 6 reroute sc'),
+    (10, 8.0, 'Racks were added near dock 2 so the layout is different; check 12 robots at 5 Mbps.', 'cp 12 5 reroute,robots sc'),
+    (10, 8.0, 'Check 12 robots at 6 Mbps on wh_b.', 'cp 12 6 reroute,robots'),
+]
+ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES + R8_PRIORITIES + R8_CORRECTIONS
 # the current scene named is no switch (scene null); another scene is one
 ROUND7_SCENES = [
     (10, 8.0, 'Check 12 robots at 6 Mbps on wh_a.', None),
