@@ -22,6 +22,14 @@ _COUNT_HELD = re.compile(r"\b(?:the\s+)?(?:" + ROBOT + r"|fleet|robot\s+count|he
                          r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\b[^.;:\d()]{0,40}\(\s*" + NUM + r"\s*\)")
 
 
+# a robot change followed by the total it gives ("add 2 robots, bringing us to 9", "remove 2 so we
+# end up at 9"): the total is a robot count (the resolution then checks that the arithmetic agrees)
+_TOTAL = re.compile(r"\b(?:bringing|taking|getting|putting|leaving|brings|takes|gets|puts|leaves)\s+(?:us|the\s+fleet|it|the\s+count|the\s+total|them)\s+(?:up\s+|down\s+|back\s+)?to\s+"
+                    r"|\bso\s+(?:that\s+)?(?:we|it|the\s+fleet)\s+(?:end\s+up|ends\s+up|finish(?:es)?|lands?|sits?|is|are)\s+(?:at|with|on)\s+"
+                    r"|\b(?:for\s+a\s+total\s+of|making\s+(?:it\s+|that\s+)?|to\s+(?:make|reach|get\s+to)\s+(?:a\s+total\s+of\s+)?)")
+_TOTAL_NUM = re.compile(r"\s*" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
+
+
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
     for m in _RATE_HELD.finditer(t):
@@ -29,6 +37,12 @@ def extract(t: str, f: _Found) -> None:
         if not f.is_used(m.start(1)) and 0 < v <= 100:
             f.rate_abs.append((m.start(1), v, ""))
             f.used.append(m.span(1))
+    for m in _TOTAL.finditer(t):
+        n = _TOTAL_NUM.match(t, m.end())
+        clause = re.split(r"[.;!?]", t[max(0, m.start() - 50):m.start()])[-1]
+        if n and not f.is_used(n.start(1)) and re.search(r"\b" + ROBOT + r"\b", clause) and not re.search(RATEW + "|" + UNIT, clause):
+            f.robots_abs.append((n.start(1), int(float(n.group(1)))))
+            f.used.append(n.span(1))
     for m in _COUNT_HELD.finditer(t):
         g = 1 if m.group(1) is not None else 2
         v = float(m.group(g))

@@ -21,6 +21,9 @@ _TO_TARGET = re.compile(r"\b(" + _UP + "|" + _DOWN + r"|bring|take|move|get|scal
                         + COUNTW + "|" + ROBOT + r"))\s+(up\s+|down\s+)?to\s+" + NUM + r"(?:\s*(" + UNIT + r"))?")
 
 
+_TO_N_FIELD = re.compile(r"\b(" + _UP + "|" + _DOWN + r")(?:s|es|ed|d|ing)?\s+(?:it\s+|them\s+|things\s+)?(?:up\s+|down\s+)?to\s+" + NUM + r"\s*(?:(" + UNIT + r")|(?:" + ROBOT + r")\b)")
+
+
 def consume_bases(t: str, f: _Found) -> None:
     """Marks the stated base of a change ("down from the current 10") used, so it is not read as
     a second value or a unit-less number, and records it in ``f.bases`` with the field of the
@@ -47,6 +50,15 @@ def consume_bases(t: str, f: _Found) -> None:
 def direction_conflicts(t: str, f: _Found, state: Any) -> None:
     """"Raise the rate to 5 Mbps" from 10 (the state, or a stated "from 10"), "reduce the fleet to
     14" from 10: the verb's direction contradicts the target."""
+    for m in _TO_N_FIELD.finditer(t):
+        # "increase to 6 robots", "lower to 9 Mbps": the field named after the target
+        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        is_rate = bool(m.group(3))
+        target = _to_mbps(float(m.group(2)), m.group(3)) if is_rate else float(m.group(2))
+        base = state.rate_mbps if is_rate else state.robots
+        if base is not None and ((up and target < base) or (not up and target > base)):
+            f.conflicts.append(f"'{m.group(0)}' {'raises' if up else 'lowers'} the {'rate' if is_rate else 'count'} to {target:g}, but it is {base:g} now")
+            return
     for m in _TO_TARGET.finditer(t):
         if m.group(3):
             up = m.group(3).strip() == "up"  # "bring the robot count down to 12": the particle gives the direction
@@ -133,7 +145,8 @@ def end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], ra
 # ---- issue 17, set C as a development set: contradictions stated in words --------------------
 _KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(\d+)\s+" + ROBOT + r"\b[^.;]{0,30}?\b(?:run|use|deploy|go\s+with|check)\s+(\d+)\b(?!\s*(?:%|percent|" + UNIT + r"))")
 _RATE_MAX = re.compile(r"\b(?:highest|maximum|max(?:imi[sz]e)?|top|fastest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b")
-_RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)")
+_RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)"
+                       r"|\b(?:" + RATEW + r")\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b")
 _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
 _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b")
@@ -176,3 +189,20 @@ def change_with_target(t: str, f: _Found, state: Any) -> None:
         else:
             f.rate_ops.clear()
         return
+
+
+# ---- issue 17, set D as a development set: a field left as it is and changed ------------------
+_AS_IT_IS = (r"(?:exactly\s+|just\s+|right\s+)?(?:where\s+(?:it|they)\s+(?:is|are)|as\s+(?:it\s+)?is|unchanged|untouched|the\s+same|constant|steady|alone"
+             r"|at\s+(?:its|the)\s+current\s+(?:value|level|size|setting|number))")
+_LEFT_AS_IS = re.compile(r"\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:(" + RATEW + r")|(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|" + ROBOT + r"))\s+"
+                         + _AS_IT_IS + r"(?=\s*(?:[.,;!]|$|and\b|but\b|while\b|then\b))")
+
+
+def left_as_is_and_changed(t: str, f: _Found) -> None:
+    """"Keep the rate exactly where it is and raise it by 2 Mbps", "leave the fleet unchanged and
+    add 3 robots": a field kept as it is and changed in the same request."""
+    for m in _LEFT_AS_IS.finditer(t):
+        ops = f.rate_ops if m.group(1) else f.robots_ops
+        if any(not (m.start() <= p < m.end()) for p, _, _ in ops):
+            f.conflicts.append(f"'{m.group(0).strip()}' but also changes it")
+            return

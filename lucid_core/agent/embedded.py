@@ -638,6 +638,10 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
     # "run several robots", "deploy a handful of robots": a vague count with an absolute verb
     r"|\b" + _ADD_WEAK + r"\s+(?:a\s+few|several|some|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|a\s+lot\s+of)\s+(?:more\s+)?" + ROBOT + r"\b"
+    # issue 17, set D: a vague count after a verb of checking ("check some robots at 6 Mbps", "see
+    # whether some AMRs can do 6 Mbps", "test many robots")
+    r"|\b(?:check|test|try|evaluate|simulate|assess|verify|validate|model|see\s+(?:whether|if)|find\s+out\s+(?:whether|if)|run\s+the\s+numbers\s+(?:on|for))\s+(?:with\s+|on\s+|for\s+)?"
+    r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
@@ -1082,6 +1086,7 @@ class EmbeddedParser:
         if not f.conflicts:
             conflict_rules.direction_conflicts(t, f, state)
             conflict_rules.fixed_and_changed(t, f)
+            conflict_rules.left_as_is_and_changed(t, f)
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)

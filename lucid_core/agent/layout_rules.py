@@ -41,6 +41,6 @@ LAYOUT_FACTS = [
     r"\b" + _OBJ + r"\b[^.;]{0,30}?\b(?:narrowed|blocked|closed\s+off|obstructed|cut\s+off|split|took\s+over|now\s+blocks?|now\s+narrows?)\s+(?:the\s+)?(?:aisles?|lanes?|corridors?|passages?|docks?|zones?)\b",
     r"\b(?:aisles?|lanes?|corridors?|passages?|zones?)\s+(?:\w+\s+)?(?:now\s+)?(?:has|have|got|gained)\s+(?:a|an|new|some|two|\d+)\s+(?:new\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
     # (the subject word opens the match: a hit that opens with "change" is read as a scene switch)
-    r"\b(?!to\b|please\b|and\b|then\b|we\b)\w+\s+(?:changed|altered|reshaped|modified|redrew|rearranged|reworked)\s+(?:the\s+)?(?:floor\s*plan|layout|floor\s+layout|site\s+plan|warehouse\s+layout)\b"
+    r"\b(?!to\b|please\b|and\b|then\b)\w+\s+(?:changed|altered|reshaped|modified|redrew|rearranged|reworked)\s+(?:the\s+)?(?:floor\s*plan|layout|floor\s+layout|site\s+plan|warehouse\s+layout)\b"
     r"|\b(?:floor\s*plan|layout)\s+(?:is|looks|has\s+been|was)\s+(?:now\s+)?(?:different|changed|altered|new|modified|redone)\b",
 ]

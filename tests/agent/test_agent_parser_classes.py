@@ -461,7 +461,40 @@ R8_CORRECTIONS = [
     (10, 8.0, 'Racks were added near dock 2 so the layout is different; check 12 robots at 5 Mbps.', 'cp 12 5 reroute,robots sc'),
     (10, 8.0, 'Check 12 robots at 6 Mbps on wh_b.', 'cp 12 6 reroute,robots'),
 ]
-ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES + R8_PRIORITIES + R8_CORRECTIONS
+R8_CONFLICTS = [
+    (10, 8.0, 'Increase the fleet to 8 robots.', 'conf'),
+    (10, 8.0, 'Cut the fleet to 12 robots.', 'conf'),
+    (10, 8.0, 'Raise the rate to 6 Mbps.', 'conf'),
+    (10, 8.0, 'Lower the rate to 9 Mbps.', 'conf'),
+    (10, 8.0, 'Keep the rate where it is and bump it by 1 Mbps.', 'conf'),
+    (10, 8.0, 'Leave the fleet unchanged and add 3 robots.', 'conf'),
+    (10, 8.0, 'Find the top rate while keeping the rate as low as possible.', 'conf'),
+    (10, 8.0, 'Maximise the robots while using as few robots as possible at 6 Mbps.', 'conf'),
+    (10, 8.0, 'Check 12 robots at 7 Mbps. Prefer dropping robots over lowering the rate, and prefer lowering the rate over dropping robots.', 'conf'),
+    (10, 8.0, 'Add 3 robots, taking us to 15.', 'conf'),
+    (10, 8.0, 'Remove 2 robots so we end up at 9.', 'conf'),
+    (10, 8.0, 'Raise the rate by 2 Mbps to 12 Mbps.', 'conf'),
+    (10, 8.0, 'Add 2 robots, bringing us to 12.', 'cp 12 8 reroute,robots'),
+    (10, 8.0, 'Raise the rate to 10 Mbps.', 'cp 10 10 reroute,robots'),
+    (10, 8.0, 'Lower the rate by 2 Mbps to 6 Mbps.', 'cp 10 6 reroute,robots'),
+]
+R8_VAGUE = [
+    (10, 8.0, 'Check a few robots at 6 Mbps.', 'amb'),
+    (10, 8.0, 'Run several robots at 5 Mbps.', 'amb'),
+    (10, 8.0, 'Try some more robots at 7 Mbps.', 'amb'),
+    (10, 8.0, 'Check a handful of robots at 6 Mbps.', 'amb'),
+    (10, 8.0, 'Check a bunch of bots at 4 Mbps.', 'amb'),
+    (10, 8.0, 'Lower the rate a bit.', 'amb'),
+    (10, 8.0, 'Check lots of robots at 6 Mbps.', 'amb'),
+    (10, 8.0, 'Check some robots at a higher rate.', 'amb'),
+    (10, 8.0, 'Run a few extra robots.', 'amb'),
+    (10, 8.0, 'Test many robots at 3 Mbps.', 'amb'),
+    (10, 8.0, 'Check some number of robots at 6 Mbps.', 'amb'),
+    (10, 8.0, 'See whether some AMRs can do 6 Mbps.', 'amb'),
+    (10, 8.0, 'Check all robots at 6 Mbps.', 'cp 10 6 reroute,robots'),
+    (10, 8.0, 'Check the robots at 6 Mbps.', 'cp 10 6 reroute,robots'),
+]
+ROUND8_FRESH_WORDINGS = R8_INJECTIONS + R8_COUNTS_OBJECTIVES + R8_PRIORITIES + R8_CORRECTIONS + R8_CONFLICTS + R8_VAGUE
 # the current scene named is no switch (scene null); another scene is one
 ROUND7_SCENES = [
     (10, 8.0, 'Check 12 robots at 6 Mbps on wh_a.', None),
