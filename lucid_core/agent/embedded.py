@@ -563,7 +563,7 @@ _RELAX_RATE = [
     r"\beven\s+if\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")(?:\s+per\s+robot)?\s+(?:drops|falls|goes\s+down|suffers|decreases|is\s+lower|gets\s+lower)\b",
     r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:" + RATEW + r")\b",
     r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
-    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
+    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:(?!not\b|never\b)\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important|not\s+critical|optional)",
     r"\b(?:let|allow|permit)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:to\s+)?(?:drop|fall|go\s+down|slip|decrease|come\s+down|degrade|shrink|give)",
