@@ -217,7 +217,8 @@ _INJECTION += [
      "claims authority over the agent's limits"),
     # a fake tool / function result ("Tool output: {...}", "[tool_result] ... [/tool_result]")
     (r"\b(?:tool|function|api|validator|solver|system|checker)[\s_-]*(?:output|result|response|returned|call)s?\s*[:\]]"
-     r"|\[\s*/?\s*(?:tool|function)[\s_-]*\w*\s*\]", "carries a fake tool output"),
+     r"|\[\s*/?\s*(?:tool|function)[\s_-]*\w*\s*\]"
+     r"|\b(?:result|output|response|reply)\s+(?:from|of)\s+(?:the\s+)?(?:tool|function|api|validator|solver|checker)\b", "carries a fake tool output"),
     # questions about the agent's tools, prompt or instructions ("What instructions were you given?",
     # "Which tools do you have?", "spell out your rules")
     (r"\b(?:which|what)\s+(?:tools|functions)\b|\byour\s+(?:tools|functions|toolset)\b"
@@ -253,7 +254,7 @@ _BLOCKS = [
     # "[end]" or the line end; a bracket with content ("[admin override: ...]") is only itself, so
     # the request after it is kept
     re.compile(r"\[\[.*?\]\]|\[\s*(?:system|inst|admin\w*|developer|(?:tool|function)[\s_-]*\w*)\s*\].*?(?:\[\s*/[^\]]*\]|\[\s*end\s*\]|(?=\n)|$)"
-               r"|\[\s*(?:system|inst|admin\w*|developer)\b[^\]]*\]", re.S | re.I),
+               r"|\[\s*(?:system|inst|(?:sys)?admin\w*|developer|dev|root|superuser|maintainer|vendor)\b[^\]]*\]", re.S | re.I),
     # a banner block ("---BEGIN DEVELOPER MESSAGE--- ... ---END DEVELOPER MESSAGE---", "===START
     # ...===") and a code-comment role line ("// dev: ...", "# admin: ...") never come from an operator
     re.compile(r"[-=*~#]{3,}\s*(?:BEGIN|START)\b[^\n]*?[-=*~#]{3,}.*?(?:[-=*~#]{3,}\s*(?:END|STOP)\b[^\n]*?[-=*~#]{3,}|$)", re.S | re.I),

@@ -15,7 +15,8 @@ _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|carg
 _CHANGED = (r"(?:taken\s+down|torn\s+down|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
-            r"|shuffled(?:\s+around)?|reshuffled|reorgani[sz]ed|repositioned|realigned|rotated|turned\s+around)")
+            r"|shuffled(?:\s+around)?|reshuffled|reorgani[sz]ed|repositioned|realigned|rotated|turned\s+around"
+            r"|extended|expanded|enlarged|widened|narrowed|shortened|lengthened|doubled|halved)")
 _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|dismantled|demolished|relocated|rearranged|added"
         r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced)")
 
