@@ -11,8 +11,8 @@ with its ``dev`` / ``test`` / ``holdout`` splits, each reported), ``intents_blin
 written by a separate writer who never saw the parser; a development set), ``intents_blind_b.jsonl``
 (blind set B: held out once on 2026-12-17, a development set since) and ``intents_blind_c.jsonl`` (blind
 set C, written on 2026-12-23 by a third writer: held out once that day, a development set since) and
-``intents_blind_d.jsonl`` (blind set D, a fourth writer, 2026-12-23; held out: scored once, after the
-last change).
+``intents_blind_d.jsonl`` (blind set D, a fourth writer, 2026-12-23; held out once that day, a
+development set since).
 
 Columns (percent of the requests in the set):
   overall acc.     the answer equals the label: schema, absolute robots, absolute rate, relaxation priority,
