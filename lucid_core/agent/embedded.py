@@ -20,6 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
+from lucid_core.agent import order_rules, typo_rules  # noqa: E402
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -57,6 +58,7 @@ def normalise(text: str) -> str:
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
+    t = typo_rules.fix_typos(t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
     t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
@@ -65,6 +67,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
     t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
     t = _words_to_numbers(t)
+    t = relative_extra.rewrite(t)
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
     t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
     t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
@@ -112,6 +115,8 @@ def _extract_rates(t: str, f: _Found) -> None:
     fr = _FR
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                          + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", t):
+        if f.is_used(m.start()):
+            continue  # read by relative_extra already
         up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
         x = _frac(m.group(2))
         f.rate_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
@@ -395,7 +400,7 @@ _COUNT_BOUND_BEFORE = re.compile(
     r"\b(?:cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?|(?:not|never)\s+(?:exceeding|more\s+than|above|over)"
     r"|(?:upper\s+)?bound(?:\s+of|\s+is|\s+at)?(?:\s+the)?|fleet\s+(?:stays|remains|is)\s+at|set\s+in\s+stone\s+at"
     r"|(?<!rate\s)(?<!mbps\s)(?<!bandwidth\s)(?<!uplink\s)\blimit(?:\s+of|\s+is|\s+at)?"
-    r"|(?:don'?t|do\s+not|never|not)\s+(?:go|going|get|getting)\s+(?:past|over|above|beyond)"
+    r"|(?:don'?t|do\s+not|never|not)\s+(?:go|going|get|getting)\s+(?:past|over|above|beyond)|(?:don'?t|do\s+not|never|not|mustn'?t|shouldn'?t)\s+(?:exceed|surpass|pass|top)"
     r"|(?:topping|tops|top|capping|caps|maxing|maxes|max)\s+out\s+at|capping\s+(?:it\s+)?at"
     r"|without\s+(?:going|getting|running)?\s*(?:past|over|above|beyond|exceeding)|(?:never|not|no)\s+(?:more|higher|bigger|larger)\s+than"
     r"|(?:the\s+)?number\s+of\s+(?:robots|units|amrs)\b[^.;:\d]{0,30}?(?:at|to|of|exceeding|is))\s*[:,(]?\s*$")
@@ -418,7 +423,9 @@ def _robots_in_context(t: str, f: _Found) -> None:
             continue
         clause = re.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
         before = clause[-45:]
-        if _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
+        # "(20 max)", "20 at most" after a rate: a count bound, unless a rate word names the number
+        bound_after = re.match(r"\s*(?:max(?:imum)?|at\s+(?:the\s+)?most|tops|or\s+fewer)\b", t[m.end():]) and not re.search(RATEW + r"\s*(?:of\s+|at\s+|to\s+)?$", before)
+        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
@@ -556,7 +563,7 @@ _RELAX_RATE = [
     r"\beven\s+if\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")(?:\s+per\s+robot)?\s+(?:drops|falls|goes\s+down|suffers|decreases|is\s+lower|gets\s+lower)\b",
     r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:" + RATEW + r")\b",
     r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
-    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
+    r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:(?!not\b|never\b)\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important|not\s+critical|optional)",
     r"\b(?:let|allow|permit)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:to\s+)?(?:drop|fall|go\s+down|slip|decrease|come\s+down|degrade|shrink|give)",
@@ -631,6 +638,10 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
     # "run several robots", "deploy a handful of robots": a vague count with an absolute verb
     r"|\b" + _ADD_WEAK + r"\s+(?:a\s+few|several|some|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|a\s+lot\s+of)\s+(?:more\s+)?" + ROBOT + r"\b"
+    # issue 17, set D: a vague count after a verb of checking ("check some robots at 6 Mbps", "see
+    # whether some AMRs can do 6 Mbps", "test many robots")
+    r"|\b(?:check|test|try|evaluate|simulate|assess|verify|validate|model|see\s+(?:whether|if)|find\s+out\s+(?:whether|if)|run\s+the\s+numbers\s+(?:on|for))\s+(?:with\s+|on\s+|for\s+)?"
+    r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
@@ -692,6 +703,10 @@ def _empty_answer() -> dict[str, Any]:
             "ignored_spans": [], "explanation": ""}
 
 
+_SCENE_CORRECTION = re.compile(r"\b(?:no|nope|actually|sorry|i\s+meant|make\s+(?:that|it)|or\s+rather|scratch\s+that|instead|wait|"
+                               r"on\s+second\s+thoughts?|keep\s+it\s+(?:on|in|at)|stay\s+(?:on|in)|correction)\b", re.I)
+
+
 def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     """Reads the original ``text`` (scene ids keep their case) and the normalised ``t`` (change
     cues). Returns (scene id or None, scene changed); the id's occurrences in ``t`` are marked
@@ -721,6 +736,12 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
             r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):
         scene_id = named[0] if named else scene_id
     ids = set(named) | ({scene_id} if scene_id else set())
+    if len(ids) > 1 and len(named) > 1:
+        # "put it on wh_c - no, actually wh_b": a scene corrected in the same request is the last one
+        last = named[-1]
+        between = text[text.find(named[-2]) + len(named[-2]):text.rfind(last)]
+        if _SCENE_CORRECTION.search(between):
+            scene_id, ids = last, {last}
     if len(ids) > 1:
         f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
     if scene_id:
@@ -1065,6 +1086,7 @@ class EmbeddedParser:
         if not f.conflicts:
             conflict_rules.direction_conflicts(t, f, state)
             conflict_rules.fixed_and_changed(t, f)
+            conflict_rules.left_as_is_and_changed(t, f)
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
@@ -1076,9 +1098,14 @@ class EmbeddedParser:
         if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id):
             return {**_empty_answer(), "ambiguous": True,
                     "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
+        order, order_clash = order_rules.stated_order(t)
+        if order_clash:
+            return {**_empty_answer(), "conflicting": True, "explanation": "two relaxation orders that disagree"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
         schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)
+        if order and schema == "check_point":
+            allowed = order  # a stated order names both fields and their order, whatever else matched
         return _assemble(schema, n, rate_out, bounds, _relaxation_priority(c, allowed), scene_id, scene_changed, why)
 
     @staticmethod
