@@ -55,7 +55,11 @@ def test_phase_three_edits_reconverts_retraces_and_caches(tiny):
     gt = json.loads((Path(scene["source_uri"]).parent / "ground_truth.json").read_text())
     assert gt["edits"] == [{"op": "move_rack", "row": 2, "dx": 2.0, "dy": 0.0}]  # a real edit of the stage
     t2 = json.loads(run.turns[1]["parsed_json"])
-    assert t2["scene"] == n1 and run.turns[1]["scene"] == n1
+    # the state already moved to the edited twin before the request was read, so naming it names the
+    # current scene: null by the blind sets' convention ("naming the current scene is null"); the turn
+    # and the state after it are on the edited twin either way
+    assert t2["scene"] in (None, n1) and run.turns[1]["scene"] == n1
+    assert json.loads(run.turns[1]["state_after_json"])["scene"] == n1
     by = {r["design"]: r for r in run.rows if r["phase"] == 2}
     assert by["lucid"]["plan_radio_map_id"] == rid1 and by["lucid"]["radio_map_id"] == rid1
     for d in ("separated", "fixed"):  # no scene update: the old plan, executed on the new channel
