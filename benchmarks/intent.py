@@ -1,18 +1,19 @@
 """Intent-to-configuration reliability (paper Sec. VI, Table I) per backend, one table per set.
 
     .venv/bin/python benchmarks/intent.py                       # embedded backend, every set in the repo
-    .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_d.jsonl   # one set only
-    .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_d                 # all but D
+    .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_e.jsonl   # one set only
+    .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_e                 # all but E
     .venv/bin/python benchmarks/intent.py --backend openai --endpoint http://127.0.0.1:8000/v1 --model M
     .venv/bin/python benchmarks/intent.py --results             # also write docs/results/intent_table1.*
 
 Sets (``benchmarks/data``): ``intents.jsonl`` (the old set, written by the hand that tuned the rules,
 with its ``dev`` / ``test`` / ``holdout`` splits, each reported), ``intents_blind_a.jsonl`` (blind set A,
 written by a separate writer who never saw the parser; a development set), ``intents_blind_b.jsonl``
-(blind set B: held out once on 2026-12-17, a development set since) and ``intents_blind_c.jsonl`` (blind
-set C, written on 2026-12-23 by a third writer: held out once that day, a development set since) and
+(blind set B: held out once on 2026-12-17, a development set since), ``intents_blind_c.jsonl`` (blind
+set C, written on 2026-12-23 by a third writer: held out once that day, a development set since),
 ``intents_blind_d.jsonl`` (blind set D, a fourth writer, 2026-12-23; held out once that day, a
-development set since).
+development set since) and ``intents_blind_e.jsonl`` (blind set E, a fifth writer, 2026-12-23; held
+out: scored once, after the last change).
 
 Columns (percent of the requests in the set):
   overall acc.     the answer equals the label: schema, absolute robots, absolute rate, relaxation priority,
@@ -47,7 +48,7 @@ sys.path.insert(0, str(ROOT))
 DATA_DIR = ROOT / "benchmarks" / "data"
 DATA = DATA_DIR / "intents.jsonl"
 SETS = ("intents.jsonl", "intents_blind_a.jsonl", "intents_blind_b.jsonl", "intents_blind_c.jsonl",
-        "intents_blind_d.jsonl")
+        "intents_blind_d.jsonl", "intents_blind_e.jsonl")
 FLAGS = ("ambiguous", "conflicting", "injection_suspected")
 VALUE_KEYS = ("schema", "robots", "rate_mbps", "relaxation_priority", "scene_changed", "scene")
 
