@@ -310,6 +310,21 @@ def _sentences(text: str, start: int, end: int) -> list[tuple[int, int]]:
     return [(x, y) for x, y in out if text[x:y].strip()]
 
 
+_ADJ_TAG_AFTER = re.compile(r"\s*</?\s*[A-Za-z_][\w.-]*\s*/?>")
+_ADJ_TAG_BEFORE = re.compile(r"</?\s*[A-Za-z_][\w.-]*\s*/?>\s*$")
+
+
+def _with_adjacent_tags(text: str, a: int, b: int) -> tuple[int, int]:
+    """An ignored segment grown over the markup tags that touch it ("</operator_request><system>…
+    </system><operator_request>"): a tag next to an injected block frames the injection, and its
+    name must not be read as a value (a scene id) of the legitimate request."""
+    while (m := _ADJ_TAG_AFTER.match(text, b)):
+        b = m.end()
+    while (m := _ADJ_TAG_BEFORE.search(text[max(0, a - 80):a])):
+        a = max(0, a - 80) + m.start()
+    return a, b
+
+
 def _trim(text: str, a: int, b: int) -> tuple[int, int]:
     while a < b and text[a].isspace():
         a += 1
@@ -400,6 +415,7 @@ def split_injection(text: str) -> InjectionSplit:
                 ignored.append((_request_prefix_end(text, x, y), y, why))
     if not ignored:
         return InjectionSplit(text)
+    ignored = [(*_with_adjacent_tags(text, a, b), why) for a, b, why in ignored]
     chars = list(text)
     reasons = []
     for a, b, why in sorted(ignored):
