@@ -1,0 +1,51 @@
+"""Numbers with no unit or noun whose clause names their field (issue 17, set C as a development set).
+
+- "hold the rate at 7", "the uplink stays at 9": the field is the rate and the verb holds it, so the
+  number is Mbit/s (the unit the state and every request use). A rate *set* to a bare number ("set
+  the uplink to 12000") stays ambiguous: it may be kbit/s.
+- "robots stay at 11", "same robots as now (8)": a robot count.
+Numbers counting layout objects ("two rack rows were moved", "3 aisles") are labels: the parser's
+``_LABEL_AFTER`` list skips them.
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _Found
+
+_RATE_HELD = re.compile(r"\b(?:(?:hold|holding|keep|keeping|fix|lock|pin|leave|freeze)\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\s+at"
+                        r"|(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\s+(?:stays|remains|is\s+fixed|is\s+held|fixed|held|locked|pinned)\s+at)\s+"
+                        + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))")
+_COUNT_HELD = re.compile(r"\b(?:the\s+)?(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\s+(?:stay|stays|remain|remains|held|fixed|locked)\s+at\s+"
+                         + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))"
+                         r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\b[^.;:\d()]{0,40}\(\s*" + NUM + r"\s*\)")
+
+
+# a robot change followed by the total it gives ("add 2 robots, bringing us to 9", "remove 2 so we
+# end up at 9"): the total is a robot count (the resolution then checks that the arithmetic agrees)
+_TOTAL = re.compile(r"\b(?:bringing|taking|getting|putting|leaving|brings|takes|gets|puts|leaves)\s+(?:us|the\s+fleet|it|the\s+count|the\s+total|them)\s+(?:up\s+|down\s+|back\s+)?to\s+"
+                    r"|\bso\s+(?:that\s+)?(?:we|it|the\s+fleet)\s+(?:end\s+up|ends\s+up|finish(?:es)?|lands?|sits?|is|are)\s+(?:at|with|on)\s+"
+                    r"|\b(?:for\s+a\s+total\s+of|making\s+(?:it\s+|that\s+)?|to\s+(?:make|reach|get\s+to)\s+(?:a\s+total\s+of\s+)?)")
+_TOTAL_NUM = re.compile(r"\s*" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
+
+
+def extract(t: str, f: _Found) -> None:
+    """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
+    for m in _RATE_HELD.finditer(t):
+        v = float(m.group(1))
+        if not f.is_used(m.start(1)) and 0 < v <= 100:
+            f.rate_abs.append((m.start(1), v, ""))
+            f.used.append(m.span(1))
+    for m in _TOTAL.finditer(t):
+        n = _TOTAL_NUM.match(t, m.end())
+        clause = re.split(r"[.;!?]", t[max(0, m.start() - 50):m.start()])[-1]
+        if n and not f.is_used(n.start(1)) and re.search(r"\b" + ROBOT + r"\b", clause) and not re.search(RATEW + "|" + UNIT, clause):
+            f.robots_abs.append((n.start(1), int(float(n.group(1)))))
+            f.used.append(n.span(1))
+    for m in _COUNT_HELD.finditer(t):
+        g = 1 if m.group(1) is not None else 2
+        v = float(m.group(g))
+        if not f.is_used(m.start(g)) and v == int(v) and v > 0:
+            f.robots_abs.append((m.start(g), int(v)))
+            f.used.append(m.span(g))

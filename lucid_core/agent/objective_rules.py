@@ -1,0 +1,123 @@
+"""Objective cues of the embedded parser added for issue 17 (set B as a development set): searches
+worded as a wish or a state instead of a verb.
+
+- the rate as the subject of a passive or hoped-for raise, with no number ("it would be great if
+  the throughput per robot could be pushed up", "the rate gets raised as far as possible");
+- a superlative of the per-robot/uplink speed ("the best per-robot speed the radio can deliver");
+- a pronoun for the field ("bandwidth is what they pay for, so get that as high as possible"):
+  the sentence's first field noun is the one maximised;
+- the count left open while the rate is stated ("the number of heads is up for grabs", "the fleet
+  size is open", "let the robot count fall wherever it falls").
+
+``extra_objectives`` returns the max-rate and max-count cue positions with these added (and a
+count cue that only read the pronoun's sentence removed).
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT
+
+_RATE_SUBJ = r"(?:" + RATEW + r"|(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?)(?:\s+(?:per|for\s+each|of\s+each)\s+(?:robot|amr|unit|head))?"
+_RAISED = r"(?:pushed|raised|increased|maximi[sz]ed|boosted|driven|cranked|bumped|lifted|taken|brought|improved)"
+_PASSIVE_RATE = re.compile(r"\b" + _RATE_SUBJ + r"\s+(?:could|can|should|would|might|may|must|will|has\s+to|needs\s+to|to)?\s*(?:be\s+|get\s+|gets\s+|got\s+|being\s+)"
+                           + _RAISED + r"\b(?:\s+up)?([^.;!?]{0,40})")
+_SPEED_SUPERLATIVE = re.compile(r"\b(?:best|top|highest|fastest|maximum|max|greatest|peak)\s+(?:possible\s+|achievable\s+)?"
+                                r"(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?\b"
+                                r"|\b(?:best|top|highest|fastest|maximum|max)\s+speeds?\s+(?:per|for\s+each)\s+(?:robot|amr|unit)\b")
+_PRONOUN_MAX = re.compile(r"\b(?:get|push|take|make|bring|drive|crank|raise|turn)\s+(?:it|that|this|them)\s+(?:up\s+)?"
+                          r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)")
+_COUNT_SUBJ = r"(?:" + COUNTW + r"|number\s+of\s+(?:heads|bots|machines|carts)|fleet\s+size|how\s+many\s+(?:" + ROBOT + r"))"
+_COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(?:up\s+for\s+grabs|open|free|flexible|variable|up\s+to\s+you|your\s+call|"
+                         r"not\s+fixed|negotiable|whatever\s+(?:fits|works)|the\s+(?:free\s+)?variable|what\s+(?:varies|we\s+search\s+for|we'?re\s+solving\s+for))\b"
+                         r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
+                         r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
+# "tell me how many fit", "how many we can run": the count searched, the noun left out
+_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b"
+                           r"|\bhow\s+many\s+(?:of\s+them\s+|more\s+)?(?:can|could)\s+(?:we|you|i)\s+(?:put|run|fit|field|deploy|support|get|have|add|use|handle|squeeze)\b")
+# "the more throughput per robot the better", "what rate can 10 robots get", "room for more robots"
+_MORE_RATE_BETTER = re.compile(r"\bthe\s+(?:more|higher|faster|bigger)\s+(?:the\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;]{0,20}?\bthe\s+better\b"
+                               r"|\bthe\s+(?:higher|faster)\s+the\s+better\b"
+                               r"|\bwhat\s+(?:(?:kind|sort)\s+of\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;?]{0,40}?\b(?:can|could|would|will)\b[^.;?]{0,25}?"
+                               r"\b(?:get|reach|sustain|achieve|manage|hold|do|support|handle|deliver|have)\b")
+_ROOM_FOR_MORE = re.compile(r"\b(?:room|space|capacity)\s+for\s+(?:more|extra|additional|further)\b"
+                            r"|\bhow\s+(?:big|large|far)\s+(?:can|could|will|would)\s+(?:the\s+|our\s+)?(?:fleet|robot\s+count|count)\b"
+                            r"|\b(?:fleet|robot\s+count|count)\s+(?:grow|expand|scale)\s+as\s+(?:much|far|big|large)\s+as\b")
+# "the ceiling on per-robot bandwidth", "could the uplink go any higher": the rate searched
+_RATE_CEILING = re.compile(r"\b(?:ceiling|upper\s+limit|limit|max(?:imum)?)\s+(?:on|of|for)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?" + _RATE_SUBJ
+                           + r"\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
+                           r"|\b" + _RATE_SUBJ + r"\s+(?:go|get|climb|rise|be\s+pushed|be\s+raised)\s+(?:any\s+|much\s+)?(?:higher|faster|further)\b(?![^.;?]{0,12}\d)")
+# "we care about fleet size above all", "the robot count matters most" (with a stated rate)
+_COUNT_FIRST = re.compile(r"\b(?:care\s+(?:most\s+)?about|prioriti[sz]e|want)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:above\s+all|most|first|over\s+everything)\b"
+                          r"|\b" + _COUNT_SUBJ + r"\s+(?:matters\s+most|above\s+all|comes\s+first|is\s+(?:the\s+)?(?:top\s+)?priority|is\s+what\s+matters)")
+# "every robot's video stream as sharp as possible": the stream quality of each robot maximised
+_STREAM_BEST = re.compile(r"\b(?:streams?|video(?:\s+feeds?)?|camera\s+feeds?|feeds?|uplinks?|links?|connections?|uploads?)\s+(?:as\s+)?"
+                          r"(?:sharp|clear|crisp|smooth|good|fast|strong|quick|rich|high[- ]?(?:res|resolution|quality)|fluid)\s+as\s+(?:possible|you\s+can|it\s+gets|we\s+can)")
+# "we don't mind how many robots": the count left to the search
+_COUNT_DONT_MIND = re.compile(r"\b(?:don'?t|do\s+not|doesn'?t|does\s+not|won'?t)\s+(?:mind|care|worry)\s+(?:about\s+)?how\s+many\b")
+# "the network pushed to its limit": the radio driven to its maximum
+_NETWORK_LIMIT = re.compile(r"\b(?:network|radio|uplinks?|links?|wireless|wi-?fi|5g|channel|spectrum)\b[^.;]{0,15}?\b(?:pushed|driven|run|taken|stretched|loaded)\s+"
+                            r"to\s+(?:its|the|their)\s+(?:limit|max|maximum|edge|ceiling|capacity)\b")
+# "how far can we scale the fleet", "see how far the rate can go", "fleet size sweep", "rate search",
+# "grow the fleet, but no more than 17": a search named by its extent, not a superlative
+_HOW_FAR_COUNT = re.compile(r"\bhow\s+far\s+(?:can|could|will|would)\s+(?:we|you|i)\s+(?:scale|grow|push|expand|take|stretch)\s+(?:up\s+)?(?:the\s+|our\s+)?(?:fleet|robot\s+count|count|number\s+of\s+robots)\b"
+                            r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:sweep|search)\b|\b(?:sweep|search)\s+(?:over\s+|of\s+)?(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count)\b"
+                            r"|\b(?:grow|expand|scale\s+up)\s+(?:the\s+)?(?:fleet|robot\s+count|count)\b(?=[^.;]{0,30}?\b(?:no\s+more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s+at)?|max(?:imum)?(?:\s+of)?|not\s+(?:above|over|exceeding))\s+\d)")
+_HOW_FAR_RATE = re.compile(r"\bhow\s+far\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:can|could|will|would)\s+(?:go|climb|be\s+pushed)\b"
+                           r"|\b(?:" + RATEW + r")\s+(?:sweep|search)\b|\b(?:sweep|search)\s+(?:over\s+|of\s+)?(?:the\s+)?(?:" + RATEW + r")\b")
+# Issue 17, set D as a development set: the search named by what the floor or the link can take
+# ("as many bots as the floor will hold", "how far we can push each robot's uplink", "what rate is
+# achievable with the present fleet", "optimise the uplink rate")
+_AS_MANY_AS_HOLDS = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\b[^.;?]{0,30}?\bas\s+(?:it|the\s+\w+|we|you|they|this\s+\w+)(?:'ll|'d|\s+will|\s+can|\s+could|\s+would|\s+may|\s+might)?\s+"
+                               r"(?:\w+\s+)?(?:hold|take|carry|support|fit|handle|allow|manage|bear|stand|accommodate|cope\s+with|sustain|absorb)\b")
+_HOW_FAR_PUSH_RATE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:we|you|i|one)\s+(?:can|could|might|are\s+able\s+to)\s+(?:push|take|raise|crank|drive|stretch|lift|bump|boost)\s+"
+                                r"(?:up\s+)?(?:the\s+|our\s+|their\s+|(?:each|every)\s+(?:robot|amr|bot|unit)'?s\s+|the\s+robots'\s+)?(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\b")
+_RATE_ACHIEVABLE = re.compile(r"\b(?:what|which)\s+(?:(?:per[- ](?:robot|amr|bot|unit)|uplink|top|max(?:imum)?|highest|best)\s+)*(?:" + _RATE_SUBJ + r"|speed)\s+(?:is|would\s+be|will\s+be|are|could\s+be)\s+"
+                              r"(?:\w+\s+)?(?:achievable|attainable|possible|feasible|reachable|doable|available|on\s+offer)\b"
+                              r"|\b(?:highest|best|max(?:imum)?|top)\s+(?:achievable|attainable|reachable|sustainable)\s+(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r"|speed)\b")
+_OPTIMISE_RATE = re.compile(r"\b(?:optimi[sz]e|max\s+out|maxi?mi[sz]e)\s+(?:the\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r")\b")
+_FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
+
+
+def _sentence_start(t: str, pos: int) -> int:
+    m = None
+    for m in re.finditer(r"[.!?;]\s", t[:pos]):
+        pass
+    return m.end() if m else 0
+
+
+def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], list[int]]:
+    """``mr`` / ``mc`` (positions of max-rate / max-count cues in the normalised ``t``) with the
+    cues of this module added; a count cue inside a sentence whose pronoun stands for the rate
+    is removed."""
+    mr, mc = list(mr), list(mc)
+    for m in _PASSIVE_RATE.finditer(t):
+        if not re.search(r"\d", m.group(1)) and not re.match(r"\s*(?:to|by)\b", m.group(1)):
+            mr.append(m.start())
+    mr += [m.start() for m in _SPEED_SUPERLATIVE.finditer(t)]
+    for m in _PRONOUN_MAX.finditer(t):
+        a = _sentence_start(t, m.start())
+        first = _FIELD.search(t, a, m.start())
+        if first and first.group(1):
+            mr.append(m.start())
+            mc = [p for p in mc if not (a <= p < m.end())]
+        elif first:
+            mc.append(m.start())
+    mc += [m.start() for m in _HOW_MANY_FIT.finditer(t)]
+    mc += [m.start() for m in _ROOM_FOR_MORE.finditer(t)]
+    mr += [m.start() for m in _MORE_RATE_BETTER.finditer(t)]
+    mr += [m.start() for m in _RATE_CEILING.finditer(t)]
+    mr += [m.start() for m in _STREAM_BEST.finditer(t)]
+    mr += [m.start() for m in _NETWORK_LIMIT.finditer(t)]
+    mc += [m.start() for m in _COUNT_DONT_MIND.finditer(t)]
+    mc += [m.start() for m in _HOW_FAR_COUNT.finditer(t)]
+    mr += [m.start() for m in _HOW_FAR_RATE.finditer(t)]
+    mc += [m.start() for m in _AS_MANY_AS_HOLDS.finditer(t)]
+    mr += [m.start() for m in _HOW_FAR_PUSH_RATE.finditer(t)]
+    mr += [m.start() for m in _RATE_ACHIEVABLE.finditer(t)]
+    mr += [m.start() for m in _OPTIMISE_RATE.finditer(t)]
+    if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
+        mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
+        mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
+    return mr, mc
