@@ -274,15 +274,20 @@ def full_passes(st: VoxelSearch, source: ChunkSource, retain: float, voxel: floa
     scan = st.scan
     passes = 0
     meshes: dict[str, DecimatedMesh] = {}
-    full: list[tuple[float, float, dict]] = []  # (log voxel, log ratio - log retain, meshes)
+    full: list[tuple[float, float, Optional[dict]]] = []  # (log voxel, log ratio - log retain, meshes of the best only)
     goal = math.log(float(retain))
     for p in range(1 if scan.exact_sample else max_passes):
         say(f"full pass {p + 1} at voxel {voxel:.4g} m")
+        meshes = {}  # the previous pass's output is released before this one is built (unless it is the best)
         meshes = st.run(scan.held if scan.held is not None else source(), voxel, final=True)
         passes += 1
         r_full = count_faces(meshes) / scan.in_f
         st.history.append((voxel, r_full))
         full.append((math.log(voxel), math.log(max(r_full, 1e-9)) - goal, meshes))
+        # only the best pass so far keeps its meshes: every pass's output held at once was a large
+        # share of the peak memory of a paper-size conversion (several passes of ~7 M faces each)
+        best_i = min(range(len(full)), key=lambda i: abs(full[i][1]))
+        full = [(x, f, m if i == best_i else None) for i, (x, f, m) in enumerate(full)]
         if scan.exact_sample or abs(r_full / float(retain) - 1) <= tolerance or voxel <= st.vmin:
             break
         if voxel >= st.vmax * (1 - 1e-9) and r_full > float(retain):
