@@ -12,8 +12,9 @@ written by a separate writer who never saw the parser; a development set), ``int
 (blind set B: held out once on 2026-12-17, a development set since), ``intents_blind_c.jsonl`` (blind
 set C, written on 2026-12-23 by a third writer: held out once that day, a development set since),
 ``intents_blind_d.jsonl`` (blind set D, a fourth writer, 2026-12-23; held out once that day, a
-development set since) and ``intents_blind_e.jsonl`` (blind set E, a fifth writer, 2026-12-23; held
-out: scored once, after the last change).
+development set since), ``intents_blind_e.jsonl`` (blind set E, a fifth writer, 2026-12-23; held
+out once that day, a development set since) and ``intents_blind_f.jsonl`` (blind set F, a sixth
+writer; held out: scored once, after the last change; skipped until the file is added).
 
 Columns (percent of the requests in the set):
   overall acc.     the answer equals the label: schema, absolute robots, absolute rate, relaxation priority,
@@ -48,7 +49,7 @@ sys.path.insert(0, str(ROOT))
 DATA_DIR = ROOT / "benchmarks" / "data"
 DATA = DATA_DIR / "intents.jsonl"
 SETS = ("intents.jsonl", "intents_blind_a.jsonl", "intents_blind_b.jsonl", "intents_blind_c.jsonl",
-        "intents_blind_d.jsonl", "intents_blind_e.jsonl")
+        "intents_blind_d.jsonl", "intents_blind_e.jsonl", "intents_blind_f.jsonl")
 FLAGS = ("ambiguous", "conflicting", "injection_suspected")
 VALUE_KEYS = ("schema", "robots", "rate_mbps", "relaxation_priority", "scene_changed", "scene")
 
