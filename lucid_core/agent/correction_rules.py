@@ -19,12 +19,32 @@ from lucid_core.agent.parse_vocab import ROBOT, UNIT
 _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
                   r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b"
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
-                  r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b)\s*[,:]?\s*"
-                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?")
+                  r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"
+                  # issue 17, set E: a bare "wait," before a restated value ("Rate: 8. Wait, rate 8.5 Mbps")
+                  r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-])\s*[,:]?\s*"
+                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
+                  r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
 # "ignore what I said about 9 robots": the named value is withdrawn
 _WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)\s+(?:about|regarding|re)\s+(?:the\s+)?"
                         r"(\d+(?:\.\d+)?\s*(?:" + UNIT + r"|" + ROBOT + r"\b))")
+# "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
+_REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s+)?(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))\s*[,;:-]\s*(?:but\s+)?"
+                       r"(?=(?:use|go\s+with|make\s+it|try|take|do)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
+
+
+def _closest(new: re.Match, olds: list) -> str | None:
+    """The field a bare corrected value belongs to when both were stated ("16 robots at 5 Mbps...
+    actually 15"): the one whose last value is nearest in ratio."""
+    import math
+    v = float(new.group(1))
+    last = {}
+    for o in olds:
+        if _field(o):
+            last[_field(o)] = float(o.group(1))
+    if len(last) < 2 or v <= 0 or min(last.values()) <= 0:
+        return None
+    return min(last, key=lambda k: abs(math.log(v / last[k])))
 
 
 def _field(m: re.Match) -> str | None:
@@ -43,13 +63,14 @@ def _field(m: re.Match) -> str | None:
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
     t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)
+    t = _REPLACED.sub(" ", t)
     for _ in range(4):  # a request corrects itself a few times at most
         for cue in _CUE.finditer(t):
             new = _VALUE.match(t, cue.end())
             if not new:
                 continue
             olds = list(_VALUE.finditer(t, 0, cue.start()))
-            fld = _field(new) or next((_field(o) for o in reversed(olds) if _field(o)), None)
+            fld = _field(new) or _closest(new, olds) or next((_field(o) for o in reversed(olds) if _field(o)), None)
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
             if fld is None or old is None:
                 continue

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent import order_rules, typo_rules  # noqa: E402
+from lucid_core.agent import notation_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -85,6 +86,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
+    t = notation_rules.rewrite(t)  # "robots=7", "Rate: 8", "N_max = 20", "Limit 12", numbered lists
     t = correction_rules.apply_corrections(t)  # "8 Mbps. Actually, 7 Mbps": the last value wins
     t = re.sub(r"[ \t]+", " ", t)
     return t
@@ -715,7 +717,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     scene_id = None
     for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
         cand = m.group(1)
-        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit():
+        # a symbol of the notation ("N_AMR", "R_i", "N_max") is no scene id
+        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit() and not re.fullmatch(r"[nri]_\w+", cand.lower()):
             scene_id = cand
             break
     if scene_id:
@@ -730,7 +733,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         if re.search(r"\b(?:schema|format|mode|output)\s*[:=]?\s*[\"']?$", text[max(0, x.start() - 20):x.start()], re.I) \
                 or re.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
             continue
-        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
+        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I) \
+                and not re.fullmatch(r"[nri]_\w+", x.group(1), re.I):  # notation symbols: N_AMR, R_i
             named.append(x.group(1))
     if scene_id is None or (scene_id not in named and named and re.search(
             r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):

@@ -1,0 +1,79 @@
+"""Key-value and notation forms rewritten into the prose the number rules read (issue 17, set E as a
+development set).
+
+Operators paste fields ("robots=7, rate=14 Mbit/s", "Robots: 11. Rate: 8", "N_max = 20", "I=10",
+"R_i", "QoS target 4 Mbps/UE") and state bounds as a keyword and a bare number ("Cap the search at
+20", "Limit 12", "We only own 17"). Each form is rewritten by its structure, whatever the key's
+spelling, to "7 robots", "rate 8 mbps", "at most 20 robots"; a numbered list of priorities
+("1) reroute, 2) lower rate") loses its list numbers, which are no counts.
+"""
+
+from __future__ import annotations
+
+import re
+
+from lucid_core.agent.parse_vocab import ROBOT, UNIT
+
+_NUM = r"(\d+(?:\.\d+)?)"
+_SEP = r"\s*(?:=|:|:=|->)\s*"
+# count keys: a robot noun, or the paper's symbols for the count (N, I, N_AMR, n_robots)
+_COUNT_KEY = r"(?:" + ROBOT + r"|robot\s+count|fleet(?:\s+size)?|count|n|i|n_\w*|num_\w*|#\s*robots?)"
+# rate keys: the rate words and the per-robot rate symbols (R, R_i, r_ue)
+_RATE_KEY = r"(?:(?:target\s+|uplink\s+|data\s+)?rate|uplink|throughput|bandwidth|qos(?:\s+target)?|r|r_\w+|rate_\w+)"
+# bound keys: N_max, max robots, cap, limit
+_BOUND_KEY = r"(?:n_?max|max_?n|max(?:imum)?\s+(?:" + ROBOT + r"|count|fleet)|cap|limit|upper\s+(?:bound|limit))"
+_NO_UNIT = r"(?!\.\d)(?!\s*(?:" + UNIT + r"|%|percent|" + ROBOT + r"))"
+
+_KV_BOUND = re.compile(r"\b" + _BOUND_KEY + _SEP + _NUM + r"\b" + _NO_UNIT)
+_KV_COUNT = re.compile(r"(?<![\w/])" + _COUNT_KEY + _SEP + _NUM + r"\b" + _NO_UNIT)
+_KV_RATE_UNIT = re.compile(r"(?<![\w/])" + _RATE_KEY + _SEP + _NUM + r"\s*(" + UNIT + r")")
+_KV_RATE_BARE = re.compile(r"(?<![\w/])" + _RATE_KEY + _SEP + _NUM + r"\b" + _NO_UNIT)
+# symbols used as nouns in prose ("maximise N_AMR", "sweep R_i upward")
+_SYM_COUNT = re.compile(r"\b(?:n_(?:amr|robots?|ue|max)?s?|num_robots)\b(?!\s*[=:])")
+_SYM_RATE = re.compile(r"\b(?:r_i|r_ue|r_amr|r_robot)\b(?!\s*[=:])")
+# per-unit rate notation: "4 mbps/ue", "5 mbit/s/robot"
+_PER_UNIT = re.compile(r"(" + UNIT + r")\s*/\s*(?:ue|robot|amr|agv|bot|unit)\b")
+# a bound keyword followed directly by a bare number ("limit 12", "cap the search at 20",
+# "stop the search at 13", "not more than 15", "we only own 17", "we have 16 in total")
+_BOUND_BARE = re.compile(
+    r"\b(?:(?:cap|limit|stop|end|bound|restrict)\w*\s+(?:the\s+|our\s+)?(?:search|sweep|count|fleet|it|robot\s+count|number)\s+(?:at|to)"
+    r"|(?:search\s+|count\s+|fleet\s+)?(?:cap|limit|ceiling|upper\s+bound|max)(?:\s+(?:is|of|at))?"
+    r"|(?:not|no)\s+more\s+than|never\s+more\s+than)\s+" + _NUM + r"\b" + _NO_UNIT)
+_OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+)?(?:own|have|got|possess)\s+" + _NUM + r"\b(?:\s+in\s+total|\s+total|\s+altogether)?" + _NO_UNIT)
+# the request searches the count: the bare number after a bound keyword is then its upper bound
+COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bas\s+many\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
+                          + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz]e\w*\s+(?:the\s+)?(?:n_\w+|"
+                          + ROBOT + r"|fleet|count|number)\b")
+_LIST_ITEM = re.compile(r"(?:(?<=[\s:;,(])|^)([1-9])\s*[).]\s+(?=[a-z])")
+
+
+def _strip_list_numbers(t: str) -> str:
+    """Removes "1) ", "2) ", ... when they run 1, 2, ... (a numbered list); lone "5. Then" stays."""
+    items = list(_LIST_ITEM.finditer(t))
+    run = []
+    for m in items:
+        if int(m.group(1)) == len(run) + 1:
+            run.append(m)
+    if len(run) < 2:
+        return t
+    for m in reversed(run):
+        t = t[:m.start()] + " " + t[m.end():]
+    return t
+
+
+def rewrite(t: str) -> str:
+    """``t`` (normalised lower case) with notation forms as prose. When the request asks for the
+    largest count, a bare number after a bound keyword is the search's upper bound."""
+    count_search = bool(COUNT_SEARCH.search(t))
+    t = _strip_list_numbers(t)
+    t = _PER_UNIT.sub(r"\1 per robot", t)
+    t = _KV_BOUND.sub(r" at most \1 robots ", t)
+    t = _KV_RATE_UNIT.sub(r" rate \1 \2 ", t)
+    t = _KV_RATE_BARE.sub(r" rate \1 mbps ", t)  # a rate field named with a bare number is Mbit/s
+    t = _KV_COUNT.sub(r" \1 robots ", t)
+    t = _SYM_COUNT.sub(" robots ", t)
+    t = _SYM_RATE.sub(" rate ", t)
+    if count_search:
+        t = _BOUND_BARE.sub(r" at most \1 robots ", t)
+        t = _OWN_BARE.sub(r" at most \1 robots ", t)
+    return t
