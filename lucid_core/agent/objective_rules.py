@@ -18,6 +18,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT
+from lucid_core.agent.question_objectives import question_objectives
 
 _RATE_SUBJ = r"(?:" + RATEW + r"|(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?)(?:\s+(?:per|for\s+each|of\s+each)\s+(?:robot|amr|unit|head))?"
 _RAISED = r"(?:pushed|raised|increased|maximi[sz]ed|boosted|driven|cranked|bumped|lifted|taken|brought|improved)"
@@ -117,6 +118,9 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     mr += [m.start() for m in _HOW_FAR_PUSH_RATE.finditer(t)]
     mr += [m.start() for m in _RATE_ACHIEVABLE.finditer(t)]
     mr += [m.start() for m in _OPTIMISE_RATE.finditer(t)]
+    qr, qc = question_objectives(t)  # "how big a fleet can live on 3.5 Mbps", "best rate for 14 AMRs"
+    mr += [p for p in qr if not mc]
+    mc += [p for p in qc if not mr]
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
