@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent import order_rules, typo_rules  # noqa: E402
-from lucid_core.agent import notation_rules
+from lucid_core.agent import notation_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -1099,7 +1099,8 @@ class EmbeddedParser:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
             return {**_empty_answer(), "ambiguous": True, "explanation": "; ".join(dict.fromkeys(f.ambiguous))[:380]}
-        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id):
+        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id
+                or recheck_rules.is_recheck(t)):  # "re-validate the current point": the state's point
             return {**_empty_answer(), "ambiguous": True,
                     "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
         order, order_clash = order_rules.stated_order(t)
