@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent import order_rules, typo_rules  # noqa: E402
-from lucid_core.agent import notation_rules, recheck_rules
+from lucid_core.agent import notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -67,6 +67,8 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
     t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
+    t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
+    t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
     t = relative_extra.rewrite(t)
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
@@ -1075,6 +1077,7 @@ class EmbeddedParser:
         bare_count_rules.extract(t, f)
         _extract_robots(t, f)
         relative_rules.extract_multiples(t, f)
+        percent_rules.extract(t, f)  # a percent left over: "take the fleet down by 25 %"
         c = _Cues()
         _objective_cues(t, c)
         _priority_cues(t, f, c)

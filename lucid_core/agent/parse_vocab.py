@@ -70,9 +70,9 @@ class _Found:
 
 
 # fractions as operators say them; number words are digits by now ("two thirds" -> "2 thirds")
-_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
+_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|a\s+tenth|one\s+tenth|\d\s+(?:thirds|quarters|fifths))"
 _FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
-             "one quarter": 0.25, "a fifth": 0.2}
+             "one quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "one tenth": 0.1}
 
 
 def _frac(s: str) -> float:

@@ -17,7 +17,7 @@ from lucid_core.agent.parse_vocab import RATEW, ROBOT, UNIT
 
 _COUNT_HEAD = (r"\b(?:how\s+(?:many|big|large|far)|(?:maximum|max|largest|biggest|greatest|highest)\s+(?:possible\s+)?(?:quantity|number|amount|count|size)"
                r"|upper\s+(?:limit|bound)|ceiling|limit|most)\b")
-_RATE_HEAD = (r"\b(?:best|highest|top|max(?:imum)?|ceiling|upper\s+(?:limit|bound)|limit|peak|how\s+(?:fast|much|high|quick(?:ly)?))\b")
+_RATE_HEAD = (r"\b(?:best|highest|(?<!on\s)top|max(?:imum)?|ceiling|upper\s+(?:limit|bound)|limit|peak|how\s+(?:fast|much|high|quick(?:ly)?))\b")
 _COUNT_Q = re.compile(_COUNT_HEAD + r"(?:\s+(?:a|an|the|of|on|for|our|in|can|could|is|would|will|we|you|i|\w+ing))*\s+(?:" + ROBOT + r"|fleet|count)\b")
 _RATE_Q = re.compile(_RATE_HEAD + r"(?:\s+(?:a|an|the|of|on|for|our|per[- ]robot|uplink|achievable|possible|can|could|is|would|will|each|every|one|robot'?s?|"
                      r"of\s+them|they|it))*\s+(?:" + RATEW + r"|speed|go|get|run|stream|upload)\b")
