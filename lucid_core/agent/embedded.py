@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent import order_rules, typo_rules  # noqa: E402
-from lucid_core.agent import notation_rules, percent_rules, recheck_rules
+from lucid_core.agent import hold_rules, notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -1088,11 +1088,14 @@ class EmbeddedParser:
         robots, why_r = self._resolve_count(state.robots, f)
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
         f.conflicts.extend(w for w in (why_r, why_q) if w)
+        hold_rules.release_staged_keeps(t, c)  # "keep every robot ..., and if even that fails drop some"
         _conflicts(f, c, rate, rate_q)
         _end_state_conflicts(t, f, state, robots, rate)
         if not f.conflicts:
             conflict_rules.direction_conflicts(t, f, state)
             conflict_rules.fixed_and_changed(t, f)
+            if not f.conflicts:
+                hold_rules.held_and_changed(t, f, state)  # "keep exactly 10 robots and add 3 more"
             conflict_rules.left_as_is_and_changed(t, f)
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
