@@ -531,6 +531,7 @@ _MAX_COUNT_RE = [
 ]
 
 _KEEP_ROBOTS = [
+    r"\bkeep\s+(?:all|every\s+one\s+of\s+the)\s+\d+(?:\s+(?:of\s+them|" + ROBOT + r"))?\b(?!\s*(?:" + UNIT + r"|%))",  # "keep all four" (set E)
     r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
