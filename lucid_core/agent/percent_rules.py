@@ -8,6 +8,7 @@ a change, and is left alone.
 
 from __future__ import annotations
 
+import bisect
 import re
 
 from lucid_core.agent.parse_vocab import NUM, RATEW, _Found
@@ -31,12 +32,14 @@ def _nearest(rx: re.Pattern, s: str, pos: int):
 
 def extract(t: str, f: _Found) -> None:
     """Adds a factor to ``f.rate_ops`` / ``f.robots_ops`` for each percent no earlier rule took."""
+    cuts = [(c.start(), c.end()) for c in _CLAUSE.finditer(t)]  # once: a long request stays linear
     for m in _PCT.finditer(t):
         if f.is_used(m.start(1)):
             continue
-        a = max((c.end() for c in _CLAUSE.finditer(t, 0, m.start())), default=0)
-        nxt = _CLAUSE.search(t, m.end())
-        b = nxt.start() if nxt else len(t)
+        i = bisect.bisect_left(cuts, (m.start(), -1))
+        a = cuts[i - 1][1] if i else 0
+        j = bisect.bisect_left(cuts, (m.end(), -1))
+        b = cuts[j][0] if j < len(cuts) else len(t)
         s, p = t[a:b], m.start() - a
         rate, count = _nearest(_RATE_N, s, p), _nearest(_COUNT_N, s, p)
         up, down = _nearest(_UPW, s, p), _nearest(_DOWNW, s, p)
