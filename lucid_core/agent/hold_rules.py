@@ -46,5 +46,5 @@ def release_staged_keeps(t: str, c) -> None:
     for keep, relax in (("keep_r", "relax_r"), ("keep_q", "relax_q")):
         ks, rs = getattr(c, keep), getattr(c, relax)
         if ks and rs and min(p for p, _ in rs) > max(p for p, _ in ks) \
-                and _ESCALATE.search(t, max(p for p, _ in ks), min(p for p, _ in rs)):
+                and _ESCALATE.search(t, max(p for p, _ in ks), min(p for p, _ in rs) + 6):  # the relax cue may start with "then"
             setattr(c, keep, [])
