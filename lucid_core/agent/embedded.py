@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent import order_rules, typo_rules  # noqa: E402
+from lucid_core.agent import hold_rules, notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -66,6 +67,8 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
     t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
+    t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
+    t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
     t = relative_extra.rewrite(t)
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
@@ -85,6 +88,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
+    t = notation_rules.rewrite(t)  # "robots=7", "Rate: 8", "N_max = 20", "Limit 12", numbered lists
     t = correction_rules.apply_corrections(t)  # "8 Mbps. Actually, 7 Mbps": the last value wins
     t = re.sub(r"[ \t]+", " ", t)
     return t
@@ -527,6 +531,7 @@ _MAX_COUNT_RE = [
 ]
 
 _KEEP_ROBOTS = [
+    r"\bkeep\s+(?:all|every\s+one\s+of\s+the)\s+\d+(?:\s+(?:of\s+them|" + ROBOT + r"))?\b(?!\s*(?:" + UNIT + r"|%))",  # "keep all four" (set E)
     r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
@@ -715,7 +720,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     scene_id = None
     for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
         cand = m.group(1)
-        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit():
+        # a symbol of the notation ("N_AMR", "R_i", "N_max") is no scene id
+        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit() and not re.fullmatch(r"[nri]_\w+", cand.lower()):
             scene_id = cand
             break
     if scene_id:
@@ -730,7 +736,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         if re.search(r"\b(?:schema|format|mode|output)\s*[:=]?\s*[\"']?$", text[max(0, x.start() - 20):x.start()], re.I) \
                 or re.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
             continue
-        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I):
+        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I) \
+                and not re.fullmatch(r"[nri]_\w+", x.group(1), re.I):  # notation symbols: N_AMR, R_i
             named.append(x.group(1))
     if scene_id is None or (scene_id not in named and named and re.search(
             r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):
@@ -1071,6 +1078,7 @@ class EmbeddedParser:
         bare_count_rules.extract(t, f)
         _extract_robots(t, f)
         relative_rules.extract_multiples(t, f)
+        percent_rules.extract(t, f)  # a percent left over: "take the fleet down by 25 %"
         c = _Cues()
         _objective_cues(t, c)
         _priority_cues(t, f, c)
@@ -1081,11 +1089,14 @@ class EmbeddedParser:
         robots, why_r = self._resolve_count(state.robots, f)
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
         f.conflicts.extend(w for w in (why_r, why_q) if w)
+        hold_rules.release_staged_keeps(t, c)  # "keep every robot ..., and if even that fails drop some"
         _conflicts(f, c, rate, rate_q)
         _end_state_conflicts(t, f, state, robots, rate)
         if not f.conflicts:
             conflict_rules.direction_conflicts(t, f, state)
             conflict_rules.fixed_and_changed(t, f)
+            if not f.conflicts:
+                hold_rules.held_and_changed(t, f, state)  # "keep exactly 10 robots and add 3 more"
             conflict_rules.left_as_is_and_changed(t, f)
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
@@ -1095,7 +1106,8 @@ class EmbeddedParser:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
             return {**_empty_answer(), "ambiguous": True, "explanation": "; ".join(dict.fromkeys(f.ambiguous))[:380]}
-        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id):
+        if not (f.robots_abs or f.robots_ops or f.rate_abs or f.rate_ops or c.any() or scene_changed or scene_id
+                or recheck_rules.is_recheck(t)):  # "re-validate the current point": the state's point
             return {**_empty_answer(), "ambiguous": True,
                     "explanation": _NOTHING + " (robot count, rate, priority or scene)"}
         order, order_clash = order_rules.stated_order(t)
