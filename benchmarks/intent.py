@@ -1,8 +1,8 @@
 """Intent-to-configuration reliability (paper Sec. VI, Table I) per backend, one table per set.
 
     .venv/bin/python benchmarks/intent.py                       # embedded backend, every set in the repo
-    .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_e.jsonl   # one set only
-    .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_e                 # all but E
+    .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_f.jsonl   # one set only
+    .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_f                 # all but F
     .venv/bin/python benchmarks/intent.py --backend openai --endpoint http://127.0.0.1:8000/v1 --model M
     .venv/bin/python benchmarks/intent.py --results             # also write docs/results/intent_table1.*
 
