@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from typing import Any, Optional
 
 from lucid_core.agent import order_rules, typo_rules  # noqa: E402
-from lucid_core.agent import hold_rules, notation_rules, percent_rules, recheck_rules
+from lucid_core.agent import hold_rules, metadata_rules, notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
 from lucid_core.agent.injection import detect_injection, split_injection  # noqa: F401 (re-exported)
@@ -88,6 +88,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
     t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
+    t = metadata_rules.strip(t)  # "[TICKET #4412] ... Priority: P2": ids and triage levels are no values
     t = notation_rules.rewrite(t)  # "robots=7", "Rate: 8", "N_max = 20", "Limit 12", numbered lists
     t = correction_rules.apply_corrections(t)  # "8 Mbps. Actually, 7 Mbps": the last value wins
     t = re.sub(r"[ \t]+", " ", t)
@@ -636,7 +637,9 @@ _SCENE_BARE_ID = re.compile(r"\b(?:to|on|in|into|use|using|at|from)\s+(?:the\s+)
 _SNAKE_ID = re.compile(r"\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9]+)\b")
 _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "new", "and", "the", "now", "to",
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
-                 "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of"}
+                 "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of",
+                 # issue 17, set F: "Scene: unchanged", "Scene: same", "map unchanged" keep the scene
+                 "unchanged", "same", "current", "stays", "no", "untouched", "identical", "s"}
 
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
@@ -716,7 +719,7 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     """Reads the original ``text`` (scene ids keep their case) and the normalised ``t`` (change
     cues). Returns (scene id or None, scene changed); the id's occurrences in ``t`` are marked
     used in ``f`` so its digits are not read as quantities."""
-    scene_hits = _any(_SCENE_CHANGE, t)
+    scene_hits = _any(_SCENE_CHANGE, layout_rules.drop_negated(t))
     scene_id = None
     for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
         cand = m.group(1)

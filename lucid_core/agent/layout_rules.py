@@ -9,6 +9,8 @@ scene-change cues.
 
 from __future__ import annotations
 
+import re
+
 _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|cargo|pallets?|pallet\s+(?:stacks?|racks?)|obstacles?|walls?"
         r"|crates?|mezzanines?|partitions?|conveyors?(?:\s+belts?)?|containers?|stacks?|bins?|barriers?|fences?|pillars?|columns?"
         r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?)")
@@ -45,3 +47,26 @@ LAYOUT_FACTS = [
     r"\b(?!to\b|please\b|and\b|then\b)\w+\s+(?:changed|altered|reshaped|modified|redrew|rearranged|reworked)\s+(?:the\s+)?(?:floor\s*plan|layout|floor\s+layout|site\s+plan|warehouse\s+layout)\b"
     r"|\b(?:floor\s*plan|layout)\s+(?:is|looks|has\s+been|was)\s+(?:now\s+)?(?:different|changed|altered|new|modified|redone)\b",
 ]
+
+# issue 17, set F as a development set: a passage closed or opened as a fact ("the east dock is
+# fenced off now", "aisle 2 reopened after maintenance", "dock 2 is open again"), and the layout
+# said to have changed with a word between ("the layout there changed last week")
+_PASSAGE = r"(?:aisles?|lanes?|corridors?|passages?|docks?|zones?|areas?|sections?|bays?|wings?|halls?|paths?|routes?|doors?|gates?)"
+LAYOUT_FACTS += [
+    r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:fenced|cordoned|taped|sealed|walled|roped|closed|blocked|shut)\s+off\b",
+    r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:re-?opened|(?:is|are)\s+(?:now\s+)?open\s+again|closed\s+(?:for|due\s+to|because)|(?:is|are|was|were)\s+(?:now\s+)?closed)\b",
+    r"\b(?:floor\s*plan|layout)\s+(?:\w+\s+){0,2}(?:changed|has\s+changed|was\s+changed|got\s+changed|is\s+different)\b",
+]
+
+# a layout said NOT to have changed: blanked before the change cues are read
+_NEGATED = re.compile(
+    r"\bnothing\s+(?:in\s+(?:the\s+)?(?:layout|floor\s*plan|scene|map)\s+|on\s+the\s+floor\s+|about\s+the\s+layout\s+)?(?:has\s+|have\s+)?(?:changed|moved|was\s+moved|is\s+different)\b[^.;]*"
+    r"|\b(?:layout|floor\s*plan|scene|map)(?:'s|\s+is|\s+has|\s+was|\s+remains|\s+stays)?\s+(?:the\s+same|unchanged|as\s+before|untouched)[^.;]*"
+    r"|\b(?:layout|floor\s*plan|scene|map)\s+(?:has|is|did|was)(?:\s+not|n't)\s+(?:been\s+)?(?:change|changed|altered|different)[^.;]*"
+    r"|\bno\s+changes?\s+(?:to|in)\s+(?:the\s+)?(?:layout|floor\s*plan|scene|map)\b[^.;]*")
+
+
+def drop_negated(t: str) -> str:
+    """``t`` with "nothing in the layout changed", "the layout has not changed", "no changes to the
+    floor plan" blanked (a negated change is no change)."""
+    return _NEGATED.sub(" ", t)

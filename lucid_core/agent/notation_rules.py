@@ -44,6 +44,14 @@ _OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+)?(?:own|have|got|possess)\s+"
 COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bas\s+many\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
                           + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz]e\w*\s+(?:the\s+)?(?:n_\w+|"
                           + ROBOT + r"|fleet|count|number)\b")
+# issue 17, set F: the set-size notation "|I|" (the number of robots), its bounds ("|I| <= 20",
+# "|I| < 21": at most 20), a fleet's size as "15-strong" / "13 strong", and a rate symbol qualified
+# as shared by all ("the common R_i"), which is the rate itself
+_CARD_LE = re.compile(r"\|\s*[in]\s*\|\s*(?:<=|=<|≤|⩽)\s*" + _NUM)
+_CARD_LT = re.compile(r"\|\s*[in]\s*\|\s*<\s*(\d+)\b")
+_CARD = re.compile(r"\|\s*[in]\s*\|")
+_STRONG = re.compile(r"\b(\d+)\s*-?\s*strong\b")
+_COMMON_RATE = re.compile(r"\b(?:common|shared|uniform|per-robot)\s+(?=r_\w+)")
 _LIST_ITEM = re.compile(r"(?:(?<=[\s:;,(])|^)([1-9])\s*[).]\s+(?=[a-z])")
 
 
@@ -64,6 +72,12 @@ def _strip_list_numbers(t: str) -> str:
 def rewrite(t: str) -> str:
     """``t`` (normalised lower case) with notation forms as prose. When the request asks for the
     largest count, a bare number after a bound keyword is the search's upper bound."""
+    t = _CARD_LE.sub(r" at most \1 robots ", t)
+    t = _CARD_LT.sub(lambda m: f" at most {int(m.group(1)) - 1} robots ", t)
+    t = _CARD.sub(" i ", t)  # "|I| = 14" -> "i = 14" (a count key); "max |I|" -> "max robots" below
+    t = re.sub(r"\b(max(?:imi[sz]e)?|largest|biggest)\s+i\b(?!\s*[=:])", r"\1 robots", t)
+    t = _STRONG.sub(r"\1 robots", t)
+    t = _COMMON_RATE.sub("", t)
     count_search = bool(COUNT_SEARCH.search(t))
     t = _strip_list_numbers(t)
     t = _PER_UNIT.sub(r"\1 per robot", t)
