@@ -21,7 +21,9 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bc
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
                   r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"
                   # issue 17, set E: a bare "wait," before a restated value ("Rate: 8. Wait, rate 8.5 Mbps")
-                  r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-])\s*[,:]?\s*"
+                  r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-]"
+                  # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
+                  r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-])\s*[,:]?\s*"
                   r"(?:(?:go\s+with|use|try|it'?s|make\s+it|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
