@@ -35,6 +35,12 @@ _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s
                        r"(?=(?:use|go\s+with|make\s+it|try|take|do)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 
 
+# issue 17, set F: "Check 10 robots at 9 Mbps... scratch that, check 10 robots at 11 Mbps": a
+# withdrawal followed by a whole new request (a verb) withdraws everything said before it
+_RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b", re.S)
+_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess)\b")
+
+
 def _closest(new: re.Match, olds: list) -> str | None:
     """The field a bare corrected value belongs to when both were stated ("16 robots at 5 Mbps...
     actually 15"): the one whose last value is nearest in ratio."""
@@ -64,6 +70,9 @@ def _field(m: re.Match) -> str | None:
 
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    m = _RESTART.match(t)
+    if m and _NEW_CLAUSE.match(t, m.end()):
+        t = t[m.end():]
     t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)
     t = _REPLACED.sub(" ", t)
     for _ in range(4):  # a request corrects itself a few times at most
