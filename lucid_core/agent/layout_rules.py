@@ -54,7 +54,7 @@ LAYOUT_FACTS = [
 _PASSAGE = r"(?:aisles?|lanes?|corridors?|passages?|docks?|zones?|areas?|sections?|bays?|wings?|halls?|paths?|routes?|doors?|gates?)"
 LAYOUT_FACTS += [
     r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:fenced|cordoned|taped|sealed|walled|roped|closed|blocked|shut)\s+off\b",
-    r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:re-?opened|(?:is|are)\s+(?:now\s+)?open\s+again|closed\s+(?:for|due\s+to|because)|(?:is|are|was|were)\s+(?:now\s+)?closed)\b",
+    r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:re-?opened|(?:is|are)\s+(?:now\s+)?open\s+again)\b",  # (a passage "closed for cleaning" is no layout change: set C's convention)
     r"\b(?:floor\s*plan|layout)\s+(?:\w+\s+){0,2}(?:changed|has\s+changed|was\s+changed|got\s+changed|is\s+different)\b",
 ]
 
