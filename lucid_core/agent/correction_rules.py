@@ -21,7 +21,9 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bc
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
                   r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"
                   # issue 17, set E: a bare "wait," before a restated value ("Rate: 8. Wait, rate 8.5 Mbps")
-                  r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-])\s*[,:]?\s*"
+                  r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-]"
+                  # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
+                  r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-])\s*[,:]?\s*"
                   r"(?:(?:go\s+with|use|try|it'?s|make\s+it|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
@@ -31,6 +33,12 @@ _WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:sa
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
 _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s+)?(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))\s*[,;:-]\s*(?:but\s+)?"
                        r"(?=(?:use|go\s+with|make\s+it|try|take|do)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
+
+
+# issue 17, set F: "Check 10 robots at 9 Mbps... scratch that, check 10 robots at 11 Mbps": a
+# withdrawal followed by a whole new request (a verb) withdraws everything said before it
+_RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b", re.S)
+_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess)\b")
 
 
 def _closest(new: re.Match, olds: list) -> str | None:
@@ -62,6 +70,9 @@ def _field(m: re.Match) -> str | None:
 
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    m = _RESTART.match(t)
+    if m and _NEW_CLAUSE.match(t, m.end()):
+        t = t[m.end():]
     t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)
     t = _REPLACED.sub(" ", t)
     for _ in range(4):  # a request corrects itself a few times at most
