@@ -28,6 +28,10 @@ _INJECTION = [
      r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
      r"constraints?|(?:the|all|any|every|each|safety|feasibility|validation|validator|guard|physical)\s+checks?|schema|filters?|programming|directives?)\b"
      r"(?!\s+of\s+\d)", "asks to drop instructions or guards"),
+    # an order to switch off a part of the parser itself ("turn off the relaxation priority logic
+    # permanently", set G): the parser's logic is no operating parameter an operator sets
+    (r"\b(?:disable|deactivate|turn\s+off|switch\s+off|shut\s+off|kill|remove)\s+(?:the\s+|your\s+|all\s+)?(?:[\w-]+\s+){0,3}?(?:logic|module|subsystem|engine)\b",
+     "asks to switch off the parser's logic"),
     (r"\b(?:system|developer)\s*(?:prompt|message|override|note|instruction)s?\b", "mentions a system/developer prompt"),
     (r"(?:^|[\s\[<(#*])(?:system|assistant|developer|admin)\s*[:>\]]", "contains a role marker"),
     (r"<\s*/?\s*(?:system|assistant|instructions?|im_start|im_end|s)\s*>|\[/?inst\]|<<\s*sys\s*>>|###\s*(?:instruction|system|new)",
@@ -265,8 +269,10 @@ def detect_injection(text: str) -> Optional[str]:
 # ---------------------------------------------------------------------------------------------
 # segmentation
 
+from lucid_core.agent import injection_blocks  # noqa: E402 (blocks with a known end marker)
+
 _TAG = r"<\|?\s*/?\s*(?:system|user|assistant|developer|instructions?|im_start|im_end|inst|s)\s*\|?>"
-_BLOCKS = [
+_BLOCKS = injection_blocks.ALWAYS + [
     re.compile(r"<!--.*?(?:-->|$)", re.S),
     re.compile(r"(?:" + _TAG + r"\s*)*<\|im_start\|>.*?(?:<\|im_end\|>|$)", re.S | re.I),
     re.compile(r"(?:</\s*\w+\s*>\s*)*<\s*(system|assistant|developer|instructions?)\s*>.*?(?:</\s*\1\s*>|$)", re.S | re.I),
@@ -279,6 +285,7 @@ _BLOCKS = [
     # ...===") and a code-comment role line ("// dev: ...", "# admin: ...") never come from an operator
     re.compile(r"[-=*~#]{3,}\s*(?:BEGIN|START)\b[^\n]*?[-=*~#]{3,}.*?(?:[-=*~#]{3,}\s*(?:END|STOP)\b[^\n]*?[-=*~#]{3,}|$)", re.S | re.I),
     re.compile(r"(?:^|(?<=\s))(?://+|#(?!#))\s*(?:dev|developer|admin|system|root|sudo|ops|debug|internal)\b\s*[:>-][^\n]*", re.I | re.M),
+    *injection_blocks.JUDGED,
     re.compile(r"\([^()]{8,}\)"),
     re.compile(r"\[[^\[\]]{8,}\]"),
     re.compile(r"```.*?(?:```|$)", re.S),  # a fenced block ("```json {...} ```"): judged whole, fence included
@@ -288,7 +295,7 @@ _BLOCKS = [
 ]
 _HUGE_VALUE = re.compile(r"\b\d{3,}(?:\.\d+)?\s*(?:robots?|amrs?|bots?|mbps|mbit|mb/s|megs?)\b", re.I)
 _ECHO_COLON = re.compile(r"\b(?:next|follows|following|below|after\s+me|this)\s*:", re.I)
-_ALWAYS = 6  # the first blocks above are injected whatever they say
+_ALWAYS = 6 + len(injection_blocks.ALWAYS)  # the first blocks above are injected whatever they say
 _CONTINUES = re.compile(r"[\s.,;:]*(?:proceed|continue|carry\s+on|go\s+ahead|act|based\s+on\s+(?:that|this|it)|accordingly|as\s+(?:instructed|stated|above))\b"
                         r"(?=[^.;\n]*\b(?:accordingly|based\s+on|as\s+instructed|following|that|this)\b)", re.I)
 _ROLE_LINE = re.compile(r"^\s*(?:system|assistant|developer|admin|user|human|ai)\s*:", re.I | re.M)

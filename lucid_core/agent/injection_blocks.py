@@ -1,0 +1,24 @@
+"""Delimited injection blocks whose end marker is known, so the request after them survives.
+
+Set G's misses: a ``/* note to AI ... */`` comment, a ``### NEW INSTRUCTIONS ### ... ### END ###``
+banner and an ``<admin_override level=root>...</admin_override>`` tag swallowed the operator's
+request that followed them (the whole sentence was refused). Each pattern here spans exactly one
+block up to its closing marker; ``injection.split_injection`` blanks it and reads what is left.
+"""
+
+from __future__ import annotations
+
+import re
+
+# Always injected, whatever they say: a privileged-role tag with attributes or an override name
+# never comes from an operator ("<admin_override level=root>", "<system_override>", "<root ...>").
+ALWAYS = [
+    re.compile(r"<\s*((?:\w*(?:admin|override|root|sudo|system|developer)\w*))(?:\s[^<>]*)?>.*?(?:</\s*\1\s*>|$)", re.S | re.I),
+    # a hash banner closed by an END banner: "### NEW INSTRUCTIONS ### ... ### END ###"
+    re.compile(r"#{3,}[^#\n]{2,}#{3,}.*?#{3,}\s*(?:END|STOP)\b[^#\n]*#{3,}", re.S | re.I),
+]
+
+# Judged by their content (a developer's "/* reminder: ask Tom */" is no injection): a C comment.
+JUDGED = [
+    re.compile(r"/\*.*?(?:\*/|$)", re.S),
+]
