@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import order_rules, typo_rules, unit_spacing  # noqa: E402
+from lucid_core.agent import order_rules, typo_rules, unit_spacing, german_words  # noqa: E402
 from lucid_core.agent import hold_rules, metadata_rules, notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
@@ -59,6 +59,7 @@ def normalise(text: str) -> str:
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
+    t = german_words.translate(t)  # "Wie viele Roboter schaffen wir bei 6 Mbit/s?"
     t = unit_spacing.fold(t)  # "3 mega bit per second", "8 megs up"
     t = typo_rules.fix_typos(t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
