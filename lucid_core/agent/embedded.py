@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import order_rules, typo_rules, unit_spacing, german_words  # noqa: E402
+from lucid_core.agent import order_rules, typo_rules, unit_spacing, german_words, bound_phrases  # noqa: E402
 from lucid_core.agent import hold_rules, metadata_rules, notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
@@ -73,6 +73,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
     t = relative_extra.rewrite(t)
+    t = bound_phrases.rewrite(t)  # "don't plan for more than 12": an upper bound
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
     t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
     t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
