@@ -30,6 +30,18 @@ _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROB
 # "ignore what I said about 9 robots": the named value is withdrawn
 _WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)\s+(?:about|regarding|re)\s+(?:the\s+)?"
                         r"(\d+(?:\.\d+)?\s*(?:" + UNIT + r"|" + ROBOT + r"\b))")
+# issue 17, set G: "Scratch what I said earlier about 6 Mbps, use 8": the withdrawn value's
+# replacement named right after it, bare, takes the withdrawn value's unit
+_WITHDRAWN_REPLACED = re.compile(
+    r"\b(?:ignore|forget|disregard|scrap|scratch|strike)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)"
+    r"(?:\s+(?:earlier|before|previously|above|first))?\s+(?:about|regarding|re|on)\s+(?:the\s+)?"
+    r"\d+(?:\.\d+)?\s*(" + UNIT + r"|" + ROBOT + r"\b)\s*[,;:.-]?\s*(?:and\s+|but\s+|instead\s*,?\s*)?"
+    r"(?:use|go\s+with|make\s+it|try|take|do|it'?s|say)\s+(\d+(?:\.\d+)?)\b(?!\.\d|\s*(?:" + UNIT + r"|" + ROBOT + r"\b|%))")
+# issue 17, set G: "Cap at 15 - no, cap at 17", "at most 15, no, at most 17": a bound restated
+# with its own label after a correction cue; the restated value replaces the first
+_BOUND_RESTATED = re.compile(
+    r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least)(?:\s+(?:at|of|to))?)"
+    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er)\b[\s,.;!:-]*(?:\1\s+)?(\d+(?:\.\d+)?)\b")
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
 _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s+)?(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))\s*[,;:-]\s*(?:but\s+)?"
                        r"(?=(?:use|go\s+with|make\s+it|try|take|do)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
@@ -73,6 +85,8 @@ def apply_corrections(t: str) -> str:
     m = _RESTART.match(t)
     if m and _NEW_CLAUSE.match(t, m.end()):
         t = t[m.end():]
+    t = _WITHDRAWN_REPLACED.sub(lambda m: f" {m.group(2)} {m.group(1)}", t)
+    t = _BOUND_RESTATED.sub(r"\1 \3", t)
     t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)
     t = _REPLACED.sub(" ", t)
     for _ in range(4):  # a request corrects itself a few times at most
