@@ -72,6 +72,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
     t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
+    # "two-thirds", "one-third" (set G read the 2 of "2-thirds" as a count): the fraction rules
+    # know the spaced form
+    t = re.sub(r"\b(\d|one|a)\s*-\s*(third|quarter|fifth|tenth)(s?)\b", r"\1 \2\3", t)
     t = relative_extra.rewrite(t)
     t = bound_phrases.rewrite(t)  # "don't plan for more than 12": an upper bound
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
@@ -139,6 +142,8 @@ def _extract_rates(t: str, f: _Found) -> None:
         f.take(m)
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|bring|set|take)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW
                          + r"\s+to\s+" + _FR + r"\s+of\b", t):
+        if f.is_used(m.start(2)):
+            continue  # "cut the rate to two thirds of what it is now": read as a multiple already
         f.rate_ops.append((m.start(), "mul", _frac(m.group(2))))
         f.take(m)
     for m in re.finditer(r"\b(?:shave|take|knock|cut|trim)\s+" + NUM + r"\s*(" + UNIT + r")\s+off\b", t):

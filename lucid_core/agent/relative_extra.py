@@ -32,7 +32,7 @@ def rewrite(t: str) -> str:
     is now"; "no more than 5 above what we have" -> "no more than 5 more than now"; a bare "half
     the rate" in a list -> "at half the rate"."""
     t = re.sub(r"\b(twice|double|triple|half|\d+(?:\.\d+)?\s*times)\s+as\s+many\s+(?:" + ROBOT + r")\b(?:\s+as\s+(?:now|today|we\s+have|before))?(?!\s+(?:again|more)\b)", r"\1 the current fleet", t)
-    t = re.sub(r"\b((?:" + ROBOT + r"|fleet|robot\s+count|" + RATEW + r"))\s+(?:down\s+|up\s+)?to\s+(half|a\s+third|a\s+quarter|\d\s+(?:thirds|quarters))"
+    t = re.sub(r"\b((?:" + ROBOT + r"|fleet|robot\s+count|" + RATEW + r"))\s+(?:down\s+|up\s+)?to\s+(half|a\s+third|a\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
                r"(?:\s+(?:of\s+)?(?:its\s+size|what\s+it\s+is(?:\s+now)?|the\s+current(?:\s+\w+)?|it))?\b", r"\1 to \2 of what it is now", t)
     t = re.sub(r"\b(\d+)\s+(?:robots?\s+)?(?:above|over|more\s+than|beyond)\s+" + _CURRENT_WORDS + r"\b", r"\1 more than now", t)
     t = re.sub(r"(^|[,;]\s*|\band\s+)(half|a\s+third|a\s+quarter)\s+(?:of\s+)?the\s+(" + RATEW + r")\b", r"\1at \2 the \3", t)
