@@ -647,7 +647,9 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of",
                  # issue 17, set F: "Scene: unchanged", "Scene: same", "map unchanged" keep the scene
-                 "unchanged", "same", "current", "stays", "no", "untouched", "identical", "s"}
+                 "unchanged", "same", "current", "stays", "no", "untouched", "identical", "s",
+                 # issue 17, set G: "New layout in wh_b" (a preposition after "layout" is no id)
+                 "in", "on", "at", "for", "from", "into", "at", "by", "near", "over", "above", "here"}
 
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
@@ -741,6 +743,11 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # is not a target
     named = []
     for x in _SNAKE_ID.finditer(text):
+        # issue 17, set G: "Go back to wh_a (we're on wh_b right now)": beside another id, the scene
+        # we are on is the one left (alone, "we're on wh_c today" names the target: sets C, E)
+        if re.search(r"(?:we'?re|we\s+are|i'?m|currently|presently|still)\s+(?:(?:currently|still|now)\s+)?(?:on|in|at)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 24):x.start()], re.I) \
+                and any(y.group(1) != x.group(1) for y in _SNAKE_ID.finditer(text)):
+            continue
         if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
         # an id named as a schema, format or mode, or a quoted JSON key, is not a scene

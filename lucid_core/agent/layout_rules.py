@@ -18,7 +18,8 @@ _CHANGED = (r"(?:taken\s+down|torn\s+down|knocked\s+down|pulled\s+down|brought\s
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
             r"|shuffled(?:\s+around)?|reshuffled|reorgani[sz]ed|repositioned|realigned|rotated|turned\s+around"
-            r"|extended|expanded|enlarged|widened|narrowed|shortened|lengthened|doubled|halved)")
+            r"|extended|expanded|enlarged|widened|narrowed|shortened|lengthened|doubled|halved"
+            r"|reconfigured|rebuilt|redone|reworked|re-?laid\s+out)")  # issue 17, set G: "shelving ... got reconfigured"
 _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|dismantled|demolished|relocated|rearranged|added"
         r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced)")
 
@@ -56,6 +57,14 @@ LAYOUT_FACTS += [
     r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:fenced|cordoned|taped|sealed|walled|roped|closed|blocked|shut)\s+off\b",
     r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\b(?:re-?opened|(?:is|are)\s+(?:now\s+)?open\s+again)\b",  # (a passage "closed for cleaning" is no layout change: set C's convention)
     r"\b(?:floor\s*plan|layout)\s+(?:\w+\s+){0,2}(?:changed|has\s+changed|was\s+changed|got\s+changed|is\s+different)\b",
+]
+
+# issue 17, set G: a passage closed with an obstacle standing in it ("Aisle 2 closed for
+# maintenance (forklift parked there)") is blocked, a layout change; a closure alone ("closed for
+# cleaning") stays no change (set C's convention)
+_PARKED = r"(?:forklifts?|pallet\s+jacks?|trucks?|(?:scissor\s+)?lifts?|equipment|machinery|vehicles?|reach\s+trucks?|trailers?)"
+LAYOUT_FACTS += [
+    r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\bclosed\b[^.;]{0,60}?\b" + _PARKED + r"\b[^.;]{0,20}?\b(?:parked|standing|stuck|sitting|left)\b",
 ]
 
 # a layout said NOT to have changed: blanked before the change cues are read
