@@ -23,8 +23,18 @@ _SEQUENCE = re.compile(r"\b(?:then|after\s+that|afterwards|later)\b")
 _ESCALATE = re.compile(r"\bif\s+(?:even\s+)?that\s+(?:doesn'?t|does\s+not|won'?t|fails|isn'?t)|\bas\s+a\s+last\s+resort\b|\bonly\s+then\b|\bthen\b|\bafter\s+that\b")
 
 
+# issue 17, set G: "keep 12 robots but add 3": a count held and, after "but", changed by a bare
+# number (no unit: not a rate) - the contrast says both apply, which cannot be
+_HELD_BUT_CHANGED = re.compile(r"\b(?:keep|hold)\w*\s+(?:the\s+fleet\s+at\s+|(?:the\s+)?(?:robot\s+)?count\s+at\s+)?\d+(?:\s+" + ROBOT + r")?\s*,?\s+but\s+(?:also\s+)?"
+                               r"(?:add|remove|drop|take\s+away|take\s+off|cut|subtract|bench|park)\s+(?:another\s+)?\d+\b(?!\.\d|\s*(?:" + UNIT + r"|%|percent))")
+
+
 def held_and_changed(t: str, f: _Found, state) -> None:
     """Appends a conflict when a field is held in words and changed in the same request."""
+    m = _HELD_BUT_CHANGED.search(t)
+    if m:
+        f.conflicts.append(f"holds the robot count and changes it ('{m.group(0).strip()}')")
+        return
     for m in _HOLD_COUNT.finditer(t):
         held = int(m.group(1)) if m.group(1) else state.robots
         ops = [p for p, _, _ in f.robots_ops if not (m.start() <= p < m.end()) and not _SEQUENCE.search(t, min(p, m.start()), max(p, m.start()))]
