@@ -41,8 +41,22 @@ RELAX_RATE = [
     r"\b(?:shaving|trimming|lowering|reducing|cutting|dropping|sacrificing)\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|allowed|alright)\b",
     r"\b(?:" + RATEW + r")\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:give|slide|slip|drop|dip|come\s+down|go\s+down|fall|suffer|take\s+a\s+hit|flex|bend|be\s+(?:lowered|reduced|cut|trimmed|shaved|sacrificed))\b",
 ]
+# issue 17, set G: the wish to keep every robot worded as a reluctance ("rather not lose any of
+# them", "keep everyone"), and the rate given up as what to do instead ("shave the bitrate if you
+# must", "trim the rate instead", "let the rate drop")
+KEEP_ROBOTS += [
+    r"\b(?:(?:would|'d)\s+)?rather\s+not\s+(?:lose|drop|remove|park|cut)\s+(?:any|anyone|anybody|a\s+single)\b",
+    r"\bkeep\s+(?:everyone|everybody)\b",
+]
+RELAX_RATE += [
+    r"\b" + _LOWERV + r"\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:instead\b|if\s+(?:you\s+|we\s+)?(?:must|need|needed|have\s+to|has\s+to)\b"
+    r"|if\s+(?:it|that)\s+(?:does\s+not|doesn'?t|won'?t|will\s+not)\s+(?:fit|work)\b)",
+    r"\blet\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:drop|give|slide|slip|fall|dip|suffer|come\s+down|go\s+down|take\s+the\s+hit|flex)\b",
+]
 REROUTE_NO = [
     r"\bstick(?:ing|s)?\s+to\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
+    # issue 17, set G: "Third: stay on shortest paths", "keep them on shortest paths"
+    r"\b(?:stay(?:ing|s)?|keep\s+(?:them|the\s+robots|everyone|all\s+of\s+them)|remain)\s+on\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
     r"\bshortest\s+routes?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+routes?\b",
     r"\b(?:detours?|rerouting|re-?routes?)\s+(?:are\s+|is\s+)?(?:not\s+(?:allowed|permitted|ok|okay)|forbidden|banned|prohibited|off\s+the\s+table)\b",
     r"\b(?:routes|paths)\s+(?:must|should|have\s+to|need\s+to)\s+(?:be|stay|remain)\s+(?:the\s+)?shortest(?:[- ]paths?|[- ]routes?)?\b",
