@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import re
 
+# only the spaced or hyphenated forms: "megabit" alone is the vocabulary's own unit word
 _SPACED = [
-    (re.compile(r"\bmega\s*-?\s*bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|a\s+second|each\s+second|ps))?\b"), "mbps"),
-    (re.compile(r"\bmega\s*-?\s*bytes?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|a\s+second|ps))?\b"), "megabytes per second"),
+    (re.compile(r"\bmega(?:\s+|\s*-\s*)bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|a\s+second|each\s+second|ps))?\b"), "mbps"),
+    (re.compile(r"\bmega(?:\s+|\s*-\s*)bytes?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|a\s+second|ps))?\b"), "megabytes per second"),
     (re.compile(r"\bm\s?bits?\s+(?:per|a)\s+sec(?:ond)?\b"), "mbps"),
-    (re.compile(r"\bgiga\s*-?\s*bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|ps))?\b"), "gbps"),
-    (re.compile(r"\bkilo\s*-?\s*bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|ps))?\b"), "kbps"),
+    (re.compile(r"\bgiga(?:\s+|\s*-\s*)bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|ps))?\b"), "gbps"),
+    (re.compile(r"\bkilo(?:\s+|\s*-\s*)bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|ps))?\b"), "kbps"),
 ]
 # "8 megs up", "6 mbps upstream": the direction of the link; "up by 2 Mbps" / "up to 8" stay
 _UP = re.compile(r"(\d(?:\.\d+)?\s*(?:megs?|mbps|mbit/s|mb/s|mbits?))\s+(?:up(?:stream|link|load)?|upwards)\b(?!\s+(?:by|to|from)\b)")
