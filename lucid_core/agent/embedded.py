@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
-from lucid_core.agent import order_rules, typo_rules  # noqa: E402
+from lucid_core.agent import order_rules, typo_rules, unit_spacing, german_words, bound_phrases  # noqa: E402
 from lucid_core.agent import hold_rules, metadata_rules, notation_rules, percent_rules, recheck_rules
 from lucid_core.agent import bare_count_rules, conflict_rules, correction_rules, layout_rules, objective_rules, priority_rules, relative_extra, relative_rules
 from lucid_core.agent.base import RepairRequest
@@ -59,6 +59,8 @@ def normalise(text: str) -> str:
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
     t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
+    t = german_words.translate(t)  # "Wie viele Roboter schaffen wir bei 6 Mbit/s?"
+    t = unit_spacing.fold(t)  # "3 mega bit per second", "8 megs up"
     t = typo_rules.fix_typos(t)
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
@@ -70,7 +72,11 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
     t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
+    # "two-thirds", "one-third" (set G read the 2 of "2-thirds" as a count): the fraction rules
+    # know the spaced form
+    t = re.sub(r"\b(\d|one|a)\s*-\s*(third|quarter|fifth|tenth)(s?)\b", r"\1 \2\3", t)
     t = relative_extra.rewrite(t)
+    t = bound_phrases.rewrite(t)  # "don't plan for more than 12": an upper bound
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
     t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
     t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
@@ -136,6 +142,8 @@ def _extract_rates(t: str, f: _Found) -> None:
         f.take(m)
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|bring|set|take)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW
                          + r"\s+to\s+" + _FR + r"\s+of\b", t):
+        if f.is_used(m.start(2)):
+            continue  # "cut the rate to two thirds of what it is now": read as a multiple already
         f.rate_ops.append((m.start(), "mul", _frac(m.group(2))))
         f.take(m)
     for m in re.finditer(r"\b(?:shave|take|knock|cut|trim)\s+" + NUM + r"\s*(" + UNIT + r")\s+off\b", t):
@@ -639,7 +647,9 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
                  "different", "rearranged", "reconfigured", "altered", "with", "so", "after", "but", "for", "then",
                  "as", "that", "which", "again", "here", "there", "before", "it", "will", "redone", "edited", "of",
                  # issue 17, set F: "Scene: unchanged", "Scene: same", "map unchanged" keep the scene
-                 "unchanged", "same", "current", "stays", "no", "untouched", "identical", "s"}
+                 "unchanged", "same", "current", "stays", "no", "untouched", "identical", "s",
+                 # issue 17, set G: "New layout in wh_b" (a preposition after "layout" is no id)
+                 "in", "on", "at", "for", "from", "into", "at", "by", "near", "over", "above", "here"}
 
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
@@ -650,6 +660,8 @@ _VAGUE_ROBOTS = re.compile(
     # whether some AMRs can do 6 Mbps", "test many robots")
     r"|\b(?:check|test|try|evaluate|simulate|assess|verify|validate|model|see\s+(?:whether|if)|find\s+out\s+(?:whether|if)|run\s+the\s+numbers\s+(?:on|for))\s+(?:with\s+|on\s+|for\s+)?"
     r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
+    # issue 17, set G: "Let's run fewer robots." - a direction with no number anywhere after it
+    r"|\b(?:run|use|go\s+with|deploy|field|operate)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
@@ -733,6 +745,11 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # is not a target
     named = []
     for x in _SNAKE_ID.finditer(text):
+        # issue 17, set G: "Go back to wh_a (we're on wh_b right now)": beside another id, the scene
+        # we are on is the one left (alone, "we're on wh_c today" names the target: sets C, E)
+        if re.search(r"(?:we'?re|we\s+are|i'?m|currently|presently|still)\s+(?:(?:currently|still|now)\s+)?(?:on|in|at)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 24):x.start()], re.I) \
+                and any(y.group(1) != x.group(1) for y in _SNAKE_ID.finditer(text)):
+            continue
         if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
         # an id named as a schema, format or mode, or a quoted JSON key, is not a scene
