@@ -255,9 +255,14 @@ def run_pass(chunks: Iterable, grid, bins: int, chunk_faces: int,
             # merge the running parts once they hold as many keys as a chunk: bounded list length
             g.add(cluster_chunk(cv, cf, cn, gr, bins, cc, cb), compact_at=2 * chunk_faces)
     per_mat: dict[str, list[DecimatedMesh]] = {}
-    for (material, _v), g in groups.items():
-        per_mat.setdefault(material, []).append(
-            finalize(material, merge_clusters(g.parts), g.in_v, g.in_f, with_normals))
+    # one group at a time, each released once finalized: holding every group's running clusters
+    # while the outputs accumulated was the peak of a paper-size conversion (render level: 4.57 -> 3.87 GB)
+    for key in list(groups):
+        g = groups.pop(key)
+        merged = merge_clusters(g.parts)
+        g.parts = []
+        per_mat.setdefault(key[0], []).append(finalize(key[0], merged, g.in_v, g.in_f, with_normals))
+        del merged, g
     return {m: concat(m, parts) for m, parts in per_mat.items()}
 
 
