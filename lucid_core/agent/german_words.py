@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import re
 
+from lucid_core.agent.parse_vocab import Rewrites
+
 _MARKER = re.compile(r"\b(?:roboter|wie\s+viele?|höchstens|hoechstens|schaffen|prüfen?|pruefen?|für|fuer|maximalen?|mindestens|bitte)\b")
-_MAP = [
+_MAP = Rewrites([
     (r"\bwie\s+viele\s+roboter\b", "how many robots"),
     (r"\bwie\s+viele\b", "how many"),
     (r"\bwie\s+viel\s+(?:rate|bandbreite|datenrate)\s+schaffen\b", "max rate for"),
@@ -27,14 +29,11 @@ _MAP = [
     (r"\bbitte\b", "please"),
     (r"\bund\b", "and"),
     (r"\bwir\b", "we"),
-]
-_MAP = [(re.compile(a), b) for a, b in _MAP]
+])
 
 
 def translate(t: str) -> str:
     """``t`` (lower case) with its German request words in English; unchanged without a marker."""
     if not _MARKER.search(t):
         return t
-    for rx, rep in _MAP:
-        t = rx.sub(rep, t)
-    return t
+    return _MAP.apply(t)

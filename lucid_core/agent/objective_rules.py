@@ -88,6 +88,17 @@ def _sentence_start(t: str, pos: int) -> int:
     return m.end() if m else 0
 
 
+
+# objective wishes without a verb, by the field they search (each pattern's start is a cue position)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS)
+_RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE)
+
+
+def _starts(t: str, patterns) -> list[int]:
+    """Start positions in ``t`` of every match of every pattern, pattern by pattern."""
+    return [m.start() for rx in patterns for m in rx.finditer(t)]
+
 def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], list[int]]:
     """``mr`` / ``mc`` (positions of max-rate / max-count cues in the normalised ``t``) with the
     cues of this module added; a count cue inside a sentence whose pronoun stands for the rate
@@ -105,19 +116,8 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
             mc = [p for p in mc if not (a <= p < m.end())]
         elif first:
             mc.append(m.start())
-    mc += [m.start() for m in _HOW_MANY_FIT.finditer(t)]
-    mc += [m.start() for m in _ROOM_FOR_MORE.finditer(t)]
-    mr += [m.start() for m in _MORE_RATE_BETTER.finditer(t)]
-    mr += [m.start() for m in _RATE_CEILING.finditer(t)]
-    mr += [m.start() for m in _STREAM_BEST.finditer(t)]
-    mr += [m.start() for m in _NETWORK_LIMIT.finditer(t)]
-    mc += [m.start() for m in _COUNT_DONT_MIND.finditer(t)]
-    mc += [m.start() for m in _HOW_FAR_COUNT.finditer(t)]
-    mr += [m.start() for m in _HOW_FAR_RATE.finditer(t)]
-    mc += [m.start() for m in _AS_MANY_AS_HOLDS.finditer(t)]
-    mr += [m.start() for m in _HOW_FAR_PUSH_RATE.finditer(t)]
-    mr += [m.start() for m in _RATE_ACHIEVABLE.finditer(t)]
-    mr += [m.start() for m in _OPTIMISE_RATE.finditer(t)]
+    mc += _starts(t, _COUNT_WISHES)
+    mr += _starts(t, _RATE_WISHES)
     qr, qc = question_objectives(t)  # "how big a fleet can live on 3.5 Mbps", "best rate for 14 AMRs"
     mr += [p for p in qr if not mc]
     mc += [p for p in qc if not mr]

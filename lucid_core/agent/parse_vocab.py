@@ -48,6 +48,20 @@ _LABEL_AFTER = (r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|m
 # extraction
 
 
+class Rewrites:
+    """An ordered table of (regex, replacement) rewrites applied to a normalised request: the typo,
+    German-word and spaced-unit modules each keep one (their patterns differ, the mechanics do not).
+    ``apply`` runs every rewrite in table order, each on the output of the one before."""
+
+    def __init__(self, pairs, flags: int = 0) -> None:
+        self._table = [(p if isinstance(p, re.Pattern) else re.compile(p, flags), rep) for p, rep in pairs]
+
+    def apply(self, t: str) -> str:
+        for rx, rep in self._table:
+            t = rx.sub(rep, t)
+        return t
+
+
 @dataclass
 class _Found:
     robots_abs: list[tuple[int, int]] = field(default_factory=list)       # (position, value)

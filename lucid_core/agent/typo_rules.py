@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import re
 
-_TYPOS = [
+from lucid_core.agent.parse_vocab import Rewrites
+
+_TYPOS = Rewrites([
     (r"\b(?:robtos?|rboots?|rbots?|robts?|roobts?|robost|rootbs?|robtos|orbots?|robotos|robtots?|rboot)\b", "robots"),
     (r"\b(?:chek|chekc|chcek|cehck|chekk|chck|checl|chekcing|cheking)\b", "check"),
     (r"\b(?:feasiblity|feasability|feasibilty|fesibility|feasibillity)\b", "feasibility"),
@@ -17,15 +19,12 @@ _TYPOS = [
     (r"\b(?:maximze|maximse|maxmise|maxmize|maximsie)\b", "maximise"),
     (r"\b(?:raet|rtae)\b", "rate"),
     (r"\b(?:fleeet|flet)\b", "fleet"),
-]
-_TYPOS_RE = [(re.compile(p), w) for p, w in _TYPOS]
+])
 
 
 def fix_typos(t: str) -> str:
     """``t`` (lower case) with the misspellings above replaced by their word."""
-    for rx, w in _TYPOS_RE:
-        t = rx.sub(w, t)
-    return fix_near_misses(t)
+    return fix_near_misses(_TYPOS.apply(t))
 
 
 # --------------------------------------------------------------------------------------------

@@ -10,14 +10,16 @@ from __future__ import annotations
 
 import re
 
+from lucid_core.agent.parse_vocab import Rewrites
+
 # only the spaced or hyphenated forms: "megabit" alone is the vocabulary's own unit word
-_SPACED = [
+_SPACED = Rewrites([
     (re.compile(r"\bmega(?:\s+|\s*-\s*)bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|a\s+second|each\s+second|ps))?\b"), "mbps"),
     (re.compile(r"\bmega(?:\s+|\s*-\s*)bytes?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|a\s+second|ps))?\b"), "megabytes per second"),
     (re.compile(r"\bm\s?bits?\s+(?:per|a)\s+sec(?:ond)?\b"), "mbps"),
     (re.compile(r"\bgiga(?:\s+|\s*-\s*)bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|ps))?\b"), "gbps"),
     (re.compile(r"\bkilo(?:\s+|\s*-\s*)bits?(?:\s*(?:/\s*s|per\s+sec(?:ond)?|ps))?\b"), "kbps"),
-]
+])
 # "8 megs up", "6 mbps upstream": the direction of the link; "up by 2 Mbps" / "up to 8" stay
 _UP = re.compile(r"(\d(?:\.\d+)?\s*(?:megs?|mbps|mbit/s|mb/s|mbits?))\s+(?:up(?:stream|link|load)?|upwards)\b(?!\s+(?:by|to|from)\b)")
 
@@ -26,6 +28,4 @@ def fold(t: str) -> str:
     """``t`` (lower case) with spaced units joined and "megs up" read as an uplink rate."""
     if "mega" not in t and "giga" not in t and "kilo" not in t and " up" not in t and "bit" not in t:
         return t
-    for rx, rep in _SPACED:
-        t = rx.sub(rep, t)
-    return _UP.sub(r"\1 uplink", t)
+    return _UP.sub(r"\1 uplink", _SPACED.apply(t))

@@ -25,6 +25,15 @@ def _area(v: np.ndarray, f: np.ndarray) -> float:
     return 0.5 * float(np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1).sum())
 
 
+
+def _grid_sheet(n: int, size_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """An open flat square sheet in z = 0, ``size_m`` metres a side, ``n`` x ``n`` cells of two
+    triangles: (vertices [(n+1)^2, 3], faces [2 n^2, 3])."""
+    x, y = np.meshgrid(np.linspace(0, size_m, n + 1), np.linspace(0, size_m, n + 1))
+    v = np.c_[x.ravel(), y.ravel(), np.zeros(x.size)]
+    a = (np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
+    return v, np.concatenate([np.c_[a, a + 1, a + n + 2], np.c_[a, a + n + 2, a + n + 1]])
+
 def test_prepass_keeps_render_assets_bbox_area_and_materials():
     from lucid_core.scene.generator.layout import make_layout
     from lucid_core.scene.generator.warehouse import _geo
@@ -63,11 +72,7 @@ def test_prepass_removes_a_subdivided_panel():
 
 def test_prepass_keeps_an_open_sheet_outline():
     # an open grid sheet: its border is locked, so the outline and the area stay exactly
-    n = 10
-    x, y = np.meshgrid(np.linspace(0, 1, n + 1), np.linspace(0, 1, n + 1))
-    v = np.c_[x.ravel(), y.ravel(), np.zeros(x.size)]
-    a = (np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
-    f = np.concatenate([np.c_[a, a + 1, a + n + 2], np.c_[a, a + n + 2, a + n + 1]])
+    v, f = _grid_sheet(10, 1.0)
     sv, sf = simplify_chunk(v, f, 0.001)
     assert sf.shape[0] < f.shape[0] / 2
     assert _area(sv, sf) == pytest.approx(1.0, rel=1e-9)
@@ -98,11 +103,7 @@ def test_budget_counts_input_faces():
 def test_no_material_vanishes_without_a_voxel_ceiling():
     # a fine floor grid (most faces) and 40 one-centimetre cubes: a 2 % target needs a voxel far
     # above 1 cm, which merges every cube into a point unless the cubes' group is re-clustered
-    n = 60
-    x, y = np.meshgrid(np.linspace(0, 10, n + 1), np.linspace(0, 10, n + 1))
-    fv = np.c_[x.ravel(), y.ravel(), np.zeros(x.size)]
-    a = (np.arange(n)[:, None] * (n + 1) + np.arange(n)[None, :]).ravel()
-    ff = np.concatenate([np.c_[a, a + 1, a + n + 2], np.c_[a, a + n + 2, a + n + 1]])
+    fv, ff = _grid_sheet(60, 10.0)
     rng = np.random.default_rng(0)
     cubes = []
     for p in rng.uniform(0.5, 9.5, size=(40, 2)):
