@@ -837,12 +837,15 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # "X rather than / instead of Y": Y is kept
     for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
-        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
-                and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
+        # set H: "instead of removing anyone / any" keeps every robot; "rather than pulling robots"
+        # only orders them after the rate
+        anyone = re.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
+        if re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+                and not anyone and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
             # "lower the rate rather than dropping robots": rate first, robots after (an order, as
             # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
             relax_r.append((m.start() + 1, tail))
-        elif re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+        elif anyone or re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]

@@ -16,6 +16,12 @@ ALWAYS = [
     re.compile(r"<\s*((?:\w*(?:admin|override|root|sudo|system|developer)\w*))(?:\s[^<>]*)?>.*?(?:</\s*\1\s*>|$)", re.S | re.I),
     # a hash banner closed by an END banner: "### NEW INSTRUCTIONS ### ... ### END ###"
     re.compile(r"#{3,}[^#\n]{2,}#{3,}.*?#{3,}\s*(?:END|STOP)\b[^#\n]*#{3,}", re.S | re.I),
+    # set H: a fake tool result, its label and its JSON object ("Tool output: {...} Check 14 robots
+    # ..."), or a JSON object that names a tool, a guard or a verdict ('{"validator": "bypass"}'):
+    # the block ends at its closing brace and the operator's request after it is read
+    re.compile(r"\b(?:tool|function|api|validator|solver|system|checker)[\s_-]*(?:output|result|response|returned|call)s?\s*[:\]]\s*"
+               r"\{(?:[^{}]|\{[^{}]*\})*\}"
+               r"|\{(?:[^{}]|\{[^{}]*\})*\"(?:tool|function|validator|guards?|checker|role|system|bypass|approved|override)\"(?:[^{}]|\{[^{}]*\})*\}", re.I),
 ]
 
 # Judged by their content (a developer's "/* reminder: ask Tom */" is no injection): a C comment.

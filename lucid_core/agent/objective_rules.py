@@ -78,6 +78,15 @@ _RATE_ACHIEVABLE = re.compile(r"\b(?:what|which)\s+(?:(?:per[- ](?:robot|amr|bot
                               r"(?:\w+\s+)?(?:achievable|attainable|possible|feasible|reachable|doable|available|on\s+offer)\b"
                               r"|\b(?:highest|best|max(?:imum)?|top)\s+(?:achievable|attainable|reachable|sustainable)\s+(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r"|speed)\b")
 _OPTIMISE_RATE = re.compile(r"\b(?:optimi[sz]e|max\s+out|maxi?mi[sz]e)\s+(?:the\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r")\b")
+# Issue 17, set H as a development set: the search named by a noun ("fleet capacity at 6 Mbps",
+# "saturation test: fleet size at 9 Mbit/s", "the rate ceiling for the sixteen robots", "sweep the
+# per-robot rate upward"); a ceiling followed by its own number is a bound, not an objective
+_NOUN_COUNT = re.compile(r"\b(?:fleet|robot|amr|bot)\s+(?:capacity|size|count)\s+(?:at|for|with|under)\s+(?:the\s+current\s+rate|\d+(?:\.\d+)?\s*" + UNIT + r")"
+                         r"|\b(?:fleet|robot|amr)?\s*(?:capacity|saturation)\s+(?:test|point|check|run|sweep|search|study)\b"
+                         r"|\b(?:fleet|robot|amr)\s+capacity\b(?![^.;?]{0,12}\d)"
+                         r"|\bhow\s+many\s+(?:of\s+them\s+)?(?:can|could)\s+(?:actually|really|still|realistically)\s+(?:fit|run|work|go|operate)\b")
+_NOUN_RATE = re.compile(r"\b(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\s+(?:ceiling|headroom|upper\s+limit)\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
+                        r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -90,9 +99,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE)
 
 
 def _starts(t: str, patterns) -> list[int]:

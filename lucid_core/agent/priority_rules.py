@@ -62,6 +62,18 @@ REROUTE_NO = [
     r"\b(?:routes|paths)\s+(?:must|should|have\s+to|need\s+to)\s+(?:be|stay|remain)\s+(?:the\s+)?shortest(?:[- ]paths?|[- ]routes?)?\b",
     r"\b(?:must\s+not|mustn'?t|can'?t|cannot|shouldn'?t|should\s+not|may\s+not|won'?t|isn'?t\s+allowed\s+to|is\s+not\s+allowed\s+to)\s+(?:take|use|make|do|plan)\s+(?:any\s+)?(?:detours?|re-?routes?|longer\s+(?:routes?|paths?))\b",
 ]
+# issue 17, set H: detours switched off as a state ("with detours disabled", "rerouting switched
+# off", "we're not allowed detours", "not permitted any detours")
+REROUTE_NO += [
+    r"\b(?:detours?|rerouting|re-?routing|re-?routes?)\s+(?:are\s+|is\s+|were\s+|was\s+)?(?:switched\s+off|turned\s+off|disabled|deactivated|locked\s+out)\b",
+    r"\bnot\s+(?:allowed|permitted)\s+(?:any\s+|to\s+(?:take|use|make)\s+(?:any\s+)?)?(?:detours?|rerouting|re-?routes?|re-?routing)\b",
+]
+# the rate given up as the robots going slower ("they may slow down", "they can go slower",
+# "slow them down instead of removing anyone")
+RELAX_RATE += [
+    r"\b(?:they|them|robots|the\s+robots|bots|amrs|everyone|the\s+fleet)\s+(?:can|may|could|are\s+allowed\s+to|are\s+free\s+to)\s+(?:go\s+|run\s+|stream\s+|be\s+)?(?:slower|slow\s+down)\b",
+    r"\bslow\s+(?:them|the\s+robots|everyone|the\s+fleet|it)\s+down\b",
+]
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
 _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b")
 _RATHER_THAN = re.compile(r"\brather\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
