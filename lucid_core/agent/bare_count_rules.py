@@ -22,6 +22,10 @@ _COUNT_HELD = re.compile(r"\b(?:the\s+)?(?:" + ROBOT + r"|fleet|robot\s+count|he
                          r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\b[^.;:\d()]{0,40}\(\s*" + NUM + r"\s*\)")
 
 
+_HELD_FIXED = re.compile(r"\s*[-,]+\s*(?:sorry|no|actually|i\s+meant|make\s+(?:it|that)|or\s+rather|oops|er|um)\s*[,:-]?\s*"
+                         + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
+
+
 # a robot change followed by the total it gives ("add 2 robots, bringing us to 9", "remove 2 so we
 # end up at 9"): the total is a robot count (the resolution then checks that the arithmetic agrees)
 _TOTAL = re.compile(r"\b(?:bringing|taking|getting|putting|leaving|brings|takes|gets|puts|leaves)\s+(?:us|the\s+fleet|it|the\s+count|the\s+total|them)\s+(?:up\s+|down\s+|back\s+)?to\s+"
@@ -45,6 +49,11 @@ def extract(t: str, f: _Found) -> None:
             f.used.append(n.span(1))
     for m in _COUNT_HELD.finditer(t):
         g = 1 if m.group(1) is not None else 2
+        fix = _HELD_FIXED.match(t, m.end())
+        if g == 1 and fix and not f.is_used(fix.start(1)):
+            # "fleet stays at 10 - sorry, 11": the slip's value replaces the held one (set H)
+            f.used.append(m.span(1))
+            m, g = fix, 1
         v = float(m.group(g))
         if not f.is_used(m.start(g)) and v == int(v) and v > 0:
             f.robots_abs.append((m.start(g), int(v)))

@@ -406,7 +406,8 @@ def _robots_absolute(t: str, f: _Found) -> None:
 _COUNT_CUE_BEFORE = re.compile(
     r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
-    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|we'?ve\s+got|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
+    r"|(?:our|the)\s+(?:current|present|existing)"  # set H: "our current 17 stay put"
     r"|(?:keep|keeping|hold|holding|with|run|running|retain|stick\s+with|stay\s+at|remain\s+at)\s+(?:the|our|all)\s+(?:current|present|existing)"
     r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with)|the\s+(?:other|remaining)|the\s+rest\s+of\s+the)\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
@@ -422,6 +423,7 @@ _COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|
 _COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
                              r"|at\s+(?:the\s+)?(?:very\s+)?(?:most|outside)|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?(?=\s*(?:[?.,;!)]|$))"
                              r"|(?:on\s+the\s+floor|running|active|deployed|out\s+there|in\s+operation)\b)")
+_RATE_FROM_STATE = re.compile(r"\b(?:the\s+)?(?:current|present|existing|same)\s+(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\b")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 
@@ -438,9 +440,15 @@ def _robots_in_context(t: str, f: _Found) -> None:
         before = clause[-45:]
         # "(20 max)", "20 at most" after a rate: a count bound, unless a rate word names the number
         bound_after = re.match(r"\s*(?:max(?:imum)?|at\s+(?:the\s+)?most|tops|or\s+fewer)\b", t[m.end():]) and not re.search(RATEW + r"\s*(?:of\s+|at\s+|to\s+)?$", before)
-        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
+        rate_known = f.rate_abs or f.rate_ops or _RATE_FROM_STATE.search(t)  # "at the current rate, at most 10"
+        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or (rate_known and re.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
+            f.used.append(m.span(1))
+            continue
+        if re.search(r"\bkeep\s*$", before) and re.match(r"\s*(?:[,;.]|and\b|$)", t[m.end():]) and (rate_known or re.search(RATEW, t)):
+            # set H: "Keep 16, forget the 8 Mbps target": a bare count kept beside a rate
+            f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
         starting = re.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)

@@ -69,9 +69,14 @@ def _strip_list_numbers(t: str) -> str:
     return t
 
 
+# set H: a chat timestamp ("[09:14] dana.k: ...", "14:02 sam: ...") is no value
+_CLOCK = re.compile(r"\[?\b(?:[01]?\d|2[0-3]):[0-5]\d(?::[0-5]\d)?\b\]?")
+
+
 def rewrite(t: str) -> str:
     """``t`` (normalised lower case) with notation forms as prose. When the request asks for the
     largest count, a bare number after a bound keyword is the search's upper bound."""
+    t = _CLOCK.sub(" ", t)
     t = _CARD_LE.sub(r" at most \1 robots ", t)
     t = _CARD_LT.sub(lambda m: f" at most {int(m.group(1)) - 1} robots ", t)
     t = _CARD.sub(" i ", t)  # "|I| = 14" -> "i = 14" (a count key); "max |I|" -> "max robots" below

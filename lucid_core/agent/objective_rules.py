@@ -28,7 +28,8 @@ _SPEED_SUPERLATIVE = re.compile(r"\b(?:best|top|highest|fastest|maximum|max|grea
                                 r"(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?\b"
                                 r"|\b(?:best|top|highest|fastest|maximum|max)\s+speeds?\s+(?:per|for\s+each)\s+(?:robot|amr|unit)\b")
 _PRONOUN_MAX = re.compile(r"\b(?:get|push|take|make|bring|drive|crank|raise|turn)\s+(?:it|that|this|them)\s+(?:up\s+)?"
-                          r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)")
+                          r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)"
+                          r"|\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\s+(?:it|that|this)\b")  # set H: "forget the rate target, maximise it"
 _COUNT_SUBJ = r"(?:" + COUNTW + r"|number\s+of\s+(?:heads|bots|machines|carts)|fleet\s+size|how\s+many\s+(?:" + ROBOT + r"))"
 _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(?:up\s+for\s+grabs|open|free|flexible|variable|up\s+to\s+you|your\s+call|"
                          r"not\s+fixed|negotiable|whatever\s+(?:fits|works)|the\s+(?:free\s+)?variable|what\s+(?:varies|we\s+search\s+for|we'?re\s+solving\s+for))\b"
