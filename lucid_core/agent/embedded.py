@@ -104,7 +104,8 @@ def normalise(text: str) -> str:
 
 def _extract_rates(t: str, f: _Found) -> None:
     # percent changes of the rate: "raise the rate by 20%", "cut throughput 25 percent"
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b[^.;]{0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
+    # (the verb is the rate's own: no robot noun between them, "add 1 robot and cut the rate by 10%")
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r")\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
                          + NUM + r"\s*(?:%|percent)", t):
         sign = 1 if re.match(_UP, m.group(1)) else -1
         f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))

@@ -26,6 +26,15 @@ _CURRENT_WORDS = (r"(?:what\s+we\s+(?:have|run|'ve\s+got)(?:\s+(?:now|today|runn
                   r"|(?:the\s+)?current\s+(?:fleet|count|number)|the\s+fleet\s+we\s+have|now|today|currently)")
 
 
+# Issue 17, set H: a share of the fleet taken offline ("take a quarter of the fleet offline": x3/4,
+# not a quarter of it kept), and the rate as the subject of a share with no verb ("rate down by a
+# third", "rate up by half", "the rate down 10 %")
+_SHARE_OFFLINE = re.compile(r"\b(?:take|taking|put|putting|send|sending|switch|pull|bring|knock|move)\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT
+                            + r"|them)\s+(?:offline|off(?:\s+line)?|out(?:\s+of\s+service)?|down|to\s+(?:the\s+)?charg\w*)\b"
+                            r"|\b" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\s+(?:goes|go|is\s+going|are\s+going|will\s+go|went)\s+(?:offline|off(?:\s+line)?|down)\b")
+_RATE_SUBJECT_SHARE = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(up|down)\s+(?:by\s+)?(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))")
+
+
 def rewrite(t: str) -> str:
     """Wordings of a share or a bound turned into the forms the rules read: "twice as many robots"
     -> "twice the current fleet"; "bring the fleet down to half" -> "the fleet to half of what it
@@ -59,6 +68,15 @@ def extract(t: str, f: _Found) -> None:
     for m in _SIGNED.finditer(t):
         f.robots_ops.append((m.start(), "add", (-1 if m.group(1) == "minus" else 1) * float(m.group(2))))
         f.take(m)
+    for m in _SHARE_OFFLINE.finditer(t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1) or m.group(2))))
+            f.take(m)
+    for m in _RATE_SUBJECT_SHARE.finditer(t):
+        if not f.is_used(m.start()):
+            x = _frac(m.group(2)) if m.group(2) else float(m.group(3)) / 100
+            f.rate_ops.append((m.start(), "mul", 1 + x if m.group(1) == "up" else 1 - x))
+            f.take(m)
     for m in _GIVE_UP.finditer(t):
         if not f.is_used(m.start()):
             f.rate_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
