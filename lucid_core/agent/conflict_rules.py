@@ -84,7 +84,9 @@ _HOLD_RATE = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:the\s+)?(?
                         + r"|\b(?:" + RATEW + r")\s+(?:(?:stays|remains|is)\s+)?(?:unchanged|fixed|locked|frozen|the\s+same|as\s+(?:it\s+)?is)\b")
 
 
-_HOLD_IT = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:it|that|the\s+rate|the\s+" + RATEW + r")\s+(?:fixed\s+|steady\s+|constant\s+)?at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT)
+_HOLD_IT = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:it|that|the\s+rate|the\s+" + RATEW + r")\s+(?:fixed\s+|steady\s+|constant\s+)?at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT
+                      # set H: "with the rate fixed at 6 Mbps", "rate locked at 5 Mbps"
+                      + r"|\b(?:" + RATEW + r")\s+(?:is\s+|stays\s+|being\s+)?(?:fixed|locked|pinned|frozen|held)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT)
 
 
 def fixed_and_maximised(t: str, f: _Found, max_rate: bool) -> None:
@@ -165,7 +167,8 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
         f.conflicts.append("asks for the highest and the lowest rate")
     if max_count and _COUNT_MIN.search(t):
         f.conflicts.append("asks for as many and as few robots as possible")
-    if _RATE_UNCHANGED.search(t) and (f.rate_ops or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
+    ru = _RATE_UNCHANGED.search(t)
+    if ru and not in_fallback(t, ru.start()) and (f.rate_ops or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
         f.conflicts.append("says the rate stays unchanged and changes it")
     if _COUNT_UNCHANGED.search(t) and (f.robots_ops or any(v != state.robots for _, v in f.robots_abs)):
         f.conflicts.append("says the fleet stays unchanged and changes it")
@@ -205,4 +208,37 @@ def left_as_is_and_changed(t: str, f: _Found) -> None:
         ops = f.rate_ops if m.group(1) else f.robots_ops
         if any(not (m.start() <= p < m.end()) for p, _, _ in ops):
             f.conflicts.append(f"'{m.group(0).strip()}' but also changes it")
+            return
+
+
+# ---- issue 17, set H as a development set: a strong hold and a change of the same field ---------
+_RATE_STRONG_HOLD = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter)\s+the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
+                               r"|\b(?:leave|keep)\s+the\s+(?:" + RATEW + r")\s+(?:alone|untouched|unchanged)\b"
+                               r"|\b(?:" + RATEW + r")\s+(?:must|has\s+to|shall|needs\s+to)\s+(?:stay|remain|be)\s+(?:at\s+)?exactly\b"
+                               r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+at\s+exactly\b")
+_CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+it\b")
+_KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)\s+" + ROBOT + r"\b")
+# "if it fails, drop robots but don't touch the rate": the hold is a fallback's keep, not a value
+_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point)?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t)\b|\botherwise\b|\bif\s+not\b|\bif\s+infeasible\b")
+
+
+def in_fallback(t: str, pos: int) -> bool:
+    """Whether ``pos`` lies in a clause that says what to do when the point fails."""
+    sentence = re.split(r"[.!?]\s", t[:pos])[-1]
+    return bool(_FALLBACK.search(sentence))
+
+
+def strong_hold_and_changed(t: str, f: _Found, state: Any) -> None:
+    """"Don't touch the rate, just cut it by half", "the rate must stay at exactly 7 Mbps ... and
+    lower it if it doesn't fit", "keep the current 13 robots and remove 4 of them": a field held
+    outright and changed, or given up, in the same request (a conflict)."""
+    for m in _RATE_STRONG_HOLD.finditer(t):
+        if in_fallback(t, m.start()):
+            continue
+        if _CHANGE_PRONOUN.search(t, m.end()) or f.rate_ops:
+            f.conflicts.append(f"holds the rate ('{m.group(0).strip()}') and changes it")
+            return
+    for m in _KEEP_ALL_COUNT.finditer(t):
+        if int(m.group(1)) == state.robots and any(p > m.end() and ((op == "add" and v < 0) or (op == "mul" and v < 1)) for p, op, v in f.robots_ops):
+            f.conflicts.append(f"keeps every robot ('{m.group(0).strip()}') and removes some")
             return

@@ -366,9 +366,12 @@ def _robots_removed(t: str, f: _Found) -> None:
 
 def _robots_taken_out(t: str, f: _Found) -> None:
     """Rule: "take 5 robots out of service": a removal."""
-    for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:out|off)\b", t):
-        if not f.is_used(m.start(1)):
-            f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+    # set H: "take 3 offline", "switch 2 of them off" ("put ten robots out there" deploys them)
+    for m in re.finditer(r"\b(?:take\s+" + NUM + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:out|off|offline)|(?:put|send|switch)\s+" + NUM
+                         + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:offline|off))\b(?!\s*(?:" + UNIT + "))", t):
+        g = 1 if m.group(1) is not None else 2
+        if not f.is_used(m.start(g)):
+            f.robots_ops.append((m.start(), "add", -float(m.group(g))))
             f.take(m)
 
 
@@ -1134,6 +1137,8 @@ class EmbeddedParser:
             conflict_rules.opposite_changes(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
+            if not f.conflicts:
+                conflict_rules.strong_hold_and_changed(t, f, state)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:

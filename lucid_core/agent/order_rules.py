@@ -28,7 +28,15 @@ _ORDERS = [
     # "take robots away before touching the rate", "sacrifice rate before robots", "relax the rate, then the fleet"
     re.compile(r"\b(?:relax|lower|cut|drop|reduce|trim|shave|sacrifice|take|pull|remove|give\s+up|shed|bring\s+down)\w*\s+" + _THE + _F
                + r"(?:\s+(?:away|down|off|out))?\s*(?:first\s*)?,?\s*(?:before|ahead\s+of|and\s+then|then|,\s*then)\s+" + _VERB + _THE + _F + r"\b"),
+    # set H: an elliptical second order after a first one ("prefer cutting the rate over dropping
+    # robots, and dropping robots over cutting the rate")
+    re.compile(r"(?<=[a-z]),?\s+and\s+" + _VERB + _THE + _F + r"\s+(?:over|rather\s+than|before)\s+" + _VERB + _THE + _F + r"\b"),
 ]
+
+
+# set H: "rather lower the rate than drop robots": read by the priority cues (it keeps or orders
+# the second field, by the sets' labels); here it only counts towards two orders that disagree
+_CLASH_ONLY = [re.compile(r"\brather\s+" + _VERB + _THE + _F + r"\s+than\s+" + _VERB + _THE + _F + r"\b")]
 
 
 def _field(s: str) -> str:
@@ -44,7 +52,8 @@ def stated_order(t: str) -> tuple[list[str] | None, bool]:
             a, b = _field(m.group(1)), _field(m.group(2))
             if a != b:
                 found.append((m.start(), [a, b]))
+    clash = [[_field(m.group(1)), _field(m.group(2))] for rx in _CLASH_ONLY for m in rx.finditer(t)]
+    orders = {tuple(o) for _, o in found} | {tuple(o) for o in clash if o[0] != o[1]}
     if not found:
-        return None, False
-    orders = {tuple(o) for _, o in found}
+        return None, len(orders) > 1
     return min(found)[1], len(orders) > 1
