@@ -67,6 +67,8 @@ def direction_conflicts(t: str, f: _Found, state: Any) -> None:
         else:
             continue  # "set the rate to 10 Mbps": no direction stated
         is_rate = bool(m.group(2)) or bool(m.group(5))
+        if is_rate and not m.group(5):
+            continue  # set H: "push the rate to 9" has no unit: ambiguous (asked back), not a wrong direction
         target = _to_mbps(float(m.group(4)), m.group(5)) if m.group(5) else float(m.group(4))
         base = state.rate_mbps if is_rate else state.robots
         stated = [v for p, fld, v in f.bases if fld == ("rate" if is_rate else "robots") and 0 < p - m.end() < 60]

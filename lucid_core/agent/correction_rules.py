@@ -49,8 +49,18 @@ _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s
 
 # issue 17, set F: "Check 10 robots at 9 Mbps... scratch that, check 10 robots at 11 Mbps": a
 # withdrawal followed by a whole new request (a verb) withdraws everything said before it
-_RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b", re.S)
-_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess)\b")
+_RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b"
+                      # set H: "Run 20 robots at 6 Mbps. Actually no - cap it at 20 and just find how many ..."
+                      r"|^.*\bactually\s*,?\s*no\b|^.*\bno\s*,?\s*actually\b", re.S)
+_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit)\b")
+
+
+# set H: "Override the rate target (11 Mbps), we want the maximum instead", "forget the 8 Mbps
+# target and find the best rate": the target is withdrawn (its number is no value), and a bare
+# "the maximum instead" after it is the rate's maximum
+_TARGET_DROPPED = re.compile(r"\b(?:override|drop|forget|scrap|ignore|discard|abandon|ditch|lose|skip)\s+the\s+(?:\d+(?:\.\d+)?\s*(?:" + UNIT + r")\s+)?"
+                             r"(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink)?\s*target\b(?:\s*\(\s*\d+(?:\.\d+)?\s*(?:" + UNIT + r")\s*\))?")
+_BARE_MAX_INSTEAD = re.compile(r"\bthe\s+(max(?:imum)?|highest|best|top)\s+(instead|then)\b")
 
 
 def _closest(new: re.Match, olds: list) -> str | None:
@@ -85,6 +95,10 @@ def apply_corrections(t: str) -> str:
     m = _RESTART.match(t)
     if m and _NEW_CLAUSE.match(t, m.end()):
         t = t[m.end():]
+    m = _TARGET_DROPPED.search(t)
+    if m:
+        t = t[:m.start()] + "drop the rate target" + t[m.end():]
+        t = _BARE_MAX_INSTEAD.sub(r"the \1 rate \2", t)
     t = _WITHDRAWN_REPLACED.sub(lambda m: f" {m.group(2)} {m.group(1)}", t)
     t = _BOUND_RESTATED.sub(r"\1 \3", t)
     t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)

@@ -676,7 +676,7 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:run|use|go\s+with|deploy|field|operate)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
-    r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
+    r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:by\s+)?(?:a\s+(?:bit|little|lot|notch|touch)|(?:some|an|a\s+(?:small|certain|little))\s+amount|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
     r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b"
     r"|\b(?:good|decent|reasonable|nice|acceptable|solid|high|low|fair|ok|okay|sufficient|adequate)\s+(?:uplink\s+|data\s+)?(?:" + RATEW + r")\b")
@@ -693,6 +693,8 @@ def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
 def _negated(t: str, pos: int) -> bool:
     """True when a negation word sits within the three words (same clause) before ``pos``."""
     before = re.split(r"[.;,!?]|\bbut\b|\bthen\b|\band\b", t[max(0, pos - 40):pos])[-1]
+    # "if not (ok|feasible) they can go slower": the negation belongs to the condition (set H)
+    before = re.split(r"\bif\s+(?:it'?s\s+|that'?s\s+)?not\s+(?:ok|okay|feasible|possible|fine|good|enough)\b", before)[-1]
     words = before.split()[-3:]
     return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
 
@@ -932,7 +934,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
 
 
 # "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
-_VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+"
+_VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+(?:by\s+)?"
                                  r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?:if|when|as\s+needed|in\s+case)\b)")
 # "drop the rate to something reasonable": a target with no value
 _VAGUE_TARGET = re.compile(

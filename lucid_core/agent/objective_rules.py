@@ -36,7 +36,7 @@ _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(
                          r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
                          r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
 # "tell me how many fit", "how many we can run": the count searched, the noun left out
-_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b"
+_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate|do|handle|sustain|manage|hold)|we\s+can\s+(?:run|fit|support|field|deploy))\b"
                            r"|\bhow\s+many\s+(?:of\s+them\s+|more\s+)?(?:can|could)\s+(?:we|you|i)\s+(?:put|run|fit|field|deploy|support|get|have|add|use|handle|squeeze)\b")
 # "the more throughput per robot the better", "what rate can 10 robots get", "room for more robots"
 _MORE_RATE_BETTER = re.compile(r"\bthe\s+(?:more|higher|faster|bigger)\s+(?:the\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;]{0,20}?\bthe\s+better\b"
