@@ -217,7 +217,8 @@ def left_as_is_and_changed(t: str, f: _Found) -> None:
 _RATE_STRONG_HOLD = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter)\s+the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
                                r"|\b(?:leave|keep)\s+the\s+(?:" + RATEW + r")\s+(?:alone|untouched|unchanged)\b"
                                r"|\b(?:" + RATEW + r")\s+(?:must|has\s+to|shall|needs\s+to)\s+(?:stay|remain|be)\s+(?:at\s+)?exactly\b"
-                               r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+at\s+exactly\b")
+                               r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+at\s+exactly\b"
+                               r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+(?:fixed|locked|pinned|frozen)\b")  # set F: "keep the rate fixed at 8 and double it"
 _CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+it\b")
 _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)\s+" + ROBOT + r"\b")
 # "if it fails, drop robots but don't touch the rate": the hold is a fallback's keep, not a value

@@ -450,6 +450,11 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
             continue
+        if re.search(r"\bif\s*$", before) and re.match(r"\s+(?:can|could|will|would)\s+(?:still\s+)?(?:run|work|do|handle|manage|operate|cope|go)\b", t[m.end():]):
+            # set G: "let's see if 20 can run at 4 Mbps": the subject of "can run" is a robot count
+            f.robots_abs.append((m.start(), int(v)))
+            f.used.append(m.span(1))
+            continue
         if re.search(r"\bkeep\s*$", before) and re.match(r"\s*(?:[,;.]|and\b|$)", t[m.end():]) and (rate_known or re.search(RATEW, t)):
             # set H: "Keep 16, forget the 8 Mbps target": a bare count kept beside a rate
             f.robots_abs.append((m.start(), int(v)))
@@ -1000,14 +1005,21 @@ def _explicit_relax(c: _Cues) -> list[tuple[int, str]]:
     return sorted([(p, "rate") for p, _ in c.relax_q] + [(p, "robots") for p, _ in c.relax_r])
 
 
-def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> tuple[str, Optional[float], Optional[dict], list[str], str]:
+_SEARCH_EXHAUSTED = re.compile(r"\b(?:if|when|should)\s+(?:none|nothing|no\s+(?:rate|count|point|robot)|not\s+even\s+(?:one|a\s+single)|even\s+(?:the\s+)?(?:lowest|smallest|minimum|first|one))\b")
+
+
+def _schema(t: str, c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> tuple[str, Optional[float], Optional[dict], list[str], str]:
     """The schema the objective cues pick, for ``n`` robots at ``r`` Mbit/s (resolved, state
     filled in) and the stated ``rate`` / ``rate_q``. Returns (schema, rate_mbps of the answer,
     bounds, relaxable fields in the operator's order, explanation)."""
     explicit_relax = _explicit_relax(c)
+    # a search keeps ["reroute"] (the blind sets' convention) unless the operator says what gives
+    # when the search finds nothing at all ("if not even one fits, the rate can drop"): "if it
+    # gets tight, reduce the rate" beside a count search changes nothing (set E)
+    search_relax = explicit_relax if _SEARCH_EXHAUSTED.search(t) else []
     if c.max_rate:
         schema = "max_rate_fixed_count"
-        allowed = [x for _, x in explicit_relax if x == "robots"]
+        allowed = [x for _, x in search_relax if x == "robots"]
         rate_out = None
         bounds = None
         if rate is not None and rate_q in ("min", ""):
@@ -1017,7 +1029,7 @@ def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> t
         why = f"fix {n} robots, search the highest rate"
     elif c.max_count:
         schema = "max_count_fixed_rate"
-        allowed = [x for _, x in explicit_relax if x == "rate"]
+        allowed = [x for _, x in search_relax if x == "rate"]
         rate_out = r
         bounds = None
         why = f"fix {r:g} Mbps, search the largest count up to {n}"
@@ -1154,7 +1166,7 @@ class EmbeddedParser:
             return {**_empty_answer(), "conflicting": True, "explanation": "two relaxation orders that disagree"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
-        schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)
+        schema, rate_out, bounds, allowed, why = _schema(t, c, n, r, rate, rate_q)
         if order and schema == "check_point":
             allowed = order  # a stated order names both fields and their order, whatever else matched
         return _assemble(schema, n, rate_out, bounds, _relaxation_priority(c, allowed), scene_id, scene_changed, why)

@@ -29,10 +29,19 @@ _CURRENT_WORDS = (r"(?:what\s+we\s+(?:have|run|'ve\s+got)(?:\s+(?:now|today|runn
 # Issue 17, set H: a share of the fleet taken offline ("take a quarter of the fleet offline": x3/4,
 # not a quarter of it kept), and the rate as the subject of a share with no verb ("rate down by a
 # third", "rate up by half", "the rate down 10 %")
-_SHARE_OFFLINE = re.compile(r"\b(?:take|taking|put|putting|send|sending|switch|pull|bring|knock|move)\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT
+_SHARE_OFFLINE = re.compile(r"\b(?:take|taking|put|putting|send|sending|switch|pull|bring|knock|move)\s+(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT
                             + r"|them)\s+(?:offline|off(?:\s+line)?|out(?:\s+of\s+service)?|down|to\s+(?:the\s+)?charg\w*)\b"
                             r"|\b" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\s+(?:goes|go|is\s+going|are\s+going|will\s+go|went)\s+(?:offline|off(?:\s+line)?|down)\b")
 _RATE_SUBJECT_SHARE = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(up|down)\s+(?:by\s+)?(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))")
+
+
+# set F (development): a signed percent before its field ("+50% rate"; "-3 robots" and "rate +50%" are
+# relative_rules' shorthand) and a multiplied field ("rate x1.5"); the
+# sign touches its number (" - 10 robots - " is a dash around an aside) and opens the request or a
+# list item ("Run -5 robots" is a negative count, refused by the guards)
+_SIGNED_NOTATION = re.compile(r"(?:^|(?<=[,;(])|(?<=[,;(]\s))(?P<s>[+-])(?P<v>\d+(?:\.\d+)?)\s*(?:%|percent)\s+(?:on\s+the\s+|to\s+the\s+)?(?:per[- ]robot\s+)?"
+                              r"(?P<fld>" + RATEW + r"|fleet|" + ROBOT + r")\b")
+_TIMES_NOTATION = re.compile(r"\b(" + RATEW + r"|fleet|" + ROBOT + r")\s*[x×*]\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + r"|%))")
 
 
 def rewrite(t: str) -> str:
@@ -70,7 +79,20 @@ def extract(t: str, f: _Found) -> None:
         f.take(m)
     for m in _SHARE_OFFLINE.finditer(t):
         if not f.is_used(m.start()):
-            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1) or m.group(2))))
+            x = _frac(m.group(1)) if m.group(1) else float(m.group(2)) / 100 if m.group(2) else _frac(m.group(3))
+            f.robots_ops.append((m.start(), "mul", 1 - x))
+            f.take(m)
+    for m in _SIGNED_NOTATION.finditer(t):
+        if f.is_used(m.start("v")):
+            continue
+        sign = 1 if m.group("s") == "+" else -1
+        v = float(m.group("v"))
+        is_rate = bool(re.match(RATEW, m.group("fld")))
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
+        f.take(m)
+    for m in _TIMES_NOTATION.finditer(t):
+        if not f.is_used(m.start(2)):
+            (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", float(m.group(2))))
             f.take(m)
     for m in _RATE_SUBJECT_SHARE.finditer(t):
         if not f.is_used(m.start()):

@@ -87,7 +87,8 @@ def _comparative_amounts(t: str, f: _Found) -> None:
 def _signed_shorthand(t: str, f: _Found) -> None:
     """"rate +50%", "robots -2", "+3 robots", "bandwidth -2 mbps": a signed change. A signed count
     after a verb ("run -5 robots") is an absolute (impossible) count, left for the guards."""
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])\s*" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
+    # the sign touches its number: "the fleet - 10 robots - ..." is a dash around an aside
+    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
         if f.is_used(m.start(3)):
             continue
         sign = 1 if m.group(2) == "+" else -1
