@@ -104,7 +104,8 @@ def normalise(text: str) -> str:
 
 def _extract_rates(t: str, f: _Found) -> None:
     # percent changes of the rate: "raise the rate by 20%", "cut throughput 25 percent"
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b[^.;]{0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
+    # (the verb is the rate's own: no robot noun between them, "add 1 robot and cut the rate by 10%")
+    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r")\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
                          + NUM + r"\s*(?:%|percent)", t):
         sign = 1 if re.match(_UP, m.group(1)) else -1
         f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))
@@ -365,9 +366,12 @@ def _robots_removed(t: str, f: _Found) -> None:
 
 def _robots_taken_out(t: str, f: _Found) -> None:
     """Rule: "take 5 robots out of service": a removal."""
-    for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:out|off)\b", t):
-        if not f.is_used(m.start(1)):
-            f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+    # set H: "take 3 offline", "switch 2 of them off" ("put ten robots out there" deploys them)
+    for m in re.finditer(r"\b(?:take\s+" + NUM + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:out|off|offline)|(?:put|send|switch)\s+" + NUM
+                         + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:offline|off))\b(?!\s*(?:" + UNIT + "))", t):
+        g = 1 if m.group(1) is not None else 2
+        if not f.is_used(m.start(g)):
+            f.robots_ops.append((m.start(), "add", -float(m.group(g))))
             f.take(m)
 
 
@@ -406,7 +410,8 @@ def _robots_absolute(t: str, f: _Found) -> None:
 _COUNT_CUE_BEFORE = re.compile(
     r"(?:\b(?:fleet|count|headcount|crew|fleet\s+size|number\s+of\s+\w+)\b[^.;:\d]{0,25}|\b(?:robots?|amrs?)\s*:\s*"
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
-    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
+    r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|we'?ve\s+got|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
+    r"|(?:our|the)\s+(?:current|present|existing)"  # set H: "our current 17 stay put"
     r"|(?:keep|keeping|hold|holding|with|run|running|retain|stick\s+with|stay\s+at|remain\s+at)\s+(?:the|our|all)\s+(?:current|present|existing)"
     r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with)|the\s+(?:other|remaining)|the\s+rest\s+of\s+the)\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
@@ -422,6 +427,7 @@ _COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|
 _COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
                              r"|at\s+(?:the\s+)?(?:very\s+)?(?:most|outside)|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?(?=\s*(?:[?.,;!)]|$))"
                              r"|(?:on\s+the\s+floor|running|active|deployed|out\s+there|in\s+operation)\b)")
+_RATE_FROM_STATE = re.compile(r"\b(?:the\s+)?(?:current|present|existing|same)\s+(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\b")
 _RATE_CUE_BEFORE = re.compile(r"\b(?:" + RATEW + r"|uplink|each\s+gets?|per\s+robot|at|@)\b[^.;:\d]{0,12}$")
 
 
@@ -438,9 +444,20 @@ def _robots_in_context(t: str, f: _Found) -> None:
         before = clause[-45:]
         # "(20 max)", "20 at most" after a rate: a count bound, unless a rate word names the number
         bound_after = re.match(r"\s*(?:max(?:imum)?|at\s+(?:the\s+)?most|tops|or\s+fewer)\b", t[m.end():]) and not re.search(RATEW + r"\s*(?:of\s+|at\s+|to\s+)?$", before)
-        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or ((f.rate_abs or f.rate_ops) and re.search(
+        rate_known = f.rate_abs or f.rate_ops or _RATE_FROM_STATE.search(t)  # "at the current rate, at most 10"
+        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or (rate_known and re.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
+            f.used.append(m.span(1))
+            continue
+        if re.search(r"\bif\s*$", before) and re.match(r"\s+(?:can|could|will|would)\s+(?:still\s+)?(?:run|work|do|handle|manage|operate|cope|go)\b", t[m.end():]):
+            # set G: "let's see if 20 can run at 4 Mbps": the subject of "can run" is a robot count
+            f.robots_abs.append((m.start(), int(v)))
+            f.used.append(m.span(1))
+            continue
+        if re.search(r"\bkeep\s*$", before) and re.match(r"\s*(?:[,;.]|and\b|$)", t[m.end():]) and (rate_known or re.search(RATEW, t)):
+            # set H: "Keep 16, forget the 8 Mbps target": a bare count kept beside a rate
+            f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
         starting = re.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)
@@ -664,7 +681,7 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:run|use|go\s+with|deploy|field|operate)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
-    r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
+    r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:by\s+)?(?:a\s+(?:bit|little|lot|notch|touch)|(?:some|an|a\s+(?:small|certain|little))\s+amount|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
     r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b"
     r"|\b(?:good|decent|reasonable|nice|acceptable|solid|high|low|fair|ok|okay|sufficient|adequate)\s+(?:uplink\s+|data\s+)?(?:" + RATEW + r")\b")
@@ -681,6 +698,8 @@ def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
 def _negated(t: str, pos: int) -> bool:
     """True when a negation word sits within the three words (same clause) before ``pos``."""
     before = re.split(r"[.;,!?]|\bbut\b|\bthen\b|\band\b", t[max(0, pos - 40):pos])[-1]
+    # "if not (ok|feasible) they can go slower": the negation belongs to the condition (set H)
+    before = re.split(r"\bif\s+(?:it'?s\s+|that'?s\s+)?not\s+(?:ok|okay|feasible|possible|fine|good|enough)\b", before)[-1]
     words = before.split()[-3:]
     return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
 
@@ -837,12 +856,15 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # "X rather than / instead of Y": Y is kept
     for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
-        if re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
-                and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
+        # set H: "instead of removing anyone / any" keeps every robot; "rather than pulling robots"
+        # only orders them after the rate
+        anyone = re.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
+        if re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+                and not anyone and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
             # "lower the rate rather than dropping robots": rate first, robots after (an order, as
             # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
             relax_r.append((m.start() + 1, tail))
-        elif re.search(r"(?:drop|remov|park|los|cut|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+        elif anyone or re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
@@ -917,7 +939,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
 
 
 # "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
-_VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+"
+_VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+(?:by\s+)?"
                                  r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?:if|when|as\s+needed|in\s+case)\b)")
 # "drop the rate to something reasonable": a target with no value
 _VAGUE_TARGET = re.compile(
@@ -983,14 +1005,21 @@ def _explicit_relax(c: _Cues) -> list[tuple[int, str]]:
     return sorted([(p, "rate") for p, _ in c.relax_q] + [(p, "robots") for p, _ in c.relax_r])
 
 
-def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> tuple[str, Optional[float], Optional[dict], list[str], str]:
+_SEARCH_EXHAUSTED = re.compile(r"\b(?:if|when|should)\s+(?:none|nothing|no\s+(?:rate|count|point|robot)|not\s+even\s+(?:one|a\s+single)|even\s+(?:the\s+)?(?:lowest|smallest|minimum|first|one))\b")
+
+
+def _schema(t: str, c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> tuple[str, Optional[float], Optional[dict], list[str], str]:
     """The schema the objective cues pick, for ``n`` robots at ``r`` Mbit/s (resolved, state
     filled in) and the stated ``rate`` / ``rate_q``. Returns (schema, rate_mbps of the answer,
     bounds, relaxable fields in the operator's order, explanation)."""
     explicit_relax = _explicit_relax(c)
+    # a search keeps ["reroute"] (the blind sets' convention) unless the operator says what gives
+    # when the search finds nothing at all ("if not even one fits, the rate can drop"): "if it
+    # gets tight, reduce the rate" beside a count search changes nothing (set E)
+    search_relax = explicit_relax if _SEARCH_EXHAUSTED.search(t) else []
     if c.max_rate:
         schema = "max_rate_fixed_count"
-        allowed = [x for _, x in explicit_relax if x == "robots"]
+        allowed = [x for _, x in search_relax if x == "robots"]
         rate_out = None
         bounds = None
         if rate is not None and rate_q in ("min", ""):
@@ -1000,7 +1029,7 @@ def _schema(c: _Cues, n: int, r: float, rate: Optional[float], rate_q: str) -> t
         why = f"fix {n} robots, search the highest rate"
     elif c.max_count:
         schema = "max_count_fixed_rate"
-        allowed = [x for _, x in explicit_relax if x == "rate"]
+        allowed = [x for _, x in search_relax if x == "rate"]
         rate_out = r
         bounds = None
         why = f"fix {r:g} Mbps, search the largest count up to {n}"
@@ -1122,6 +1151,8 @@ class EmbeddedParser:
             conflict_rules.opposite_changes(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
+            if not f.conflicts:
+                conflict_rules.strong_hold_and_changed(t, f, state)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
@@ -1135,7 +1166,7 @@ class EmbeddedParser:
             return {**_empty_answer(), "conflicting": True, "explanation": "two relaxation orders that disagree"}
         n = robots if robots is not None else state.robots
         r = rate if rate is not None else state.rate_mbps
-        schema, rate_out, bounds, allowed, why = _schema(c, n, r, rate, rate_q)
+        schema, rate_out, bounds, allowed, why = _schema(t, c, n, r, rate, rate_q)
         if order and schema == "check_point":
             allowed = order  # a stated order names both fields and their order, whatever else matched
         return _assemble(schema, n, rate_out, bounds, _relaxation_priority(c, allowed), scene_id, scene_changed, why)

@@ -28,14 +28,15 @@ _SPEED_SUPERLATIVE = re.compile(r"\b(?:best|top|highest|fastest|maximum|max|grea
                                 r"(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?\b"
                                 r"|\b(?:best|top|highest|fastest|maximum|max)\s+speeds?\s+(?:per|for\s+each)\s+(?:robot|amr|unit)\b")
 _PRONOUN_MAX = re.compile(r"\b(?:get|push|take|make|bring|drive|crank|raise|turn)\s+(?:it|that|this|them)\s+(?:up\s+)?"
-                          r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)")
+                          r"(?:as\s+(?:high|far|fast|much|large|big)\s+as\b|to\s+the\s+(?:max|limit|top|maximum)|all\s+the\s+way\s+up)"
+                          r"|\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\s+(?:it|that|this)\b")  # set H: "forget the rate target, maximise it"
 _COUNT_SUBJ = r"(?:" + COUNTW + r"|number\s+of\s+(?:heads|bots|machines|carts)|fleet\s+size|how\s+many\s+(?:" + ROBOT + r"))"
 _COUNT_OPEN = re.compile(r"\b" + _COUNT_SUBJ + r"\s+(?:is|are|stays|remains)\s+(?:up\s+for\s+grabs|open|free|flexible|variable|up\s+to\s+you|your\s+call|"
                          r"not\s+fixed|negotiable|whatever\s+(?:fits|works)|the\s+(?:free\s+)?variable|what\s+(?:varies|we\s+search\s+for|we'?re\s+solving\s+for))\b"
                          r"|\b(?:let|allow)\s+(?:the\s+)?" + _COUNT_SUBJ + r"\s+(?:to\s+)?\w+\s+(?:wherever|where(?:ver)?|however)\s+it\s+\w+"
                          r"|\b" + _COUNT_SUBJ + r"\s+(?:can|may|will|should)\s+(?:\w+\s+)?(?:wherever|where(?:ver)?)\s+it\s+\w+")
 # "tell me how many fit", "how many we can run": the count searched, the noun left out
-_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate)|we\s+can\s+(?:run|fit|support|field|deploy))\b"
+_HOW_MANY_FIT = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+)?(?:fit|will\s+fit|would\s+fit|can\s+(?:fit|run|work|go|operate|do|handle|sustain|manage|hold)|we\s+can\s+(?:run|fit|support|field|deploy))\b"
                            r"|\bhow\s+many\s+(?:of\s+them\s+|more\s+)?(?:can|could)\s+(?:we|you|i)\s+(?:put|run|fit|field|deploy|support|get|have|add|use|handle|squeeze)\b")
 # "the more throughput per robot the better", "what rate can 10 robots get", "room for more robots"
 _MORE_RATE_BETTER = re.compile(r"\bthe\s+(?:more|higher|faster|bigger)\s+(?:the\s+)?(?:" + _RATE_SUBJ + r"|speed)\b[^.;]{0,20}?\bthe\s+better\b"
@@ -78,6 +79,15 @@ _RATE_ACHIEVABLE = re.compile(r"\b(?:what|which)\s+(?:(?:per[- ](?:robot|amr|bot
                               r"(?:\w+\s+)?(?:achievable|attainable|possible|feasible|reachable|doable|available|on\s+offer)\b"
                               r"|\b(?:highest|best|max(?:imum)?|top)\s+(?:achievable|attainable|reachable|sustainable)\s+(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r"|speed)\b")
 _OPTIMISE_RATE = re.compile(r"\b(?:optimi[sz]e|max\s+out|maxi?mi[sz]e)\s+(?:the\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + _RATE_SUBJ + r")\b")
+# Issue 17, set H as a development set: the search named by a noun ("fleet capacity at 6 Mbps",
+# "saturation test: fleet size at 9 Mbit/s", "the rate ceiling for the sixteen robots", "sweep the
+# per-robot rate upward"); a ceiling followed by its own number is a bound, not an objective
+_NOUN_COUNT = re.compile(r"\b(?:fleet|robot|amr|bot)\s+(?:capacity|size|count)\s+(?:at|for|with|under)\s+(?:the\s+current\s+rate|\d+(?:\.\d+)?\s*" + UNIT + r")"
+                         r"|\b(?:fleet|robot|amr)?\s*(?:capacity|saturation)\s+(?:test|point|check|run|sweep|search|study)\b"
+                         r"|\b(?:fleet|robot|amr)\s+capacity\b(?![^.;?]{0,12}\d)"
+                         r"|\bhow\s+many\s+(?:of\s+them\s+)?(?:can|could)\s+(?:actually|really|still|realistically)\s+(?:fit|run|work|go|operate)\b")
+_NOUN_RATE = re.compile(r"\b(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\s+(?:ceiling|headroom|upper\s+limit)\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
+                        r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -90,9 +100,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE)
 
 
 def _starts(t: str, patterns) -> list[int]:
