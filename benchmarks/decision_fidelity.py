@@ -84,6 +84,29 @@ def radio_maps(d: Path, twins: dict[float, Path], cfg, bbox: np.ndarray, bs: np.
     return maps
 
 
+RESEED = "100_reseed"  # the pseudo-ratio of the noise-floor row
+
+
+def reseeded_map(d: Path, twin: Path, cfg, bbox: np.ndarray, bs: np.ndarray):
+    """The 100 % twin's RadioMap from an independent ray set of the operating density: seed
+    ``radio.seed + 1`` and a different Fibonacci direction lattice (``samples_per_tx`` + 2 %, as
+    ``benchmarks/fidelity.py``'s ray set 1: a new seed alone keeps every ray direction); cached as
+    ``d/decision_map_100_set1.npz``."""
+    from benchmarks.fidelity import lattice_samples
+    from lucid_core.radio.radio_map import RadioMap
+    from lucid_core.radio.solver import trace_radio_map
+
+    cache = d / "decision_map_100_set1.npz"
+    if cache.exists():
+        return RadioMap.load(cache)
+    n = lattice_samples(cfg.radio.samples_per_tx, 1)
+    m, tm = trace_radio_map(twin / "scene.xml", bs, cfg.radio, bbox=bbox, z_m=cfg.radio.robot_antenna_height_m,
+                            seed=int(cfg.radio.seed) + 1, samples_per_tx=n)
+    m.save(cache)
+    print(f"  traced {twin.name} with ray set 1 ({n:,} rays per BS): load {tm['load_s']:.2f} s + solve {tm['solve_s']:.2f} s", flush=True)
+    return m
+
+
 def footprint_gains(ch, pos: np.ndarray, size=(1.0, 0.7), n: int = 5) -> np.ndarray:
     """Linear gains [N, B] averaged over an axis-aligned ``size`` (m) footprint (n x n points) at each node."""
     ox, oy = np.meshgrid(np.linspace(-size[0] / 2, size[0] / 2, n), np.linspace(-size[1] / 2, size[1] / 2, n))
@@ -147,9 +170,15 @@ def study(d: Path, cfg, args) -> tuple[list[dict], list[dict], list[dict]]:
     bbox = twin_bbox(twins[1.0])
     bs = bs_layout([], bbox, height_m=cfg.radio.bs_height_m, floor_z=0.0)  # as benchmarks/fidelity.py
     maps = radio_maps(d, twins, cfg, bbox, bs)
-    chans = {r: SionnaChannel(m, floor_db=cfg.radio.gain_floor_db) for r, m in maps.items()}
     graphs = {r: build_nav_graph(trace_height_map(t / "scene.xml", cfg.radio, cfg.nav, bbox=bbox), cfg.nav)
               for r, t in twins.items()}
+    if args.noise_floor:
+        # the decision-level noise floor: the 100 % twin itself, traced with another ray set, scored
+        # against the reference exactly like a decimated twin (what ray noise alone changes)
+        maps[RESEED] = reseeded_map(d, twins[1.0], cfg, bbox, bs)
+        graphs[RESEED] = graphs[1.0]
+        ratios.append(RESEED)
+    chans = {r: SionnaChannel(m, floor_db=cfg.radio.gain_floor_db) for r, m in maps.items()}
     g = graphs[1.0]
     pos = np.asarray(g.positions, float)
     d_min = cfg.nav.d_min_m
@@ -175,7 +204,7 @@ def study(d: Path, cfg, args) -> tuple[list[dict], list[dict], list[dict]]:
             mr[(k, s)] = max_rate(grid, lambda R: verdict(g, chans[r], G[r], st, go, R, cfg, d_min,
                                                           args.time_limit)[0])
         verdicts[r]["max_rate"] = mr
-        print(f"  {d.name} {int(r * 100)} %: {len(inst) * len(args.rates)} points + max rates in "
+        print(f"  {d.name} {r if r == RESEED else f'{int(r * 100)} %'}: {len(inst) * len(args.rates)} points + max rates in "
               f"{time.perf_counter() - t0:.0f} s", flush=True)
     ref = verdicts[1.0]
     from lucid_core.planning import RrmSlotValidator
@@ -250,6 +279,8 @@ def main() -> None:
     ap.add_argument("--seeds", type=_ints, default=[1, 2])
     ap.add_argument("--time-limit", type=float, default=5.0, help="planner time limit per plan (s)")
     ap.add_argument("--out-csv", default=None, help="folder for decision_*.csv (default: the first --dirs)")
+    ap.add_argument("--noise-floor", action="store_true",
+                    help="also score the 100 %% twin traced with an independent ray set (ratio '100_reseed'): the ray-noise floor")
     args = ap.parse_args()
     for k, v in {"DO_NOT_TRACK": "true", "HF_HUB_OFFLINE": "1", "TRANSFORMERS_OFFLINE": "1"}.items():
         os.environ.setdefault(k, v)
@@ -274,7 +305,7 @@ def main() -> None:
           "nav nodes (kept of 100 %) |")
     print("|---|---|---|---|---|---|---|---|---|")
     for s in S:
-        print(f"| {s['scene']} | {s['ratio']:.1f} | {s['verdict_agree_pct']:.1f} % of {s['points']} | "
+        print(f"| {s['scene']} | {s['ratio'] if s['ratio'] == RESEED else format(s['ratio'], '.1f')} | {s['verdict_agree_pct']:.1f} % of {s['points']} | "
               f"{s['feasible_pct']:.0f} % ({s['feasible_100_pct']:.0f} %) | {s['plans_valid_on_100_pct']:.1f} % | "
               f"{s['max_rate_within_step_pct']:.0f} % (every k: {'yes' if s['max_rate_all_counts_within_step'] else 'no'}) | "
               f"{s['max_rate_diff_median_by_count']} | {s['sinr_err_mean_db']:+.2f} / {s['sinr_err_rmse_db']:.2f} / "

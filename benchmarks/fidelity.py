@@ -160,7 +160,7 @@ def fidelity(args, cfg) -> list[dict]:
     z = cfg.radio.robot_antenna_height_m
     rows, maps = [], {}
     ratios = sorted(set(args.ratios) | {1.0})
-    pre_err = cfg.scene.lossless_error_m if args.lossless_prepass else None
+    pre_err = (args.lossless_error_m or cfg.scene.lossless_error_m) if args.lossless_prepass else None
     # a twin key: (ratio, pre-pass on); the "before" rows (--compare-off) are the same ratio without it
     keys = [(r, args.lossless_prepass) for r in ratios]
     keys += [(r, False) for r in sorted(set(args.compare_off)) if args.lossless_prepass and r < 1.0]
@@ -503,6 +503,8 @@ def main() -> None:
     ap.add_argument("--timing-repeats", type=int, default=3)
     ap.add_argument("--lossless-prepass", action="store_true",
                     help="decimate with the lossless pre-pass (scene.lossless_prepass; error scene.lossless_error_m)")
+    ap.add_argument("--lossless-error-m", type=float, default=None,
+                    help="with --lossless-prepass: the pre-pass's absolute error bound in metres (default scene.lossless_error_m)")
     ap.add_argument("--compare-off", type=lambda t: [float(x) for x in t.split(",") if x], default=[],
                     help="with --lossless-prepass: also these ratios without it (the 'before' rows, twin_<r>_off)")
     ap.add_argument("--timing-only", action="store_true", help="only the timing section, on the twins in --out")
