@@ -23,8 +23,10 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bc
                   # issue 17, set E: a bare "wait," before a restated value ("Rate: 8. Wait, rate 8.5 Mbps")
                   r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-]"
                   # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
-                  r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-])\s*[,:]?\s*"
-                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
+                  r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
+                  # issue 17, set I: "hmm, make the rate 6.5 instead"
+                  r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?)\s*[,:]?\s*"
+                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|make(?=\s+the\s+(?:rate|robots?|fleet|count)\b)|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
 # "ignore what I said about 9 robots": the named value is withdrawn
@@ -40,7 +42,7 @@ _WITHDRAWN_REPLACED = re.compile(
 # issue 17, set G: "Cap at 15 - no, cap at 17", "at most 15, no, at most 17": a bound restated
 # with its own label after a correction cue; the restated value replaces the first
 _BOUND_RESTATED = re.compile(
-    r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least)(?:\s+(?:at|of|to))?)"
+    r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least|bound|ceiling)(?:\s+(?:at|of|to))?)"
     r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er)\b[\s,.;!:-]*(?:\1\s+)?(\d+(?:\.\d+)?)\b")
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
 _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s+)?(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))\s*[,;:-]\s*(?:but\s+)?"
@@ -114,6 +116,13 @@ def apply_corrections(t: str) -> str:
             if fld is None or old is None:
                 continue
             repl = new.group(0) if _field(new) else new.group(1) + t[old.end(1):old.end()]
+            # "Wait no, 19 robots, and 5.5 Mbps": a second value of the other field, listed right
+            # after the corrected one, corrects that field too (set I); it gets a cue of its own
+            nxt = re.match(r"\s*(?:,\s*|\s)(?:and\s+|&\s*)?(?=\d)", t[new.end():])
+            if nxt:
+                other = _VALUE.match(t, new.end() + nxt.end())
+                if other and _field(other) and _field(other) != fld:
+                    t = t[:new.end() + nxt.end()] + "actually " + t[new.end() + nxt.end():]
             t = t[:old.start()] + repl + t[old.end():new.start()] + t[new.end():]
             break
         else:

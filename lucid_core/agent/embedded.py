@@ -795,7 +795,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # Naming a scene switches to it; only a stated physical change sets scene_changed (the
     # blind sets' convention: "true when the request says the physical layout changed").
     # ("moved pallets" is robots' work, "moved 3 rack rows" / "moved the shelves" is the layout)
-    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1])
+    # (a switch is "switch/move/go ... to" or "use/load/on the scene"; "loading dock was moved" is physical: set I)
+    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go)\w*\s+(?:over\s+)?to\b|(?:use|load|on)\s+(?:the\s+)?(?:scene|layout|map|twin)\b", h[1])
                 or re.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
     return scene_id, bool(physical)
 
@@ -881,9 +882,23 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
             if re.search(r"(?:lower|reduc|drop|cut)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
                 keep_q = [h for h in keep_q if h[0] != m.start()]
                 relax_q.append((m.start() + 1, tail))
+    # set I: "instead of a fixed rate find the best rate": a hold word negated is no hold
+    keep_q = [h for h in keep_q if not re.search(r"\b(?:instead\s+of|rather\s+than|not|no|without)\s+(?:a\s+|the\s+|any\s+)?$", t[max(0, h[0] - 20):h[0]])]
+    # set I: "keep the rate at 8 Mbps, ..., and if it isn't feasible I'd rather lower the rate": the
+    # keep states the point's value; the fallback clause is what gives
+    if relax_q and all(conflict_rules.in_fallback(t, p) for p, _ in relax_q):
+        keep_q = [h for h in keep_q if conflict_rules.in_fallback(t, h[0]) or not re.match(r"keep|hold", h[1])]
+    # set I: a priority corrected in place ("if infeasible drop robots... actually no, don't drop
+    # any, lower the rate instead"): the cues after the last restart cue replace those before it
+    cues = keep_r + keep_q + relax_r + relax_q
+    for m in reversed(list(_PRIORITY_RESTART.finditer(t))):
+        if any(p < m.start() for p, _ in cues) and any(p >= m.end() for p, _ in cues):
+            keep_r, keep_q, relax_r, relax_q = ([h for h in hs if h[0] >= m.end()] for hs in (keep_r, keep_q, relax_r, relax_q))
+            break
     c.keep_r, c.keep_q, c.relax_r, c.relax_q = keep_r, keep_q, relax_r, relax_q
 
 
+_PRIORITY_RESTART = re.compile(r"\bactually\s*,?\s*no\b|\bno\s*,?\s*wait\b|\bwait\s*,?\s*no\b|\bscratch\s+that\b|\bon\s+second\s+thoughts?\b")
 _FIX_COUNT = [
     r"\b(?:fix|lock|pin|freeze|hold)\s+the\s+(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+at\s+\d+",
     r"\bkeep\s+(?:the\s+)?(?:count|fleet(?:\s+size)?|robot\s+count|number\s+of\s+robots)\s+(?:unchanged|the\s+same|constant|fixed)\b",

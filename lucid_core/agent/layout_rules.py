@@ -13,7 +13,8 @@ import re
 
 _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|cargo|pallets?|pallet\s+(?:stacks?|racks?)|obstacles?|walls?"
         r"|crates?|mezzanines?|partitions?|conveyors?(?:\s+belts?)?|containers?|stacks?|bins?|barriers?|fences?|pillars?|columns?"
-        r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?)")
+        r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?"
+        r"|(?:loading\s+)?docks?|charging\s+(?:stations?|docks?|bays?)|chargers?|stairs|staircases?|ramps?)")  # set I: "the loading dock was moved 5 m east"
 _CHANGED = (r"(?:taken\s+down|torn\s+down|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
@@ -65,6 +66,12 @@ LAYOUT_FACTS += [
 _PARKED = r"(?:forklifts?|pallet\s+jacks?|trucks?|(?:scissor\s+)?lifts?|equipment|machinery|vehicles?|reach\s+trucks?|trailers?)"
 LAYOUT_FACTS += [
     r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\bclosed\b[^.;]{0,60}?\b" + _PARKED + r"\b[^.;]{0,20}?\b(?:parked|standing|stuck|sitting|left)\b",
+]
+
+# issue 17, set I: a passage itself narrowed, widened or moved ("aisle 3 got narrowed for the new
+# conveyor"); a dock, charger or stair moved is in _OBJ
+LAYOUT_FACTS += [
+    r"\b(?:aisles?|lanes?|corridors?|passages?)\b[^.;]{0,15}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?(?:narrowed|widened|shortened|lengthened|moved|relocated)\b",
 ]
 
 # a layout said NOT to have changed: blanked before the change cues are read

@@ -73,10 +73,16 @@ def _strip_list_numbers(t: str) -> str:
 _CLOCK = re.compile(r"\[?\b(?:[01]?\d|2[0-3]):[0-5]\d(?::[0-5]\d)?\b\]?")
 
 
+# set I: "Robots 7, rate 11 Mb/s": a field named as a key without a colon, opening the request or a
+# list item, followed by its bare count and a separator
+_KEY_NO_COLON = re.compile(r"(^|[.;,]\s*)robots\s+(\d+)(?=\s*(?:[,;.]|$))")
+
+
 def rewrite(t: str) -> str:
     """``t`` (normalised lower case) with notation forms as prose. When the request asks for the
     largest count, a bare number after a bound keyword is the search's upper bound."""
     t = _CLOCK.sub(" ", t)
+    t = _KEY_NO_COLON.sub(r"\1\2 robots", t)
     t = _CARD_LE.sub(r" at most \1 robots ", t)
     t = _CARD_LT.sub(lambda m: f" at most {int(m.group(1)) - 1} robots ", t)
     t = _CARD.sub(" i ", t)  # "|I| = 14" -> "i = 14" (a count key); "max |I|" -> "max robots" below

@@ -88,6 +88,14 @@ _NOUN_COUNT = re.compile(r"\b(?:fleet|robot|amr|bot)\s+(?:capacity|size|count)\s
                          r"|\bhow\s+many\s+(?:of\s+them\s+)?(?:can|could)\s+(?:actually|really|still|realistically)\s+(?:fit|run|work|go|operate)\b")
 _NOUN_RATE = re.compile(r"\b(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\s+(?:ceiling|headroom|upper\s+limit)\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
                         r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b")
+# Issue 17, set I as a development set: "how far can we scale out" (no object), "fleet-size sweep",
+# "the per-AMR rate pushed as high as it'll go" (no auxiliary), "what per-unit throughput could 10
+# bots get", "throughput-maximisation run"
+_SCALE_OUT = re.compile(r"\bhow\s+far\s+(?:can|could|will|would)\s+(?:we|you|i)\s+(?:scale|grow|expand)(?:\s+(?:up|out))?\b(?!\s+(?:the\s+)?(?:" + RATEW + r"))"
+                        r"|\bfleet[- ]size\s+(?:sweep|search|scan)\b")
+_RATE_PUSHED = re.compile(r"\b" + _RATE_SUBJ + r"\s+(?:pushed|raised|driven|cranked|maxed|taken)\s+(?:up\s+|out\s+)?(?:as\s+(?:high|far)\s+as|to\s+the\s+(?:max|limit|top))"
+                          r"|\b(?:" + RATEW + r")[\s-]+(?:maximi[sz]ation|maximi[sz]ing|max(?:imum)?)\s+(?:run|test|search|sweep|study|check)\b"
+                          r"|\bwhat\s+(?:per[- ](?:unit|robot|amr|bot)\s+)(?:" + _RATE_SUBJ + r"|speed)\b[^.;?]{0,40}?\b(?:can|could|would|will)\b[^.;?]{0,25}?\b(?:get|reach|sustain|achieve|manage|do|have)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -100,9 +108,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED)
 
 
 def _starts(t: str, patterns) -> list[int]:

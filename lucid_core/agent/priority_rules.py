@@ -53,6 +53,11 @@ RELAX_RATE += [
     r"|if\s+(?:it|that)\s+(?:does\s+not|doesn'?t|won'?t|will\s+not)\s+(?:fit|work)\b)",
     r"\blet\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:drop|give|slide|slip|fall|dip|suffer|come\s+down|go\s+down|take\s+the\s+hit|flex)\b",
 ]
+# issue 17, set I: "all six stay on the floor no matter what", "keep them all"
+KEEP_ROBOTS += [
+    r"\b(?:all|every\s+one)\s+(?:\d+\s+|of\s+them\s+|(?:of\s+)?the\s+(?:\d+\s+)?(?:" + ROBOT + r")\s+|(?:" + ROBOT + r")\s+)?(?:stay|stays|remain|remains|keep\s+running)\s+(?:on\s+(?:the\s+)?(?:floor|shift|line)|in\s+service|online|running|active|deployed|put)\b",
+    r"\bkeep\s+them\s+all\b",
+]
 REROUTE_NO = [
     r"\bstick(?:ing|s)?\s+to\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
     # issue 17, set G: "Third: stay on shortest paths", "keep them on shortest paths"

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import re
 
-from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _FR, _Found, _frac
+from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _FR, _Found, _frac, _to_mbps
 
-_AGAIN = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+as\s+many\s+(?:" + ROBOT + r"\s+)?(?:again|more)\b")
+_AGAIN = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+as\s+many\s+(?:" + ROBOT + r"\s+)?(?:again|more)\b"
+                    r"|\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+again\s+as\s+many(?:\s+(?:" + ROBOT + r"))?\b")  # set I
 _FEWER_SHARE = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in|remove|drop|take\s+away|pull|cut)\s+)?" + _FR + r"\s+(fewer|less|more)\s+(?:" + ROBOT + r")\b")
 _SIGNED = re.compile(r"\b(?:fleet|" + ROBOT + r"|robot\s+count|count)\s+(minus|plus)\s+" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
 _GIVE_UP = re.compile(r"\b(?:give\s+up|giving\s+up|sacrific\w*|los[ei]\w*|shav\w*\s+off|cut|trim|knock\s+off)\s+" + _FR
@@ -42,6 +43,14 @@ _RATE_SUBJECT_SHARE = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(u
 _SIGNED_NOTATION = re.compile(r"(?:^|(?<=[,;(])|(?<=[,;(]\s))(?P<s>[+-])(?P<v>\d+(?:\.\d+)?)\s*(?:%|percent)\s+(?:on\s+the\s+|to\s+the\s+)?(?:per[- ]robot\s+)?"
                               r"(?P<fld>" + RATEW + r"|fleet|" + ROBOT + r")\b")
 _TIMES_NOTATION = re.compile(r"\b(" + RATEW + r"|fleet|" + ROBOT + r")\s*[x×*]\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + r"|%))")
+
+
+# set I: the rate with a signed amount ("rate minus 1.5 Mbps, robots plus 2"), a field that grows or
+# shrinks by a share as its subject ("if the fleet grows by a quarter"), a rate as a percent of today's
+_RATE_SIGNED = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(minus|plus)\s+" + NUM + r"\s*(" + UNIT + r")")
+_SUBJECT_SHARE = re.compile(r"\b(?:the\s+|our\s+)?(fleet|" + ROBOT + r"|robot\s+count|" + RATEW + r")\s+(grows?|grew|growing|increases?|rises?|goes\s+up|shrinks?|shrank|decreases?|drops?|falls?|goes\s+down)\s+by\s+(?:"
+                            + _FR + r"|" + NUM + r"\s*(?:%|percent))")
+_PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|the\s+current|current|what\s+it\s+is(?:\s+now)?|the\s+present|now)(?:\s+(?:" + RATEW + r"|value|level|one))?")
 
 
 def rewrite(t: str) -> str:
@@ -98,6 +107,22 @@ def extract(t: str, f: _Found) -> None:
         if not f.is_used(m.start()):
             x = _frac(m.group(2)) if m.group(2) else float(m.group(3)) / 100
             f.rate_ops.append((m.start(), "mul", 1 + x if m.group(1) == "up" else 1 - x))
+            f.take(m)
+    for m in _RATE_SIGNED.finditer(t):
+        if not f.is_used(m.start(2)):
+            f.rate_ops.append((m.start(), "add", (-1 if m.group(1) == "minus" else 1) * _to_mbps(float(m.group(2)), m.group(3))))
+            f.take(m)
+    for m in _SUBJECT_SHARE.finditer(t):
+        if f.is_used(m.start()):
+            continue
+        up = bool(re.match(r"grow|grew|increas|rise|goes\s+up", m.group(2)))
+        x = _frac(m.group(3)) if m.group(3) else float(m.group(4)) / 100
+        (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
+        f.take(m)
+    for m in _PCT_OF_TODAY.finditer(t):
+        clause = re.split(r"[.;!?]|\band\b", t[max(0, m.start() - 40):m.start()])[-1]
+        if not f.is_used(m.start(1)) and re.search(r"\b(?:" + RATEW + r")\b", clause + m.group(0)):
+            f.rate_ops.append((m.start(), "mul", float(m.group(1)) / 100))
             f.take(m)
     for m in _GIVE_UP.finditer(t):
         if not f.is_used(m.start()):

@@ -147,6 +147,9 @@ def _multiples_of_current(t: str, f: _Found) -> None:
             continue
         x = _factor(m.group(2))
         is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        named = re.search(r"(?:current|present|existing|today'?s)\s*(?:per[- ]robot\s+)?(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*$", m.group(0))
+        if named:  # "robots at double the current rate": the field named after "current" is the one scaled (set I)
+            is_rate = bool(re.match(RATEW, named.group(1))) and not re.match(_FIELD_ROBOTS, named.group(1))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
         f.take(m)
 
