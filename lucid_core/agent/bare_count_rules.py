@@ -34,6 +34,15 @@ _TOTAL = re.compile(r"\b(?:bringing|taking|getting|putting|leaving|brings|takes|
 _TOTAL_NUM = re.compile(r"\s*" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
 
 
+# issue 17, set I: a bare direction and then the value meant ("Fewer robots, I want 15", "more
+# robots, say 8", "lower the rate, I want 9 Mbps"): the value is the target; whether it goes the way
+# the direction says is conflict_rules.direction_target_conflicts'
+DIRECTION_TARGET = re.compile(
+    r"\b(?:(fewer|less|more|extra|additional)\s+(?:" + ROBOT + r")|(lower|reduce|cut|decrease|drop|raise|increase|boost|bump|higher|faster|slower|more|less)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:"
+    + RATEW + r"))\b\s*(?:please\s*)?[,;:-]+\s*(?:please\s*,?\s*)?(?:i\s+want|i'?d\s+like|make\s+it|say|let'?s\s+say|go\s+with|i\s+mean|i'?m\s+thinking)\s+"
+    + NUM + r"(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\d|\.\d|\s*%)")
+
+
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
     for m in _RATE_HELD.finditer(t):
@@ -41,6 +50,10 @@ def extract(t: str, f: _Found) -> None:
         if not f.is_used(m.start(1)) and 0 < v <= 100:
             f.rate_abs.append((m.start(1), v, ""))
             f.used.append(m.span(1))
+    for m in DIRECTION_TARGET.finditer(t):
+        if m.group(1) and not m.group(4) and not f.is_used(m.start(3)) and float(m.group(3)) == int(float(m.group(3))):
+            f.robots_abs.append((m.start(3), int(float(m.group(3)))))  # "fewer robots, I want 8": 8 robots
+            f.used.append(m.span(3))
     for m in _TOTAL.finditer(t):
         n = _TOTAL_NUM.match(t, m.end())
         clause = re.split(r"[.;!?]", t[max(0, m.start() - 50):m.start()])[-1]

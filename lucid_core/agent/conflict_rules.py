@@ -245,3 +245,34 @@ def strong_hold_and_changed(t: str, f: _Found, state: Any) -> None:
         if int(m.group(1)) == state.robots and any(p > m.end() and ((op == "add" and v < 0) or (op == "mul" and v < 1)) for p, op, v in f.robots_ops):
             f.conflicts.append(f"keeps every robot ('{m.group(0).strip()}') and removes some")
             return
+
+
+def direction_target_conflicts(t: str, f: _Found, state: Any) -> None:
+    """"Fewer robots, I want 15" with 12 running, "lower the rate, I want 9 Mbps" at 6 Mbps: the
+    value meant goes against the direction stated (a conflict)."""
+    from lucid_core.agent.bare_count_rules import DIRECTION_TARGET
+
+    for m in DIRECTION_TARGET.finditer(t):
+        word = (m.group(1) or m.group(2)).lower()
+        down = word in ("fewer", "less", "lower", "reduce", "cut", "decrease", "drop", "slower")
+        if m.group(1):
+            new, old, what = float(m.group(3)), state.robots, "robot count"
+        elif m.group(4):
+            new, old, what = _to_mbps(float(m.group(3)), m.group(4)), state.rate_mbps, "rate"
+        else:
+            continue  # a rate with no unit is asked back
+        if old is not None and ((down and new >= old) or (not down and new <= old)):
+            f.conflicts.append(f"'{m.group(0).strip()}' goes against the stated direction of the {what} ({old:g} now)")
+            return
+
+
+# "push the rate as high as it goes, but also keep it as low as possible": the rate maximised and
+# minimised through a pronoun or an ellipsis
+_MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\s+it\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b"
+                     r"|\bas\s+(?:high|fast|much)\s+as\s+possible\s+and\s+as\s+(?:low|small|little)\s+as\s+possible\b")
+
+
+def maximised_and_minimised(t: str, f: _Found, max_rate: bool) -> None:
+    """The rate asked highest and, through "it" or an ellipsis, lowest (a conflict)."""
+    if max_rate and _MIN_IT.search(t):
+        f.conflicts.append("asks for the highest and the lowest rate")

@@ -795,8 +795,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # Naming a scene switches to it; only a stated physical change sets scene_changed (the
     # blind sets' convention: "true when the request says the physical layout changed").
     # ("moved pallets" is robots' work, "moved 3 rack rows" / "moved the shelves" is the layout)
-    # (a switch is "switch/move/go ... to" or "use/load/on the scene"; "loading dock was moved" is physical: set I)
-    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go)\w*\s+(?:over\s+)?to\b|(?:use|load|on)\s+(?:the\s+)?(?:scene|layout|map|twin)\b", h[1])
+    # ("the loading dock was moved" is physical, not "load": set I)
+    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1]) or re.match(r"loading\s+docks?\b", h[1])
                 or re.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
     return scene_id, bool(physical)
 
@@ -1168,6 +1168,9 @@ class EmbeddedParser:
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
             if not f.conflicts:
                 conflict_rules.strong_hold_and_changed(t, f, state)
+            if not f.conflicts:
+                conflict_rules.direction_target_conflicts(t, f, state)
+                conflict_rules.maximised_and_minimised(t, f, bool(c.max_rate))
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:
