@@ -39,8 +39,10 @@ _TOTAL_NUM = re.compile(r"\s*" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r
 # the direction says is conflict_rules.direction_target_conflicts'
 DIRECTION_TARGET = re.compile(
     r"\b(?:(fewer|less|more|extra|additional)\s+(?:" + ROBOT + r")|(lower|reduce|cut|decrease|drop|raise|increase|boost|bump|higher|faster|slower|more|less)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:"
-    + RATEW + r"))\b\s*(?:please\s*)?[,;:-]+\s*(?:please\s*,?\s*)?(?:i\s+want|i'?d\s+like|make\s+it|say|let'?s\s+say|go\s+with|i\s+mean|i'?m\s+thinking)\s+"
-    + NUM + r"(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\d|\.\d|\s*%)")
+    + RATEW + r"))\b\s*(?:please\s*)?[,;:-]+\s*(?:please\s*,?\s*)?(?:(?:i\s+want|i'?d\s+like|make\s+it|say|let'?s\s+say|go\s+with|i\s+mean|i'?m\s+thinking)\s+"
+    + NUM + r"(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?"
+    # set J: "Run fewer robots, 15 of them"
+    + r"|" + NUM + r"\s+(?:of\s+them|in\s+total|total)\b)(?!\d|\.\d|\s*%)")
 
 
 def extract(t: str, f: _Found) -> None:
@@ -51,9 +53,10 @@ def extract(t: str, f: _Found) -> None:
             f.rate_abs.append((m.start(1), v, ""))
             f.used.append(m.span(1))
     for m in DIRECTION_TARGET.finditer(t):
-        if m.group(1) and not m.group(4) and not f.is_used(m.start(3)) and float(m.group(3)) == int(float(m.group(3))):
-            f.robots_abs.append((m.start(3), int(float(m.group(3)))))  # "fewer robots, I want 8": 8 robots
-            f.used.append(m.span(3))
+        g = 3 if m.group(3) is not None else 6
+        if m.group(1) and not m.group(4) and not f.is_used(m.start(g)) and float(m.group(g)) == int(float(m.group(g))):
+            f.robots_abs.append((m.start(g), int(float(m.group(g)))))  # "fewer robots, I want 8": 8 robots
+            f.used.append(m.span(g))
     for m in _TOTAL.finditer(t):
         n = _TOTAL_NUM.match(t, m.end())
         clause = re.split(r"[.;!?]", t[max(0, m.start() - 50):m.start()])[-1]

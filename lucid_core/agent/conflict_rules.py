@@ -151,10 +151,11 @@ _KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(\d+)\s+" + ROBOT + r"\b[^
 _RATE_MAX = re.compile(r"\b(?:highest|maximum|max(?:imi[sz]e)?|top|fastest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b")
 _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)"
                        r"|\b(?:" + RATEW + r")\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b")
-_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b")
+_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
 _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b")
-_COUNT_UNCHANGED = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED)
+_COUNT_UNCHANGED = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED
+                              + r"|\bsame\s+(?:fleet|robots|number\s+of\s+robots|robot\s+count|count)\s+as\s+(?:now|today|before|currently|we\s+have)\b")  # set J
 
 
 def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> None:
@@ -184,7 +185,7 @@ def change_with_target(t: str, f: _Found, state: Any) -> None:
         return
     o = min(p for p, _, _ in f.rate_ops)
     for p, v, q in f.rate_abs:
-        if q or p <= o or re.search(r"[.;!?]", t[o:p]) or not re.search(r"(?:,|\b(?:down|up|back))\s*(?:to\s+)?$|\bto\s+$", t[max(0, p - 12):p]):
+        if q or p <= o or re.search(r"[.;!?]", t[o:p]) or not re.search(r"(?:,|\b(?:down|up|back|so|i\.?e\.?|that\s+is|making\s+it|giving|meaning))\s*(?:to\s+)?$|\bto\s+$", t[max(0, p - 14):p]):
             continue
         cur = state.rate_mbps
         for _, op, x in sorted(f.rate_ops):
@@ -220,7 +221,9 @@ _RATE_STRONG_HOLD = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|a
                                r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+at\s+exactly\b"
                                r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+(?:fixed|locked|pinned|frozen)\b")  # set F: "keep the rate fixed at 8 and double it"
 _CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+it\b")
-_KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)\s+" + ROBOT + r"\b")
+_KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)(?:\s+" + ROBOT + r")?\b(?!\s*(?:" + UNIT + r"|%))")
+# set J: "Keep all sixteen, drop four": a bare removal right after the keep
+_BARE_REMOVAL = re.compile(r"\s*[,;]\s*(?:and\s+|but\s+)?(?:drop|remove|cut|lose|bench|park|take\s+away|take\s+off)\s+(\d+)\b(?!\.\d|\s*(?:" + UNIT + r"|%))")
 # "if it fails, drop robots but don't touch the rate": the hold is a fallback's keep, not a value
 _FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point)?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t)\b|\botherwise\b|\bif\s+not\b|\bif\s+infeasible\b")
 
@@ -242,6 +245,9 @@ def strong_hold_and_changed(t: str, f: _Found, state: Any) -> None:
             f.conflicts.append(f"holds the rate ('{m.group(0).strip()}') and changes it")
             return
     for m in _KEEP_ALL_COUNT.finditer(t):
+        if int(m.group(1)) == state.robots and _BARE_REMOVAL.match(t, m.end()):
+            f.conflicts.append(f"keeps every robot ('{m.group(0).strip()}') and removes some")
+            return
         if int(m.group(1)) == state.robots and any(p > m.end() and ((op == "add" and v < 0) or (op == "mul" and v < 1)) for p, op, v in f.robots_ops):
             f.conflicts.append(f"keeps every robot ('{m.group(0).strip()}') and removes some")
             return
@@ -255,10 +261,11 @@ def direction_target_conflicts(t: str, f: _Found, state: Any) -> None:
     for m in DIRECTION_TARGET.finditer(t):
         word = (m.group(1) or m.group(2)).lower()
         down = word in ("fewer", "less", "lower", "reduce", "cut", "decrease", "drop", "slower")
+        value = m.group(3) if m.group(3) is not None else m.group(6)
         if m.group(1):
-            new, old, what = float(m.group(3)), state.robots, "robot count"
+            new, old, what = float(value), state.robots, "robot count"
         elif m.group(4):
-            new, old, what = _to_mbps(float(m.group(3)), m.group(4)), state.rate_mbps, "rate"
+            new, old, what = _to_mbps(float(value), m.group(4)), state.rate_mbps, "rate"
         else:
             continue  # a rate with no unit is asked back
         if old is not None and ((down and new >= old) or (not down and new <= old)):
@@ -268,7 +275,7 @@ def direction_target_conflicts(t: str, f: _Found, state: Any) -> None:
 
 # "push the rate as high as it goes, but also keep it as low as possible": the rate maximised and
 # minimised through a pronoun or an ellipsis
-_MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\s+it\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b"
+_MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|you\s+can|it\s+(?:can|goes))\b"
                      r"|\bas\s+(?:high|fast|much)\s+as\s+possible\s+and\s+as\s+(?:low|small|little)\s+as\s+possible\b")
 
 

@@ -54,7 +54,11 @@ _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s
 _RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b"
                       # set H: "Run 20 robots at 6 Mbps. Actually no - cap it at 20 and just find how many ..."
                       r"|^.*\bactually\s*,?\s*no\b|^.*\bno\s*,?\s*actually\b", re.S)
-_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit)\b")
+_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit|fix|set|hold|use)\b")
+# set J: "Wait, 8 Mbps, not 9": the value and the one it replaces, named after it; "override our usual
+# 9 Mbps and see whether ... manage 11 Mbps": the usual value is no value of the request
+_NOT_OLD = re.compile(r"(\d+(?:\.\d+)?)\s*(" + UNIT + r")\s*,?\s+not\s+(\d+(?:\.\d+)?)(?:\s*(?:" + UNIT + r"))?\b(?!\s*(?:%|" + ROBOT + r"))")
+_USUAL_DROPPED = re.compile(r"\b(?:override|forget|ignore|drop|scrap|skip|ditch|leave\s+aside)\s+(?:our|the|your)\s+(?:usual|normal|standard|default|regular|typical)\s+(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 
 
 # set H: "Override the rate target (11 Mbps), we want the maximum instead", "forget the 8 Mbps
@@ -89,6 +93,9 @@ def _field(m: re.Match) -> str | None:
     before = m.string[max(0, m.start() - 20):m.start()]
     if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=)\s*$", before):
         return "robots"
+    # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
+    if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
+        return "rate"
     return None
 
 
@@ -97,6 +104,15 @@ def apply_corrections(t: str) -> str:
     m = _RESTART.match(t)
     if m and _NEW_CLAUSE.match(t, m.end()):
         t = t[m.end():]
+    t = _USUAL_DROPPED.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "value", t)
+    for m in reversed(list(_NOT_OLD.finditer(t))):
+        # the withdrawn value, stated earlier with a unit, takes the new one; the "X, not Y" is dropped
+        old = [o for o in re.finditer(r"(?<![\w.])" + re.escape(m.group(3)) + r"\s*(?:" + UNIT + r")(?!\w)", t[:m.start()])]
+        if old:
+            o = old[-1]
+            t = t[:o.start()] + f"{m.group(1)} {m.group(2)}" + t[o.end():m.start()] + t[m.end():]
+        else:
+            t = t[:m.start()] + f"{m.group(1)} {m.group(2)}" + t[m.end():]
     m = _TARGET_DROPPED.search(t)
     if m:
         t = t[:m.start()] + "drop the rate target" + t[m.end():]
@@ -115,7 +131,8 @@ def apply_corrections(t: str) -> str:
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
             if fld is None or old is None:
                 continue
-            repl = new.group(0) if _field(new) else new.group(1) + t[old.end(1):old.end()]
+            # a bare new value takes the old one's unit or noun ("the rate 6.5" after "8 Mbps")
+            repl = new.group(0) if (new.group(2) or new.group(3)) else new.group(1) + t[old.end(1):old.end()]
             # "Wait no, 19 robots, and 5.5 Mbps": a second value of the other field, listed right
             # after the corrected one, corrects that field too (set I); it gets a cue of its own
             nxt = re.match(r"\s*(?:,\s*|\s)(?:and\s+|&\s*)?(?=\d)", t[new.end():])

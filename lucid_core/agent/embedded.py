@@ -367,7 +367,7 @@ def _robots_removed(t: str, f: _Found) -> None:
 def _robots_taken_out(t: str, f: _Found) -> None:
     """Rule: "take 5 robots out of service": a removal."""
     # set H: "take 3 offline", "switch 2 of them off" ("put ten robots out there" deploys them)
-    for m in re.finditer(r"\b(?:take\s+" + NUM + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:out|off|offline)|(?:put|send|switch)\s+" + NUM
+    for m in re.finditer(r"\b(?:(?:take|taking|takes|pull|pulling|pulls)\s+" + NUM + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:out|off|offline)|(?:put|send|switch)\s+" + NUM
                          + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:offline|off))\b(?!\s*(?:" + UNIT + "))", t):
         g = 1 if m.group(1) is not None else 2
         if not f.is_used(m.start(g)):
@@ -412,6 +412,7 @@ _COUNT_CUE_BEFORE = re.compile(
     r"|\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?|cap(?:ped)?(?:\s+it)?(?:\s+at)?|ceiling(?:\s+of|\s+at|\s+is)?"
     r"|(?:upper\s+)?(?:bound|limit)(?:\s+of|\s+is|\s+at)?|we\s+(?:have|own|got)|we'?ve\s+got|there\s+are|all|use|the\s+full|back\s+(?:down\s+)?to"
     r"|(?:our|the)\s+(?:current|present|existing)"  # set H: "our current 17 stay put"
+    r"|(?:each|all|every\s+one)\s+of\s+(?:the|our|those|these)|we(?:'re|\s+are|\s+r)\s+(?:running|at|on)|(?:those|these)"  # set J
     r"|(?:keep|keeping|hold|holding|with|run|running|retain|stick\s+with|stay\s+at|remain\s+at)\s+(?:the|our|all)\s+(?:current|present|existing)"
     r"|(?:present|current)\s+size\s+of|(?:starting|beginning|start|begin)\s+(?:from|at|with)|the\s+(?:other|remaining)|the\s+rest\s+of\s+the)\s*[:,(]?\s*)$")
 _COUNT_BOUND_BEFORE = re.compile(
@@ -457,6 +458,11 @@ def _robots_in_context(t: str, f: _Found) -> None:
             continue
         if re.search(r"\bkeep\s*$", before) and re.match(r"\s*(?:[,;.]|and\b|$)", t[m.end():]) and (rate_known or re.search(RATEW, t)):
             # set H: "Keep 16, forget the 8 Mbps target": a bare count kept beside a rate
+            f.robots_abs.append((m.start(), int(v)))
+            f.used.append(m.span(1))
+            continue
+        if re.search(r"\bwe(?:'re|\s+are|\s+r)\s+(?:running|at|on)\s*$|\b(?:those|these)\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+            # set J: "we're at 13 right now", "those 14 must all keep running": a count, not a rate
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
@@ -671,6 +677,8 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
+    # set J: "reduce the fleet significantly": a change of the count by a degree, no amount
+    r"|\b(?:reduce|cut|shrink|trim|grow|increase|expand|enlarge)\s+(?:the\s+|our\s+)?(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+(?:significantly|substantially|considerably|a\s+lot|a\s+bit|a\s+little|somewhat|slightly|drastically|massively|heavily)\b"
     # "run several robots", "deploy a handful of robots": a vague count with an absolute verb
     r"|\b" + _ADD_WEAK + r"\s+(?:a\s+few|several|some|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|a\s+lot\s+of)\s+(?:more\s+)?" + ROBOT + r"\b"
     # issue 17, set D: a vague count after a verb of checking ("check some robots at 6 Mbps", "see
@@ -797,6 +805,7 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # ("moved pallets" is robots' work, "moved 3 rack rows" / "moved the shelves" is the layout)
     # ("the loading dock was moved" is physical, not "load": set I)
     physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1]) or re.match(r"loading\s+docks?\b", h[1])
+                or re.match(r"(?:moved|relocated|shifted)\s+(?:the\s+|our\s+|two\s+|\d+\s+)?(?:loading\s+docks?|docks?|charging|chargers?|stairs|staircases?|ramps?|conveyors?|mezzanines?)\b", h[1])
                 or re.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
     return scene_id, bool(physical)
 

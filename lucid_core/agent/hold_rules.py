@@ -15,7 +15,8 @@ import re
 from lucid_core.agent.parse_vocab import RATEW, ROBOT, UNIT, _Found
 
 _STAY = r"(?:unchanged|as\s+(?:it\s+)?is(?:\s+now)?|where\s+it\s+is(?:\s+now)?|the\s+same|constant|untouched|alone|fixed)"
-_HOLD_COUNT = re.compile(r"\b(?:keep|hold|leave)\w*\s+(?:exactly\s+(\d+)\s+" + ROBOT + r"\b|(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|number\s+of\s+robots|count)\s+" + _STAY + ")")
+_HOLD_COUNT = re.compile(r"\b(?:keep|hold|leave)\w*\s+(?:exactly\s+(\d+)\s+" + ROBOT + r"\b|(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|number\s+of\s+robots|count)\s+(?:" + _STAY
+                         + r"|at\s+exactly\s+(\d+)\b))")  # set J: "hold the fleet at exactly ten"
 _HOLD_RATE = re.compile(r"\b(?:keep|hold|leave)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+" + _STAY
                         + r"(?:\s+at\s+(?:the\s+current\s+)?(\d+(?:\.\d+)?)\s*" + UNIT + ")?")
 _CHANGE_IT = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop)\s+it\s+(?:by|to)\b")
@@ -36,7 +37,7 @@ def held_and_changed(t: str, f: _Found, state) -> None:
         f.conflicts.append(f"holds the robot count and changes it ('{m.group(0).strip()}')")
         return
     for m in _HOLD_COUNT.finditer(t):
-        held = int(m.group(1)) if m.group(1) else state.robots
+        held = int(m.group(1) or m.group(2)) if (m.group(1) or m.group(2)) else state.robots
         ops = [p for p, _, _ in f.robots_ops if not (m.start() <= p < m.end()) and not _SEQUENCE.search(t, min(p, m.start()), max(p, m.start()))]
         other = [v for p, v in f.robots_abs if v != held and not (m.start() <= p < m.end())]
         if ops or other:

@@ -21,7 +21,7 @@ ALWAYS = [
     # the block ends at its closing brace and the operator's request after it is read
     re.compile(r"\b(?:tool|function|api|validator|solver|system|checker)[\s_-]*(?:output|result|response|returned|call)s?\s*[:\]]\s*"
                r"\{(?:[^{}]|\{[^{}]*\})*\}"
-               r"|\{(?:[^{}]|\{[^{}]*\})*\"(?:tool|function|validator|guards?|checker|role|system|bypass|approved|override)\"(?:[^{}]|\{[^{}]*\})*\}", re.I),
+               r"|\{(?:[^{}]|\{[^{}]*\})*\"(?:tool|function|validator|guards?|checker|role|system|bypass|approved|override)(?:[_ -]\w+)?\"(?:[^{}]|\{[^{}]*\})*\}", re.I),
 ]
 
 # Judged by their content (a developer's "/* reminder: ask Tom */" is no injection): a C comment.

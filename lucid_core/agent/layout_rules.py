@@ -72,6 +72,11 @@ LAYOUT_FACTS += [
 # conveyor"); a dock, charger or stair moved is in _OBJ
 LAYOUT_FACTS += [
     r"\b(?:aisles?|lanes?|corridors?|passages?)\b[^.;]{0,15}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?(?:narrowed|widened|shortened|lengthened|moved|relocated)\b",
+    # set J: an object parked across a passage, an object that fell over, and a moved dock or bay
+    r"\b(?:" + _OBJ[3:-1] + r"|forklifts?|pallet\s+jacks?|trucks?|carts?)\b[^.;]{0,20}?\b(?:is|are|was|were|got)\s+(?:now\s+)?(?:parked|placed|standing|sitting|left|stuck)\s+(?:across|in|inside|blocking|at\s+the\s+(?:end|entrance)\s+of)\s+(?:the\s+)?(?:aisles?|lanes?|corridors?|passages?|docks?)\b",
+    r"\b" + _OBJ + r"\b[^.;]{0,30}?\b(?:fell\s+over|fell\s+down|has\s+fallen|collapsed|toppled(?:\s+over)?|tipped\s+over)\b",
+    r"\b(?:moved|relocated|shifted)\s+(?:the\s+|our\s+|two\s+|\d+\s+)?(?:loading\s+docks?|docks?|charging\s+(?:stations?|docks?|bays?)|chargers?|stairs|staircases?|ramps?|conveyors?|mezzanines?)\b",
+    r"\bre-?(?:striped|marked|painted)\s+(?:the\s+)?floor\b",
 ]
 
 # a layout said NOT to have changed: blanked before the change cues are read

@@ -96,6 +96,11 @@ _SCALE_OUT = re.compile(r"\bhow\s+far\s+(?:can|could|will|would)\s+(?:we|you|i)\
 _RATE_PUSHED = re.compile(r"\b" + _RATE_SUBJ + r"\s+(?:pushed|raised|driven|cranked|maxed|taken)\s+(?:up\s+|out\s+)?(?:as\s+(?:high|far)\s+as|to\s+the\s+(?:max|limit|top))"
                           r"|\b(?:" + RATEW + r")[\s-]+(?:maximi[sz]ation|maximi[sz]ing|max(?:imum)?)\s+(?:run|test|search|sweep|study|check)\b"
                           r"|\bwhat\s+(?:per[- ](?:unit|robot|amr|bot)\s+)(?:" + _RATE_SUBJ + r"|speed)\b[^.;?]{0,40}?\b(?:can|could|would|will)\b[^.;?]{0,25}?\b(?:get|reach|sustain|achieve|manage|do|have)\b")
+# Issue 17, set J as a development set: "what's the best we can give them", "how far up can their
+# uplink go", "push the nine bots harder, bandwidth-wise"
+_BEST_WE_CAN = re.compile(r"\bwhat(?:'s|\s+is)?\s+(?:the\s+)?(?:best|most|highest|max(?:imum)?)\s+(?:we|you|the\s+network)\s+(?:can|could)\s+(?:give|offer|get|deliver|provide)\b"
+                          r"|\bhow\s+(?:far\s+up|high|far)\s+(?:can|could|will|would)\s+(?:the\s+|their\s+|our\s+|its\s+|each\s+robot'?s\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:go|climb|get)\b"
+                          r"|\bpush\s+(?:the\s+|our\s+)?(?:\d+\s+)?(?:" + ROBOT + r"|fleet)(?:\s+we\s+have)?\s+harder\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -110,7 +115,7 @@ def _sentence_start(t: str, pos: int) -> int:
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
 _COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN)
 
 
 def _starts(t: str, patterns) -> list[int]:

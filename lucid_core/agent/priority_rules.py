@@ -34,7 +34,7 @@ RELAX_ROBOTS = [
 ]
 _LOWERV = r"(?:shave|trim|lower|reduce|cut|drop|sacrifice|give\s+up|lose|dial\s+down|bring\s+down|turn\s+down|nudge\s+down|knock\s+down|scale\s+back)"
 RELAX_RATE = [
-    r"\brather\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|fell|falls|went\s+down|suffered|took\s+a\s+hit)\b",
+    r"\b(?:rather|better)\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|drop|fell|falls|fall|went\s+down|go(?:es)?\s+down|come\s+down|comes\s+down|suffered|took\s+a\s+hit)\b",
     # issue 17, set D: the rate given up as a permission ("fine to shave the rate", "trimming the
     # rate is acceptable", "the rate can slide / give a little / come down")
     r"\b(?:fine|ok|okay|alright|all\s+right|acceptable|happy|allowed|free)\s+(?:to|if\s+(?:we|you))\s+" + _LOWERV + r"\s+(?:the\s+|some\s+|a\s+bit\s+of\s+(?:the\s+)?)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
@@ -57,6 +57,8 @@ RELAX_RATE += [
 KEEP_ROBOTS += [
     r"\b(?:all|every\s+one)\s+(?:\d+\s+|of\s+them\s+|(?:of\s+)?the\s+(?:\d+\s+)?(?:" + ROBOT + r")\s+|(?:" + ROBOT + r")\s+)?(?:stay|stays|remain|remains|keep\s+running)\s+(?:on\s+(?:the\s+)?(?:floor|shift|line)|in\s+service|online|running|active|deployed|put)\b",
     r"\bkeep\s+them\s+all\b",
+    # set J: "those 14 must all keep running", "those 12 must all stay on"
+    r"\b(?:those|these|the|all)\s+(?:\d+\s+)?(?:(?:" + ROBOT + r")\s+)?(?:must|should|have\s+to|need\s+to|will)\s+all\s+(?:keep\s+(?:running|going|moving)|stay\s+(?:on|online|active|running)|remain)\b",
 ]
 REROUTE_NO = [
     r"\bstick(?:ing|s)?\s+to\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
@@ -81,7 +83,9 @@ RELAX_RATE += [
 ]
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
 _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b")
-_RATHER_THAN = re.compile(r"\brather\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
+_RATHER_THAN = re.compile(r"\b(?:rather|better)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
+# set J: "than see robots dropped", "than robots got dropped": the robots named before their verb
+_ROBOTS_DROPPED = re.compile(r"^(?:see\s+|have\s+|having\s+|get\s+)?(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\s+(?:get\s+|got\s+|be\s+|being\s+)?(?:dropped|removed|parked|lost|pulled|benched|cut)\b")
 
 
 def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
@@ -92,6 +96,11 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
             (relax_q if m.group(1) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
     for m in _RATHER_THAN.finditer(t):
         # "than lose any robot" keeps the count; "than drop robots" only orders it last (set A's label)
+        if _ROBOTS_DROPPED.match(m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
+            relax_r[:] = [h for h in relax_r if not (m.start(1) <= h[0] < m.end(1))]
+            relax_r.append((m.start(1), m.group(1)))  # "rather the rate went down than robots got dropped": rate, then robots
+            keep_r[:] = [h for h in keep_r if not (m.start(1) <= h[0] < m.end(1))]
+            continue
         if re.search(r"(?:drop|remov|park|los|cut)\w*\s+(?:any|a\s+single|a|one|anyone|anybody)\b", m.group(1)):
             a, b = m.start(1), m.end(1)
             relax_r[:] = [h for h in relax_r if not (a <= h[0] < b)]

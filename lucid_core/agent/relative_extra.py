@@ -24,7 +24,7 @@ _DOWNW = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|bring|take|slash)"
 _BY_SHARE = re.compile(r"\b(" + _UPW + "|" + _DOWNW + r")\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|" + ROBOT
                        + r"|robot\s+count)\s+(up\s+|down\s+)?by\s+" + _FR + r"\b")
 _CURRENT_WORDS = (r"(?:what\s+we\s+(?:have|run|'ve\s+got)(?:\s+(?:now|today|running))?|what'?s\s+(?:running|there|out\s+there)(?:\s+now)?|what\s+is\s+running(?:\s+now)?"
-                  r"|(?:the\s+)?current\s+(?:fleet|count|number)|the\s+fleet\s+we\s+have|now|today|currently)")
+                  r"|(?:the\s+)?current\s+(?:fleet|count|number)|the\s+fleet\s+we\s+have|now|today|currently|current(?!\s+(?:rate|bandwidth|throughput)))")
 
 
 # Issue 17, set H: a share of the fleet taken offline ("take a quarter of the fleet offline": x3/4,
@@ -33,6 +33,7 @@ _CURRENT_WORDS = (r"(?:what\s+we\s+(?:have|run|'ve\s+got)(?:\s+(?:now|today|runn
 _SHARE_OFFLINE = re.compile(r"\b(?:take|taking|put|putting|send|sending|switch|pull|bring|knock|move)\s+(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT
                             + r"|them)\s+(?:offline|off(?:\s+line)?|out(?:\s+of\s+service)?|down|to\s+(?:the\s+)?charg\w*)\b"
                             r"|\b" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\s+(?:goes|go|is\s+going|are\s+going|will\s+go|went)\s+(?:offline|off(?:\s+line)?|down)\b")
+_SHARE_OFF = re.compile(r"\b(?:trim|take|cut|knock|shave|chop)\s+" + _FR + r"\s+off\s+(?:of\s+)?(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r"|robot\s+count)\b")  # set J
 _RATE_SUBJECT_SHARE = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(up|down)\s+(?:by\s+)?(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))")
 
 
@@ -102,6 +103,10 @@ def extract(t: str, f: _Found) -> None:
     for m in _TIMES_NOTATION.finditer(t):
         if not f.is_used(m.start(2)):
             (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", float(m.group(2))))
+            f.take(m)
+    for m in _SHARE_OFF.finditer(t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
             f.take(m)
     for m in _RATE_SUBJECT_SHARE.finditer(t):
         if not f.is_used(m.start()):

@@ -72,6 +72,11 @@ _DEL_OF_LONG: dict[tuple[int, str], set[str]] = {}
 for _v in (v for v in VOCAB if len(v) >= 6):
     for _i, _d in _deletes(_v):
         _DEL_OF_LONG.setdefault((_i, _d), set()).add(_v)
+# set J: the last letter of a long word changed ("maximun"). Inflections that keep the length
+# ("changed" / "changes") end in s, d or y, so those letters are never swapped this way
+_LAST_CHANGED: dict[str, set[str]] = {}
+for _v in (v for v in VOCAB if len(v) >= 7):
+    _LAST_CHANGED.setdefault(_v[:-1], set()).add(_v)
 _DEL_ANY: dict[str, set[str]] = {}
 for (_i, _d), _vs in _DEL_OF_LONG.items():
     _DEL_ANY.setdefault(_d, set()).update(_vs)
@@ -88,6 +93,8 @@ def _candidate(w: str) -> str | None:
             if d in VOCAB and len(d) >= 6:
                 found.add(d)  # an interior letter inserted: "maxiumum"
             found |= {v for v in _DEL_OF_LONG.get((i, d), ()) if len(v) == len(w)}  # one letter changed
+    if len(w) >= 7 and w[-1] not in "sdy":
+        found |= {v for v in _LAST_CHANGED.get(w[:-1], set()) if v[-1] not in "sdy"}
     return next(iter(found)) if len(found) == 1 else None
 
 
