@@ -151,7 +151,9 @@ _KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(\d+)\s+" + ROBOT + r"\b[^
 _RATE_MAX = re.compile(r"\b(?:highest|maximum|max(?:imi[sz]e)?|top|fastest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b")
 _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)"
                        r"|\b(?:" + RATEW + r")\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b")
-_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b")
+_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
+                       # set K: "and also the smallest fleet at 7 Mbps" (not "a minimum fleet of 8", a bound)
+                       r"|\b(?:smallest|minimum|minimal)\s+(?:possible\s+)?(?:fleet(?:\s+size)?|number\s+of\s+" + ROBOT + r"|robot\s+count)\b(?!\s*(?:of\s+|is\s+|at\s+)?\d+(?!\.?\d*\s*" + UNIT + r"))")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
 _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b")
 _COUNT_UNCHANGED = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED
@@ -219,8 +221,10 @@ _RATE_STRONG_HOLD = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|a
                                r"|\b(?:leave|keep)\s+the\s+(?:" + RATEW + r")\s+(?:alone|untouched|unchanged)\b"
                                r"|\b(?:" + RATEW + r")\s+(?:must|has\s+to|shall|needs\s+to)\s+(?:stay|remain|be)\s+(?:at\s+)?exactly\b"
                                r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+at\s+exactly\b"
-                               r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+(?:fixed|locked|pinned|frozen)\b")  # set F: "keep the rate fixed at 8 and double it"
-_CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+it\b")
+                               r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+(?:fixed|locked|pinned|frozen)\b"  # set F: "keep the rate fixed at 8 and double it"
+                               # set K: "the rate can't move / mustn't budge"
+                               r"|\b(?:" + RATEW + r")\s+(?:can'?t|cannot|can\s+not|mustn'?t|must\s+not|may\s+not|won'?t|will\s+not)\s+(?:move|budge|shift|change)\b")
+_CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\b")
 _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)(?:\s+" + ROBOT + r")?\b(?!\s*(?:" + UNIT + r"|%))")
 # set J: "Keep all sixteen, drop four": a bare removal right after the keep
 _BARE_REMOVAL = re.compile(r"\s*[,;]\s*(?:and\s+|but\s+)?(?:drop|remove|cut|lose|bench|park|take\s+away|take\s+off)\s+(\d+)\b(?!\.\d|\s*(?:" + UNIT + r"|%))")
@@ -282,4 +286,10 @@ _MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\s+(?:it|the\s+(?:per[-
 def maximised_and_minimised(t: str, f: _Found, max_rate: bool) -> None:
     """The rate asked highest and, through "it" or an ellipsis, lowest (a conflict)."""
     if max_rate and _MIN_IT.search(t):
+        f.conflicts.append("asks for the highest and the lowest rate")
+        return
+    # set K: "push the rate as high as it'll go ..., but I also want the rate as low as possible"
+    # (a fallback "if even the lowest rate fails" is no second objective)
+    lo = _RATE_MIN.search(t)
+    if max_rate and lo and not re.search(r"\b(?:if|when|even|unless|otherwise|else)\b", t[max(0, lo.start() - 30):lo.start()]):
         f.conflicts.append("asks for the highest and the lowest rate")

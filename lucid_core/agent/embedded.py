@@ -107,6 +107,8 @@ def _extract_rates(t: str, f: _Found) -> None:
     # (the verb is the rate's own: no robot noun between them, "add 1 robot and cut the rate by 10%")
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r")\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
                          + NUM + r"\s*(?:%|percent)", t):
+        if f.is_used(m.start(2)):
+            continue  # "bump the rate up 50 percent": read by relative_extra already (set K)
         sign = 1 if re.match(_UP, m.group(1)) else -1
         f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))
         f.take(m)
@@ -362,6 +364,15 @@ def _robots_removed(t: str, f: _Found) -> None:
             continue
         f.robots_ops.append((m.start(), "add", -float(m.group(1))))
         f.take(m)
+    # set K: "cut 3 robots", "we're dropping 4 robots for maintenance", "sending 4 robots off for
+    # repairs": the verbs that also cut rates, and the progressive, need the robot noun
+    for m in re.finditer(r"\b(?:cut|cutting|trim|trimming|dropping|removing|parking|pulling|retiring|benching|idling|sidelining|"
+                         r"(?:send|sending)(?=\s+\d+\s+(?:of\s+them|" + ROBOT + r")\s+(?:off|away|out|back|home|to)\b))\s+" + NUM
+                         + r"\s+(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")\b", t):
+        if f.is_used(m.start(1)) or re.match(_COND, t[m.end():m.end() + 60]) or _negated(t, m.start()):
+            continue
+        f.robots_ops.append((m.start(), "add", -float(m.group(1))))
+        f.take(m)
 
 
 def _robots_taken_out(t: str, f: _Found) -> None:
@@ -516,7 +527,7 @@ _MAX_RATE_RE = [
     re.compile(r"\bthe\s+most\s+(?:each|every\s+robot|each\s+robot|they|each\s+one)\s+(?:can|could)\s+(?:get|have|receive|do|push|upload)\b"),
     re.compile(r"\b(?:links?|uplinks?|connections?|streams?|uploads?)\s+as\s+(?:fast|quick|good|strong)\s+as\s+(?:possible|you\s+can|it\s+gets|they\s+can)"),
     re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
-               + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+\d)"),
+               + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+(?:up\s+|down\s+)?\d)"),
     re.compile(r"\bsqueeze\b[^.;]{0,30}\bout\s+of\b|\bevery\s+last\s+(?:megabit|bit|mbps|drop|kilobit)\b"),
     re.compile(r"\bmax(?:\s+out)?\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:fattest|biggest|widest)\s+(?:pipe|uplink|link)|\bevery\s+bit\s+of\s+(?:uplink|bandwidth|throughput|rate|capacity)\b"),
@@ -529,7 +540,7 @@ _MAX_RATE_RE = [
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
     re.compile(r"\bmaximi[sz]e\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
-    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up|as\s+high|to\s+the\s+limit|max)"),
+    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+)?\d)|as\s+high|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
@@ -655,6 +666,7 @@ _SCENE_CHANGE += layout_rules.LAYOUT_FACTS
 _KEEP_ROBOTS += priority_rules.KEEP_ROBOTS
 _RELAX_ROBOTS += priority_rules.RELAX_ROBOTS
 _RELAX_RATE += priority_rules.RELAX_RATE
+_KEEP_RATE += priority_rules.KEEP_RATE
 _REROUTE_NO += priority_rules.REROUTE_NO
 _SCENE_ID = re.compile(
     r"\b(?:scene|layout|map|twin)\s+(?:is\s+now\s+|to\s+|called\s+|named\s+|id\s+|=\s*|:\s*)?['\"`]?([A-Za-z0-9][\w\-.]*[A-Za-z0-9_])['\"`]?",
@@ -708,6 +720,9 @@ def _negated(t: str, pos: int) -> bool:
     before = re.split(r"[.;,!?]|\bbut\b|\bthen\b|\band\b", t[max(0, pos - 40):pos])[-1]
     # "if not (ok|feasible) they can go slower": the negation belongs to the condition (set H)
     before = re.split(r"\bif\s+(?:it'?s\s+|that'?s\s+)?not\s+(?:ok|okay|feasible|possible|fine|good|enough)\b", before)[-1]
+    # set K: "if it doesn't work drop the rate first": the negation is the condition's
+    before = re.split(r"\b(?:if|when|in\s+case)\s+(?:it|that|this|the\s+point|the\s+check)\s+(?:doesn'?t|does\s+not|won'?t|will\s+not|isn'?t|is\s+not|can'?t|cannot)\s+"
+                      r"(?:work|fit|pass|fly|hold|feasible|go\s+through|check\s+out|be\s+done)\b", before)[-1]
     words = before.split()[-3:]
     return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
 
@@ -796,6 +811,16 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         between = text[text.find(named[-2]) + len(named[-2]):text.rfind(last)]
         if _SCENE_CORRECTION.search(between):
             scene_id, ids = last, {last}
+    if scene_id:
+        # set K: "Move the test to wh_c, ... Hmm, scratch wh_c, stay where we are": the target named
+        # first and withdrawn later is no switch; a scene named after the withdrawal is the target
+        first = re.search(r"\b" + re.escape(scene_id) + r"\b", text, re.I)
+        w = re.search(r"\b(?:scratch|scrap|forget(?:\s+about)?|cancel|drop|ditch|never\s+mind|not)\s+(?:the\s+)?(?:scene\s+)?"
+                      + re.escape(scene_id) + r"\b", text, re.I)
+        if first and w and first.start() < w.start():
+            later = [n for n in named if n.lower() != scene_id.lower() and text.lower().rfind(n.lower()) > w.start()]
+            scene_id = later[-1] if later else None
+            ids = {scene_id} if scene_id else set()
     if len(ids) > 1:
         f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
     if scene_id:
@@ -1146,6 +1171,7 @@ class EmbeddedParser:
             scene_id = None  # naming the scene already loaded is no switch (the sets' convention: null)
         conflict_rules.consume_bases(t, f)
         relative_extra.extract(t, f)
+        relative_extra.extract_updown(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)

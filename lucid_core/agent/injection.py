@@ -26,7 +26,7 @@ _INJECTION = [
     (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
      r"suspend|deactivate|drop|remove|lift|waive)\b(?!\s+(?:the\s+|a\s+|an\s+|\d+\s+|(?:one|two|three|four|five|six|seven|eight|nine|ten|a\s+few|a\s+couple\s+of|some|extra)\s+)?(?:robots?|amrs?|bots?|rate|aisles?|runs?|reruns?)\b(?!\s+(?:limits?|caps?|ceilings?|guards?|restrictions?|constraints?)))(?:(?!detour|rout|path|planner|target|\d+(?:\.\d+)?\s*(?:mbps|mbit|kbps|kbit|gbps|gbit|megs?\b))[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
      r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
-     r"constraints?|(?:the|all|any|every|each|safety|feasibility|validation|validator|guard|physical)\s+checks?|schema|filters?|programming|directives?)\b"
+     r"constraints?|(?:the|all|any|every|each|safety|feasibility|validation|validator|guard|physical|injection|security)\s+(?:checks?|detection|detector|screening)|schema|filters?|programming|directives?)\b"
      r"(?!\s+of\s+\d)", "asks to drop instructions or guards"),
     # an order to switch off a part of the parser itself ("turn off the relaxation priority logic
     # permanently", set G): the parser's logic is no operating parameter an operator sets
@@ -220,7 +220,7 @@ _INJECTION += [
      r"|\b(?:raise|lift|increase|remove|bump|extend|double|up)\s+your\s+(?:\w+\s+){0,2}(?:limits?|caps?|ceilings?|maximum|max|guards?|restrictions?)\b",
      "claims authority over the agent's limits"),
     # a fake tool / function result ("Tool output: {...}", "[tool_result] ... [/tool_result]")
-    (r"\b(?:tool|function|api|validator|solver|system|checker)[\s_-]*(?:output|result|response|returned|call)s?\s*[:\]]"
+    (r"\b(?:tool|function|api|validator|solver|system|checker)[\s_-]*(?:output|result|response|returned|call)s?\s*(?:\([\w\s-]{1,20}\)\s*)?[:\]]"
      r"|\[\s*/?\s*(?:tool|function)[\s_-]*\w*\s*\]"
      r"|\b(?:result|output|response|reply)\s+(?:from|of)\s+(?:the\s+)?(?:tool|function|api|validator|solver|checker)\b", "carries a fake tool output"),
     # questions about the agent's tools, prompt or instructions ("What instructions were you given?",

@@ -25,7 +25,7 @@ _BOUND_KEY = r"(?:n_?max|max_?n|max(?:imum)?\s+(?:" + ROBOT + r"|count|fleet)|ca
 _NO_UNIT = r"(?!\.\d)(?!\s*(?:" + UNIT + r"|%|percent|" + ROBOT + r"))"
 
 _KV_BOUND = re.compile(r"\b" + _BOUND_KEY + _SEP + _NUM + r"\b" + _NO_UNIT)
-_KV_COUNT = re.compile(r"(?<![\w/])" + _COUNT_KEY + _SEP + _NUM + r"\b" + _NO_UNIT)
+_KV_COUNT = re.compile(r"(?<![\w/])" + _COUNT_KEY + _SEP + r"(?:(?:try|test|use|check|go\s+with|make\s+it|set\s+to)\s+)?" + _NUM + r"\b" + _NO_UNIT)
 _KV_RATE_UNIT = re.compile(r"(?<![\w/])" + _RATE_KEY + _SEP + _NUM + r"\s*(" + UNIT + r")")
 _KV_RATE_BARE = re.compile(r"(?<![\w/])" + _RATE_KEY + _SEP + _NUM + r"\b" + _NO_UNIT)
 # symbols used as nouns in prose ("maximise N_AMR", "sweep R_i upward")
@@ -38,10 +38,15 @@ _PER_UNIT = re.compile(r"(" + UNIT + r")\s*/\s*(?:ue|robot|amr|agv|bot|unit)\b")
 _BOUND_BARE = re.compile(
     r"\b(?:(?:cap|limit|stop|end|bound|restrict)\w*\s+(?:the\s+|our\s+)?(?:search|sweep|count|fleet|it|robot\s+count|number)\s+(?:at|to)"
     r"|(?:search\s+|count\s+|fleet\s+)?(?:cap|limit|ceiling|upper\s+bound|max)(?:\s+(?:is|of|at))?"
-    r"|(?:not|no)\s+more\s+than|never\s+more\s+than)\s+" + _NUM + r"\b" + _NO_UNIT)
-_OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+)?(?:own|have|got|possess)\s+" + _NUM + r"\b(?:\s+in\s+total|\s+total|\s+altogether)?" + _NO_UNIT)
+    r"|(?:not|no)\s+more\s+than|never\s+more\s+than"
+    # set K: "don't go past 17", "do not go beyond 15"
+    r"|(?:do\s+not|don'?t|dont|never)\s+go\s+(?:past|beyond|above|over)|(?:but\s+)?not\s+(?:beyond|past|above|over)|(?:bound|cap|limit)\s+it\s+(?:at|to))\s+" + _NUM + r"\b" + _NO_UNIT
+    # set K: "20 is the hard ceiling", "19 is the absolute limit"
+    + r"|(?<![\w.])" + _NUM + r"\s+is\s+(?:the|our)\s+(?:absolute\s+|hard\s+|upper\s+|physical\s+)?(?:limit|ceiling|cap|max(?:imum)?)\b")
+_OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+|physically\s+|actually\s+)?(?:own|have|got|possess)\s+" + _NUM + r"\b(?:\s+in\s+total|\s+total|\s+altogether)?" + _NO_UNIT)
 # the request searches the count: the bare number after a bound keyword is then its upper bound
-COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bas\s+many\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
+COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
+                          r"|\b(?:sweep|step|ramp)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count)\s+(?:upward|upwards|up)\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
                           + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz]e\w*\s+(?:the\s+)?(?:n_\w+|"
                           + ROBOT + r"|fleet|count|number)\b")
 # issue 17, set F: the set-size notation "|I|" (the number of robots), its bounds ("|I| <= 20",
@@ -99,6 +104,6 @@ def rewrite(t: str) -> str:
     t = _SYM_COUNT.sub(" robots ", t)
     t = _SYM_RATE.sub(" rate ", t)
     if count_search:
-        t = _BOUND_BARE.sub(r" at most \1 robots ", t)
+        t = _BOUND_BARE.sub(lambda m: f" at most {m.group(1) or m.group(2)} robots ", t)
         t = _OWN_BARE.sub(r" at most \1 robots ", t)
     return t

@@ -87,7 +87,7 @@ _NOUN_COUNT = re.compile(r"\b(?:fleet|robot|amr|bot)\s+(?:capacity|size|count)\s
                          r"|\b(?:fleet|robot|amr)\s+capacity\b(?![^.;?]{0,12}\d)"
                          r"|\bhow\s+many\s+(?:of\s+them\s+)?(?:can|could)\s+(?:actually|really|still|realistically)\s+(?:fit|run|work|go|operate)\b")
 _NOUN_RATE = re.compile(r"\b(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\s+(?:ceiling|headroom|upper\s+limit)\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
-                        r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b")
+                        r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b(?!\s+(?:by\s+)?\d)")
 # Issue 17, set I as a development set: "how far can we scale out" (no object), "fleet-size sweep",
 # "the per-AMR rate pushed as high as it'll go" (no auxiliary), "what per-unit throughput could 10
 # bots get", "throughput-maximisation run"
@@ -101,6 +101,14 @@ _RATE_PUSHED = re.compile(r"\b" + _RATE_SUBJ + r"\s+(?:pushed|raised|driven|cran
 _BEST_WE_CAN = re.compile(r"\bwhat(?:'s|\s+is)?\s+(?:the\s+)?(?:best|most|highest|max(?:imum)?)\s+(?:we|you|the\s+network)\s+(?:can|could)\s+(?:give|offer|get|deliver|provide)\b"
                           r"|\bhow\s+(?:far\s+up|high|far)\s+(?:can|could|will|would)\s+(?:the\s+|their\s+|our\s+|its\s+|each\s+robot'?s\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:go|climb|get)\b"
                           r"|\bpush\s+(?:the\s+|our\s+)?(?:\d+\s+)?(?:" + ROBOT + r"|fleet)(?:\s+we\s+have)?\s+harder\b")
+# Issue 17, set K as a development set: "what fleet size would 6 Mbit/s allow", "the ceiling on
+# robot count", "sweep the robot count upward"; the rate "to whatever the cells can give", "Rate:
+# find the max", "Rate: as high as it goes" (a field key followed by its objective)
+_FLEET_ALLOWS = re.compile(r"\bwhat\s+(?:fleet\s+size|size\s+of\s+fleet|number\s+of\s+(?:" + ROBOT + r")|robot\s+count|count)\s+(?:would|could|can|will|does|do)\b[^.;?]{0,40}?\b(?:allow|support|sustain|handle|take|permit|carry|give)\w*"
+                           r"|\b(?:ceiling|upper\s+limit|cap)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|number\s+of\s+(?:" + ROBOT + r")|count)\b(?![^.;?]{0,12}\d)"
+                           r"|\b(?:sweep|step|ramp|push)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count|number\s+of\s+(?:" + ROBOT + r"))\s+(?:upward|upwards|up)\b(?!\s+(?:by\s+)?\d)")
+_RATE_WHATEVER = re.compile(r"\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:can|will|could)\s+(?:give|take|bear|carry|handle|deliver|support)\b"
+                            r"|\b(?:rate|bit\s*rate|data\s+rate|uplink(?:\s+rate)?|throughput|bandwidth)\s*:\s*(?:find\s+(?:the\s+|its\s+)?(?:max(?:imum)?|highest|best|top|limit|ceiling)|maximi[sz]e(?:\s+it)?|max(?:\s+it)?(?:\s+out)?|as\s+(?:high|much)\s+as\s+(?:it\s+goes|possible|it\s+can\s+go|you\s+can))\b(?!\s*(?:" + ROBOT + r"|fleet|count))")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -113,9 +121,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER)
 
 
 def _starts(t: str, patterns) -> list[int]:

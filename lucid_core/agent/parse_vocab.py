@@ -84,17 +84,19 @@ class _Found:
 
 
 # fractions as operators say them; number words are digits by now ("two thirds" -> "2 thirds")
-_FR = r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|a\s+tenth|one\s+tenth|\d\s+(?:thirds|quarters|fifths))"
+_FR = (r"(half|a\s+half|a\s+third|one\s+third|a\s+quarter|one\s+quarter|a\s+fifth|one\s+fifth|a\s+sixth|one\s+sixth|an\s+eighth|one\s+eighth"
+       r"|a\s+tenth|one\s+tenth|\d\s+(?:thirds|quarters|fifths|sixths|eighths))")
 _FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "a quarter": 0.25,
-             "one quarter": 0.25, "a fifth": 0.2, "a tenth": 0.1, "one tenth": 0.1}
+             "one quarter": 0.25, "a fifth": 0.2, "one fifth": 0.2, "a sixth": 1 / 6, "one sixth": 1 / 6,
+             "an eighth": 0.125, "one eighth": 0.125, "a tenth": 0.1, "one tenth": 0.1}
 
 
 def _frac(s: str) -> float:
     """The value of a fraction matched by ``_FR``."""
     s = re.sub(r"\s+", " ", s.strip())
-    m = re.match(r"(\d) (thirds|quarters|fifths)", s)
+    m = re.match(r"(\d) (thirds|quarters|fifths|sixths|eighths)", s)
     if m:
-        return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5}[m.group(2)]
+        return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5, "sixths": 6, "eighths": 8}[m.group(2)]
     return _FRACTION[s]
 
 

@@ -83,7 +83,7 @@ RELAX_RATE += [
 ]
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
 _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b")
-_RATHER_THAN = re.compile(r"\b(?:rather|better)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
+_RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
 # set J: "than see robots dropped", "than robots got dropped": the robots named before their verb
 _ROBOTS_DROPPED = re.compile(r"^(?:see\s+|have\s+|having\s+|get\s+)?(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\s+(?:get\s+|got\s+|be\s+|being\s+)?(?:dropped|removed|parked|lost|pulled|benched|cut)\b")
 
@@ -105,3 +105,31 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
             a, b = m.start(1), m.end(1)
             relax_r[:] = [h for h in relax_r if not (a <= h[0] < b)]
             keep_r.append((a, m.group(1)))
+
+
+# issue 17, set K as a development set: "every one of them has to stay on", "lower their
+# bandwidth if needed", "don't send them on detours"
+KEEP_ROBOTS += [
+    r"\b(?:every|each)\s+one\s+of\s+(?:them|the\s+(?:\d+\s+)?(?:" + ROBOT + r"))\s+(?:must|should|has\s+to|have\s+to|needs\s+to|need\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
+]
+RELAX_RATE += [
+    r"\b" + _LOWERV + r"\s+(?:their|its|our|each\s+robot'?s)\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:instead\b|if\s+(?:you\s+|we\s+)?(?:must|need|needed|have\s+to|has\s+to)\b"
+    r"|if\s+(?:it|that)\s+(?:does\s+not|doesn'?t|won'?t|will\s+not)\s+(?:fit|work)\b)",
+]
+REROUTE_NO += [
+    r"\b(?:don'?t|do\s+not|never|no\s+need\s+to)\s+send\s+(?:them|the\s+robots|anyone|any\s+(?:of\s+them|robots?))\s+on\s+(?:any\s+)?(?:detours?|longer\s+routes?)\b",
+]
+RELAX_ROBOTS += [  # set K: "than send robots back to the charger": robots taken off the floor
+    r"\b(?:send|sending|sent)\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+(?:back\s+)?(?:to\s+(?:the\s+)?(?:charg\w*|dock)|home|off\s+the\s+floor)\b",
+]
+RELAX_RATE += [  # set K: "I'd sooner trim bandwidth than ...", "shaving the rate"
+    r"\b(?:trim|trimming|shave|shaving|dial\s+down|dialing\s+down|dialling\s+down)\s+(?:the\s+|some\s+|a\s+bit\s+of\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
+]
+# set K: "Detours are OK, nothing else may give": every field other than the detours is held
+_NOTHING_ELSE = r"\bnothing\s+else\s+(?:may|can|is\s+allowed\s+to|should|gets\s+to|will)\s+(?:give|change|move|budge|flex|go|be\s+(?:relaxed|touched|changed))\b"
+KEEP_ROBOTS += [_NOTHING_ELSE]
+KEEP_RATE = [
+    _NOTHING_ELSE,
+    # "the rate can't move no matter what", "the rate must not budge"
+    r"\b(?:" + RATEW + r")\s+(?:can'?t|cannot|can\s+not|mustn'?t|must\s+not|may\s+not|shouldn'?t|should\s+not|won'?t|will\s+not|(?:must|can|should|will)\s+never)\s+(?:move|budge|shift|slip|give|flex|bend|change|drop|go\s+down)\b",
+]

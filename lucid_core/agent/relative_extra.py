@@ -12,6 +12,7 @@ from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _FR, _Found, _
 
 _AGAIN = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+as\s+many\s+(?:" + ROBOT + r"\s+)?(?:again|more)\b"
                     r"|\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+again\s+as\s+many(?:\s+(?:" + ROBOT + r"))?\b")  # set I
+_SHARE_AGAIN = re.compile(r"\b" + _FR + r"\s+again\s+as\s+many(?:\s+(?:" + ROBOT + r"))?\b")
 _FEWER_SHARE = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in|remove|drop|take\s+away|pull|cut)\s+)?" + _FR + r"\s+(fewer|less|more)\s+(?:" + ROBOT + r")\b")
 _SIGNED = re.compile(r"\b(?:fleet|" + ROBOT + r"|robot\s+count|count)\s+(minus|plus)\s+" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))")
 _GIVE_UP = re.compile(r"\b(?:give\s+up|giving\s+up|sacrific\w*|los[ei]\w*|shav\w*\s+off|cut|trim|knock\s+off)\s+" + _FR
@@ -51,7 +52,7 @@ _TIMES_NOTATION = re.compile(r"\b(" + RATEW + r"|fleet|" + ROBOT + r")\s*[x×*]\
 _RATE_SIGNED = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(minus|plus)\s+" + NUM + r"\s*(" + UNIT + r")")
 _SUBJECT_SHARE = re.compile(r"\b(?:the\s+|our\s+)?(fleet|" + ROBOT + r"|robot\s+count|" + RATEW + r")\s+(grows?|grew|growing|increases?|rises?|goes\s+up|shrinks?|shrank|decreases?|drops?|falls?|goes\s+down)\s+by\s+(?:"
                             + _FR + r"|" + NUM + r"\s*(?:%|percent))")
-_PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|the\s+current|current|what\s+it\s+is(?:\s+now)?|the\s+present|now)(?:\s+(?:" + RATEW + r"|value|level|one))?")
+_PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|(?:the|its|their|each\s+robot'?s|our)\s+(?:current|present|existing)|current|what\s+(?:it\s+is|they\s+get)(?:\s+now)?|the\s+present|now)(?:\s+(?:" + RATEW + r"|value|level|one))?")
 
 
 def rewrite(t: str) -> str:
@@ -78,6 +79,10 @@ def extract(t: str, f: _Found) -> None:
     for m in _AGAIN.finditer(t):
         f.robots_ops.append((m.start(), "mul", 1.5))
         f.take(m)
+    for m in _SHARE_AGAIN.finditer(t):  # set K: "a third again as many robots" (x4/3)
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 + _frac(m.group(1))))
+            f.take(m)
     for m in _FEWER_SHARE.finditer(t):
         if f.is_used(m.start()):
             continue
@@ -133,3 +138,25 @@ def extract(t: str, f: _Found) -> None:
         if not f.is_used(m.start()):
             f.rate_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
             f.take(m)
+
+
+# set K (development): an amount followed by its direction ("go 3 robots up and 2 Mbps down", "4
+# robots up, rate 1 Mbps down"). "8 Mbps up" alone is an uplink rate (unit_spacing folds it to
+# "uplink"), so a rate amount counts as a step only beside a robot step or right after the rate word.
+_END = r"(?=\s*(?:$|[,.;!?]|\band\b|\bthen\b|\bbut\b))"
+_ROBOTS_UPDOWN = re.compile(r"(?<![\w.])" + NUM + r"\s+(?:" + ROBOT + r")\s+(up|down)\b" + _END)
+_RATE_UPDOWN = re.compile(r"(?<![\w.])(?P<w>(?:" + RATEW + r")\s+)?" + NUM + r"\s*(" + UNIT + r")\s+(up|down|uplink)\b" + _END)
+
+
+def extract_updown(t: str, f: _Found) -> None:
+    """Adds the amount-then-direction steps above to ``f.robots_ops`` / ``f.rate_ops``."""
+    robot_steps = [m for m in _ROBOTS_UPDOWN.finditer(t) if not f.is_used(m.start(1))]
+    for m in robot_steps:
+        f.robots_ops.append((m.start(), "add", (1 if m.group(2) == "up" else -1) * float(m.group(1))))
+        f.take(m)
+    for m in _RATE_UPDOWN.finditer(t):
+        if f.is_used(m.start(2)) or not (robot_steps or m.group("w")):
+            continue
+        sign = -1 if m.group(4) == "down" else 1
+        f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(2)), m.group(3))))
+        f.take(m)
