@@ -45,8 +45,20 @@ DIRECTION_TARGET = re.compile(
     + r"|" + NUM + r"\s+(?:of\s+them|in\s+total|total)\b)(?!\d|\.\d|\s*%)")
 
 
+# issue 17, set L: "can we do eighteen at eight megs?", "could we run 16 at 4 Mbps?", "let's do 14 at
+# 7 Mbps": a bare number run at a rate is the robot count
+_N_AT_RATE = re.compile(r"\b(?:(?:can|could|shall|should|would|will)\s+we\s+(?:do|run|handle|manage|support|field|try|go\s+with|have|get)"
+                        r"|let'?s\s+(?:do|run|try|go\s+with)|we'?ll\s+(?:do|run|try|go\s+with)|try)\s+" + NUM
+                        + r"\s+(?:at|with|on)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")")
+
+
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
+    for m in _N_AT_RATE.finditer(t):
+        v = float(m.group(1))
+        if not f.is_used(m.start(1)) and v == int(v) and v > 0:
+            f.robots_abs.append((m.start(1), int(v)))
+            f.used.append(m.span(1))
     for m in _RATE_HELD.finditer(t):
         v = float(m.group(1))
         if not f.is_used(m.start(1)) and 0 < v <= 100:

@@ -88,7 +88,9 @@ _HOLD_RATE = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:the\s+)?(?
 
 _HOLD_IT = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:it|that|the\s+rate|the\s+" + RATEW + r")\s+(?:fixed\s+|steady\s+|constant\s+)?at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT
                       # set H: "with the rate fixed at 6 Mbps", "rate locked at 5 Mbps"
-                      + r"|\b(?:" + RATEW + r")\s+(?:is\s+|stays\s+|being\s+)?(?:fixed|locked|pinned|frozen|held)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT)
+                      + r"|\b(?:" + RATEW + r")\s+(?:is\s+|stays\s+|being\s+)?(?:fixed|locked|pinned|frozen|held)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT
+                      # set L: "but the rate must stay at 8 Mbps"
+                      + r"|\b(?:" + RATEW + r")\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*" + UNIT)
 
 
 def fixed_and_maximised(t: str, f: _Found, max_rate: bool) -> None:
@@ -153,9 +155,14 @@ _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(
                        r"|\b(?:" + RATEW + r")\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b")
 _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
                        # set K: "and also the smallest fleet at 7 Mbps" (not "a minimum fleet of 8", a bound)
+                       r"|\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+(?:we|you)\s+(?:can|could)(?:\s+get\s+away\s+with)?\b"  # set L
                        r"|\b(?:smallest|minimum|minimal)\s+(?:possible\s+)?(?:fleet(?:\s+size)?|number\s+of\s+" + ROBOT + r"|robot\s+count)\b(?!\s*(?:of\s+|is\s+|at\s+)?\d+(?!\.?\d*\s*" + UNIT + r"))")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
 _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b")
+# set L: "Same rate, but increase the rate", "keep the rate as it is, but raise the rate": a field
+# held and changed with no amount (the change alone would be vague; with the hold it contradicts it)
+_RATE_SAME = re.compile(r"\bsame\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+as\s+(?:before|yesterday))|\bkeep\s+the\s+(?:" + RATEW + r")\s+(?:as\s+it\s+is|as\s+is|where\s+it\s+is|unchanged|the\s+same)\b")
+_RATE_VAGUE_CHANGE = re.compile(r"\b(?:raise|increase|boost|bump|lift|lower|reduce|cut|drop|decrease|change)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s*\d)")
 _COUNT_UNCHANGED = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED
                               + r"|\bsame\s+(?:fleet|robots|number\s+of\s+robots|robot\s+count|count)\s+as\s+(?:now|today|before|currently|we\s+have)\b")  # set J
 
@@ -177,6 +184,12 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
         f.conflicts.append("says the rate stays unchanged and changes it")
     if _COUNT_UNCHANGED.search(t) and (f.robots_ops or any(v != state.robots for _, v in f.robots_abs)):
         f.conflicts.append("says the fleet stays unchanged and changes it")
+    same = _RATE_SAME.search(t)
+    if same and not in_fallback(t, same.start()):
+        ch = _RATE_VAGUE_CHANGE.search(t, same.end())
+        # "same rate, ..., lower bandwidth if needed": a conditional relaxation, not a change
+        if ch and not in_fallback(t, ch.start()) and not re.match(r"[^.;!?]{0,20}?\b(?:if|when|should|unless|in\s+case)\b", t[ch.end():]):
+            f.conflicts.append("keeps the rate the same and changes it")
 
 
 def change_with_target(t: str, f: _Found, state: Any) -> None:
@@ -223,7 +236,9 @@ _RATE_STRONG_HOLD = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|a
                                r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+at\s+exactly\b"
                                r"|\b(?:keep|hold)\s+the\s+(?:" + RATEW + r")\s+(?:fixed|locked|pinned|frozen)\b"  # set F: "keep the rate fixed at 8 and double it"
                                # set K: "the rate can't move / mustn't budge"
-                               r"|\b(?:" + RATEW + r")\s+(?:can'?t|cannot|can\s+not|mustn'?t|must\s+not|may\s+not|won'?t|will\s+not)\s+(?:move|budge|shift|change)\b")
+                               r"|\b(?:" + RATEW + r")\s+(?:can'?t|cannot|can\s+not|mustn'?t|must\s+not|may\s+not|won'?t|will\s+not)\s+(?:move|budge|shift|change)\b"
+                               # set L: "the rate is sacred", "never touch it"
+                               r"|\b(?:" + RATEW + r")\s+is\s+(?:sacred|untouchable|off[- ]limits|set\s+in\s+stone)\b|\bnever\s+touch\s+(?:it|the\s+(?:" + RATEW + r"))\b")
 _CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\b")
 _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)(?:\s+" + ROBOT + r")?\b(?!\s*(?:" + UNIT + r"|%))")
 # set J: "Keep all sixteen, drop four": a bare removal right after the keep

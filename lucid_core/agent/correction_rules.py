@@ -26,6 +26,9 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bc
                   r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
                   # issue 17, set I: "hmm, make the rate 6.5 instead"
                   r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?)\s*[,:]?\s*"
+                  # set L: fillers chained after the cue ("Hmm, wait, go with 14", "Hm, no - 16 robots",
+                  # "- wait, no, 14 robots")
+                  r"(?:(?:wait|no|nope|actually|sorry|hm+|um|er|oh)\s*[,:!.-]+\s*)*"
                   r"(?:(?:go\s+with|use|try|it'?s|make\s+it|make(?=\s+the\s+(?:rate|robots?|fleet|count)\b)|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
@@ -135,7 +138,7 @@ def apply_corrections(t: str) -> str:
             repl = new.group(0) if (new.group(2) or new.group(3)) else new.group(1) + t[old.end(1):old.end()]
             # "Wait no, 19 robots, and 5.5 Mbps": a second value of the other field, listed right
             # after the corrected one, corrects that field too (set I); it gets a cue of its own
-            nxt = re.match(r"\s*(?:,\s*|\s)(?:and\s+|&\s*)?(?=\d)", t[new.end():])
+            nxt = re.match(r"\s*(?:[,.]\s*|\s)(?:and\s+|&\s*)?(?=\d)", t[new.end():])  # set L: "5 Mbps. And 13 robots"
             if nxt:
                 other = _VALUE.match(t, new.end() + nxt.end())
                 if other and _field(other) and _field(other) != fld:

@@ -161,9 +161,13 @@ def _extract_rates(t: str, f: _Found) -> None:
         f.robots_ops.append((m.start(), "mul", x))
         f.take(m)
     for m in re.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        if f.is_used(m.start()):
+            continue  # "the max count at twice the current rate": read by relative_rules already (set L)
         f.rate_ops.append((m.start(), "mul", 2.0))
         f.take(m)
     for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+        if f.is_used(m.start()):
+            continue
         f.rate_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
         f.take(m)
     for m in re.finditer(NUM + r"\s*(" + UNIT + ")", t):
@@ -565,7 +569,7 @@ _MAX_COUNT_RE = [
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
     re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max|best|optimal)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
                r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
-    re.compile(r"\bhow\s+many\s+(?:active\s+)?" + ROBOT + r"\b"),
+    re.compile(r"\bhow\s+many\s+(?:more\s+|extra\s+|additional\s+)?(?:active\s+)?" + ROBOT + r"\b"),  # set L: "how many more units can join"
     re.compile(r"\b(?:adjust|adapt|tune|pick|choose|let\s+(?:the\s+system|lucid|it)\s+(?:pick|choose|decide)|decide|set)\w*\s+(?:the\s+)?(?:active\s+)?(?:robot\s+|amr\s+|ue\s+)?"
                r"(?:count|number\s+of\s+(?:active\s+)?(?:robots|amrs|ues))\s*(?:accordingly|to\s+(?:match|fit|suit)|as\s+needed|for\s+it|around\s+it|to\s+it)"),
     re.compile(r"\bhowever\s+many\b|\bwhatever\s+(?:number|count)\b|\bmax(?:imum)?\s+(?:fleet|robots?)\s+(?:that|which)\b"),

@@ -42,7 +42,9 @@ _BOUND_BARE = re.compile(
     # set K: "don't go past 17", "do not go beyond 15"
     r"|(?:do\s+not|don'?t|dont|never)\s+go\s+(?:past|beyond|above|over)|(?:but\s+)?not\s+(?:beyond|past|above|over)|(?:bound|cap|limit)\s+it\s+(?:at|to))\s+" + _NUM + r"\b" + _NO_UNIT
     # set K: "20 is the hard ceiling", "19 is the absolute limit"
-    + r"|(?<![\w.])" + _NUM + r"\s+is\s+(?:the|our)\s+(?:absolute\s+|hard\s+|upper\s+|physical\s+)?(?:limit|ceiling|cap|max(?:imum)?)\b")
+    + r"|(?<![\w.])" + _NUM + r"\s+is\s+(?:the|our)\s+(?:absolute\s+|hard\s+|upper\s+|physical\s+)?(?:limit|ceiling|cap|max(?:imum)?)\b"
+    # set L: "12 total at most"
+    + r"|(?<![\w.])" + _NUM + r"\s+(?:in\s+)?total\s+at\s+(?:the\s+)?most\b")
 _OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+|physically\s+|actually\s+)?(?:own|have|got|possess)\s+" + _NUM + r"\b(?:\s+in\s+total|\s+total|\s+altogether)?" + _NO_UNIT)
 # the request searches the count: the bare number after a bound keyword is then its upper bound
 COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
@@ -104,6 +106,6 @@ def rewrite(t: str) -> str:
     t = _SYM_COUNT.sub(" robots ", t)
     t = _SYM_RATE.sub(" rate ", t)
     if count_search:
-        t = _BOUND_BARE.sub(lambda m: f" at most {m.group(1) or m.group(2)} robots ", t)
+        t = _BOUND_BARE.sub(lambda m: f" at most {m.group(1) or m.group(2) or m.group(3)} robots ", t)
         t = _OWN_BARE.sub(r" at most \1 robots ", t)
     return t

@@ -109,6 +109,13 @@ _FLEET_ALLOWS = re.compile(r"\bwhat\s+(?:fleet\s+size|size\s+of\s+fleet|number\s
                            r"|\b(?:sweep|step|ramp|push)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count|number\s+of\s+(?:" + ROBOT + r"))\s+(?:upward|upwards|up)\b(?!\s+(?:by\s+)?\d)")
 _RATE_WHATEVER = re.compile(r"\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:can|will|could)\s+(?:give|take|bear|carry|handle|deliver|support)\b"
                             r"|\b(?:rate|bit\s*rate|data\s+rate|uplink(?:\s+rate)?|throughput|bandwidth)\s*:\s*(?:find\s+(?:the\s+|its\s+)?(?:max(?:imum)?|highest|best|top|limit|ceiling)|maximi[sz]e(?:\s+it)?|max(?:\s+it)?(?:\s+out)?|as\s+(?:high|much)\s+as\s+(?:it\s+goes|possible|it\s+can\s+go|you\s+can))\b(?!\s*(?:" + ROBOT + r"|fleet|count))")
+# Issue 17, set L as a development set: "the headcount ceiling at 8 Mbps", "the robot ceiling at 7
+# Mbps" (a ceiling at a rate, not "a robot limit of 20"); "what could each of them upload at, at most",
+# "what rate could each of them stream at, max"
+_COUNT_CEILING_AT = re.compile(r"\b(?:headcount|robot(?:\s+count)?|fleet(?:\s+size)?|amr|bot|count)\s+(?:ceiling|limit|maximum|max|capacity)\s+(?:at|for|with|under)\s+"
+                               r"(?:the\s+current\s+rate|(?:a\s+|an\s+)?\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
+_EACH_AT_MOST = re.compile(r"\bwhat\s+(?:(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+)?(?:could|can|would|will|might)\s+(?:each|every)\s+(?:one|robot|unit|bot|amr|of\s+(?:them|the\s+\w+))\s+"
+                           r"(?:upload|stream|send|transmit|get|do|push|reach|have|run)\s+(?:at\s*)?[,-]?\s*(?:max|at\s+(?:most|best|the\s+most)|tops|maximum)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -121,9 +128,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST)
 
 
 def _starts(t: str, patterns) -> list[int]:

@@ -82,7 +82,9 @@ RELAX_RATE += [
     r"\bslow\s+(?:them|the\s+robots|everyone|the\s+fleet|it)\s+down\b",
 ]
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
-_NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b")
+_NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b"
+                         # set L: "first let robots go, then the rate."
+                         r"|,?\s*\bthen\s+(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)(?=\s*(?:[.;!?]|$))")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
 # set J: "than see robots dropped", "than robots got dropped": the robots named before their verb
 _ROBOTS_DROPPED = re.compile(r"^(?:see\s+|have\s+|having\s+|get\s+)?(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\s+(?:get\s+|got\s+|be\s+|being\s+)?(?:dropped|removed|parked|lost|pulled|benched|cut)\b")
@@ -93,7 +95,7 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
     field of "rather X than lose Y" to ``keep_r`` (removing its relax cue)."""
     for m in _NEXT_FIELD.finditer(t):
         if any(p < m.start() for p, _ in relax_q + relax_r):
-            (relax_q if m.group(1) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
+            (relax_q if (m.group(1) or m.group(2)) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
     for m in _RATHER_THAN.finditer(t):
         # "than lose any robot" keeps the count; "than drop robots" only orders it last (set A's label)
         if _ROBOTS_DROPPED.match(m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
@@ -132,4 +134,15 @@ KEEP_RATE = [
     _NOTHING_ELSE,
     # "the rate can't move no matter what", "the rate must not budge"
     r"\b(?:" + RATEW + r")\s+(?:can'?t|cannot|can\s+not|mustn'?t|must\s+not|may\s+not|shouldn'?t|should\s+not|won'?t|will\s+not|(?:must|can|should|will)\s+never)\s+(?:move|budge|shift|slip|give|flex|bend|change|drop|go\s+down)\b",
+]
+
+
+# issue 17, set L as a development set: "without taking any detours", "keep them on their shortest
+# paths", "robots stay on their shortest paths"
+REROUTE_NO += [
+    r"\b(?:without|never|not|no\s+need\s+to|don'?t|do\s+not)\s+(?:taking|making|using|doing|planning|take|make|use|plan)\s+(?:any\s+)?(?:detours?|re-?routes?|longer\s+(?:routes?|paths?))\b",
+    r"\b(?:stay(?:ing|s)?|keep\s+(?:them|the\s+robots|everyone|all\s+of\s+them|each\s+robot)|remain)\s+on\s+(?:their|its)\s+(?:own\s+)?shortest\s+(?:routes?|paths?)\b",
+]
+RELAX_ROBOTS += [  # set L: "first let robots go, then the rate"
+    r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+go\b",
 ]

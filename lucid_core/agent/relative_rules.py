@@ -72,10 +72,12 @@ def _comparative_amounts(t: str, f: _Found) -> None:
         sign = -1 if re.match(_LESS, m.group(3)) else 1
         f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(2))))
         f.take(m)
-    for m in re.finditer(r"(?<![\w.])" + _N + r"\s*(?:%|percent)\s+(" + _MORE + "|" + _LESS + r"|up|down|bigger|smaller|larger)\b", t):
+    for m in re.finditer(r"(?<![\w.])" + _N + r"\s*(?:%|percent)\s+(" + _MORE + "|" + _LESS + r"|up|down|bigger|smaller|larger|quicker)\b", t):
         if f.is_used(m.start(1)):
             continue
         fld = _field_near(t, m.start(), m.end())
+        if fld is None and m.group(2) in ("faster", "slower", "quicker"):
+            fld = "rate"  # set L: "go 10% faster": speed is the rate
         if fld is None or re.search(r"\b(?:" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+$", t[max(0, m.start() - 20):m.start()]):
             continue  # "add 50% more robots": the older fraction rules read it
         up = not re.match(_LESS + r"|down|smaller", m.group(2))
