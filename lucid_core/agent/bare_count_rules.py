@@ -52,8 +52,18 @@ _N_AT_RATE = re.compile(r"\b(?:(?:can|could|shall|should|would|will)\s+we\s+(?:d
                         + r"\s+(?:at|with|on)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")")
 
 
+# set M: "with the eighteen we've got running", "for the 13 we have": a count named by what runs
+_N_WE_HAVE = re.compile(r"\b(?:the|those|these|our|all)\s+" + NUM + r"\s+(?:(?:we|you)(?:'ve|\s+have)?\s+(?:got|have|run|own)|we'?re\s+running|we\s+are\s+running"
+                        r"|(?:currently\s+)?(?:running|on\s+the\s+floor|in\s+service|deployed|out\s+there))\b")
+
+
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
+    for m in _N_WE_HAVE.finditer(t):
+        v = float(m.group(1))
+        if not f.is_used(m.start(1)) and v == int(v) and v > 0:
+            f.robots_abs.append((m.start(1), int(v)))
+            f.used.append(m.span(1))
     for m in _N_AT_RATE.finditer(t):
         v = float(m.group(1))
         if not f.is_used(m.start(1)) and v == int(v) and v > 0:

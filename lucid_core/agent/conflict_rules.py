@@ -156,9 +156,12 @@ _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(
 _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
                        # set K: "and also the smallest fleet at 7 Mbps" (not "a minimum fleet of 8", a bound)
                        r"|\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+(?:we|you)\s+(?:can|could)(?:\s+get\s+away\s+with)?\b"  # set L
+                       r"|\b(?:fleet(?:\s+size)?|robot\s+count|number\s+of\s+" + ROBOT + r"|count)\s+as\s+(?:small|low|few)\s+as\s+(?:possible|we\s+can|you\s+can)\b"  # set M
                        r"|\b(?:smallest|minimum|minimal)\s+(?:possible\s+)?(?:fleet(?:\s+size)?|number\s+of\s+" + ROBOT + r"|robot\s+count)\b(?!\s*(?:of\s+|is\s+|at\s+)?\d+(?!\.?\d*\s*" + UNIT + r"))")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
-_RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b")
+_RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b"
+                             # set M: "Keep the current rate and set it to 10 Mbps"
+                             r"|\bkeep\s+the\s+(?:current|present|existing)\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:at|of)\s+\d)")
 # set L: "Same rate, but increase the rate", "keep the rate as it is, but raise the rate": a field
 # held and changed with no amount (the change alone would be vague; with the hold it contradicts it)
 _RATE_SAME = re.compile(r"\bsame\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+as\s+(?:before|yesterday))|\bkeep\s+the\s+(?:" + RATEW + r")\s+(?:as\s+it\s+is|as\s+is|where\s+it\s+is|unchanged|the\s+same)\b")
@@ -294,7 +297,7 @@ def direction_target_conflicts(t: str, f: _Found, state: Any) -> None:
 
 # "push the rate as high as it goes, but also keep it as low as possible": the rate maximised and
 # minimised through a pronoun or an ellipsis
-_MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|you\s+can|it\s+(?:can|goes))\b"
+_MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\w*\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|you\s+can|it\s+(?:can|goes))\b"
                      r"|\bas\s+(?:high|fast|much)\s+as\s+possible\s+and\s+as\s+(?:low|small|little)\s+as\s+possible\b")
 
 

@@ -16,7 +16,7 @@ import re
 from lucid_core.agent.parse_vocab import ROBOT, UNIT
 
 # a cue that the value right after it replaces an earlier value of the same field
-_CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
+_CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
                   r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b"
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
                   r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"
@@ -29,7 +29,7 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|\bc
                   # set L: fillers chained after the cue ("Hmm, wait, go with 14", "Hm, no - 16 robots",
                   # "- wait, no, 14 robots")
                   r"(?:(?:wait|no|nope|actually|sorry|hm+|um|er|oh)\s*[,:!.-]+\s*)*"
-                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|make(?=\s+the\s+(?:rate|robots?|fleet|count)\b)|let'?s\s+(?:do|say|go\s+with)|do|say)\s+)?"
+                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|make(?=\s+the\s+(?:rate|robots?|fleet|count)\b)|let'?s\s+(?:do|say|go\s+with)|do|say|at)\s+)?"
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
 # "ignore what I said about 9 robots": the named value is withdrawn
@@ -46,7 +46,7 @@ _WITHDRAWN_REPLACED = re.compile(
 # with its own label after a correction cue; the restated value replaces the first
 _BOUND_RESTATED = re.compile(
     r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least|bound|ceiling)(?:\s+(?:at|of|to))?)"
-    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er)\b[\s,.;!:-]*(?:\1\s+)?(\d+(?:\.\d+)?)\b")
+    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er)\b[\s,.;!:-]*)+(?:\1\s+)?(\d+(?:\.\d+)?)\b")
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
 _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s+)?(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))\s*[,;:-]\s*(?:but\s+)?"
                        r"(?=(?:use|go\s+with|make\s+it|try|take|do)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
@@ -102,8 +102,18 @@ def _field(m: re.Match) -> str | None:
     return None
 
 
+# set M: "Keep 14 robots. ... Actually, ignore the 14, keep 12 robots": the bare number withdrawn is the
+# earlier value with that number (its noun or unit after it); both go
+_IGNORE_BARE = re.compile(r"\b(?:ignore|forget|scrap|scratch|disregard|drop|never\s+mind)\s+(?:the|that)\s+(\d+(?:\.\d+)?)\b(?!\.\d|\s*(?:%|" + UNIT + r"|" + ROBOT + r"))\s*,?")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    for m in reversed(list(_IGNORE_BARE.finditer(t))):
+        earlier = list(re.finditer(r"(?<![\w.])" + re.escape(m.group(1)) + r"\s*(?:" + UNIT + r"|" + ROBOT + r")\b", t[:m.start()]))
+        if earlier:
+            e = earlier[-1]
+            t = t[:e.start()] + " " + t[e.end():m.start()] + " " + t[m.end():]
     m = _RESTART.match(t)
     if m and _NEW_CLAUSE.match(t, m.end()):
         t = t[m.end():]
@@ -132,6 +142,8 @@ def apply_corrections(t: str) -> str:
             olds = list(_VALUE.finditer(t, 0, cue.start()))
             fld = _field(new) or _closest(new, olds) or next((_field(o) for o in reversed(olds) if _field(o)), None)
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
+            if old is None and olds and fld and not _field(olds[-1]) and re.fullmatch(r"[\s,;:-]*", t[olds[-1].end():cue.start()]):
+                old = olds[-1]  # set M: "at 12, I mean at 10 Mbps": the bare value right before the cue
             if fld is None or old is None:
                 continue
             # a bare new value takes the old one's unit or noun ("the rate 6.5" after "8 Mbps")

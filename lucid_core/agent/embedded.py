@@ -708,7 +708,9 @@ _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:by\s+)?(?:a\s+(?:bit|little|lot|notch|touch)|(?:some|an|a\s+(?:small|certain|little))\s+amount|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
     r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b"
-    r"|\b(?:good|decent|reasonable|nice|acceptable|solid|high|low|fair|ok|okay|sufficient|adequate)\s+(?:uplink\s+|data\s+)?(?:" + RATEW + r")\b")
+    r"|\b(?:good|decent|reasonable|nice|acceptable|solid|high|low|fair|ok|okay|sufficient|adequate)\s+(?:uplink\s+|data\s+)?(?:" + RATEW + r")\b"
+    # set M: "go a little higher on bandwidth"
+    r"|\b(?:a\s+(?:little|bit|touch|notch)|slightly|somewhat)\s+(?:higher|lower|faster|slower|more|less)\s+(?:on|in|with)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
 
 
 def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
@@ -727,6 +729,7 @@ def _negated(t: str, pos: int) -> bool:
     # set K: "if it doesn't work drop the rate first": the negation is the condition's
     before = re.split(r"\b(?:if|when|in\s+case)\s+(?:it|that|this|the\s+point|the\s+check)\s+(?:doesn'?t|does\s+not|won'?t|will\s+not|isn'?t|is\s+not|can'?t|cannot)\s+"
                       r"(?:work|fit|pass|fly|hold|feasible|go\s+through|check\s+out|be\s+done)\b", before)[-1]
+    before = re.sub(r"\bno[- ](?:go|show|brainer)\b", " ", before)  # set M: "if it's a no-go I'd rather shed bandwidth"
     words = before.split()[-3:]
     return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
 

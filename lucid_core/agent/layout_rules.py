@@ -102,3 +102,13 @@ LAYOUT_FACTS += [
     r"\b(?:floor|warehouse|site|layout|building)\s+(?:isn'?t|is\s+not|no\s+longer|doesn'?t|does\s+not)\s+(?:what|like|look\s+like|match|matches|the\s+same\s+as)\s+(?:what\s+)?(?:the\s+|our\s+)?(?:twin|model|scan|map|digital\s+twin)\b"
     r"|\b(?:twin|scan|model|map)\s+(?:is\s+|got\s+)?(?:out\s+of\s+date|outdated|stale|no\s+longer\s+(?:matches|accurate|right|current))\b",
 ]
+
+
+# issue 17, set M as a development set: a passage full of objects or no longer drivable ("aisle 6 is
+# full of pallets now and can't be driven"), and a new object that runs through a space ("the new
+# conveyor line runs straight through the middle of the hall")
+LAYOUT_FACTS += [
+    r"\b" + _PASSAGE + r"\b[^.;]{0,15}?\b(?:is|are|was|were)\s+(?:now\s+)?(?:full\s+of|filled\s+with|packed\s+with|crammed\s+with|stacked\s+with|piled\s+with|cluttered\s+with|jammed\s+with)\s+(?:the\s+|some\s+|new\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
+    r"\b" + _PASSAGE + r"\b[^.;]{0,40}?\b(?:can'?t|cannot|can\s+no\s+longer|could\s+not|couldn'?t)\s+be\s+(?:driven|used|passed|crossed|navigated|entered)\b",
+    r"\b(?:a|an|the)\s+new\s+" + _OBJ + r"\b[^.;]{0,30}?\b(?:runs?|cuts?|stands?|sits?|crosses|spans?|takes\s+up|splits?)\b",
+]

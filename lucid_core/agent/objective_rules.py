@@ -116,6 +116,16 @@ _COUNT_CEILING_AT = re.compile(r"\b(?:headcount|robot(?:\s+count)?|fleet(?:\s+si
                                r"(?:the\s+current\s+rate|(?:a\s+|an\s+)?\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 _EACH_AT_MOST = re.compile(r"\bwhat\s+(?:(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+)?(?:could|can|would|will|might)\s+(?:each|every)\s+(?:one|robot|unit|bot|amr|of\s+(?:them|the\s+\w+))\s+"
                            r"(?:upload|stream|send|transmit|get|do|push|reach|have|run)\s+(?:at\s*)?[,-]?\s*(?:max|at\s+(?:most|best|the\s+most)|tops|maximum)\b")
+# Issue 17, set M as a development set: "find out how many the network can carry", "the fleet size
+# that maxes out the floor"
+_NETWORK_CARRIES = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+|robots\s+|bots\s+|amrs\s+)?(?:the\s+)?(?:network|floor|radio|cells?|system|warehouse|spectrum|site|it|we)\s+(?:can|could|will|would)\s+"
+                              r"(?:carry|support|handle|take|sustain|fit|serve|hold|run|accommodate|manage|cope\s+with)\b"
+                              r"|\b(?:fleet\s+size|robot\s+count|number\s+of\s+(?:" + ROBOT + r"))\s+(?:that|which)\s+(?:maxes\s+out|fills|saturates|maximi[sz]es|packs)\b")
+# "what bitrate the network could give twelve robots, tops", "the rate limit with the current six"
+_NETWORK_GIVES = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:the\s+)?(?:network|radio|system|cells?|we|you|it|the\s+floor)\s+(?:could|can|would|will|might)\s+(?:give|offer|provide|deliver|support|sustain|manage)\b"
+                            r"|\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bit\s*rate|bandwidth|throughput|uplink)\s+limit\s+(?:with|for|of)\s+(?:the\s+(?:current\s+)?|our\s+|these\s+|those\s+)?(?:\d+|" + ROBOT + r")\b")
+# "as many bots onto the floor as we can while each one still gets 6 megs"
+_AS_MANY_ONTO = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\s+(?:onto|on|into|in|out\s+on|running\s+on)\s+(?:the\s+)?(?:floor|site|network|warehouse|hall)\s+as\s+(?:we|you|it|the\s+\w+)\s+(?:can|could|will)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -128,9 +138,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES)
 
 
 def _starts(t: str, patterns) -> list[int]:

@@ -84,7 +84,9 @@ RELAX_RATE += [
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
 _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b"
                          # set L: "first let robots go, then the rate."
-                         r"|,?\s*\bthen\s+(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)(?=\s*(?:[.;!?]|$))")
+                         r"|,?\s*\bthen\s+(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)(?=\s*(?:[.;!?]|$))"
+                         # set M: "robots can be dropped before the rate is touched"
+                         r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
 # set J: "than see robots dropped", "than robots got dropped": the robots named before their verb
 _ROBOTS_DROPPED = re.compile(r"^(?:see\s+|have\s+|having\s+|get\s+)?(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\s+(?:get\s+|got\s+|be\s+|being\s+)?(?:dropped|removed|parked|lost|pulled|benched|cut)\b")
@@ -95,8 +97,13 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
     field of "rather X than lose Y" to ``keep_r`` (removing its relax cue)."""
     for m in _NEXT_FIELD.finditer(t):
         if any(p < m.start() for p, _ in relax_q + relax_r):
-            (relax_q if (m.group(1) or m.group(2)) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
+            (relax_q if next(g for g in m.groups() if g) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
     for m in _RATHER_THAN.finditer(t):
+        # set M: "I'd rather shed bandwidth than robots": the robots named bare after "than" go last
+        if re.match(r"(?:the\s+|any\s+)?(?:" + ROBOT + r")\b(?!\s+(?:get|got|be|being|are|is|dropped|removed))", m.group(1)) and relax_q \
+                and min(p for p, _ in relax_q) < m.start(1) and not any(m.start(1) <= h[0] < m.end(1) for h in relax_r):
+            relax_r.append((m.start(1), m.group(1)))
+            continue
         # "than lose any robot" keeps the count; "than drop robots" only orders it last (set A's label)
         if _ROBOTS_DROPPED.match(m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
             relax_r[:] = [h for h in relax_r if not (m.start(1) <= h[0] < m.end(1))]
@@ -146,3 +153,14 @@ REROUTE_NO += [
 RELAX_ROBOTS += [  # set L: "first let robots go, then the rate"
     r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+go\b",
 ]
+
+# issue 17, set M as a development set: "if they only take the direct paths", "don't let the planner
+# take detours", "only the routes may change", "shed bandwidth"
+REROUTE_NO += [
+    r"\b(?:only|just)\s+(?:take|use|follow|drive|run\s+on)\s+(?:the\s+|their\s+)?(?:direct|shortest|straight)\s+(?:paths?|routes?|lines?)\b|\bdirect\s+(?:paths?|routes?)\s+only\b",
+    r"\b(?:don'?t|do\s+not|never)\s+let\s+(?:the\s+planner|them|the\s+robots|it|anyone)\s+(?:take|use|make|plan)\s+(?:any\s+)?(?:detours?|re-?routes?|longer\s+routes?)\b",
+]
+_ONLY_ROUTES = r"\bonly\s+(?:the\s+)?(?:routes?|paths?|detours?|routing|trajectories)\s+(?:may|can|are\s+allowed\s+to|should|will)\s+(?:change|give|flex|move|vary|be\s+changed)\b"
+KEEP_ROBOTS += [_ONLY_ROUTES]
+KEEP_RATE += [_ONLY_ROUTES]
+RELAX_RATE += [r"\b(?:shed|shedding)\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"]

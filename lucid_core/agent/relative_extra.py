@@ -44,13 +44,15 @@ _RATE_SUBJECT_SHARE = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(u
 # list item ("Run -5 robots" is a negative count, refused by the guards)
 _SIGNED_NOTATION = re.compile(r"(?:^|(?<=[,;(])|(?<=[,;(]\s))(?P<s>[+-])(?P<v>\d+(?:\.\d+)?)\s*(?:%|percent)\s+(?:on\s+the\s+|to\s+the\s+)?(?:per[- ]robot\s+)?"
                               r"(?P<fld>" + RATEW + r"|fleet|" + ROBOT + r")\b")
-_TIMES_NOTATION = re.compile(r"\b(" + RATEW + r"|fleet|" + ROBOT + r")\s*[x×*]\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + r"|%))")
+_TIMES_NOTATION = re.compile(r"\b(" + RATEW + r"|fleet|" + ROBOT + r")\s*[x×*]\s*(\d+(?:\.\d+)?)\b(?![\d.])(?!\s*(?:" + UNIT + r"|%))"
+                             r"|\b(" + RATEW + r"|fleet)\s+(\d+(?:\.\d+)?)\s*[x×](?![\w.])(?!\s*\d)")  # set M: "rate 1.5x"
 
 
 # set I: the rate with a signed amount ("rate minus 1.5 Mbps, robots plus 2"), a field that grows or
 # shrinks by a share as its subject ("if the fleet grows by a quarter"), a rate as a percent of today's
 _RATE_SIGNED = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(minus|plus)\s+" + NUM + r"\s*(" + UNIT + r")")
-_SUBJECT_SHARE = re.compile(r"\b(?:the\s+|our\s+)?(fleet|" + ROBOT + r"|robot\s+count|" + RATEW + r")\s+(grows?|grew|growing|increases?|rises?|goes\s+up|shrinks?|shrank|decreases?|drops?|falls?|goes\s+down)\s+by\s+(?:"
+_SUBJECT_SHARE = re.compile(r"\b(?:the\s+|our\s+)?(fleet|" + ROBOT + r"|robot\s+count|" + RATEW + r")\s+(grows?|grew|growing|increases?|rises?|goes\s+up|shrinks?|shrank|decreases?|drops?|falls?|goes\s+down"
+                            r"|(?:being\s+)?(?:cut|reduced|lowered|trimmed|decreased|raised|increased|boosted|bumped|upped))\s+by\s+(?:"
                             + _FR + r"|" + NUM + r"\s*(?:%|percent))")
 _PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|(?:the|its|their|each\s+robot'?s|our)\s+(?:current|present|existing)|current|what\s+(?:it\s+is|they\s+get)(?:\s+now)?|the\s+present|now)(?:\s+(?:" + RATEW + r"|value|level|one))?")
 
@@ -106,8 +108,9 @@ def extract(t: str, f: _Found) -> None:
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
         f.take(m)
     for m in _TIMES_NOTATION.finditer(t):
-        if not f.is_used(m.start(2)):
-            (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", float(m.group(2))))
+        fld, g = (1, 2) if m.group(1) else (3, 4)
+        if not f.is_used(m.start(g)):
+            (f.rate_ops if re.match(RATEW, m.group(fld)) else f.robots_ops).append((m.start(), "mul", float(m.group(g))))
             f.take(m)
     for m in _SHARE_OFF.finditer(t):
         if not f.is_used(m.start()):
@@ -125,7 +128,7 @@ def extract(t: str, f: _Found) -> None:
     for m in _SUBJECT_SHARE.finditer(t):
         if f.is_used(m.start()):
             continue
-        up = bool(re.match(r"grow|grew|increas|rise|goes\s+up", m.group(2)))
+        up = bool(re.match(r"grow|grew|increas|rise|goes\s+up|(?:being\s+)?(?:raised|increased|boosted|bumped|upped)", m.group(2)))
         x = _frac(m.group(3)) if m.group(3) else float(m.group(4)) / 100
         (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)

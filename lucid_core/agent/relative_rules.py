@@ -196,6 +196,18 @@ def _subject_changes(t: str, f: _Found) -> None:
         _apply(f, m, fld == "rate", 1 if up else -1, float(m.group(2)), m.group(3))
 
 
+def _pronoun_factors(t: str, f: _Found) -> None:
+    """"Halve the fleet and double it" (set M): a factor on the field a pronoun stands for."""
+    for m in re.finditer(r"\b(double|halve|triple)\s+(?:it|them|that)\b(?!\s+(?:" + RATEW + "|" + _FIELD_ROBOTS + r"))", t):
+        if f.is_used(m.start()):
+            continue
+        fld = _antecedent(t, m.start())
+        if fld is None:
+            continue
+        (f.rate_ops if fld == "rate" else f.robots_ops).append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
+        f.take(m)
+
+
 def _apply(f: _Found, m: re.Match, is_rate: bool, sign: int, v: float, unit: str | None) -> None:
     if unit in ("%", "percent"):
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
@@ -232,6 +244,7 @@ def extract_relative(t: str, f: _Found) -> None:
     _one_unit(t, f)
     _comparative_amounts(t, f)
     _subject_changes(t, f)
+    _pronoun_factors(t, f)
 
 
 def extract_multiples(t: str, f: _Found) -> None:
