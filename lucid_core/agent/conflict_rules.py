@@ -311,3 +311,17 @@ def maximised_and_minimised(t: str, f: _Found, max_rate: bool) -> None:
     lo = _RATE_MIN.search(t)
     if max_rate and lo and not re.search(r"\b(?:if|when|even|unless|otherwise|else)\b", t[max(0, lo.start() - 30):lo.start()]):
         f.conflicts.append("asks for the highest and the lowest rate")
+
+
+# ---- issue 17, set N as a development set: two "X rather than Y" orders that swap the fields ------
+_RATHER_PAIR = re.compile(r"\b(?:drop|lower|cut|reduce|trim|sacrifice|shed|give\s+up|lose)\w*\s+(?:the\s+|some\s+)?(rate|bandwidth|throughput|robots|fleet|bots)\s+"
+                          r"(?:rather\s+than|before|instead\s+of|over)\s+(?:dropping\s+|lowering\s+|cutting\s+|losing\s+|reducing\s+)?(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|bots)\b")
+
+
+def swapped_orders(t: str, f: _Found) -> None:
+    """"Drop the rate rather than robots, and drop robots rather than the rate": a conflict."""
+    def field(w: str) -> str:
+        return "rate" if w in ("rate", "bandwidth", "throughput") else "robots"
+    pairs = {(field(m.group(1)), field(m.group(2))) for m in _RATHER_PAIR.finditer(t)}
+    if any((b, a) in pairs for a, b in pairs if a != b):
+        f.conflicts.append("two relaxation orders that swap the rate and the robots")

@@ -404,6 +404,8 @@ def _robots_single(t: str, f: _Found) -> None:
         neg = m.group(3) is not None or "fewer" in m.group(0)
         if neg and _negated(t, m.start()):
             continue  # "never drop a robot": a keep cue, not a removal
+        if neg and re.search(r"\bthan\s+(?:to\s+)?$", t[max(0, m.start() - 10):m.start()]):
+            continue  # set N: "rather cut bandwidth than lose a robot": a preference, not a removal
         f.robots_ops.append((m.start(), "add", -1.0 if neg else 1.0))
         f.take(m)
 
@@ -544,7 +546,7 @@ _MAX_RATE_RE = [
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
     re.compile(r"\bmaximi[sz]e\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
-    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+)?\d)|as\s+high|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
+    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+)?\d)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
@@ -709,6 +711,9 @@ _VAGUE_RATE = re.compile(
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
     r"|\b(?:faster|quicker|speedier)\s+(?:uplinks?|links?|connections?|network)\b|\bmake\s+(?:it|things|everything)\s+faster\b"
     r"|\b(?:good|decent|reasonable|nice|acceptable|solid|high|low|fair|ok|okay|sufficient|adequate)\s+(?:uplink\s+|data\s+)?(?:" + RATEW + r")\b"
+    # set N: a rate left open ("at a rate of, hmm, let me get back to you", "at a rate I'll confirm later")
+    r"|\ba\s+rate\s+(?:of\s*)?,?\s*(?:um+|uh+|er+m?|hm+)\b|\b(?:a|some)\s+rate\s+(?:i'?ll|i\s+will|we'?ll|we\s+will|to\s+be)\s+(?:confirm|decide|tell|send|give|determine|fix|set)\w*"
+    r"|\b(?:rate|bandwidth)\s+(?:of\s*)?,?\s*(?:\w+\s*,?\s*)?let\s+me\s+get\s+back\s+to\s+you\b"
     # set M: "go a little higher on bandwidth"
     r"|\b(?:a\s+(?:little|bit|touch|notch)|slightly|somewhat)\s+(?:higher|lower|faster|slower|more|less)\s+(?:on|in|with)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
 
@@ -852,6 +857,9 @@ def _objective_cues(t: str, c: _Cues) -> None:
         mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
     mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
+    # set N: "the fleet maximised for a per-robot rate of 9 Mbit/s": the superlative is the count's
+    mr = [p for p in mr if not re.search(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|headcount|number\s+of\s+\w+)\s+(?:is\s+|be\s+|being\s+|gets?\s+)?$", t[max(0, p - 30):p])
+          or not re.match(r"maximi[sz]ed\b", t[p:])]
     # a superlative rate cue negated ("no need for the highest rate") is not an objective
     c.max_rate = [p for p in mr if not _negated(t, p)]
     c.max_count = [p for p in mc if not _negated(t, p)]
@@ -1179,6 +1187,7 @@ class EmbeddedParser:
         conflict_rules.consume_bases(t, f)
         relative_extra.extract(t, f)
         relative_extra.extract_updown(t, f)
+        relative_extra.extract_shares_and_steps(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)
@@ -1206,6 +1215,7 @@ class EmbeddedParser:
             conflict_rules.left_as_is_and_changed(t, f)
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
+            conflict_rules.swapped_orders(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
             if not f.conflicts:
@@ -1268,6 +1278,12 @@ class EmbeddedParser:
         if vals:
             q = next(q for _, v, q in f.rate_abs if v == vals[0] and q in ("", "exact"))
             r, qual = vals[0], q
+            # set N: "check 7 robots at 5 Mbps; each robot must get at least 9 Mbps": the point's rate
+            # is outside its own bound
+            lo = [v for v, q2 in bounds if q2 == "min" and v > r + 1e-9]
+            hi = [v for v, q2 in bounds if q2 == "max" and v < r - 1e-9]
+            if lo or hi:
+                return None, "", f"{r:g} Mbps is outside the stated bound ({(lo or hi)[0]:g} Mbps {'at least' if lo else 'at most'})"
         elif bounds:
             mins = [v for v, q in bounds if q == "min"]
             r, qual = (max(mins), "min") if mins else (min(v for v, _ in bounds), "max")

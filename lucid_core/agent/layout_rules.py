@@ -112,3 +112,10 @@ LAYOUT_FACTS += [
     r"\b" + _PASSAGE + r"\b[^.;]{0,40}?\b(?:can'?t|cannot|can\s+no\s+longer|could\s+not|couldn'?t)\s+be\s+(?:driven|used|passed|crossed|navigated|entered)\b",
     r"\b(?:a|an|the)\s+new\s+" + _OBJ + r"\b[^.;]{0,30}?\b(?:runs?|cuts?|stands?|sits?|crosses|spans?|takes\s+up|splits?)\b",
 ]
+
+# issue 17, set N: an area that now covers part of a passage ("the forklift staging area now covers
+# the west end of aisle 7", "a new packing station now takes up half of aisle 2")
+LAYOUT_FACTS += [
+    r"\bnow\s+(?:covers|occupies|takes\s+up|fills|spans|blocks|eats\s+into)\b[^.;]{0,30}?\b" + _PASSAGE + r"\b",
+    r"\bnew\s+[\w-]+(?:\s+[\w-]+)?\s+(?:now\s+)?(?:covers|occupies|takes\s+up|fills|spans)\b",
+]

@@ -126,6 +126,12 @@ _NETWORK_GIVES = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r
                             r"|\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bit\s*rate|bandwidth|throughput|uplink)\s+limit\s+(?:with|for|of)\s+(?:the\s+(?:current\s+)?|our\s+|these\s+|those\s+)?(?:\d+|" + ROBOT + r")\b")
 # "as many bots onto the floor as we can while each one still gets 6 megs"
 _AS_MANY_ONTO = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\s+(?:onto|on|into|in|out\s+on|running\s+on)\s+(?:the\s+)?(?:floor|site|network|warehouse|hall)\s+as\s+(?:we|you|it|the\s+\w+)\s+(?:can|could|will)\b")
+# Issue 17, set N as a development set: "the densest deployment that holds 4 Mbit/s", "rate
+# maximisation, N=9", "see what rate we hit / they get"
+_DENSEST = re.compile(r"\bdensest\s+(?:possible\s+)?(?:deployment|fleet|setup|configuration|packing|floor|layout\s+of\s+robots)\b"
+                      r"|\bmax(?:imum)?\s+headcount\b(?!\s*(?:of\s+|is\s+)?\d)")
+_SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")[\s-]+maximi[sz]ation\b"
+                            r"|\bsee\s+what\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|bit\s*rate|uplink)\s+(?:they|we|it|each(?:\s+one)?|the\s+\w+)\s+(?:can\s+)?(?:get|gets|hit|reach|achieve|manage|sustain)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -138,9 +144,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE)
 
 
 def _starts(t: str, patterns) -> list[int]:

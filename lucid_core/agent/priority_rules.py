@@ -164,3 +164,16 @@ _ONLY_ROUTES = r"\bonly\s+(?:the\s+)?(?:routes?|paths?|detours?|routing|trajecto
 KEEP_ROBOTS += [_ONLY_ROUTES]
 KEEP_RATE += [_ONLY_ROUTES]
 RELAX_RATE += [r"\b(?:shed|shedding)\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"]
+
+# issue 17, set N as a development set: "staying strictly on shortest paths", "don't let the planner
+# detour", "allow rerouting only", "every remaining robot must keep running"
+REROUTE_NO += [
+    r"\b(?:stay(?:ing|s)?|remain(?:ing|s)?|keep(?:ing)?\s+them)\s+(?:strictly|only|always|firmly)\s+on\s+(?:the\s+|their\s+)?shortest\s+(?:routes?|paths?)\b",
+    r"\b(?:don'?t|do\s+not|never)\s+let\s+(?:the\s+planner|them|the\s+robots|it|anyone)\s+(?:detour|re-?route)\b",
+]
+_REROUTE_ONLY = r"\b(?:allow|permit)\w*\s+(?:re-?routing|detours?|rerouting)\s+only\b|\bonly\s+(?:re-?routing|detours?)\s+(?:is|are)\s+(?:allowed|permitted|ok|okay|fine)\b"
+KEEP_ROBOTS += [
+    _REROUTE_ONLY,
+    r"\b(?:every|each|all(?:\s+the)?)\s+(?:remaining|other|last)\s+(?:one|" + ROBOT + r")\s+(?:must|should|has\s+to|have\s+to|needs?\s+to|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work)",
+]
+KEEP_RATE += [_REROUTE_ONLY]

@@ -163,3 +163,23 @@ def extract_updown(t: str, f: _Found) -> None:
         sign = -1 if m.group(4) == "down" else 1
         f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(2)), m.group(3))))
         f.take(m)
+
+
+# set N: "bring it down by a third of the fleet" (x2/3, not a third kept), "let each robot go 1.5
+# Mbit/s faster" (a step of the rate)
+_BY_SHARE_OF_FLEET = re.compile(r"\b(down|up)\s+by\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b")
+_STEP_FASTER = re.compile(r"(?<![\w.])" + NUM + r"\s*(" + UNIT + r")\s+(faster|slower|quicker)\b")
+
+
+def extract_shares_and_steps(t: str, f: _Found) -> None:
+    """Adds the share of the fleet and the speed step above to ``f.robots_ops`` / ``f.rate_ops``."""
+    for m in _BY_SHARE_OF_FLEET.finditer(t):
+        if not f.is_used(m.start(2)):
+            x = _frac(m.group(2))
+            f.robots_ops.append((m.start(), "mul", 1 - x if m.group(1) == "down" else 1 + x))
+            f.take(m)
+    for m in _STEP_FASTER.finditer(t):
+        if not f.is_used(m.start(1)):
+            sign = -1 if m.group(3) == "slower" else 1
+            f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(2))))
+            f.take(m)
