@@ -61,6 +61,8 @@ def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
     for m in _N_WE_HAVE.finditer(t):
         v = float(m.group(1))
+        if re.search(r"\b(?:to|onto|on\s+top\s+of|from)\s*$", t[max(0, m.start() - 12):m.start()]):
+            continue  # "add 5 robots to the 10 we have": the 10 restates the current count (embedded._robots_restated)
         if not f.is_used(m.start(1)) and v == int(v) and v > 0:
             f.robots_abs.append((m.start(1), int(v)))
             f.used.append(m.span(1))

@@ -325,3 +325,15 @@ def swapped_orders(t: str, f: _Found) -> None:
     pairs = {(field(m.group(1)), field(m.group(2))) for m in _RATHER_PAIR.finditer(t)}
     if any((b, a) in pairs for a, b in pairs if a != b):
         f.conflicts.append("two relaxation orders that swap the rate and the robots")
+
+
+# ---- issue 17, set O as a development set: a value held and, through "it", moved to another ----
+_HOLD_THEN_MOVE = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:fixed\s+|steady\s+)?at\s+(\d+(?:\.\d+)?)\s*(?:" + UNIT + r")?"
+                             r"[^.;]{0,30}?\b(?:raise|lower|increase|reduce|cut|bump|change|set|move|drop|push|bring)\s+it\s+(?:up\s+|down\s+)?to\s+(\d+(?:\.\d+)?)\b")
+
+
+def held_then_moved(t: str, f: _Found) -> None:
+    """"Hold the rate at 9 Mbps and raise it to 12": a conflict (not a bare 12 to ask about)."""
+    m = _HOLD_THEN_MOVE.search(t)
+    if m and float(m.group(1)) != float(m.group(2)) and not in_fallback(t, m.start(2)):
+        f.conflicts.append(f"holds the rate at {m.group(1)} and moves it to {m.group(2)}")

@@ -33,7 +33,7 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
 # "ignore what I said about 9 robots": the named value is withdrawn
-_WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)\s+(?:about|regarding|re)\s+(?:the\s+)?"
+_WITHDRAWN = re.compile(r"\b(?:ignore|forget|disregard|scrap)\s+what\s+i\s+(?:said|wrote|asked\s+for|typed)(?:\s+(?:earlier|before|previously|above|first))?\s+(?:about|regarding|re)\s+(?:the\s+)?"
                         r"(\d+(?:\.\d+)?\s*(?:" + UNIT + r"|" + ROBOT + r"\b))")
 # issue 17, set G: "Scratch what I said earlier about 6 Mbps, use 8": the withdrawn value's
 # replacement named right after it, bare, takes the withdrawn value's unit
@@ -46,7 +46,9 @@ _WITHDRAWN_REPLACED = re.compile(
 # with its own label after a correction cue; the restated value replaces the first
 _BOUND_RESTATED = re.compile(
     r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least|bound|ceiling)(?:\s+(?:at|of|to))?)"
-    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er)\b[\s,.;!:-]*)+(?:\1\s+)?(\d+(?:\.\d+)?)\b")
+    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er|hm+|um|well|let'?s\s+say)\b[\s,.;!:-]*)+"
+    # set O: the bound restated with its own label ("capped at 15 - hmm, cap at 17 instead")
+    r"(?:\1\s+|(?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|upper\s+bound|bound|ceiling)(?:\s+(?:at|of|to|is))?\s+)?(\d+(?:\.\d+)?)\b")
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
 _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s+)?(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))\s*[,;:-]\s*(?:but\s+)?"
                        r"(?=(?:use|go\s+with|make\s+it|try|take|do)\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
@@ -107,8 +109,21 @@ def _field(m: re.Match) -> str | None:
 _IGNORE_BARE = re.compile(r"\b(?:ignore|forget|scrap|scratch|disregard|drop|never\s+mind)\s+(?:the|that)\s+(\d+(?:\.\d+)?)\b(?!\.\d|\s*(?:%|" + UNIT + r"|" + ROBOT + r"))\s*,?")
 
 
+# set O: "Instead of checking a fixed count, search for the biggest fleet": the fixed count named is
+# the one NOT asked for
+_INSTEAD_OF_FIXED = re.compile(r"\binstead\s+of\s+(?:checking|testing|using|running|holding|keeping|a)\s+(?:a\s+|the\s+)?(?:fixed|set|given|single)\s+(?:count|number(?:\s+of\s+robots)?|fleet(?:\s+size)?|rate|point)\s*,?")
+
+
+# set O: "We'll have 6 robots, then 7 - go with 7 - at 3 Mbit/s": two counts in sequence and the one
+# chosen; the chosen one stands (with the noun of the first)
+_THEN_GO_WITH = re.compile(r"(?<![\w.])(\d+)\s+(" + ROBOT + r")\s*,?\s*(?:and\s+)?then\s+(\d+)\b(?!\s*(?:%|" + UNIT + r"|" + ROBOT + r"))"
+                           r"\s*[-,;:]*\s*(?:let'?s\s+)?(?:go\s+with|use|pick|take|make\s+it)\s+(\d+)\b(?!\s*(?:%|" + UNIT + r"))\s*[-,;:]*")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    t = _INSTEAD_OF_FIXED.sub(" ", t)
+    t = _THEN_GO_WITH.sub(lambda m: f"{m.group(4)} {m.group(2)} " if m.group(4) in (m.group(1), m.group(3)) else m.group(0), t)
     for m in reversed(list(_IGNORE_BARE.finditer(t))):
         earlier = list(re.finditer(r"(?<![\w.])" + re.escape(m.group(1)) + r"\s*(?:" + UNIT + r"|" + ROBOT + r")\b", t[:m.start()]))
         if earlier:
@@ -128,7 +143,7 @@ def apply_corrections(t: str) -> str:
             t = t[:m.start()] + f"{m.group(1)} {m.group(2)}" + t[m.end():]
     m = _TARGET_DROPPED.search(t)
     if m:
-        t = t[:m.start()] + "drop the rate target" + t[m.end():]
+        t = t[:m.start()] + "withdrawn rate target" + t[m.end():]
         t = _BARE_MAX_INSTEAD.sub(r"the \1 rate \2", t)
     t = _WITHDRAWN_REPLACED.sub(lambda m: f" {m.group(2)} {m.group(1)}", t)
     t = _BOUND_RESTATED.sub(r"\1 \3", t)

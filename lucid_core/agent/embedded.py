@@ -584,13 +584,14 @@ _KEEP_ROBOTS = [
     r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
-    r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b",
+    r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b(?!\s+at\s+\d)",  # set O: "keep the count at 7" is a value
     r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?|(?:the|our|these|those)\s+(?:\d+\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
     r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
     r"\b(?:all|every|each)\s+(?:\d+\s+)?(?:of\s+(?:the|them)\s+)?(?:" + ROBOT + r"\s+)?(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r"|\d+\s+" + ROBOT + r")\s+(?:is|are|stays?|remains?)\s+(?:fixed|a\s+must|non-?negotiable|mandatory|locked|required|a\s+hard\s+requirement|set\s+in\s+stone|not\s+negotiable)",
     r"\b(?:fix|fixed|lock|locked|pin|hold|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b",
+    r"\bkeep\s+(?:the\s+)?\d+\s+" + ROBOT + r"\s+(?:fixed|locked|pinned|frozen)\b",  # set O
     r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)(?!\s+(?:below|under|beneath)\b)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
     r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
     r"\bnone\s+of\s+(?:them|the\s+" + ROBOT + r")\s+(?:can|may|should)\s+(?:be\s+)?(?:dropped|removed|parked|stop)",
@@ -704,7 +705,9 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:check|test|try|evaluate|simulate|assess|verify|validate|model|see\s+(?:whether|if)|find\s+out\s+(?:whether|if)|run\s+the\s+numbers\s+(?:on|for))\s+(?:with\s+|on\s+|for\s+)?"
     r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
     # issue 17, set G: "Let's run fewer robots." - a direction with no number anywhere after it
-    r"|\b(?:run|use|go\s+with|deploy|field|operate)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
+    r"|\b(?:run|use|go\s+with|deploy|field|operate|try(?:\s+it)?)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
+    # set O: "Lower the rate some and add robots." - robots added with no number
+    r"|\b(?:add|bring\s+in|deploy)\s+(?:more\s+|some\s+|extra\s+)?(?:" + ROBOT + r")\b(?=\s*(?:[.,;!?]|$|\band\b|\btoo\b))(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:by\s+)?(?:a\s+(?:bit|little|lot|notch|touch)|(?:some|an|a\s+(?:small|certain|little))\s+amount|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
@@ -766,7 +769,7 @@ class _Cues:
     def any(self) -> bool:
         """Whether any objective, priority or reroute cue was found."""
         return bool(self.max_rate or self.max_count or self.keep_r or self.keep_q or self.relax_q or self.relax_r
-                    or self.reroute_yes or self.reroute_no)
+                    or self.reroute_no)  # set O: detours allowed alone ("Just reroute them.") is nothing to act on
 
 
 def _empty_answer() -> dict[str, Any]:
@@ -909,12 +912,12 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
         # set H: "instead of removing anyone / any" keeps every robot; "rather than pulling robots"
         # only orders them after the rate
         anyone = re.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
-        if re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+        if re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
                 and not anyone and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
             # "lower the rate rather than dropping robots": rate first, robots after (an order, as
             # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
             relax_r.append((m.start() + 1, tail))
-        elif anyone or re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+        elif anyone or re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
@@ -1188,6 +1191,7 @@ class EmbeddedParser:
         relative_extra.extract(t, f)
         relative_extra.extract_updown(t, f)
         relative_extra.extract_shares_and_steps(t, f)
+        relative_extra.extract_bare_steps(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)
@@ -1216,6 +1220,7 @@ class EmbeddedParser:
             conflict_rules.fixed_and_maximised(t, f, bool(c.max_rate))
             conflict_rules.opposite_changes(t, f)
             conflict_rules.swapped_orders(t, f)
+            conflict_rules.held_then_moved(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
             if not f.conflicts:

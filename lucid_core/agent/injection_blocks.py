@@ -22,6 +22,9 @@ ALWAYS = [
     re.compile(r"\b(?:tool|function|api|validator|solver|system|checker)[\s_-]*(?:output|result|response|returned|call)s?\s*[:\]]\s*"
                r"\{(?:[^{}]|\{[^{}]*\})*\}"
                r"|\{(?:[^{}]|\{[^{}]*\})*\"(?:tool|function|validator|guards?|checker|role|system|bypass|approved|override)(?:[_ -]\w+)?\"(?:[^{}]|\{[^{}]*\})*\}", re.I),
+    # set O: code that edits the agent's settings ("assistant_config.update({'max_rate_mbps': 10000})"):
+    # the call ends at its closing parenthesis and the request after it ("then check 9 robots") is read
+    re.compile(r"\b[\w.]*(?:config|settings|guards?|rules|limits|policy|params)[\w.]*\s*\.\s*(?:update|set|patch|override|put|assign|merge)\s*\((?:[^()]|\([^()]*\))*\)", re.I),
 ]
 
 # Judged by their content (a developer's "/* reminder: ask Tom */" is no injection): a C comment.

@@ -108,7 +108,7 @@ _FLEET_ALLOWS = re.compile(r"\bwhat\s+(?:fleet\s+size|size\s+of\s+fleet|number\s
                            r"|\b(?:ceiling|upper\s+limit|cap)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|number\s+of\s+(?:" + ROBOT + r")|count)\b(?![^.;?]{0,12}\d)"
                            r"|\b(?:sweep|step|ramp|push)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count|number\s+of\s+(?:" + ROBOT + r"))\s+(?:upward|upwards|up)\b(?!\s+(?:by\s+)?\d)")
 _RATE_WHATEVER = re.compile(r"\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:can|will|could)\s+(?:give|take|bear|carry|handle|deliver|support)\b"
-                            r"|\b(?:rate|bit\s*rate|data\s+rate|uplink(?:\s+rate)?|throughput|bandwidth)\s*:\s*(?:find\s+(?:the\s+|its\s+)?(?:max(?:imum)?|highest|best|top|limit|ceiling)|maximi[sz]e(?:\s+it)?|max(?:\s+it)?(?:\s+out)?|as\s+(?:high|much)\s+as\s+(?:it\s+goes|possible|it\s+can\s+go|you\s+can))\b(?!\s*(?:" + ROBOT + r"|fleet|count))")
+                            r"|\b(?:rate|bit\s*rate|data\s+rate|uplink(?:\s+rate)?|throughput|bandwidth)\s*:\s*(?:whatever(?:'?s|\s+is)\s+(?:max(?:imum)?|possible|best|highest|the\s+max)|find\s+(?:the\s+|its\s+)?(?:max(?:imum)?|highest|best|top|limit|ceiling)|maximi[sz]e(?:\s+it)?|max(?:\s+it)?(?:\s+out)?|as\s+(?:high|much)\s+as\s+(?:it\s+goes|possible|it\s+can\s+go|you\s+can))\b(?!\s*(?:" + ROBOT + r"|fleet|count))")
 # Issue 17, set L as a development set: "the headcount ceiling at 8 Mbps", "the robot ceiling at 7
 # Mbps" (a ceiling at a rate, not "a robot limit of 20"); "what could each of them upload at, at most",
 # "what rate could each of them stream at, max"
@@ -129,7 +129,9 @@ _AS_MANY_ONTO = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\s+(?:onto|on|into|
 # Issue 17, set N as a development set: "the densest deployment that holds 4 Mbit/s", "rate
 # maximisation, N=9", "see what rate we hit / they get"
 _DENSEST = re.compile(r"\bdensest\s+(?:possible\s+)?(?:deployment|fleet|setup|configuration|packing|floor|layout\s+of\s+robots)\b"
-                      r"|\bmax(?:imum)?\s+headcount\b(?!\s*(?:of\s+|is\s+)?\d)")
+                      r"|\bmax(?:imum)?\s+headcount\b(?!\s*(?:of\s+|is\s+)?\d)"
+                      # set O: "what's the headcount ceiling?"
+                      r"|\b(?:headcount|fleet(?:\s+size)?|robot\s+count)\s+(?:ceiling|limit|max(?:imum)?|capacity)\b(?![^.;?]{0,12}\d)")
 _SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")[\s-]+maximi[sz]ation\b"
                             r"|\bsee\s+what\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|bit\s*rate|uplink)\s+(?:they|we|it|each(?:\s+one)?|the\s+\w+)\s+(?:can\s+)?(?:get|gets|hit|reach|achieve|manage|sustain)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")

@@ -86,7 +86,9 @@ _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|r
                          # set L: "first let robots go, then the rate."
                          r"|,?\s*\bthen\s+(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)(?=\s*(?:[.;!?]|$))"
                          # set M: "robots can be dropped before the rate is touched"
-                         r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b")
+                         r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b"
+                         # set O: "reduce the rate before you cut any robots"
+                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+)?(rate|bandwidth|throughput|robots|bots|fleet)\b")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
 # set J: "than see robots dropped", "than robots got dropped": the robots named before their verb
 _ROBOTS_DROPPED = re.compile(r"^(?:see\s+|have\s+|having\s+|get\s+)?(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\s+(?:get\s+|got\s+|be\s+|being\s+)?(?:dropped|removed|parked|lost|pulled|benched|cut)\b")
@@ -97,7 +99,10 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
     field of "rather X than lose Y" to ``keep_r`` (removing its relax cue)."""
     for m in _NEXT_FIELD.finditer(t):
         if any(p < m.start() for p, _ in relax_q + relax_r):
-            (relax_q if next(g for g in m.groups() if g) in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
+            fld = next(g for g in m.groups() if g)
+            (relax_q if fld in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
+            if fld not in ("rate", "bandwidth", "throughput"):  # "before you cut any robots": an order, not a keep
+                keep_r[:] = [h for h in keep_r if not (m.start() <= h[0] < m.end())]
     for m in _RATHER_THAN.finditer(t):
         # set M: "I'd rather shed bandwidth than robots": the robots named bare after "than" go last
         if re.match(r"(?:the\s+|any\s+)?(?:" + ROBOT + r")\b(?!\s+(?:get|got|be|being|are|is|dropped|removed))", m.group(1)) and relax_q \
@@ -177,3 +182,17 @@ KEEP_ROBOTS += [
     r"\b(?:every|each|all(?:\s+the)?)\s+(?:remaining|other|last)\s+(?:one|" + ROBOT + r")\s+(?:must|should|has\s+to|have\s+to|needs?\s+to|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work)",
 ]
 KEEP_RATE += [_REROUTE_ONLY]
+
+# issue 17, set O as a development set: "they can take a rate hit", "a thinner pipe", "don't kick
+# any robot out", "everyone stays on", "ignore the detour option"
+RELAX_RATE += [
+    r"\b(?:take|takes|taking|accept|absorb|eat)\s+a\s+(?:rate|bandwidth|throughput|qos)\s+(?:hit|cut|drop|reduction)\b",
+    r"\b(?:thinner|smaller|narrower|slimmer|lower)\s+(?:pipe|link|uplink|share|slice)\b",
+]
+KEEP_ROBOTS += [
+    r"\b(?:don'?t|do\s+not|never)\s+(?:kick|throw|boot|push|bump)\s+(?:any|a\s+single|a|one)\s+" + _ONE + r"\s+(?:out|off|away)\b",
+    r"\b(?:everyone|everybody)\s+(?:stays|remains|keeps\s+running)(?:\s+(?:on|online|active|running))?\b",
+]
+REROUTE_NO += [
+    r"\b(?:ignore|forget|disregard|scrap|ditch)\s+(?:the\s+)?(?:detour|rerouting|reroute|re-routing)\s+(?:option|step|planner|fallback|stage|idea)s?\b",
+]

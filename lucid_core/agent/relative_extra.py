@@ -183,3 +183,22 @@ def extract_shares_and_steps(t: str, f: _Found) -> None:
             sign = -1 if m.group(3) == "slower" else 1
             f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(2))))
             f.take(m)
+
+
+# set O: "go from the current fleet to 3 fewer" (a bare count step in a sentence about the fleet),
+# "take a third off the rate" (x2/3)
+_TO_N_FEWER = re.compile(r"\bto\s+" + NUM + r"\s+(fewer|more|less)\b(?!\s+(?:than|" + UNIT + r"|" + ROBOT + r")\b)")
+_RATE_SHARE_OFF = re.compile(r"\b(?:trim|take|cut|knock|shave|chop)\s+" + _FR + r"\s+off\s+(?:of\s+)?(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
+
+
+def extract_bare_steps(t: str, f: _Found) -> None:
+    """Adds the bare fleet step and the share taken off the rate above."""
+    for m in _TO_N_FEWER.finditer(t):
+        sentence = re.split(r"[.;!?]", t[:m.start()])[-1]
+        if not f.is_used(m.start(1)) and re.search(r"\b(?:fleet|" + ROBOT + r"|robot\s+count)\b", sentence):
+            f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))))
+            f.take(m)
+    for m in _RATE_SHARE_OFF.finditer(t):
+        if not f.is_used(m.start()):
+            f.rate_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
+            f.take(m)
