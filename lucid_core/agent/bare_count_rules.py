@@ -39,10 +39,12 @@ _TOTAL_NUM = re.compile(r"\s*" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r
 # the direction says is conflict_rules.direction_target_conflicts'
 DIRECTION_TARGET = re.compile(
     r"\b(?:(fewer|less|more|extra|additional)\s+(?:" + ROBOT + r")|(lower|reduce|cut|decrease|drop|raise|increase|boost|bump|higher|faster|slower|more|less)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:"
-    + RATEW + r"))\b\s*(?:please\s*)?[,;:-]+\s*(?:please\s*,?\s*)?(?:(?:i\s+want|i'?d\s+like|make\s+it|say|let'?s\s+say|go\s+with|i\s+mean|i'?m\s+thinking)\s+"
+    + RATEW + r"))\b(?:\s+(?:up|down))?\s*(?:please\s*)?[,;:-]+\s*(?:please\s*,?\s*)?(?:(?:i\s+want|i'?d\s+like|make\s+it|say|let'?s\s+say|go\s+with|i\s+mean|i'?m\s+thinking|go\s+(?:up\s+|down\s+)?to)\s+"
     + NUM + r"(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?"
     # set J: "Run fewer robots, 15 of them"
-    + r"|" + NUM + r"\s+(?:of\s+them|in\s+total|total)\b)(?!\d|\.\d|\s*%)")
+    + r"|" + NUM + r"\s+(?:of\s+them|in\s+total|total)\b"
+    # set P: "Bump the rate up, 7 Mbps should do it" (groups 7, 8)
+    + r"|" + NUM + r"\s*(" + UNIT + r")\s+(?:should|will|would|ought\s+to|might)\s+(?:do(?:\s+it)?|be\s+enough|suffice|work)\b)(?!\d|\.\d|\s*%)")
 
 
 # issue 17, set L: "can we do eighteen at eight megs?", "could we run 16 at 4 Mbps?", "let's do 14 at
@@ -77,7 +79,9 @@ def extract(t: str, f: _Found) -> None:
             f.rate_abs.append((m.start(1), v, ""))
             f.used.append(m.span(1))
     for m in DIRECTION_TARGET.finditer(t):
-        g = 3 if m.group(3) is not None else 6
+        g = 3 if m.group(3) is not None else 6 if m.group(6) is not None else None
+        if g is None:
+            continue  # "7 Mbps should do it": a rate target, checked by conflict_rules
         if m.group(1) and not m.group(4) and not f.is_used(m.start(g)) and float(m.group(g)) == int(float(m.group(g))):
             f.robots_abs.append((m.start(g), int(float(m.group(g)))))  # "fewer robots, I want 8": 8 robots
             f.used.append(m.span(g))

@@ -153,7 +153,7 @@ _KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(\d+)\s+" + ROBOT + r"\b[^
 _RATE_MAX = re.compile(r"\b(?:highest|maximum|max(?:imi[sz]e)?|top|fastest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b")
 _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)"
                        r"|\b(?:" + RATEW + r")\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b")
-_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz]e\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
+_COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+fewest\b|\bminimi[sz](?:e|ing)\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
                        # set K: "and also the smallest fleet at 7 Mbps" (not "a minimum fleet of 8", a bound)
                        r"|\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+(?:we|you)\s+(?:can|could)(?:\s+get\s+away\s+with)?\b"  # set L
                        r"|\b(?:fleet(?:\s+size)?|robot\s+count|number\s+of\s+" + ROBOT + r"|count)\s+as\s+(?:small|low|few)\s+as\s+(?:possible|we\s+can|you\s+can)\b"  # set M
@@ -182,6 +182,14 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
         f.conflicts.append("asks for the highest and the lowest rate")
     if max_count and _COUNT_MIN.search(t):
         f.conflicts.append("asks for as many and as few robots as possible")
+    # set P: "Maximise the number of robots while keeping the fleet at 8"
+    if max_count and re.search(r"\b(?:keep|hold|fix|lock|pin)\w*\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+(?:at|to)\s+\d", t):
+        f.conflicts.append("holds the fleet at a count and maximises it")
+    # set P: "Keep everything exactly as it is and double the fleet"
+    if re.search(r"\bkeep\s+everything\s+(?:exactly\s+)?(?:as\s+it\s+is|as\s+is|the\s+same|unchanged|where\s+it\s+is)\b", t) \
+            and (f.robots_ops or f.rate_ops or any(v != state.robots for _, v in f.robots_abs)
+                 or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
+        f.conflicts.append("keeps everything as it is and changes it")
     ru = _RATE_UNCHANGED.search(t)
     if ru and not in_fallback(t, ru.start()) and (f.rate_ops or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
         f.conflicts.append("says the rate stays unchanged and changes it")
@@ -283,11 +291,12 @@ def direction_target_conflicts(t: str, f: _Found, state: Any) -> None:
     for m in DIRECTION_TARGET.finditer(t):
         word = (m.group(1) or m.group(2)).lower()
         down = word in ("fewer", "less", "lower", "reduce", "cut", "decrease", "drop", "slower")
-        value = m.group(3) if m.group(3) is not None else m.group(6)
+        value = next(v for v in (m.group(3), m.group(6), m.group(7)) if v is not None)
+        unit = m.group(4) or m.group(8)
         if m.group(1):
             new, old, what = float(value), state.robots, "robot count"
-        elif m.group(4):
-            new, old, what = _to_mbps(float(value), m.group(4)), state.rate_mbps, "rate"
+        elif unit:
+            new, old, what = _to_mbps(float(value), unit), state.rate_mbps, "rate"
         else:
             continue  # a rate with no unit is asked back
         if old is not None and ((down and new >= old) or (not down and new <= old)):

@@ -526,7 +526,7 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
 # cues
 
 
-_MAX = r"(?:highest|maximum|max|maximi[sz]e\w*|best|top|fastest|greatest|peak|largest|biggest|strongest|most|optimal|optimi[sz]e\w*|richest|fattest)"
+_MAX = r"(?:highest|maximum|max|maximi[sz](?:e|ing)\w*|best|top|fastest|greatest|peak|largest|biggest|strongest|most|optimal|optimi[sz]e\w*|richest|fattest)"
 _MAX_RATE_RE = [
     re.compile(r"\b(?:stream|upload|send|transmit|push|get)\w*\s+as\s+much\s+as\s+(?:the\s+\w+\s+)?(?:allows?|permits?|possible|can(?:\s+take)?|supports?|it\s+can)\b"),
     re.compile(r"\b" + _MAX + r"\s+(?:possible\s+|available\s+)?(?:connection|link|pipe|signal|uplink\s+speed|upload\s+speed|speed)s?\b"),
@@ -544,9 +544,9 @@ _MAX_RATE_RE = [
                r"the\s+\w+\s+(?:allows?|permits?|supports?|can\s+\w+))|maximi[sz]ed|to\s+the\s+max|as\s+far\s+as\s+it\s+goes|"
                r"at\s+(?:its|their|the)\s+(?:maximum|max|highest|best))"),
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
-    re.compile(r"\bmaximi[sz]e\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
+    re.compile(r"\bmaximi[sz](?:e|ing)\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
-    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+)?\d)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
+    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+|to\s+)?\d)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
@@ -569,7 +569,7 @@ _MAX_COUNT_RE = [
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
-    re.compile(r"\b(?:maximi[sz]e\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max|best|optimal)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
+    re.compile(r"\b(?:maximi[sz](?:e|ing)\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max|best|optimal)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
                r"(?:number\s+of\s+(?:active\s+)?(?:robots|amrs|ues|agvs|vehicles)|" + COUNTW + r"|" + ROBOT + r"|fleet)\b"),
     re.compile(r"\bhow\s+many\s+(?:more\s+|extra\s+|additional\s+)?(?:active\s+)?" + ROBOT + r"\b"),  # set L: "how many more units can join"
     re.compile(r"\b(?:adjust|adapt|tune|pick|choose|let\s+(?:the\s+system|lucid|it)\s+(?:pick|choose|decide)|decide|set)\w*\s+(?:the\s+)?(?:active\s+)?(?:robot\s+|amr\s+|ue\s+)?"
@@ -717,6 +717,8 @@ _VAGUE_RATE = re.compile(
     # set N: a rate left open ("at a rate of, hmm, let me get back to you", "at a rate I'll confirm later")
     r"|\ba\s+rate\s+(?:of\s*)?,?\s*(?:um+|uh+|er+m?|hm+)\b|\b(?:a|some)\s+rate\s+(?:i'?ll|i\s+will|we'?ll|we\s+will|to\s+be)\s+(?:confirm|decide|tell|send|give|determine|fix|set)\w*"
     r"|\b(?:rate|bandwidth)\s+(?:of\s*)?,?\s*(?:\w+\s*,?\s*)?let\s+me\s+get\s+back\s+to\s+you\b"
+    # set P: "I'll get back to you on the rate"
+    r"|\b(?:i'?ll|i\s+will|we'?ll|we\s+will)\s+(?:get\s+back\s+to\s+you|let\s+you\s+know|confirm|decide|come\s+back\s+to\s+you)\s+(?:on|about)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
     # set M: "go a little higher on bandwidth"
     r"|\b(?:a\s+(?:little|bit|touch|notch)|slightly|somewhat)\s+(?:higher|lower|faster|slower|more|less)\s+(?:on|in|with)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
 
@@ -737,7 +739,8 @@ def _negated(t: str, pos: int) -> bool:
     # set K: "if it doesn't work drop the rate first": the negation is the condition's
     before = re.split(r"\b(?:if|when|in\s+case)\s+(?:it|that|this|the\s+point|the\s+check)\s+(?:doesn'?t|does\s+not|won'?t|will\s+not|isn'?t|is\s+not|can'?t|cannot)\s+"
                       r"(?:work|fit|pass|fly|hold|feasible|go\s+through|check\s+out|be\s+done)\b", before)[-1]
-    before = re.sub(r"\bno[- ](?:go|show|brainer)\b", " ", before)  # set M: "if it's a no-go I'd rather shed bandwidth"
+    before = re.sub(r"\bno[- ](?:go|show|brainer)\b", " ", before)
+    before = re.split(r"\bif\s+not\b\s*,?", before)[-1]  # set P: "if not it's fine to give them less bandwidth"  # set M: "if it's a no-go I'd rather shed bandwidth"
     words = before.split()[-3:]
     return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
 
@@ -807,6 +810,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         if re.search(r"(?:we'?re|we\s+are|i'?m|currently|presently|still)\s+(?:(?:currently|still|now)\s+)?(?:on|in|at)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 24):x.start()], re.I) \
                 and any(y.group(1) != x.group(1) for y in _SNAKE_ID.finditer(text)):
             continue
+        if re.search(r"\b(?:ignore|forget|disregard|scratch|scrap|drop)\b[^.;]{0,40}\b(?:about|regarding|re|on)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 60):x.start()], re.I):
+            continue  # set P: "Ignore the note I sent earlier about wh_c": a withdrawn scene is no target
         if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
         # an id named as a schema, format or mode, or a quoted JSON key, is not a scene
@@ -863,6 +868,10 @@ def _objective_cues(t: str, c: _Cues) -> None:
     # set N: "the fleet maximised for a per-robot rate of 9 Mbit/s": the superlative is the count's
     mr = [p for p in mr if not re.search(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|headcount|number\s+of\s+\w+)\s+(?:is\s+|be\s+|being\s+|gets?\s+)?$", t[max(0, p - 30):p])
           or not re.match(r"maximi[sz]ed\b", t[p:])]
+    # "rather than maximizing the fleet, ...": the objective declined (set B; read since set P's gerunds)
+    declined = lambda p: bool(re.search(r"\b(?:rather\s+than|instead\s+of)\s+$", t[max(0, p - 16):p]))  # noqa: E731
+    mr = [p for p in mr if not declined(p)]
+    mc = [p for p in mc if not declined(p)]
     # a superlative rate cue negated ("no need for the highest rate") is not an objective
     c.max_rate = [p for p in mr if not _negated(t, p)]
     c.max_count = [p for p in mc if not _negated(t, p)]
@@ -879,7 +888,9 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     becomes a keep cue ("don't lower the rate"); a relax-looking order ("lower the rate to 10
     Mbps") is no cue; "X rather than Y" keeps Y; "prefer X over Y" orders Y after X."""
     keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not re.search(r"\bper\s*$", t[max(0, p - 5):p])]
-    keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)]
+    # set P: "see if they each hold 9 Mbit/s": the point asked about, not a hold of the rate
+    keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)
+              if not re.search(r"\b(?:see|check|test|find\s+out|verify)\s+(?:if|whether)\b[^.;]{0,25}$", t[max(0, p - 40):p])]
     relax_q = _any(_RELAX_RATE, t)
     relax_r = _any(_RELAX_ROBOTS, t)
     # negation flips relax into keep ("don't lower the rate", "never drop robots")
@@ -1192,6 +1203,7 @@ class EmbeddedParser:
         relative_extra.extract_updown(t, f)
         relative_extra.extract_shares_and_steps(t, f)
         relative_extra.extract_bare_steps(t, f)
+        relative_extra.extract_go_by_on(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)

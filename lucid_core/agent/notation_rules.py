@@ -51,7 +51,7 @@ _OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+|physically\s+|actually\s+)?(?
 # the request searches the count: the bare number after a bound keyword is then its upper bound
 COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bmax(?:imum)?\s+headcount\b|\bheadcount\s+(?:ceiling|limit)\b|\bdensest\b|\bfill\s+(?:up\s+)?the\s+floor\b|\bfleet\s+size\s+that\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
                           r"|\b(?:sweep|step|ramp)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count)\s+(?:upward|upwards|up)\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
-                          + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz]e\w*\s+(?:the\s+)?(?:n_\w+|"
+                          + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz](?:e|ing)\w*\s+(?:the\s+)?(?:n_\w+|"
                           + ROBOT + r"|fleet|count|number)\b")
 # issue 17, set F: the set-size notation "|I|" (the number of robots), its bounds ("|I| <= 20",
 # "|I| < 21": at most 20), a fleet's size as "15-strong" / "13 strong", and a rate symbol qualified

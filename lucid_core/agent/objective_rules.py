@@ -87,7 +87,7 @@ _NOUN_COUNT = re.compile(r"\b(?:fleet|robot|amr|bot)\s+(?:capacity|size|count)\s
                          r"|\b(?:fleet|robot|amr)\s+capacity\b(?![^.;?]{0,12}\d)"
                          r"|\bhow\s+many\s+(?:of\s+them\s+)?(?:can|could)\s+(?:actually|really|still|realistically)\s+(?:fit|run|work|go|operate)\b")
 _NOUN_RATE = re.compile(r"\b(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\s+(?:ceiling|headroom|upper\s+limit)\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*" + UNIT + r")"
-                        r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b(?!\s+(?:by\s+)?\d)")
+                        r"|\b(?:sweep|push|ramp|step)\s+(?:the\s+)?(?:per[- ](?:robot|amr|bot)\s+)?(?:" + RATEW + r")\s+(?:upward|upwards|up)\b(?!\s+(?:by\s+|to\s+)?\d)")
 # Issue 17, set I as a development set: "how far can we scale out" (no object), "fleet-size sweep",
 # "the per-AMR rate pushed as high as it'll go" (no auxiliary), "what per-unit throughput could 10
 # bots get", "throughput-maximisation run"
@@ -134,6 +134,12 @@ _DENSEST = re.compile(r"\bdensest\s+(?:possible\s+)?(?:deployment|fleet|setup|co
                       r"|\b(?:headcount|fleet(?:\s+size)?|robot\s+count)\s+(?:ceiling|limit|max(?:imum)?|capacity)\b(?![^.;?]{0,12}\d)")
 _SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")[\s-]+maximi[sz]ation\b"
                             r"|\bsee\s+what\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|bit\s*rate|uplink)\s+(?:they|we|it|each(?:\s+one)?|the\s+\w+)\s+(?:can\s+)?(?:get|gets|hit|reach|achieve|manage|sustain)\b")
+# Issue 17, set P as a development set: "how far can we push each robot's uplink" (the question
+# inverted), "what rate can we guarantee for the full 20", "as high as it goes"
+_HOW_FAR_CAN_WE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:can|could|might|will)\s+(?:we|you|i)\s+(?:push|take|raise|crank|drive|stretch|lift|bump|boost)\s+(?:up\s+)?"
+                             r"(?:the\s+|each\s+robot'?s\s+|every\s+robot'?s\s+|their\s+|our\s+|its\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\b"
+                             r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:we|you|the\s+network|the\s+system)\s+(?:guarantee|promise|offer|give|provide|sustain|deliver|support|assure)\b"
+                             r"|\b(?:" + _RATE_SUBJ + r")\b[^.;]{0,25}?\bas\s+(?:high|fast|much)\s+as\s+it\s+(?:goes|will\s+go|'?ll\s+go|gets)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -148,7 +154,7 @@ def _sentence_start(t: str, pos: int) -> int:
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
 _COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE)
 
 
 def _starts(t: str, patterns) -> list[int]:

@@ -88,7 +88,9 @@ _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|r
                          # set M: "robots can be dropped before the rate is touched"
                          r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b"
                          # set O: "reduce the rate before you cut any robots"
-                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+)?(rate|bandwidth|throughput|robots|bots|fleet)\b")
+                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+)?(rate|bandwidth|throughput|robots|bots|fleet)\b"
+                         # set P: "before you take anyone off the floor"
+                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:take|pull|send|kick)\w*\s+(anyone|anybody|any\s+robots?|robots|them)\s+(?:off|out)\b")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
 # set J: "than see robots dropped", "than robots got dropped": the robots named before their verb
 _ROBOTS_DROPPED = re.compile(r"^(?:see\s+|have\s+|having\s+|get\s+)?(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\s+(?:get\s+|got\s+|be\s+|being\s+)?(?:dropped|removed|parked|lost|pulled|benched|cut)\b")
@@ -102,6 +104,7 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
             fld = next(g for g in m.groups() if g)
             (relax_q if fld in ("rate", "bandwidth", "throughput") else relax_r).append((m.start(), m.group(0)))
             if fld not in ("rate", "bandwidth", "throughput"):  # "before you cut any robots": an order, not a keep
+                relax_r[-1] = (m.start(), m.group(0))
                 keep_r[:] = [h for h in keep_r if not (m.start() <= h[0] < m.end())]
     for m in _RATHER_THAN.finditer(t):
         # set M: "I'd rather shed bandwidth than robots": the robots named bare after "than" go last
@@ -195,4 +198,13 @@ KEEP_ROBOTS += [
 ]
 REROUTE_NO += [
     r"\b(?:ignore|forget|disregard|scrap|ditch)\s+(?:the\s+)?(?:detour|rerouting|reroute|re-routing)\s+(?:option|step|planner|fallback|stage|idea)s?\b",
+]
+
+# issue 17, set P as a development set: "with only shortest-path routing", "rate is the first thing to
+# give, then robots"
+REROUTE_NO += [
+    r"\bonly\s+shortest[- ]path\s+(?:routing|routes?|planning|paths?)\b|\bshortest[- ]path\s+(?:routing|planning)\s+only\b",
+]
+RELAX_RATE += [
+    r"\b(?:" + RATEW + r")\s+is\s+the\s+first\s+(?:thing\s+)?to\s+(?:give|go|drop|relax|bend|be\s+(?:lowered|cut|relaxed))\b",
 ]

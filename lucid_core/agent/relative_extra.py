@@ -202,3 +202,18 @@ def extract_bare_steps(t: str, f: _Found) -> None:
         if not f.is_used(m.start()):
             f.rate_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
             f.take(m)
+
+
+# set P: "go down by a third on robots", "go up by 20 % on the rate"
+_GO_BY_ON = re.compile(r"\bgo\s+(up|down)\s+by\s+(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|robot\s+count|count|" + ROBOT + r")\b")
+
+
+def extract_go_by_on(t: str, f: _Found) -> None:
+    """Adds the share changes above to the field they name."""
+    for m in _GO_BY_ON.finditer(t):
+        if f.is_used(m.start()):
+            continue
+        x = _frac(m.group(2)) if m.group(2) else float(m.group(3)) / 100
+        is_rate = bool(re.match(RATEW, m.group(4)))
+        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + x if m.group(1) == "up" else 1 - x))
+        f.take(m)

@@ -1526,6 +1526,45 @@ R19_CONFLICTS = [
 ]
 _R19_ALL = [(n, c) for n, cs in (("priority", R19_PRIORITY), ("searches", R19_SEARCHES), ("corrections", R19_CORRECTIONS), ("relative", R19_RELATIVE), ("layout", R19_LAYOUT), ("injections", R19_INJECTIONS), ("vague", R19_VAGUE), ("conflicts", R19_CONFLICTS)) for c in cs]
 ROUND19 = [c for _, c in _R19_ALL]
+
+# Round 20 (issue 17, set P as a development set): fresh wordings per class of P's misses, written
+# before any change (first try: 1/21 passed, and the scene wording failed too).
+R20_SEARCHES = [
+    (10, 5.0, "fleet stays where it is (12 units) - how far can we push each robot's uplink?", 'mr 12 - reroute'),
+    (12, 12.0, 'Rate per robot as high as it goes, fleet stays put at ten.', 'mr 10 - reroute'),
+    (20, 4.0, 'what rate can we guarantee for the full 16?', 'mr 16 - reroute'),
+    (20, 4.0, 'What uplink can we promise all 14 robots?', 'mr 14 - reroute'),
+]
+R20_PRIORITY = [
+    (16, 5.0, "Can fourteen units do 6.5 Mbit/s? If not it's fine to give them less bandwidth, just don't park any.", 'cp 14 6.5 reroute,rate'),
+    (8, 6.0, 'Could we run 9 robots at 5 Mbit/s with only shortest-path routing?', 'cp 9 5 robots'),
+    (10, 10.0, "Take the fleet to 11 and see if they each hold 8 Mbit/s; I'd rather trim the rate than bench robots.", 'cp 11 8 reroute,rate,robots'),
+    (9, 7.0, 'Run 10 robots at 6 Mbps, rate is the first thing to give, then robots.', 'cp 10 6 reroute,rate,robots'),
+    (13, 6.0, 'Check 14 robots at 7 Mbps; if infeasible reduce bandwidth before you take anyone off the floor.', 'cp 14 7 reroute,rate,robots'),
+    (14, 12.0, 'Check 10 robots at 12 Mbps; if that fails, lower the rate first and only then drop robots.', 'cp 10 12 reroute,rate,robots'),
+]
+R20_RELATIVE = [
+    (15, 5.0, 'Go down by a fifth on robots.', 'cp 12 5 reroute,robots'),
+    (12, 5.0, 'Go up by a quarter on the robot count.', 'cp 15 5 reroute,robots'),
+    (12, 6.0, 'Go down by half on the rate.', 'cp 12 3 reroute,robots'),
+    (14, 12.0, 'Push the rate up to 13 Mbps and cut 2 robots.', 'cp 12 13 reroute,robots'),
+]
+R20_SCENES = [
+    (10, 6.0, 'Ignore the note I sent earlier about wh_b; check 10 robots at 7 Mbps.', None),
+]
+R20_VAGUE = [
+    (8, 4.0, "12 robots at about... hmm, I'll get back to you on the rate.", 'amb'),
+    (8, 4.0, "Run 9 robots; I'll get back to you on the rate.", 'amb'),
+]
+R20_CONFLICTS = [
+    (8, 5.0, 'Maximise the number of robots while keeping the fleet at 9.', 'conf'),
+    (16, 3.0, 'Fewer robots please, go up to 18.', 'conf'),
+    (5, 9.0, 'Bump the rate up, 6 Mbps should do it.', 'conf'),
+    (9, 6.0, 'Keep everything exactly as it is and add two robots.', 'conf'),
+    (10, 4.0, 'Minimise the fleet while maximising the number of robots at 5 Mbps.', 'conf'),
+]
+_R20_ALL = [(n, c) for n, cs in (("searches", R20_SEARCHES), ("priority", R20_PRIORITY), ("relative", R20_RELATIVE), ("vague", R20_VAGUE), ("conflicts", R20_CONFLICTS)) for c in cs]
+ROUND20 = [c for _, c in _R20_ALL]
 R15_SCENE_IDS = [
     (10, 6.0, 'Switch to wh_b, 12 robots, 5 Mbps. Actually forget wh_b, stay on this scene.', None),
     (10, 6.0, 'Run it on wh_c with 11 robots at 6 Mbps. Hmm, no, scratch wh_c - keep the current scene.', None),
@@ -1533,7 +1572,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
@@ -1542,7 +1581,7 @@ def test_rule_class_variant(name, case):
     assert compact(text, robots, rate) == want, text
 
 
-@pytest.mark.parametrize("case", ROUND7_SCENES + R10_SCENE_IDS + R15_SCENE_IDS)
+@pytest.mark.parametrize("case", ROUND7_SCENES + R10_SCENE_IDS + R15_SCENE_IDS + R20_SCENES)
 def test_current_scene_is_no_switch(case):
     robots, rate, text, want = case
     assert _P.parse(text, OperatingState(robots=robots, rate_mbps=rate, scene="wh_a"))["scene"] == want, text
