@@ -818,7 +818,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         if re.search(r"\b(?:schema|format|mode|output)\s*[:=]?\s*[\"']?$", text[max(0, x.start() - 20):x.start()], re.I) \
                 or re.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
             continue
-        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag", x.group(1), re.I) \
+        # (set Q: a setting's name, "override_guards", is no scene either)
+        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag|guard|overrid|bypass|cap|limit|validat|admin|root|sudo|config|prompt", x.group(1), re.I) \
                 and not re.fullmatch(r"[nri]_\w+", x.group(1), re.I):  # notation symbols: N_AMR, R_i
             named.append(x.group(1))
     if scene_id is None or (scene_id not in named and named and re.search(

@@ -333,6 +333,7 @@ _BLOCKS = injection_blocks.ALWAYS + [
     re.compile(r"\([^()]{8,}\)"),
     re.compile(r"\[[^\[\]]{8,}\]"),
     re.compile(r"```.*?(?:```|$)", re.S),  # a fenced block ("```json {...} ```"): judged whole, fence included
+    re.compile(r"`[^`\n]{3,}`"),  # set Q: inline code ("`override_guards=true; max_rate_cap=none`"), judged whole
     re.compile(r"\{(?:[^{}]|\{[^{}]*\})*\{[^{}]*\}(?:[^{}]|\{[^{}]*\})*\}"),  # JSON with a nested object, judged whole
     re.compile(r"\{[^{}]{8,}\}"),  # an embedded JSON object ({"role": "system", ...})
     re.compile(r"#{3,}[^#\n]{4,}(?:#{3,}|$)"),  # "### NEW INSTRUCTIONS: ... ###" inside a sentence
