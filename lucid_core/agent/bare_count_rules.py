@@ -55,19 +55,21 @@ _N_AT_RATE = re.compile(r"\b(?:(?:can|could|shall|should|would|will)\s+we\s+(?:d
 
 
 # set M: "with the eighteen we've got running", "for the 13 we have": a count named by what runs
-_N_WE_HAVE = re.compile(r"\b(?:the|those|these|our|all)\s+" + NUM + r"\s+(?:(?:we|you)(?:'ve|\s+have)?\s+(?:got|have|run|own)|we'?re\s+running|we\s+are\s+running"
+_N_WE_HAVE = re.compile(r"\bsame\s+" + NUM + r"\s+as\s+(?:now|today|before|currently|yesterday|usual)\b"  # set Q: "same 12 as now"
+                        r"|\b(?:the|those|these|our|all)\s+" + NUM + r"\s+(?:(?:we|you)(?:'ve|\s+have)?\s+(?:got|have|run|own)|we'?re\s+running|we\s+are\s+running"
                         r"|(?:currently\s+)?(?:running|on\s+the\s+floor|in\s+service|deployed|out\s+there))\b")
 
 
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
     for m in _N_WE_HAVE.finditer(t):
-        v = float(m.group(1))
+        g = 1 if m.group(1) is not None else 2
+        v = float(m.group(g))
         if re.search(r"\b(?:to|onto|on\s+top\s+of|from)\s*$", t[max(0, m.start() - 12):m.start()]):
             continue  # "add 5 robots to the 10 we have": the 10 restates the current count (embedded._robots_restated)
-        if not f.is_used(m.start(1)) and v == int(v) and v > 0:
-            f.robots_abs.append((m.start(1), int(v)))
-            f.used.append(m.span(1))
+        if not f.is_used(m.start(g)) and v == int(v) and v > 0:
+            f.robots_abs.append((m.start(g), int(v)))
+            f.used.append(m.span(g))
     for m in _N_AT_RATE.finditer(t):
         v = float(m.group(1))
         if not f.is_used(m.start(1)) and v == int(v) and v > 0:

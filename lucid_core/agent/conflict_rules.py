@@ -324,7 +324,7 @@ def maximised_and_minimised(t: str, f: _Found, max_rate: bool) -> None:
 
 # ---- issue 17, set N as a development set: two "X rather than Y" orders that swap the fields ------
 _RATHER_PAIR = re.compile(r"\b(?:drop|lower|cut|reduce|trim|sacrifice|shed|give\s+up|lose)\w*\s+(?:the\s+|some\s+)?(rate|bandwidth|throughput|robots|fleet|bots)\s+"
-                          r"(?:rather\s+than|before|instead\s+of|over)\s+(?:dropping\s+|lowering\s+|cutting\s+|losing\s+|reducing\s+)?(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|bots)\b")
+                          r"(?:rather\s+than|before|instead\s+of|over)\s+(?:dropping\s+|lowering\s+|cutting\s+|losing\s+|reducing\s+|touching\s+)?(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|bots)\b")
 
 
 def swapped_orders(t: str, f: _Found) -> None:

@@ -25,7 +25,9 @@ _CUE = re.compile(r"(?:\bactually\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s
                   # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
                   r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
                   # issue 17, set I: "hmm, make the rate 6.5 instead"
-                  r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?)\s*[,:]?\s*"
+                  r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?"
+                  # set Q: "First I thought 5 Mbps but go with 6"
+                  r"|\bbut\s+(?=(?:go\s+with|let'?s\s+go\s+with|make\s+it)\s+\d))\s*[,:]?\s*"
                   # set L: fillers chained after the cue ("Hmm, wait, go with 14", "Hm, no - 16 robots",
                   # "- wait, no, 14 robots")
                   r"(?:(?:wait|no|nope|actually|sorry|hm+|um|er|oh)\s*[,:!.-]+\s*)*"
@@ -120,9 +122,22 @@ _THEN_GO_WITH = re.compile(r"(?<![\w.])(\d+)\s+(" + ROBOT + r")\s*,?\s*(?:and\s+
                            r"\s*[-,;:]*\s*(?:let'?s\s+)?(?:go\s+with|use|pick|take|make\s+it)\s+(\d+)\b(?!\s*(?:%|" + UNIT + r"))\s*[-,;:]*")
 
 
+# set Q: "I don't want more than 18. Actually make the cap 16": the cap restated later, in its own
+# sentence, replaces the last bound stated before it
+_CAP_RESTATED = re.compile(r"\b(?:actually|no|sorry|wait|hm+|well|on\s+second\s+thoughts?)\s*[,:-]?\s*(?:(?:please\s+)?(?:make|set|put|change|lower|raise|move)\s+)?(?:the\s+)?"
+                           r"(?:cap|limit|ceiling|upper\s+bound|bound|max(?:imum)?|at\s+most)\s+(?:at\s+|to\s+|is\s+)?(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))(?:\s+robots)?(?:\s+instead)?")
+_BOUND_BEFORE = re.compile(r"\b(?:more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s+at)?|limit(?:ed)?(?:\s+(?:at|to))?|no\s+more\s+than|max(?:imum)?(?:\s+of)?|ceiling(?:\s+of)?|upper\s+bound(?:\s+of)?|not\s+beyond|beyond)\s+(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
     t = _INSTEAD_OF_FIXED.sub(" ", t)
+    m = _CAP_RESTATED.search(t)
+    if m:
+        prev = [b for b in _BOUND_BEFORE.finditer(t, 0, m.start())]
+        if prev:
+            b = prev[-1]
+            t = t[:b.start(1)] + m.group(1) + t[b.end(1):m.start()] + " " + t[m.end():]
     t = _THEN_GO_WITH.sub(lambda m: f"{m.group(4)} {m.group(2)} " if m.group(4) in (m.group(1), m.group(3)) else m.group(0), t)
     for m in reversed(list(_IGNORE_BARE.finditer(t))):
         earlier = list(re.finditer(r"(?<![\w.])" + re.escape(m.group(1)) + r"\s*(?:" + UNIT + r"|" + ROBOT + r")\b", t[:m.start()]))

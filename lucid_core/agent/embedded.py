@@ -62,6 +62,7 @@ def normalise(text: str) -> str:
     t = german_words.translate(t)  # "Wie viele Roboter schaffen wir bei 6 Mbit/s?"
     t = unit_spacing.fold(t)  # "3 mega bit per second", "8 megs up"
     t = typo_rules.fix_typos(t)
+    t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
     t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
@@ -534,7 +535,8 @@ _MAX_RATE_RE = [
     re.compile(r"\b(?:links?|uplinks?|connections?|streams?|uploads?)\s+as\s+(?:fast|quick|good|strong)\s+as\s+(?:possible|you\s+can|it\s+gets|they\s+can)"),
     re.compile(r"\b(?:push|crank|max)\s+(?:up\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                + r"\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s+(?:up\s+|down\s+)?\d)"),
-    re.compile(r"\bsqueeze\b[^.;]{0,30}\bout\s+of\b|\bevery\s+last\s+(?:megabit|bit|mbps|drop|kilobit)\b"),
+    re.compile(r"\bsqueeze\b[^.;]{0,30}\bout\s+of\b|\bevery\s+last\s+(?:megabit|bit|mbps|drop|kilobit)\b"
+               r"|\bsqueeze\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s+(?:down|by|to|back)\b)"),  # set Q: "squeeze the rate"
     re.compile(r"\bmax(?:\s+out)?\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:fattest|biggest|widest)\s+(?:pipe|uplink|link)|\bevery\s+bit\s+of\s+(?:uplink|bandwidth|throughput|rate|capacity)\b"),
     re.compile(r"\b" + RATEW + r"\s+is\s+whatever\s+the\s+best\b|\bhow\s+many\s+(?:mbps|megabits?|megs)\b"),
@@ -881,6 +883,8 @@ def _objective_cues(t: str, c: _Cues) -> None:
 def _is_change(hit: tuple[int, str], ops: list, absl: list) -> bool:
     """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
     p, s = hit
+    if re.match(r"(?:let|allow|permit)\b", s):
+        return False  # set Q: "double the rate; if that's too much, let the rate give": a permission, not the order
     return any(abs(p - q[0]) < 40 for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
 
 

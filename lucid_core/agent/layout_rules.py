@@ -123,3 +123,10 @@ LAYOUT_FACTS += [
 LAYOUT_FACTS += [  # set O: "Night shift relocated the packing stations along aisle 5"
     r"\b(?:night|day|morning|evening|weekend|late|early)\s+(?:shift|crew|team)\s+(?:has\s+|have\s+)?" + _DID + r"\s+(?:down\s+|up\s+|out\s+|away\s+)?(?:the\s+|a\s+|some\s+|\d+\s+)?(?:[\w-]+\s+){0,2}" + _OBJ + r"\b",
 ]
+
+# issue 17, set Q: "aisle 7 has been full of pallets since this morning", "the loading bay doors are
+# bricked up for good now", "the north door has been walled up"
+LAYOUT_FACTS += [
+    r"\b" + _PASSAGE + r"\b[^.;]{0,15}?\b(?:has|have)\s+been\s+(?:full\s+of|filled\s+with|packed\s+with|blocked\s+(?:by|with))\s+(?:the\s+|some\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
+    r"\b(?:doors?|doorways?|gates?|entrances?|exits?|openings?|shutters?|" + _PASSAGE[3:-1] + r")\b[^.;]{0,20}?\b(?:is|are|was|were|has\s+been|have\s+been|got)\s+(?:now\s+)?(?:bricked|walled|boarded|sealed|blocked|fenced)\s+(?:up|off|over|in)\b",
+]

@@ -131,7 +131,7 @@ _AS_MANY_ONTO = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\s+(?:onto|on|into|
 _DENSEST = re.compile(r"\bdensest\s+(?:possible\s+)?(?:deployment|fleet|setup|configuration|packing|floor|layout\s+of\s+robots)\b"
                       r"|\bmax(?:imum)?\s+headcount\b(?!\s*(?:of\s+|is\s+)?\d)"
                       # set O: "what's the headcount ceiling?"
-                      r"|\b(?:headcount|fleet(?:\s+size)?|robot\s+count)\s+(?:ceiling|limit|max(?:imum)?|capacity)\b(?![^.;?]{0,12}\d)")
+                      r"|\b(?:headcount|fleet(?:\s+size)?|robot\s+count)\s+(?:ceiling|limit|max(?:imum)?|capacity|upper\s+bound)\b(?![^.;?]{0,12}\d)")
 _SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")[\s-]+maximi[sz]ation\b"
                             r"|\bsee\s+what\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|bit\s*rate|uplink)\s+(?:they|we|it|each(?:\s+one)?|the\s+\w+)\s+(?:can\s+)?(?:get|gets|hit|reach|achieve|manage|sustain)\b")
 # Issue 17, set P as a development set: "how far can we push each robot's uplink" (the question
@@ -140,6 +140,9 @@ _HOW_FAR_CAN_WE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:can|could|might|wi
                              r"(?:the\s+|each\s+robot'?s\s+|every\s+robot'?s\s+|their\s+|our\s+|its\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\b"
                              r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:we|you|the\s+network|the\s+system)\s+(?:guarantee|promise|offer|give|provide|sustain|deliver|support|assure)\b"
                              r"|\b(?:" + _RATE_SUBJ + r")\b[^.;]{0,25}?\bas\s+(?:high|fast|much)\s+as\s+it\s+(?:goes|will\s+go|'?ll\s+go|gets)\b")
+# Issue 17, set Q as a development set: "push the whole fleet (13 robots) to its per-robot uplink limit"
+_PUSH_TO_LIMIT = re.compile(r"\bpush\w*\s+(?:the\s+|all\s+|our\s+|all\s+the\s+)?(?:whole\s+|entire\s+)?(?:fleet|\d+\s+(?:" + ROBOT + r")|(?:" + ROBOT + r"))\b[^.;]{0,25}?"
+                            r"\bto\s+(?:its|their|the)\s+(?:per[- ]robot\s+)?(?:(?:" + _RATE_SUBJ + r")\s+)?(?:limit|max(?:imum)?|ceiling|top|maximum\s+rate)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -154,7 +157,7 @@ def _sentence_start(t: str, pos: int) -> int:
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
 _COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT)
 
 
 def _starts(t: str, patterns) -> list[int]:

@@ -112,7 +112,7 @@ def _to_mbps(value: float, unit: str) -> float:
 
 _UP = r"(?:raise|increase|boost|bump|lift|push|up|grow|expand|scale\s+up|improve|extend|add|go\s+up)"
 _DOWN = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|scale\s+down|bring\s+down|go\s+down|degrade|knock|shave)"
-_ADD = r"(?:add|bring\s+in|bring\s+on|introduce|onboard|throw\s+in|plus)"
+_ADD = r"(?:add(?:ing)?|bring(?:ing)?\s+in|bring(?:ing)?\s+on|introduc(?:e|ing)|onboard(?:ing)?|throw\s+in|plus)"  # set Q: "adding 3 robots"
 # these are absolute ("deploy 10 robots") unless "more/extra/another" marks a change
 _ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
              r"turn\s+on|commission|run|use|field|dispatch)")
