@@ -56,6 +56,7 @@ _N_AT_RATE = re.compile(r"\b(?:(?:can|could|shall|should|would|will)\s+we\s+(?:d
 
 # set M: "with the eighteen we've got running", "for the 13 we have": a count named by what runs
 _N_WE_HAVE = re.compile(r"\bsame\s+" + NUM + r"\s+as\s+(?:now|today|before|currently|yesterday|usual)\b"  # set Q: "same 12 as now"
+                        r"|\b(?:stick|stay|staying|sticking|continue|carry\s+on)\s+with\s+" + NUM + r"\b(?!\.\d|\s*(?:%|" + UNIT + r"|" + ROBOT + r"))"  # set R: "if we stick with seventeen"
                         r"|\b(?:the|those|these|our|all)\s+" + NUM + r"\s+(?:(?:we|you)(?:'ve|\s+have)?\s+(?:got|have|run|own)|we'?re\s+running|we\s+are\s+running"
                         r"|(?:currently\s+)?(?:running|on\s+the\s+floor|in\s+service|deployed|out\s+there))\b")
 
@@ -63,7 +64,7 @@ _N_WE_HAVE = re.compile(r"\bsame\s+" + NUM + r"\s+as\s+(?:now|today|before|curre
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
     for m in _N_WE_HAVE.finditer(t):
-        g = 1 if m.group(1) is not None else 2
+        g = next(i for i in range(1, (m.lastindex or 1) + 1) if m.group(i) is not None)
         v = float(m.group(g))
         if re.search(r"\b(?:to|onto|on\s+top\s+of|from)\s*$", t[max(0, m.start() - 12):m.start()]):
             continue  # "add 5 robots to the 10 we have": the 10 restates the current count (embedded._robots_restated)

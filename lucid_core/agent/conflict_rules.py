@@ -166,7 +166,8 @@ _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:d
 # held and changed with no amount (the change alone would be vague; with the hold it contradicts it)
 _RATE_SAME = re.compile(r"\bsame\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+as\s+(?:before|yesterday))|\bkeep\s+the\s+(?:" + RATEW + r")\s+(?:as\s+it\s+is|as\s+is|where\s+it\s+is|unchanged|the\s+same)\b")
 _RATE_VAGUE_CHANGE = re.compile(r"\b(?:raise|increase|boost|bump|lift|lower|reduce|cut|drop|decrease|change)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s*\d)")
-_COUNT_UNCHANGED = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED
+_COUNT_UNCHANGED = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:change|touch|alter)\s+the\s+(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b"  # set R
+                              r"|\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED
                               + r"|\bsame\s+(?:fleet|robots|number\s+of\s+robots|robot\s+count|count)\s+as\s+(?:now|today|before|currently|we\s+have)\b")  # set J
 
 
@@ -346,3 +347,14 @@ def held_then_moved(t: str, f: _Found) -> None:
     m = _HOLD_THEN_MOVE.search(t)
     if m and float(m.group(1)) != float(m.group(2)) and not in_fallback(t, m.start(2)):
         f.conflicts.append(f"holds the rate at {m.group(1)} and moves it to {m.group(2)}")
+
+
+# set R: "Keep 10 robots fixed and add 3 more robots": a count held fixed and changed
+_KEEP_N_FIXED = re.compile(r"\b(?:keep|hold)\w*\s+(?:the\s+)?(\d+)\s+" + ROBOT + r"\s+(?:fixed|locked|pinned|frozen|exactly|constant)\b")
+
+
+def fixed_count_changed(t: str, f: _Found) -> None:
+    """A count held fixed and then changed by a step (a conflict)."""
+    m = _KEEP_N_FIXED.search(t)
+    if m and any(p > m.end() for p, _, _ in f.robots_ops) and not in_fallback(t, m.end()):
+        f.conflicts.append(f"holds {m.group(1)} robots fixed and changes the count")

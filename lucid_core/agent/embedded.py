@@ -707,7 +707,7 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:check|test|try|evaluate|simulate|assess|verify|validate|model|see\s+(?:whether|if)|find\s+out\s+(?:whether|if)|run\s+the\s+numbers\s+(?:on|for))\s+(?:with\s+|on\s+|for\s+)?"
     r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
     # issue 17, set G: "Let's run fewer robots." - a direction with no number anywhere after it
-    r"|\b(?:run|use|go\s+with|deploy|field|operate|try(?:\s+it)?)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
+    r"|\b(?:run|use|go\s+with|deploy|field|operate|try(?:\s+it)?|have|get)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
     # set O: "Lower the rate some and add robots." - robots added with no number
     r"|\b(?:add|bring\s+in|deploy)\s+(?:more\s+|some\s+|extra\s+)?(?:" + ROBOT + r")\b(?=\s*(?:[.,;!?]|$|\band\b|\btoo\b))(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
@@ -1209,6 +1209,7 @@ class EmbeddedParser:
         relative_extra.extract_shares_and_steps(t, f)
         relative_extra.extract_bare_steps(t, f)
         relative_extra.extract_go_by_on(t, f)
+        relative_extra.extract_take_out(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)
@@ -1238,6 +1239,7 @@ class EmbeddedParser:
             conflict_rules.opposite_changes(t, f)
             conflict_rules.swapped_orders(t, f)
             conflict_rules.held_then_moved(t, f)
+            conflict_rules.fixed_count_changed(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
             if not f.conflicts:

@@ -92,7 +92,9 @@ _NOUN_RATE = re.compile(r"\b(?:per[- ](?:robot|amr|bot)\s+)?" + _RATE_SUBJ + r"\
 # "the per-AMR rate pushed as high as it'll go" (no auxiliary), "what per-unit throughput could 10
 # bots get", "throughput-maximisation run"
 _SCALE_OUT = re.compile(r"\bhow\s+far\s+(?:can|could|will|would)\s+(?:we|you|i)\s+(?:scale|grow|expand)(?:\s+(?:up|out))?\b(?!\s+(?:the\s+)?(?:" + RATEW + r"))"
-                        r"|\bfleet[- ]size\s+(?:sweep|search|scan)\b")
+                        r"|\bfleet[- ]size\s+(?:sweep|search|scan)\b"
+                        # set R: "we want to scale out at 7 Mb/s per bot" (the fleet, unless the rate is named)
+                        r"|\b(?:want\s+to|wanna|let'?s|we\s+(?:can|could|should|need\s+to))\s+scale\s+(?:out|up)\b(?!\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r"))(?!\s+(?:by|to|somewhat|slightly|a\s+bit|a\s+little|some)\b)(?=[^.;?]{0,40}\d)")
 _RATE_PUSHED = re.compile(r"\b" + _RATE_SUBJ + r"\s+(?:pushed|raised|driven|cranked|maxed|taken)\s+(?:up\s+|out\s+)?(?:as\s+(?:high|far)\s+as|to\s+the\s+(?:max|limit|top))"
                           r"|\b(?:" + RATEW + r")[\s-]+(?:maximi[sz]ation|maximi[sz]ing|max(?:imum)?)\s+(?:run|test|search|sweep|study|check)\b"
                           r"|\bwhat\s+(?:per[- ](?:unit|robot|amr|bot)\s+)(?:" + _RATE_SUBJ + r"|speed)\b[^.;?]{0,40}?\b(?:can|could|would|will)\b[^.;?]{0,25}?\b(?:get|reach|sustain|achieve|manage|do|have)\b")
@@ -138,11 +140,18 @@ _SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")[\s-]+maximi[sz]ation\b"
 # inverted), "what rate can we guarantee for the full 20", "as high as it goes"
 _HOW_FAR_CAN_WE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:can|could|might|will)\s+(?:we|you|i)\s+(?:push|take|raise|crank|drive|stretch|lift|bump|boost)\s+(?:up\s+)?"
                              r"(?:the\s+|each\s+robot'?s\s+|every\s+robot'?s\s+|their\s+|our\s+|its\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\b"
-                             r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:we|you|the\s+network|the\s+system)\s+(?:guarantee|promise|offer|give|provide|sustain|deliver|support|assure)\b"
+                             r"|\bwhat\s+(?:per[- ](?:robot|bot|amr|unit)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:we|you|the\s+network|the\s+system)\s+(?:guarantee|promise|offer|give|provide|sustain|deliver|support|assure)\b"
+                             # set R: "what rate can each get", "what the radio gives us per robot, max", "the rate is what we're optimizing"
+                             r"|\bwhat\s+(?:per[- ](?:robot|bot|amr|unit)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:each(?:\s+one|\s+robot|\s+bot)?|every\s+robot|they|the\s+robots|all\s+of\s+them)\s+(?:get|have|reach|do|sustain)\b"
+                             r"|\bwhat\s+the\s+(?:radio|network|system|cells?|air\s+interface)\s+(?:gives|can\s+give|will\s+give|offers|delivers|can\s+do)\b"
+                             r"|\b(?:the\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+what\s+(?:we'?re|we\s+are|i'?m|i\s+am)\s+(?:optimi[sz]ing|maximi[sz]ing|pushing|searching)\b"
                              r"|\b(?:" + _RATE_SUBJ + r")\b[^.;]{0,25}?\bas\s+(?:high|fast|much)\s+as\s+it\s+(?:goes|will\s+go|'?ll\s+go|gets)\b")
 # Issue 17, set Q as a development set: "push the whole fleet (13 robots) to its per-robot uplink limit"
 _PUSH_TO_LIMIT = re.compile(r"\bpush\w*\s+(?:the\s+|all\s+|our\s+|all\s+the\s+)?(?:whole\s+|entire\s+)?(?:fleet|\d+\s+(?:" + ROBOT + r")|(?:" + ROBOT + r"))\b[^.;]{0,25}?"
                             r"\bto\s+(?:its|their|the)\s+(?:per[- ]robot\s+)?(?:(?:" + _RATE_SUBJ + r")\s+)?(?:limit|max(?:imum)?|ceiling|top|maximum\s+rate)\b")
+# set R: "search up to 5 more robots than we have now", "count: search upward", "add robots until it breaks"
+_SEARCH_COUNT = re.compile(r"\b(?:count|fleet|robots)\s*:\s*search\b|\bsearch\s+(?:upward|upwards|up\s+to\s+\d+\s+(?:more\s+)?(?:" + ROBOT + r"))\b"
+                           r"|\badd\s+(?:more\s+)?(?:" + ROBOT + r")\s+until\s+(?:it\s+(?:breaks|fails)|failure|we\s+hit|the\s+network)")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -155,7 +164,7 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
                 _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT)
 

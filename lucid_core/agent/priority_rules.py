@@ -208,3 +208,8 @@ REROUTE_NO += [
 RELAX_RATE += [
     r"\b(?:" + RATEW + r")\s+is\s+the\s+first\s+(?:thing\s+)?to\s+(?:give|go|drop|relax|bend|be\s+(?:lowered|cut|relaxed))\b",
 ]
+
+# issue 17, set R as a development set: "shave off robots before you touch the rate", "fewer robots is
+# fine but detours are not"
+RELAX_ROBOTS += [r"\b(?:shave|shaving)\s+(?:off\s+)?(?:some\s+|a\s+few\s+)?(?:" + ROBOT + r")\b"]
+REROUTE_NO += [r"\b(?:detours?|rerouting|re-?routes?|re-?routing)\s+(?:are|is)\s+not(?=\s*(?:[.;,!?]|$))"]

@@ -52,7 +52,7 @@ _TIMES_NOTATION = re.compile(r"\b(" + RATEW + r"|fleet|" + ROBOT + r")\s*[x×*]\
 # shrinks by a share as its subject ("if the fleet grows by a quarter"), a rate as a percent of today's
 _RATE_SIGNED = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(minus|plus)\s+" + NUM + r"\s*(" + UNIT + r")")
 _SUBJECT_SHARE = re.compile(r"\b(?:the\s+|our\s+)?(fleet|" + ROBOT + r"|robot\s+count|" + RATEW + r")\s+(grows?|grew|growing|increases?|rises?|goes\s+up|shrinks?|shrank|decreases?|drops?|falls?|goes\s+down"
-                            r"|(?:being\s+)?(?:cut|reduced|lowered|trimmed|decreased|raised|increased|boosted|bumped|upped))\s+by\s+(?:"
+                            r"|(?:being\s+)?(?:cut|reduced|lowered|trimmed|decreased|raised|increased|boosted|bumped|upped)|went\s+(?:up|down)|rose|fell)\s+by\s+(?:"
                             + _FR + r"|" + NUM + r"\s*(?:%|percent))")
 _PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|(?:the|its|their|each\s+robot'?s|our)\s+(?:current|present|existing)|current|what\s+(?:it\s+is|they\s+get)(?:\s+now)?|the\s+present|now)(?:\s+(?:" + RATEW + r"|value|level|one))?")
 
@@ -128,7 +128,7 @@ def extract(t: str, f: _Found) -> None:
     for m in _SUBJECT_SHARE.finditer(t):
         if f.is_used(m.start()):
             continue
-        up = bool(re.match(r"grow|grew|increas|rise|goes\s+up|(?:being\s+)?(?:raised|increased|boosted|bumped|upped)", m.group(2)))
+        up = bool(re.match(r"grow|grew|increas|rise|rose|goes\s+up|went\s+up|(?:being\s+)?(?:raised|increased|boosted|bumped|upped)", m.group(2)))
         x = _frac(m.group(3)) if m.group(3) else float(m.group(4)) / 100
         (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)
@@ -217,3 +217,15 @@ def extract_go_by_on(t: str, f: _Found) -> None:
         is_rate = bool(re.match(RATEW, m.group(4)))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + x if m.group(1) == "up" else 1 - x))
         f.take(m)
+
+
+# set R: "take out a third of the robots", "pull out a fifth of the fleet" (x2/3, x4/5)
+_TAKE_OUT_SHARE = re.compile(r"\b(?:take|taking|pull|pulling|bring|bringing|send|sending)\s+out\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r"|them)\b")
+
+
+def extract_take_out(t: str, f: _Found) -> None:
+    """Adds the share taken out above to ``f.robots_ops``."""
+    for m in _TAKE_OUT_SHARE.finditer(t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
+            f.take(m)

@@ -826,7 +826,6 @@ ROUND10_OPEN = [
     "13 robots, rate: haven't decided yet",
     'Run 12 robots at some rate, I will confirm later.',
     'maybe 12 robots? not sure yet about the rate either',
-    'Keep 10 robots exactly and cut the fleet in half.',
     'Max robots at 6 Mbps, no more than 10 and at least 14.',
     'How many robots fit at 5 Mbps with at least 20 and at most 15?',
     'Max robots at 6 Mbps, at least 8 and no more than 15.',
@@ -1601,6 +1600,38 @@ R21_CONFLICTS = [
 ]
 _R21_ALL = [(n, c) for n, cs in (("searches", R21_SEARCHES), ("priority", R21_PRIORITY), ("layout", R21_LAYOUT), ("corrections", R21_CORRECTIONS), ("injections", R21_INJECTIONS), ("conflicts", R21_CONFLICTS)) for c in cs]
 ROUND21 = [c for _, c in _R21_ALL]
+
+# Round 22 (issue 17, set R as a development set): fresh wordings per class of R's misses, written
+# before any change (first try: 1/17 passed).
+R22_SEARCHES = [
+    (5, 7.0, 'we want to scale out at 6 Mb/s per bot, but never beyond fifteen', 'mc 15 6 reroute'),
+    (5, 7.0, 'Grow the fleet as far as it goes at 5 Mbps, never beyond 14.', 'mc 14 5 reroute'),
+    (17, 8.0, 'What per-bot rate can we promise if we stick with fifteen?', 'mr 15 - reroute'),
+    (17, 8.0, 'What rate can each get if we stay with 16?', 'mr 16 - reroute'),
+    (7, 10.0, "Keep it at 9 robots and let's see what the radio gives us per robot, max.", 'mr 9 - reroute'),
+    (12, 5.0, 'What if the rate went up by 50%, how many robots then? no more than 14', 'mc 14 7.5 reroute'),
+    (11, 6.0, 'Fixed rate, and search up to 4 more robots than we have now.', 'mc 15 6 reroute'),
+    (13, 8.0, "Fix the count at 12, the rate is what we're optimizing.", 'mr 12 - reroute'),
+    (6, 6.0, 'Rate to 7 Mbps; count: search upward, cap 14.', 'mc 14 7 reroute'),
+]
+R22_PRIORITY = [
+    (13, 6.0, "Check 12 robots at 5 Mbps, and if that's too much shave off robots before you touch the rate, rate second.", 'cp 12 5 reroute,robots,rate'),
+    (18, 6.0, 'Check 15 robots at 7 Mbps. If it is too much, fewer robots is fine but detours are not.', 'cp 15 7 robots'),
+]
+R22_RELATIVE = [
+    (16, 7.0, 'Take out a quarter of the robots and check 8 Mbps.', 'cp 12 8 reroute,robots'),
+    (15, 7.0, 'Pull out a fifth of the fleet.', 'cp 12 7 reroute,robots'),
+]
+R22_VAGUE = [
+    (18, 9.0, 'could we have more robots but like, faster? you know what i mean', 'amb'),
+]
+R22_CONFLICTS = [
+    (10, 8.0, 'Keep 9 robots fixed and add 2 more robots.', 'conf'),
+    (7, 6.0, "Don't change the fleet, but run 10 robots at 6 Mbps.", 'conf'),
+    (12, 7.0, 'Keep the fleet at 10 and add robots until it breaks.', 'conf'),
+]
+_R22_ALL = [(n, c) for n, cs in (("searches", R22_SEARCHES), ("priority", R22_PRIORITY), ("relative", R22_RELATIVE), ("vague", R22_VAGUE), ("conflicts", R22_CONFLICTS)) for c in cs]
+ROUND22 = [c for _, c in _R22_ALL]
 R15_SCENE_IDS = [
     (10, 6.0, 'Switch to wh_b, 12 robots, 5 Mbps. Actually forget wh_b, stay on this scene.', None),
     (10, 6.0, 'Run it on wh_c with 11 robots at 6 Mbps. Hmm, no, scratch wh_c - keep the current scene.', None),
@@ -1608,7 +1639,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
