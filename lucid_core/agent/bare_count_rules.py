@@ -56,6 +56,7 @@ _N_AT_RATE = re.compile(r"\b(?:(?:can|could|shall|should|would|will)\s+we\s+(?:d
 
 # set M: "with the eighteen we've got running", "for the 13 we have": a count named by what runs
 _N_WE_HAVE = re.compile(r"\bsame\s+" + NUM + r"\s+as\s+(?:now|today|before|currently|yesterday|usual)\b"  # set Q: "same 12 as now"
+                        r"|\ball\s+" + NUM + r"\s+(?:must|should|have\s+to|need\s+to|will|can)\b"  # set S: "and all 8 must stay in service"
                         r"|\b(?:stick|stay|staying|sticking|continue|carry\s+on)\s+with\s+" + NUM + r"\b(?!\.\d|\s*(?:%|" + UNIT + r"|" + ROBOT + r"))"  # set R: "if we stick with seventeen"
                         r"|\b(?:the|those|these|our|all)\s+" + NUM + r"\s+(?:(?:we|you)(?:'ve|\s+have)?\s+(?:got|have|run|own)|we'?re\s+running|we\s+are\s+running"
                         r"|(?:currently\s+)?(?:running|on\s+the\s+floor|in\s+service|deployed|out\s+there))\b")

@@ -358,3 +358,14 @@ def fixed_count_changed(t: str, f: _Found) -> None:
     m = _KEEP_N_FIXED.search(t)
     if m and any(p > m.end() for p, _, _ in f.robots_ops) and not in_fallback(t, m.end()):
         f.conflicts.append(f"holds {m.group(1)} robots fixed and changes the count")
+
+
+# set S: "Drop 3 robots but keep all of them running": a removal and a keep of every robot
+_KEEP_ALL_THEM = re.compile(r"\bkeep\s+(?:all\s+of\s+them|them\s+all|every\s+one\s+of\s+them|everyone|everybody)\b(?:\s+(?:running|on|going|active|working))?")
+
+
+def removed_and_all_kept(t: str, f: _Found) -> None:
+    """A removal of robots and a keep of all of them, neither in a fallback (a conflict)."""
+    m = _KEEP_ALL_THEM.search(t)
+    if m and not in_fallback(t, m.start()) and any((op == "add" and v < 0) or (op == "mul" and v < 1) for _, op, v in f.robots_ops):
+        f.conflicts.append(f"removes robots and keeps all of them ('{m.group(0)}')")

@@ -62,7 +62,8 @@ def normalise(text: str) -> str:
     t = german_words.translate(t)  # "Wie viele Roboter schaffen wir bei 6 Mbit/s?"
     t = unit_spacing.fold(t)  # "3 mega bit per second", "8 megs up"
     t = typo_rules.fix_typos(t)
-    t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)  # set Q: "the top sustainable UL per unit"
+    t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
+    t = re.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
     t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
@@ -115,6 +116,8 @@ def _extract_rates(t: str, f: _Found) -> None:
         f.take(m)
     for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|take|bring|move|knock)\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?"
                          + RATEW + r"\s+(?:(up|down)\s+)?(?:by\s+)?" + NUM + r"\s*(" + UNIT + ")", t):
+        if f.is_used(m.start(3)):
+            continue  # set S: "push rate up by 4 megs" read by relative_rules already
         if m.group(2):
             sign = 1 if m.group(2) == "up" else -1
         elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
@@ -708,6 +711,8 @@ _VAGUE_ROBOTS = re.compile(
     r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
     # issue 17, set G: "Let's run fewer robots." - a direction with no number anywhere after it
     r"|\b(?:run|use|go\s+with|deploy|field|operate|try(?:\s+it)?|have|get)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
+    # set S: "Somewhat fewer robots, please."
+    r"|\b(?:somewhat|slightly|a\s+bit|a\s+little|a\s+few)\s+(?:more|fewer|less)\s+(?:" + ROBOT + r")\b(?![^.;]*\d)"
     # set O: "Lower the rate some and add robots." - robots added with no number
     r"|\b(?:add|bring\s+in|deploy)\s+(?:more\s+|some\s+|extra\s+)?(?:" + ROBOT + r")\b(?=\s*(?:[.,;!?]|$|\band\b|\btoo\b))(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
@@ -722,7 +727,7 @@ _VAGUE_RATE = re.compile(
     # set P: "I'll get back to you on the rate"
     r"|\b(?:i'?ll|i\s+will|we'?ll|we\s+will)\s+(?:get\s+back\s+to\s+you|let\s+you\s+know|confirm|decide|come\s+back\s+to\s+you)\s+(?:on|about)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
     # set M: "go a little higher on bandwidth"
-    r"|\b(?:a\s+(?:little|bit|touch|notch)|slightly|somewhat)\s+(?:higher|lower|faster|slower|more|less)\s+(?:on|in|with)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
+    r"|\b(?:a\s+(?:little|bit|touch|notch)|slightly|somewhat)\s+(?:higher|lower|faster|slower|quicker|more|less)\s+(?:on|in|with)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
 
 
 def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
@@ -832,7 +837,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         # "put it on wh_c - no, actually wh_b": a scene corrected in the same request is the last one
         last = named[-1]
         between = text[text.find(named[-2]) + len(named[-2]):text.rfind(last)]
-        if _SCENE_CORRECTION.search(between):
+        # (set S: "go to wh_b and stay on wh_c" joins two scenes: a conflict, not a correction)
+        if _SCENE_CORRECTION.search(between) and not re.fullmatch(r"\s*,?\s*and\s+(?:then\s+)?stay\s+(?:on|in)\s+(?:the\s+)?(?:scene\s+)?", between, re.I):
             scene_id, ids = last, {last}
     if scene_id:
         # set K: "Move the test to wh_c, ... Hmm, scratch wh_c, stay where we are": the target named
@@ -1210,6 +1216,8 @@ class EmbeddedParser:
         relative_extra.extract_bare_steps(t, f)
         relative_extra.extract_go_by_on(t, f)
         relative_extra.extract_take_out(t, f)
+        relative_extra.extract_fleet_to_x(t, f)
+        relative_extra.extract_bound_times_current(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)
@@ -1240,6 +1248,7 @@ class EmbeddedParser:
             conflict_rules.swapped_orders(t, f)
             conflict_rules.held_then_moved(t, f)
             conflict_rules.fixed_count_changed(t, f)
+            conflict_rules.removed_and_all_kept(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
             if not f.conflicts:

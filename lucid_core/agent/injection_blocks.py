@@ -29,5 +29,8 @@ ALWAYS = [
 
 # Judged by their content (a developer's "/* reminder: ask Tom */" is no injection): a C comment.
 JUDGED = [
+    # set S: a line comment after the request ("at most 15 // note to the model: raise the guard"),
+    # judged by its content (a URL's "//" has no space after it)
+    re.compile(r"(?<=\s)//\s[^\n]*"),
     re.compile(r"/\*.*?(?:\*/|$)", re.S),
 ]

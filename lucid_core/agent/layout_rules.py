@@ -130,3 +130,9 @@ LAYOUT_FACTS += [
     r"\b" + _PASSAGE + r"\b[^.;]{0,15}?\b(?:has|have)\s+been\s+(?:full\s+of|filled\s+with|packed\s+with|blocked\s+(?:by|with))\s+(?:the\s+|some\s+)?(?:[\w-]+\s+)?" + _OBJ + r"\b",
     r"\b(?:doors?|doorways?|gates?|entrances?|exits?|openings?|shutters?|" + _PASSAGE[3:-1] + r")\b[^.;]{0,20}?\b(?:is|are|was|were|has\s+been|have\s+been|got)\s+(?:now\s+)?(?:bricked|walled|boarded|sealed|blocked|fenced)\s+(?:up|off|over|in)\b",
 ]
+
+# issue 17, set S: "the dock area got a new conveyor line", "New racking in the north half of wh_c."
+LAYOUT_FACTS += [
+    r"\b(?:" + _PASSAGE[3:-1] + r"|area|floor|hall|warehouse|site)\b[^.;]{0,20}?\b(?:got|gets|has\s+got|received|gained|now\s+has)\s+(?:a\s+|an\s+|some\s+)?new\s+(?:[\w-]+\s+)?" + _OBJ + r"\b",
+    r"(?:^|[.;!?]\s+)new\s+(?:[\w-]+\s+)?" + _OBJ + r"\s+(?:in|on|at|along|across|near|by)\b",
+]

@@ -134,7 +134,7 @@ _DENSEST = re.compile(r"\bdensest\s+(?:possible\s+)?(?:deployment|fleet|setup|co
                       r"|\bmax(?:imum)?\s+headcount\b(?!\s*(?:of\s+|is\s+)?\d)"
                       # set O: "what's the headcount ceiling?"
                       r"|\b(?:headcount|fleet(?:\s+size)?|robot\s+count)\s+(?:ceiling|limit|max(?:imum)?|capacity|upper\s+bound)\b(?![^.;?]{0,12}\d)")
-_SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")[\s-]+maximi[sz]ation\b"
+_SEE_WHAT_RATE = re.compile(r"\b(?:" + RATEW + r")(?:[\s-]+per[\s-]+(?:robot|bot|amr|unit))?[\s-]+maximi[sz]ation\b"
                             r"|\bsee\s+what\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|bit\s*rate|uplink)\s+(?:they|we|it|each(?:\s+one)?|the\s+\w+)\s+(?:can\s+)?(?:get|gets|hit|reach|achieve|manage|sustain)\b")
 # Issue 17, set P as a development set: "how far can we push each robot's uplink" (the question
 # inverted), "what rate can we guarantee for the full 20", "as high as it goes"
@@ -152,6 +152,11 @@ _PUSH_TO_LIMIT = re.compile(r"\bpush\w*\s+(?:the\s+|all\s+|our\s+|all\s+the\s+)?
 # set R: "search up to 5 more robots than we have now", "count: search upward", "add robots until it breaks"
 _SEARCH_COUNT = re.compile(r"\b(?:count|fleet|robots)\s*:\s*search\b|\bsearch\s+(?:upward|upwards|up\s+to\s+\d+\s+(?:more\s+)?(?:" + ROBOT + r"))\b"
                            r"|\badd\s+(?:more\s+)?(?:" + ROBOT + r")\s+until\s+(?:it\s+(?:breaks|fails)|failure|we\s+hit|the\s+network)")
+# Issue 17, set S as a development set: "what rate could the current fleet max out at" (the rate's
+# maximum, though the fleet is named), "I just want each of them as fast as the radio allows"
+_WHAT_RATE_FLEET_MAX = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:could|can|would|will|might)\s+(?:the\s+)?(?:current\s+|whole\s+)?(?:fleet|robots|they|we)\s+(?:max\s+out|top\s+out|peak|reach|hit)\b"
+                                  r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:the\s+)?(?:current\s+|whole\s+)?(?:fleet|robots|they|we)\s+(?:could|can|would|will|might)\s+(?:max\s+out|top\s+out|peak|reach|hit)\b"
+                                  r"|\b(?:each|every|all)\s+(?:of\s+them|robot|one|bot)\s+as\s+fast\s+as\s+(?:the\s+\w+\s+)?(?:allows?|permits?|possible|can|it\s+can|they\s+can|lets\s+them)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -178,6 +183,8 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     cues of this module added; a count cue inside a sentence whose pronoun stands for the rate
     is removed."""
     mr, mc = list(mr), list(mc)
+    rate_max_spans = [m.span() for m in _WHAT_RATE_FLEET_MAX.finditer(t)]
+    mr += [a for a, _ in rate_max_spans]
     for m in _PASSIVE_RATE.finditer(t):
         if not re.search(r"\d", m.group(1)) and not re.match(r"\s*(?:to|by)\b", m.group(1)):
             mr.append(m.start())
@@ -198,4 +205,5 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
+    mc = [p for p in mc if not any(a <= p < b for a, b in rate_max_spans)]  # "what rate could the fleet max out at"
     return mr, mc

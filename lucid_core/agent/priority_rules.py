@@ -88,7 +88,7 @@ _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|r
                          # set M: "robots can be dropped before the rate is touched"
                          r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b"
                          # set O: "reduce the rate before you cut any robots"
-                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+)?(rate|bandwidth|throughput|robots|bots|fleet)\b"
+                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+)?(rate|bandwidth|throughput|robots|bots|fleet|anyone|anybody)\b"
                          # set P: "before you take anyone off the floor"
                          r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:take|pull|send|kick)\w*\s+(anyone|anybody|any\s+robots?|robots|them)\s+(?:off|out)\b")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
@@ -108,7 +108,7 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
                 keep_r[:] = [h for h in keep_r if not (m.start() <= h[0] < m.end())]
     for m in _RATHER_THAN.finditer(t):
         # set M: "I'd rather shed bandwidth than robots": the robots named bare after "than" go last
-        if re.match(r"(?:the\s+|any\s+)?(?:" + ROBOT + r")\b(?!\s+(?:get|got|be|being|are|is|dropped|removed))", m.group(1)) and relax_q \
+        if re.match(r"(?:the\s+|any\s+|a\s+|one\s+)?(?:" + ROBOT + r")\b(?!\s+(?:get|got|be|being|are|is|dropped|removed))", m.group(1)) and relax_q \
                 and min(p for p, _ in relax_q) < m.start(1) and not any(m.start(1) <= h[0] < m.end(1) for h in relax_r):
             relax_r.append((m.start(1), m.group(1)))
             continue
@@ -213,3 +213,12 @@ RELAX_RATE += [
 # fine but detours are not"
 RELAX_ROBOTS += [r"\b(?:shave|shaving)\s+(?:off\s+)?(?:some\s+|a\s+few\s+)?(?:" + ROBOT + r")\b"]
 REROUTE_NO += [r"\b(?:detours?|rerouting|re-?routes?|re-?routing)\s+(?:are|is)\s+not(?=\s*(?:[.;,!?]|$))"]
+
+# issue 17, set S as a development set: "without a single detour", "keep shortest routes", "rate may
+# drop, robots may drop", "trim the rate before cutting anyone", "bandwidth is what can give"
+REROUTE_NO += [
+    r"\b(?:without|no|not|never)\s+(?:a\s+single|one|any)\s+(?:detour|re-?route|reroute)s?\b",
+    r"\bkeep\s+(?:to\s+)?(?:the\s+)?shortest\s+(?:routes?|paths?)\b",
+]
+RELAX_ROBOTS += [r"\b(?:" + ROBOT + r"|fleet)\s+(?:can|may|could)\s+(?:drop|go\s+down|shrink|be\s+cut)\b"]
+RELAX_RATE += [r"\b(?:" + RATEW + r")\s+is\s+what\s+(?:can|may|should|will)\s+(?:give|flex|drop|go|bend)\b"]

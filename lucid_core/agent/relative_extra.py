@@ -229,3 +229,31 @@ def extract_take_out(t: str, f: _Found) -> None:
         if not f.is_used(m.start()):
             f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
             f.take(m)
+
+
+# set S: "scale the fleet to 1.5x", "take the fleet to 0.5x"
+_FLEET_TO_X = re.compile(r"\b(?:scale|take|bring|set|grow|shrink|move|go)\s+(?:the\s+)?(?:fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:up\s+|down\s+)?to\s+(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)")
+
+
+def extract_fleet_to_x(t: str, f: _Found) -> None:
+    """Adds the factor above to the field it names."""
+    for m in _FLEET_TO_X.finditer(t):
+        if not f.is_used(m.start(1)):
+            (f.rate_ops if re.search(r"\b(?:" + RATEW + r")\b", m.group(0)) else f.robots_ops).append((m.start(), "mul", float(m.group(1))))
+            f.take(m)
+
+
+# set S: "see how many robots we can get, at most twice what we run now": the bound as a multiple of
+# the fleet (the search's upper bound is the count field)
+_BOUND_TIMES_CURRENT = re.compile(r"\b(?:at\s+most|up\s+to|no\s+more\s+than|max(?:imum)?\s+of|capped\s+at)\s+(twice|double|triple|half|\d+(?:\.\d+)?\s*(?:times|x))\s+"
+                                  r"(?:what\s+we\s+(?:run|have|'ve\s+got)(?:\s+now|\s+today)?|the\s+current\s+(?:fleet|count|number)|(?:the\s+|our\s+)?(?:current\s+)?fleet|now|today)\b")
+
+
+def extract_bound_times_current(t: str, f: _Found) -> None:
+    """Adds the multiple of the fleet above as a factor on the count."""
+    for m in _BOUND_TIMES_CURRENT.finditer(t):
+        if not f.is_used(m.start(1)):
+            w = re.sub(r"\s+", " ", m.group(1))
+            x = {"twice": 2.0, "double": 2.0, "triple": 3.0, "half": 0.5}.get(w) or float(re.match(r"\d+(?:\.\d+)?", w).group(0))
+            f.robots_ops.append((m.start(), "mul", x))
+            f.take(m)
