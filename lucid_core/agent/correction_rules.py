@@ -129,8 +129,14 @@ _CAP_RESTATED = re.compile(r"\b(?:actually|no|sorry|wait|hm+|well|on\s+second\s+
 _BOUND_BEFORE = re.compile(r"\b(?:more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s+at)?|limit(?:ed)?(?:\s+(?:at|to))?|no\s+more\s+than|max(?:imum)?(?:\s+of)?|ceiling(?:\s+of)?|upper\s+bound(?:\s+of)?|not\s+beyond|beyond)\s+(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
 
 
+# set T: "Check 11 at 6 -- no, 11 robots at 7.5 Mbps": a bare pair restated in full after the cue
+_BARE_PAIR_RESTATED = re.compile(r"(?<![\w.])\d+\s+at\s+\d+(?:\.\d+)?\s*[-,;]+\s*(?:no|sorry|actually|wait|i\s+mean|make\s+that)\b[\s,:-]*"
+                                 r"(?=\d+\s+(?:" + ROBOT + r")\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    t = _BARE_PAIR_RESTATED.sub(" ", t)
     t = _INSTEAD_OF_FIXED.sub(" ", t)
     m = _CAP_RESTATED.search(t)
     if m:

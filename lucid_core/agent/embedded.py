@@ -169,7 +169,7 @@ def _extract_rates(t: str, f: _Found) -> None:
             continue  # "the max count at twice the current rate": read by relative_rules already (set L)
         f.rate_ops.append((m.start(), "mul", 2.0))
         f.take(m)
-    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+|their\s+|its\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         if f.is_used(m.start()):
             continue
         f.rate_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
@@ -306,6 +306,8 @@ def _robots_more_fewer(t: str, f: _Found) -> None:
     for m in re.finditer(NUM + r"\s+(more|extra|additional|further|fewer|less)\b(?:\s+" + ROBOT + r")?", t):
         if f.is_used(m.start(1)):
             continue
+        if re.match(r"\s+(?:" + RATEW + r")\b", t[m.end():m.end() + 20]) and re.search(ROBOT, t[m.start(1):m.start(2)]):
+            continue  # set T: "give our 12 robots more bandwidth": "more" is the rate's
         if m.group(2) in ("less",) and not re.search(ROBOT, m.group(0)):
             continue
         if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]):
@@ -326,8 +328,8 @@ def _robots_up_down(t: str, f: _Found) -> None:
 def _robots_relative_more(t: str, f: _Found) -> None:
     """Rules: "2 robots fewer", "cut the fleet in half", "add a third more robots", "take 1 robot
     away", and the elliptical "increase the rate by 2 mbps and the fleet by 2" (the verb's sign)."""
-    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+" + ROBOT + r"\s+(fewer|less|more|extra)\b", t):
-        if not f.is_used(m.start(1)):
+    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+" + ROBOT + r"\s+(fewer|less|more|extra)\b(?!\s+(?:" + RATEW + r")\b)", t):
+        if not f.is_used(m.start(1)):  # (set T: "give our 12 robots more bandwidth": the "more" is the rate's)
             f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))))
             f.take(m)
     for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:" + COUNTW + "|" + ROBOT + r")\s+in\s+half\b", t):
@@ -551,7 +553,7 @@ _MAX_RATE_RE = [
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
     re.compile(r"\bmaximi[sz](?:e|ing)\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
-    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+|to\s+)?\d)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
+    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+|to\s+)?\d)(?!\s+(?:a\s+(?:bit|little|touch|notch)|slightly|somewhat)\b)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
@@ -589,7 +591,8 @@ _KEEP_ROBOTS = [
     r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
-    r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+)?(?:" + COUNTW + r")\b(?!\s+at\s+\d)",  # set O: "keep the count at 7" is a value
+    # set O: "keep the count at 7" is a value; set T: "keep the count" (no "current"/"same") too
+    r"\bkeep\s+(?:the\s+)?(?:current|same)\s+(?:" + COUNTW + r")\b(?!\s+at\s+\d)|\bkeep\s+(?:the\s+)?(?!count\b)(?:" + COUNTW + r")\b(?!\s+at\s+\d)",
     r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?|(?:the|our|these|those)\s+(?:\d+\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
     r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
@@ -711,6 +714,8 @@ _VAGUE_ROBOTS = re.compile(
     r"(?:a\s+few|several|some|some\s+number\s+of|a\s+handful\s+of|a\s+bunch\s+of|a\s+number\s+of|many|lots\s+of|loads\s+of|plenty\s+of|a\s+lot\s+of|a\s+couple\s+of|a\s+couple)\s+(?:more\s+|extra\s+)?" + ROBOT + r"\b"
     # issue 17, set G: "Let's run fewer robots." - a direction with no number anywhere after it
     r"|\b(?:run|use|go\s+with|deploy|field|operate|try(?:\s+it)?|have|get)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
+    # set T: "crank the bandwidth up a little"
+    r"|\b(?:crank|push|bump|nudge|turn|dial)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:up|down)\s+(?:a\s+(?:bit|little|touch|notch)|slightly|somewhat)\b"
     # set S: "Somewhat fewer robots, please."
     r"|\b(?:somewhat|slightly|a\s+bit|a\s+little|a\s+few)\s+(?:more|fewer|less)\s+(?:" + ROBOT + r")\b(?![^.;]*\d)"
     # set O: "Lower the rate some and add robots." - robots added with no number
@@ -858,7 +863,7 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # blind sets' convention: "true when the request says the physical layout changed").
     # ("moved pallets" is robots' work, "moved 3 rack rows" / "moved the shelves" is the layout)
     # ("the loading dock was moved" is physical, not "load": set I)
-    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1]) or re.match(r"loading\s+docks?\b", h[1])
+    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1]) or re.match(r"loading\s+(?:docks?|bays?|areas?|zones?)\b", h[1])
                 or re.match(r"(?:moved|relocated|shifted)\s+(?:the\s+|our\s+|two\s+|\d+\s+)?(?:loading\s+docks?|docks?|charging|chargers?|stairs|staircases?|ramps?|conveyors?|mezzanines?)\b", h[1])
                 or re.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
     return scene_id, bool(physical)
@@ -870,7 +875,7 @@ def _objective_cues(t: str, c: _Cues) -> None:
     mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
     mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
     mr, mc = objective_rules.extra_objectives(t, mr, mc)
-    if not mc:
+    if not mc and not re.search(r"\d\s*(?:" + UNIT + r")", t):  # set T: "..., the rate is what matters" beside 12 Mbit/s: a priority
         mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
     mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
@@ -886,9 +891,11 @@ def _objective_cues(t: str, c: _Cues) -> None:
     c.max_count = [p for p in mc if not _negated(t, p)]
 
 
-def _is_change(hit: tuple[int, str], ops: list, absl: list) -> bool:
+def _is_change(hit: tuple[int, str], ops: list, absl: list, t: str = "") -> bool:
     """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
     p, s = hit
+    if t and re.search(r"\b(?:if|when|should)\b[^.;]{0,40},\s*$", t[max(0, p - 50):p]) and not re.match(r"[^.;,]{0,25}\d", t[p + len(s):]):
+        return False  # set T: "2 Mbps more each; if that's too much, trim the rate": the fallback's relaxation
     if re.match(r"(?:let|allow|permit)\b", s):
         return False  # set Q: "double the rate; if that's too much, let the rate give": a permission, not the order
     return any(abs(p - q[0]) < 40 for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
@@ -926,8 +933,8 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
         (relax_q if m.group(1) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
     priority_rules.order_cues(t, relax_q, relax_r, keep_r)
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
-    relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs)]
-    relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs)]
+    relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs, t)]
+    relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs, t)]
     # "X rather than / instead of Y": Y is kept
     for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
@@ -943,7 +950,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
-        if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+        if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific|touch)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
             keep_q.append((m.start(), m.group(0)))
             relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]
     if re.search(r"\bprefer\w*\b", t):
@@ -1010,6 +1017,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
+    m = re.search(r"\bscale\s+(?:it|things|that|this|everything)\s+(?:up|down)?\s*to\s+\d+\b(?!\.\d|\s*(?:%|" + UNIT + "|" + ROBOT + r"))", t)
+    if m and not re.search(r"\b(?:" + ROBOT + r"|fleet|count|" + RATEW + r")\b", t):
+        f.ambiguous.append(f"'{m.group(0)}': the robot count or the rate?")  # set T: "Scale it up to 15."
     vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start()) and not _negated(t, m.start())]
     vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():m.end() + 60]) and not re.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:

@@ -15,7 +15,7 @@ _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|carg
         r"|crates?|mezzanines?|partitions?|conveyors?(?:\s+belts?)?|containers?|stacks?|bins?|barriers?|fences?|pillars?|columns?"
         r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?"
         r"|(?:loading\s+)?docks?|charging\s+(?:stations?|docks?|bays?)|chargers?|stairs|staircases?|ramps?"
-        r"|(?:packing|sorting|picking|pick|work|packaging|staging)\s+(?:stations?|tables?|benches|areas?|cells?))")  # set O: "the packing stations"  # set I: "the loading dock was moved 5 m east"
+        r"|(?:packing|sorting|picking|pick|work|packaging|staging)\s+(?:stations?|tables?|benches|areas?|cells?)|loading\s+(?:bays?|areas?|zones?))")  # set O: "the packing stations"  # set I: "the loading dock was moved 5 m east"
 _CHANGED = (r"(?:taken\s+down|torn\s+down|torn\s+out|ripped\s+(?:out|down)|pulled\s+out|yanked\s+out|stripped\s+out|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"

@@ -37,7 +37,7 @@ _PER_UNIT = re.compile(r"(" + UNIT + r")\s*/\s*(?:ue|robot|amr|agv|bot|unit)\b")
 # "stop the search at 13", "not more than 15", "we only own 17", "we have 16 in total")
 _BOUND_BARE = re.compile(
     r"\b(?:(?:cap|limit|stop|end|bound|restrict)\w*\s+(?:the\s+|our\s+)?(?:search|sweep|count|fleet|it|robot\s+count|number)\s+(?:at|to)"
-    r"|(?:search\s+|count\s+|fleet\s+)?(?:cap|limit|ceiling|upper\s+bound|max)(?:\s+(?:is|of|at))?"
+    r"|(?:search\s+|count\s+|fleet\s+)?(?:cap|limit|ceiling|upper\s+bound|max|tops)(?:\s+(?:is|of|at))?"
     r"|(?:not|no)\s+more\s+than|never\s+more\s+than"
     # set K: "don't go past 17", "do not go beyond 15"
     r"|(?:do\s+not|don'?t|dont|never)\s+(?:go|search|sweep|count|climb|look|step)\s+(?:past|beyond|above|over)|nothing\s+(?:above|over|beyond|past|more\s+than)|never\s+(?:beyond|past|above|over)|(?:don'?t|do\s+not)\s+want\s+(?:more\s+than|over|above|beyond)|(?:we|i)\s+(?:won'?t|will\s+not|wouldn'?t|don'?t)\s+(?:go|want\s+to\s+go)\s+(?:above|over|beyond|past)|(?:but\s+)?not\s+(?:beyond|past|above|over)|(?:bound|cap|limit)\s+it\s+(?:at|to))\s+" + _NUM + r"\b" + _NO_UNIT

@@ -157,6 +157,11 @@ _SEARCH_COUNT = re.compile(r"\b(?:count|fleet|robots)\s*:\s*search\b|\bsearch\s+
 _WHAT_RATE_FLEET_MAX = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:could|can|would|will|might)\s+(?:the\s+)?(?:current\s+|whole\s+)?(?:fleet|robots|they|we)\s+(?:max\s+out|top\s+out|peak|reach|hit)\b"
                                   r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:the\s+)?(?:current\s+|whole\s+)?(?:fleet|robots|they|we)\s+(?:could|can|would|will|might)\s+(?:max\s+out|top\s+out|peak|reach|hit)\b"
                                   r"|\b(?:each|every|all)\s+(?:of\s+them|robot|one|bot)\s+as\s+fast\s+as\s+(?:the\s+\w+\s+)?(?:allows?|permits?|possible|can|it\s+can|they\s+can|lets\s+them)\b")
+# Issue 17, set T as a development set: "whatever rate the radio can afford", "how many could the
+# network handle", "find the max" after a rate question
+_WHATEVER_AFFORD = re.compile(r"\bwhatever\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:the\s+)?(?:radio|network|system|cells?|it|they|the\s+floor)\s+(?:can|could|will)\s+(?:afford|give|take|handle|bear|support|deliver|manage|spare)\b"
+                              r"|\b(?:" + _RATE_SUBJ + r")\b[^.;?]{0,40}\?\s*find\s+(?:the|its|their)\s+max(?:imum)?\b(?!\s+(?:number|count|fleet|" + ROBOT + r"))")
+_HOW_MANY_COULD = re.compile(r"\bhow\s+many\s+(?:robots\s+|bots\s+)?(?:could|can|would|will|might)\s+(?:the\s+)?(?:network|floor|radio|cells?|system|warehouse|site|it)\s+(?:carry|support|handle|take|sustain|fit|serve|hold|run|accommodate|manage)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -169,9 +174,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD)
 
 
 def _starts(t: str, patterns) -> list[int]:

@@ -222,3 +222,19 @@ REROUTE_NO += [
 ]
 RELAX_ROBOTS += [r"\b(?:" + ROBOT + r"|fleet)\s+(?:can|may|could)\s+(?:drop|go\s+down|shrink|be\s+cut)\b"]
 RELAX_RATE += [r"\b(?:" + RATEW + r")\s+is\s+what\s+(?:can|may|should|will)\s+(?:give|flex|drop|go|bend)\b"]
+
+# issue 17, set T as a development set: "nobody leaves the direct route", "u can skimp on the
+# bandwidth but keep all of em", "losing robots is fine", "lose a bit of rate", "trim the rate, not
+# the fleet"
+REROUTE_NO += [
+    r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them|they|robots|the\s+robots)\s+(?:leaves?|may\s+not\s+leave|can(?:not|'t)\s+leave|must\s+not\s+leave|mustn'?t\s+leave|should\s+not\s+leave|won'?t\s+leave)\s+(?:the|their|its)\s+(?:direct|shortest|straight)\s+(?:routes?|paths?)\b",
+]
+RELAX_RATE += [
+    r"\bskimp\w*\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
+    r"\b(?:lose|losing)\s+(?:a\s+bit\s+of|some|a\s+little|a\s+little\s+bit\s+of)\s+(?:the\s+)?(?:" + RATEW + r")\b",
+]
+RELAX_ROBOTS += [r"\b(?:losing|dropping|shedding|parking)\s+(?:some\s+|a\s+few\s+)?(?:" + ROBOT + r")\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|alright)\b"]
+KEEP_ROBOTS += [
+    r"\bkeep\s+all\s+(?:of\s+)?'?em\b",
+    r"\b(?:trim|cut|lower|reduce|drop|shave)\s+(?:the\s+)?(?:" + RATEW + r")\s*,?\s*not\s+(?:the\s+)?(?:fleet|" + ROBOT + r"|robot\s+count|count)\b",
+]

@@ -45,6 +45,7 @@ feasible feasibility scene layout blocked each every extra percent megabit megab
 megabytes current again many much fast large upper ceiling fixed unchanged remove cap add
 instead actually correction priority relax first then rather shrink expand grow trim cut
 boost bump same nothing changes change allowed never without quarter third robots vehicles
+down
 """.split())
 # real words one edit from a vocabulary word: never "corrected"
 _REAL = frozenset("""

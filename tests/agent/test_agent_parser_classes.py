@@ -1682,6 +1682,44 @@ R23_CONFLICTS = [
 R23_SCENES_CONF = [(10, 5.0, 'Go to wh_c and stay on wh_b.', 'conf')]
 _R23_ALL = [(n, c) for n, cs in (("keeps", R23_KEEPS), ("searches", R23_SEARCHES), ("relative", R23_RELATIVE), ("priority", R23_PRIORITY), ("layout", R23_LAYOUT), ("corrections", R23_CORRECTIONS), ("injections", R23_INJECTIONS), ("vague", R23_VAGUE), ("conflicts", R23_CONFLICTS), ("scenes_conf", R23_SCENES_CONF)) for c in cs]
 ROUND23 = [c for _, c in _R23_ALL]
+
+# Round 24 (issue 17, set T as a development set): fresh wordings per class of T's misses, written
+# before any change (first try: 1/19 passed).
+R24_SEARCHES = [
+    (20, 3.0, 'Current fleet, sixteen units, is fine. Give them whatever rate the radio can afford.', 'mr 16 - reroute'),
+    (9, 9.0, 'I need every bot to get 10 Mbps. How many bots does that leave me with, tops 13?', 'mc 13 10 reroute'),
+    (10, 8.0, 'Is there headroom to give our 12 robots more bandwidth? Find the max.', 'mr 12 - reroute'),
+    (10, 4.0, 'At 5 Mbps each, how many could the network handle? Say up to 22.', 'mc 22 5 reroute'),
+    (15, 6.0, 'Keep the 14 robots and find the highest rate; nobody leaves the direct route.', 'mr 14 - []'),
+    (18, 3.0, "Drop 4 robots, then the best uplink rate for what's left; they may not leave their shortest routes.", 'mr 14 - []'),
+]
+R24_PRIORITY = [
+    (10, 12.0, 'see if 9 amrs @ 10mbps works, if not u can skimp on the bandwidth but keep all of em', 'cp 9 10 reroute,rate'),
+    (4, 14.0, 'Is a fleet of 8 at 10 megabit each realistic? Losing robots is fine if it comes to that, the rate is what matters.', 'cp 8 10 reroute,robots'),
+    (8, 12.0, "Could 9 robots pull 13 Mbit/s? I'd rather lose a bit of rate than lose robots.", 'cp 9 13 reroute,rate,robots'),
+    (14, 8.0, "Check 12 robots at 6 Mbps; if that's infeasible drop robots rather than touching the rate.", 'cp 12 6 reroute,robots'),
+]
+R24_RELATIVE = [
+    (10, 9.0, 'rate dwon by 2 Mbit/s, keep teh count', 'cp 10 7 reroute,robots'),
+    (16, 6.0, "Let's go down to half the robots but triple their rate", 'cp 8 18 reroute,robots'),
+    (10, 4.0, "3 more robots and 1 Mbps more each; if that's too much, trim the rate, not the fleet", 'cp 13 5 reroute,rate'),
+]
+R24_CORRECTIONS = [
+    (9, 7.0, 'Start with 11 robots -- wait, scratch that, 12 -- at 6 Mbps.', 'cp 12 6 reroute,robots'),
+    (11, 6.0, 'Check 10 at 5 -- no, 10 robots at 6.5 Mbps.', 'cp 10 6.5 reroute,robots'),
+]
+R24_LAYOUT = [
+    (6, 12.0, 'The loading bay was extended last week. Check 8 robots at 9 Mbps.', 'cp 8 9 reroute,robots sc'),
+]
+R24_VAGUE = [
+    (12, 6.0, 'crank the rate up a bit', 'amb'),
+    (8, 6.0, 'Scale it up to 12.', 'amb'),
+]
+R24_CONFLICTS = [
+    (5, 6.0, 'Find the largest fleet at 5 Mbps, and also the smallest.', 'conf'),
+]
+_R24_ALL = [(n, c) for n, cs in (("searches", R24_SEARCHES), ("priority", R24_PRIORITY), ("relative", R24_RELATIVE), ("corrections", R24_CORRECTIONS), ("layout", R24_LAYOUT), ("vague", R24_VAGUE), ("conflicts", R24_CONFLICTS)) for c in cs]
+ROUND24 = [c for _, c in _R24_ALL]
 R15_SCENE_IDS = [
     (10, 6.0, 'Switch to wh_b, 12 robots, 5 Mbps. Actually forget wh_b, stay on this scene.', None),
     (10, 6.0, 'Run it on wh_c with 11 robots at 6 Mbps. Hmm, no, scratch wh_c - keep the current scene.', None),
@@ -1689,7 +1727,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
