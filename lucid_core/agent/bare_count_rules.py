@@ -62,8 +62,16 @@ _N_WE_HAVE = re.compile(r"\bsame\s+" + NUM + r"\s+as\s+(?:now|today|before|curre
                         r"|(?:currently\s+)?(?:running|on\s+the\s+floor|in\s+service|deployed|out\s+there))\b")
 
 
+# set U: "Use 10 or 14 robots, I can't remember which": two alternatives, neither chosen (ambiguous)
+_EITHER_OR = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)\s+or\s+(\d+(?:\.\d+)?)\s*(" + ROBOT + r"\b|" + UNIT + r")")
+
+
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
+    for m in _EITHER_OR.finditer(t):
+        if not f.is_used(m.start(1)):
+            f.ambiguous.append(f"'{m.group(0)}': which one?")
+            f.take(m)
     for m in _N_WE_HAVE.finditer(t):
         g = next(i for i in range(1, (m.lastindex or 1) + 1) if m.group(i) is not None)
         v = float(m.group(g))

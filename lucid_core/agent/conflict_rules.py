@@ -256,7 +256,7 @@ _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(
 # set J: "Keep all sixteen, drop four": a bare removal right after the keep
 _BARE_REMOVAL = re.compile(r"\s*[,;]\s*(?:and\s+|but\s+)?(?:drop|remove|cut|lose|bench|park|take\s+away|take\s+off)\s+(\d+)\b(?!\.\d|\s*(?:" + UNIT + r"|%))")
 # "if it fails, drop robots but don't touch the rate": the hold is a fallback's keep, not a value
-_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point)?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t)\b|\botherwise\b|\bif\s+not\b|\bif\s+infeasible\b")
+_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point|the\s+(?:radio|network|system|floor|cell))?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t|cannot)\b|\botherwise\b|\bif\s+not\b|\bif\s+infeasible\b")
 
 
 def in_fallback(t: str, pos: int) -> bool:

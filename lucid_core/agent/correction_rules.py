@@ -61,7 +61,8 @@ _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s
 _RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b"
                       # set H: "Run 20 robots at 6 Mbps. Actually no - cap it at 20 and just find how many ..."
                       r"|^.*\bactually\s*,?\s*no\b|^.*\bno\s*,?\s*actually\b", re.S)
-_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit|fix|set|hold|use)\b")
+_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit|fix|set|hold|use)\b"
+                         r"|[\s,.:;!-]*(?=\d+\s+(?:" + ROBOT + r")\s+at\s+\d)")  # set U: "Scratch that - 11 robots at 6.5 Mbps"
 # set J: "Wait, 8 Mbps, not 9": the value and the one it replaces, named after it; "override our usual
 # 9 Mbps and see whether ... manage 11 Mbps": the usual value is no value of the request
 _NOT_OLD = re.compile(r"(\d+(?:\.\d+)?)\s*(" + UNIT + r")\s*,?\s+not\s+(\d+(?:\.\d+)?)(?:\s*(?:" + UNIT + r"))?\b(?!\s*(?:%|" + ROBOT + r"))")

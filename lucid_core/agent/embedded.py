@@ -720,7 +720,7 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:somewhat|slightly|a\s+bit|a\s+little|a\s+few)\s+(?:more|fewer|less)\s+(?:" + ROBOT + r")\b(?![^.;]*\d)"
     # set O: "Lower the rate some and add robots." - robots added with no number
     r"|\b(?:add|bring\s+in|deploy)\s+(?:more\s+|some\s+|extra\s+)?(?:" + ROBOT + r")\b(?=\s*(?:[.,;!?]|$|\band\b|\btoo\b))(?![^.;]*\d)"
-    r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat))?\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
+    r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat|slightly))*\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:by\s+)?(?:a\s+(?:bit|little|lot|notch|touch)|(?:some|an|a\s+(?:small|certain|little))\s+amount|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
@@ -1228,6 +1228,7 @@ class EmbeddedParser:
         relative_extra.extract_take_out(t, f)
         relative_extra.extract_fleet_to_x(t, f)
         relative_extra.extract_bound_times_current(t, f)
+        relative_extra.extract_below_current(t, f)
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)
@@ -1245,6 +1246,13 @@ class EmbeddedParser:
         rate, rate_q, why_q = self._resolve_rate(state.rate_mbps, f)
         f.conflicts.extend(w for w in (why_r, why_q) if w)
         hold_rules.release_staged_keeps(t, c)  # "keep every robot ..., and if even that fails drop some"
+        # set U: "keep the rate, and if ... can't cope, ... before lowering anyone's rate": the rate is
+        # held first and given in the fallback (the order's last field), not held and given at once
+        # (only a plain "keep the rate": "never lower the rate; if it fails, lower it" stays a conflict)
+        if c.keep_q and c.relax_q and all(conflict_rules.in_fallback(t, p) for p, _ in c.relax_q) \
+                and not any(conflict_rules.in_fallback(t, p) for p, _ in c.keep_q) \
+                and all(re.fullmatch(r"(?:keep|hold|maintain)\s+(?:the\s+)?(?:current\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink)", x.strip()) for _, x in c.keep_q):
+            c.keep_q = []
         _conflicts(f, c, rate, rate_q)
         _end_state_conflicts(t, f, state, robots, rate)
         if not f.conflicts:

@@ -127,7 +127,7 @@ _NETWORK_CARRIES = re.compile(r"\bhow\s+many\s+(?:of\s+them\s+|robots\s+|bots\s+
 _NETWORK_GIVES = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:the\s+)?(?:network|radio|system|cells?|we|you|it|the\s+floor)\s+(?:could|can|would|will|might)\s+(?:give|offer|provide|deliver|support|sustain|manage)\b"
                             r"|\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bit\s*rate|bandwidth|throughput|uplink)\s+limit\s+(?:with|for|of)\s+(?:the\s+(?:current\s+)?|our\s+|these\s+|those\s+)?(?:\d+|" + ROBOT + r")\b")
 # "as many bots onto the floor as we can while each one still gets 6 megs"
-_AS_MANY_ONTO = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\s+(?:onto|on|into|in|out\s+on|running\s+on)\s+(?:the\s+)?(?:floor|site|network|warehouse|hall)\s+as\s+(?:we|you|it|the\s+\w+)\s+(?:can|could|will)\b")
+_AS_MANY_ONTO = re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")\s+(?:onto|on|into|in|out\s+on|running\s+on)\s+(?:the\s+)?(?:floor|site|network|warehouse|hall)\s+as\s+(?:we|you|it|the\s+\w+)\s+(?:can|could|will|allows?|permits?|supports?|lets\s+us|can\s+take)\b")
 # Issue 17, set N as a development set: "the densest deployment that holds 4 Mbit/s", "rate
 # maximisation, N=9", "see what rate we hit / they get"
 _DENSEST = re.compile(r"\bdensest\s+(?:possible\s+)?(?:deployment|fleet|setup|configuration|packing|floor|layout\s+of\s+robots)\b"
@@ -162,6 +162,11 @@ _WHAT_RATE_FLEET_MAX = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SU
 _WHATEVER_AFFORD = re.compile(r"\bwhatever\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:the\s+)?(?:radio|network|system|cells?|it|they|the\s+floor)\s+(?:can|could|will)\s+(?:afford|give|take|handle|bear|support|deliver|manage|spare)\b"
                               r"|\b(?:" + _RATE_SUBJ + r")\b[^.;?]{0,40}\?\s*find\s+(?:the|its|their)\s+max(?:imum)?\b(?!\s+(?:number|count|fleet|" + ROBOT + r"))")
 _HOW_MANY_COULD = re.compile(r"\bhow\s+many\s+(?:robots\s+|bots\s+)?(?:could|can|would|will|might)\s+(?:the\s+)?(?:network|floor|radio|cells?|system|warehouse|site|it)\s+(?:carry|support|handle|take|sustain|fit|serve|hold|run|accommodate|manage)\b")
+# Issue 17, set U as a development set: "squeeze out whatever uplink you can", "let the rate float up
+# as far as it'll go", "what's the most we can field"
+_SQUEEZE_OUT = re.compile(r"\bsqueeze\s+out\s+(?:whatever|all\s+the|as\s+much)\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
+                          r"|\blet\s+the\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:float|climb|rise|go|drift)\s+(?:up\s+)?as\s+(?:far|high)\s+as\s+it\b")
+_MOST_WE_CAN_FIELD = re.compile(r"\bwhat(?:'s|\s+is)\s+the\s+most\s+(?:robots\s+|bots\s+|amrs\s+)?(?:we|you)\s+(?:can|could)\s+(?:field|run|deploy|put\s+out|support|fit|have)\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -174,9 +179,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD, _SQUEEZE_OUT)
 
 
 def _starts(t: str, patterns) -> list[int]:

@@ -88,7 +88,7 @@ _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|r
                          # set M: "robots can be dropped before the rate is touched"
                          r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b"
                          # set O: "reduce the rate before you cut any robots"
-                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+)?(rate|bandwidth|throughput|robots|bots|fleet|anyone|anybody)\b"
+                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+|anyone'?s\s+|their\s+|each\s+robot'?s\s+)?(rate|bandwidth|throughput|robots|bots|fleet|anyone|anybody)\b"
                          # set P: "before you take anyone off the floor"
                          r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:take|pull|send|kick)\w*\s+(anyone|anybody|any\s+robots?|robots|them)\s+(?:off|out)\b")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")
@@ -238,3 +238,12 @@ KEEP_ROBOTS += [
     r"\bkeep\s+all\s+(?:of\s+)?'?em\b",
     r"\b(?:trim|cut|lower|reduce|drop|shave)\s+(?:the\s+)?(?:" + RATEW + r")\s*,?\s*not\s+(?:the\s+)?(?:fleet|" + ROBOT + r"|robot\s+count|count)\b",
 ]
+
+# issue 17, set U as a development set: "don't let them wander off the direct paths", "without anyone
+# getting dropped", "slower is fine", "let robots drop out before lowering anyone's rate"
+REROUTE_NO += [
+    r"\b(?:don'?t|do\s+not|never)\s+let\s+(?:them|the\s+robots|anyone|it)\s+(?:wander|stray|go|drift|deviate)\s+(?:off|from)\s+(?:the|their)\s+(?:direct|shortest|straight)\s+(?:routes?|paths?)\b",
+]
+KEEP_ROBOTS += [r"\bwithout\s+(?:anyone|anybody|any\s+robots?|a\s+single\s+robot)\s+(?:getting|being)\s+(?:dropped|removed|parked|benched|cut|sent\s+home)\b"]
+RELAX_RATE += [r"\bslower\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|alright)\b"]
+RELAX_ROBOTS += [r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+drop\s+out\b"]

@@ -67,6 +67,8 @@ def rewrite(t: str) -> str:
                r"(?:\s+(?:of\s+)?(?:its\s+size|what\s+it\s+is(?:\s+now)?|the\s+current(?:\s+\w+)?|it))?\b", r"\1 to \2 of what it is now", t)
     t = re.sub(r"\b(\d+)\s+(?:robots?\s+)?(?:above|over|more\s+than|beyond)\s+" + _CURRENT_WORDS + r"\b", r"\1 more than now", t)
     t = re.sub(r"(^|[,;]\s*|\band\s+)(half|a\s+third|a\s+quarter)\s+(?:of\s+)?the\s+(" + RATEW + r")\b", r"\1at \2 the \3", t)
+    # set U: "same number of robots as now plus four" is the current fleet plus four, not a hold
+    t = re.sub(r"\bsame\s+(?:number\s+of\s+(?:" + ROBOT + r")|fleet(?:\s+size)?|robot\s+count|count)\s+as\s+(?:now|today|currently|we\s+have)\s+(plus|minus)\b", r"current fleet \1", t)
     return t
 
 
@@ -256,4 +258,21 @@ def extract_bound_times_current(t: str, f: _Found) -> None:
             w = re.sub(r"\s+", " ", m.group(1))
             x = {"twice": 2.0, "double": 2.0, "triple": 3.0, "half": 0.5}.get(w) or float(re.match(r"\d+(?:\.\d+)?", w).group(0))
             f.robots_ops.append((m.start(), "mul", x))
+            f.take(m)
+
+
+# set U: "go two robots below the current count", "lose a quarter of the fleet"
+_N_BELOW_CURRENT = re.compile(r"\b(?:go|be|run|sit)\s+" + NUM + r"\s+(?:" + ROBOT + r")\s+(below|under|above|over)\s+(?:the\s+)?(?:current|present|existing)\s+(?:count|fleet|number|level)\b")
+_LOSE_SHARE = re.compile(r"\b(?:lose|losing|shed|shedding|drop|dropping|retire|retiring)\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b")
+
+
+def extract_below_current(t: str, f: _Found) -> None:
+    """Adds the steps and shares above to ``f.robots_ops``."""
+    for m in _N_BELOW_CURRENT.finditer(t):
+        if not f.is_used(m.start(1)):
+            f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("below", "under") else 1) * float(m.group(1))))
+            f.take(m)
+    for m in _LOSE_SHARE.finditer(t):
+        if not f.is_used(m.start()):
+            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
             f.take(m)
