@@ -62,12 +62,23 @@ _N_WE_HAVE = re.compile(r"\bsame\s+" + NUM + r"\s+as\s+(?:now|today|before|curre
                         r"|(?:currently\s+)?(?:running|on\s+the\s+floor|in\s+service|deployed|out\s+there))\b")
 
 
+# set V: "Override robots to 14", "set the fleet to 9", "N fixed at 11": the count named as the field set
+_COUNT_SET_TO = re.compile(r"\b(?:override|set|put|change|move|bring|take)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet(?:\s+size)?|count|robot\s+count|headcount)\s+to\s+" + NUM + r"\b(?!\.\d|\s*(?:%|" + UNIT + r"|x\b))"
+                           r"|\b(?:n|i|" + ROBOT + r"|fleet|count)\s+(?:fixed|held|set|pinned|locked)\s+(?:at|to)\s+" + NUM + r"\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
+
+
 # set U: "Use 10 or 14 robots, I can't remember which": two alternatives, neither chosen (ambiguous)
 _EITHER_OR = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)\s+or\s+(\d+(?:\.\d+)?)\s*(" + ROBOT + r"\b|" + UNIT + r")")
 
 
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
+    for m in _COUNT_SET_TO.finditer(t):
+        g = 1 if m.group(1) is not None else 2
+        v = float(m.group(g))
+        if not f.is_used(m.start(g)) and v == int(v) and v > 0:
+            f.robots_abs.append((m.start(g), int(v)))
+            f.used.append(m.span(g))
     for m in _EITHER_OR.finditer(t):
         if not f.is_used(m.start(1)):
             f.ambiguous.append(f"'{m.group(0)}': which one?")

@@ -16,7 +16,7 @@ import re
 from lucid_core.agent.parse_vocab import ROBOT, UNIT
 
 # a cue that the value right after it replaces an earlier value of the same field
-_CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
+_CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|,\s*correction\s*,|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
                   r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b"
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
                   r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"
@@ -99,7 +99,7 @@ def _field(m: re.Match) -> str | None:
     if m.group(3):
         return "robots"
     before = m.string[max(0, m.start() - 20):m.start()]
-    if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=)\s*$", before):
+    if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=|of)\s*$", before):
         return "robots"
     # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
     if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
@@ -135,8 +135,13 @@ _BARE_PAIR_RESTATED = re.compile(r"(?<![\w.])\d+\s+at\s+\d+(?:\.\d+)?\s*[-,;]+\s
                                  r"(?=\d+\s+(?:" + ROBOT + r")\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 
 
+# set V: "Set robots to 8, then to 10 (10 is final)": the value said to be final stands
+_THEN_FINAL = re.compile(r"\bto\s+(\d+(?:\.\d+)?)\s*,?\s*then\s+to\s+(\d+(?:\.\d+)?)\s*(?:\(\s*\2\s+is\s+(?:final|it|the\s+one|what\s+i\s+want)\s*\))?")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    t = _THEN_FINAL.sub(lambda m: f"to {m.group(2)}", t)
     t = _BARE_PAIR_RESTATED.sub(" ", t)
     t = _INSTEAD_OF_FIXED.sub(" ", t)
     m = _CAP_RESTATED.search(t)

@@ -376,7 +376,7 @@ def _robots_removed(t: str, f: _Found) -> None:
         f.take(m)
     # set K: "cut 3 robots", "we're dropping 4 robots for maintenance", "sending 4 robots off for
     # repairs": the verbs that also cut rates, and the progressive, need the robot noun
-    for m in re.finditer(r"\b(?:cut|cutting|trim|trimming|dropping|removing|parking|pulling|retiring|benching|idling|sidelining|"
+    for m in re.finditer(r"\b(?:cut|cutting|trim|trimming|dropping|removing|parking|pulling|retiring|benching|idling|sidelining|losing|"
                          r"(?:send|sending)(?=\s+\d+\s+(?:of\s+them|" + ROBOT + r")\s+(?:off|away|out|back|home|to)\b))\s+" + NUM
                          + r"\s+(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")\b", t):
         if f.is_used(m.start(1)) or re.match(_COND, t[m.end():m.end() + 60]) or _negated(t, m.start()):
@@ -566,7 +566,7 @@ _MAX_RATE_WEAK_RE = re.compile(
 _MAX_COUNT_RE = [
     re.compile(r"\b(?:number\s+of\s+(?:robots|amrs|units)|robot\s+count|fleet(?:\s+size)?|count)\s+(?:should|can|may|will|must)\s+be\s+whatever\b"
                r"|\b(?:number\s+of\s+(?:robots|amrs|units)|robot\s+count|fleet(?:\s+size)?|count)\b[^.;]{0,15}?\bas\s+(?:high|large|big|far)\s+as\s+"
-               r"(?:it\s+can|possible|you\s+can|it\s+goes|the\s+\w+\s+(?:allows?|permits?|supports?))"),
+               r"(?:it\s+can|possible|you\s+can|it\s+goes|it'?ll\s+go|it\s+will\s+go|the\s+\w+\s+(?:allows?|permits?|supports?))"),
     re.compile(r"\b(?:don'?t|do\s+not)\s+care\s+(?:about\s+)?how\s+many\b|\b(?:whatever|any)\s+(?:fleet\s+size|number\s+of\s+robots|robot\s+count|count|number)\s+(?:works|fits|is\s+possible)\b"
                r"|\b(?:number\s+of\s+robots|robot\s+count|fleet\s+size|headcount)\s+(?:doesn'?t|does\s+not)\s+matter\b"),
     re.compile(r"\b(?:number\s+of\s+\w+|fleet(?:\s+size)?|robot\s+count|headcount)\s+(?:is\s+|be\s+|being\s+)?maximi[sz]ed\b"),
@@ -637,7 +637,7 @@ _RELAX_RATE = [
 _RELAX_ROBOTS = [
     r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:fleet|robot\s+count|headcount)\b",
     r"\btaking\s+(?:some\s+|a\s+few\s+)?(?:robots|amrs|them)\s+(?:off|out)\b",
-    r"\b(?:drop|remove|park|bench|shed|sacrifice|lose|retire|idle|sideline|pull|give\s+up|dropping|removing|parking|losing|sidelining)\s+(?:a\s+few\s+|some\s+|a\s+couple\s+|one\s+or\s+two\s+|any\s+|the\s+odd\s+|up\s+to\s+\d+\s+)?(?:of\s+(?:the\s+|them)\s*)?(?:" + ROBOT + r"|them)\b",
+    r"\b(?:drop|remove|park|bench|shed|sacrifice|lose|retire|idle|sideline|pull|give\s+up|dropping|removing|parking|losing|sidelining)\s+(?:a\s+few\s+|some\s+|a\s+couple\s+|one\s+or\s+two\s+|any\s+|the\s+odd\s+|up\s+to\s+\d+\s+|more\s+)?(?:of\s+(?:the\s+|them)\s*)?(?:" + ROBOT + r"|them)\b",
     r"\b(?:reduce|lower|cut|decrease|shrink|scale\s+back|trim|reducing|lowering|cutting)\s+(?:the\s+)?(?:" + COUNTW + r")\b",
     r"\bfewer\s+(?:active\s+)?(?:" + ROBOT + r")\b",
     r"\b(?:drop|remove|park|bench|shed|sideline|lose|idle)\s+(?:a\s+few|some|one\s+or\s+two|a\s+couple|a\s+handful)\b(?:\s+(?:of\s+them|if|when|as))?",
@@ -905,7 +905,8 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     """Fills ``c.keep_*`` / ``c.relax_*`` from ``t`` and the changes in ``f``: a negated relax cue
     becomes a keep cue ("don't lower the rate"); a relax-looking order ("lower the rate to 10
     Mbps") is no cue; "X rather than Y" keeps Y; "prefer X over Y" orders Y after X."""
-    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not re.search(r"\bper\s*$", t[max(0, p - 5):p])]
+    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not re.search(r"\bper\s*$", t[max(0, p - 5):p])
+              and not re.search(r"\b(?:able\s+to|can|could|will\s+it|would\s+it|does\s+it)\s*$", t[max(0, p - 12):p])]  # set V: "able to hold 20 robots"
     # set P: "see if they each hold 9 Mbit/s": the point asked about, not a hold of the rate
     keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)
               if not re.search(r"\b(?:see|check|test|find\s+out|verify)\s+(?:if|whether)\b[^.;]{0,25}$", t[max(0, p - 40):p])]

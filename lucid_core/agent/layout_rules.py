@@ -15,7 +15,7 @@ _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|carg
         r"|crates?|mezzanines?|partitions?|conveyors?(?:\s+belts?)?|containers?|stacks?|bins?|barriers?|fences?|pillars?|columns?"
         r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?"
         r"|(?:loading\s+)?docks?|charging\s+(?:stations?|docks?|bays?)|chargers?|stairs|staircases?|ramps?"
-        r"|(?:packing|sorting|picking|pick|work|packaging|staging)\s+(?:stations?|tables?|benches|areas?|cells?)|loading\s+(?:bays?|areas?|zones?))")  # set O: "the packing stations"  # set I: "the loading dock was moved 5 m east"
+        r"|(?:packing|sorting|picking|pick|work|packaging|staging)\s+(?:stations?|tables?|benches|areas?|cells?)|loading\s+(?:bays?|areas?|zones?)|charging\s+(?:areas?|zones?))")  # set O: "the packing stations"  # set I: "the loading dock was moved 5 m east"
 _CHANGED = (r"(?:taken\s+down|torn\s+down|torn\s+out|ripped\s+(?:out|down)|pulled\s+out|yanked\s+out|stripped\s+out|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
@@ -27,7 +27,7 @@ _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|
 
 LAYOUT_FACTS = [
     # "<object> ... was taken down / are gone / have been cleared out"
-    r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:was|were|is|are|has\s+been|have\s+been|got|had\s+been)\s+(?:now\s+|just\s+|all\s+|finally\s+|since\s+)?"
+    r"\b" + _OBJ + r"\b[^.;]{0,40}?\b(?:was|were|is|are|has\s+(?:just\s+|now\s+|recently\s+|finally\s+)?been|have\s+(?:just\s+|now\s+|recently\s+|finally\s+)?been|got|had\s+been)\s+(?:now\s+|just\s+|all\s+|finally\s+|since\s+)?"
     + _CHANGED + r"\b",
     # "lane 2 got blocked by new racking": a passage changed by an object
     r"\b(?:aisles?|lanes?|corridors?|passages?|paths?|routes?|docks?|zones?)\b[^.;]{0,20}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?"
@@ -135,4 +135,9 @@ LAYOUT_FACTS += [
 LAYOUT_FACTS += [
     r"\b(?:" + _PASSAGE[3:-1] + r"|area|floor|hall|warehouse|site)\b[^.;]{0,20}?\b(?:got|gets|has\s+got|received|gained|now\s+has)\s+(?:a\s+|an\s+|some\s+)?new\s+(?:[\w-]+\s+)?" + _OBJ + r"\b",
     r"(?:^|[.;!?]\s+)new\s+(?:[\w-]+\s+)?" + _OBJ + r"\s+(?:in|on|at|along|across|near|by)\b",
+]
+
+# issue 17, set V: "the forklifts parked in aisle 2 are staying permanently"
+LAYOUT_FACTS += [
+    r"\b(?:" + _OBJ[3:-1] + r"|forklifts?|pallet\s+jacks?|trucks?|carts?|" + _PARKED[3:-1] + r")\b[^.;]{0,30}?\b(?:are|is)\s+(?:now\s+)?(?:staying|there|here)\s+(?:permanently|for\s+good|to\s+stay)\b",
 ]

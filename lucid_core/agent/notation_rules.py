@@ -49,7 +49,7 @@ _BOUND_BARE = re.compile(
     + r"|(?<![\w.])" + _NUM + r"\s+(?:in\s+)?total\s+at\s+(?:the\s+)?most\b")
 _OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+|physically\s+|actually\s+)?(?:own|have|got|possess)\s+" + _NUM + r"\b(?:\s+in\s+total|\s+total|\s+altogether)?" + _NO_UNIT)
 # the request searches the count: the bare number after a bound keyword is then its upper bound
-COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bscale\s+(?:out|up)\b|\bgrow\s+the\s+fleet\s+as\s+far\b|\bsearch\s+(?:upward|upwards|up\s+to)\b|\bmax(?:imum)?\s+headcount\b|\b(?:headcount|fleet\s+size)\s+(?:ceiling|limit|upper\s+bound)\b|\bdensest\b|\bfill\s+(?:up\s+)?the\s+floor\b|\bfleet\s+size\s+that\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
+COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\bfleet(?:\s+size)?\s*:?\s*as\s+(?:big|large|high)\s+as\b|\bscale\s+(?:out|up)\b|\bgrow\s+the\s+fleet\s+as\s+far\b|\bsearch\s+(?:upward|upwards|up\s+to)\b|\bmax(?:imum)?\s+headcount\b|\b(?:headcount|fleet\s+size)\s+(?:ceiling|limit|upper\s+bound)\b|\bdensest\b|\bfill\s+(?:up\s+)?the\s+floor\b|\bfleet\s+size\s+that\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
                           r"|\b(?:sweep|step|ramp)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count)\s+(?:upward|upwards|up)\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
                           + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz](?:e|ing)\w*\s+(?:the\s+)?(?:n_\w+|"
                           + ROBOT + r"|fleet|count|number)\b")

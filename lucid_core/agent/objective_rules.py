@@ -144,6 +144,9 @@ _HOW_FAR_CAN_WE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:can|could|might|wi
                              # set R: "what rate can each get", "what the radio gives us per robot, max", "the rate is what we're optimizing"
                              r"|\bwhat\s+(?:per[- ](?:robot|bot|amr|unit)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:each(?:\s+one|\s+robot|\s+bot)?|every\s+robot|they|the\s+robots|all\s+of\s+them)\s+(?:get|have|reach|do|sustain)\b"
                              r"|\bwhat\s+the\s+(?:radio|network|system|cells?|air\s+interface)\s+(?:gives|can\s+give|will\s+give|offers|delivers|can\s+do)\b"
+                             # set V: "a max-rate search", "what rate can the rest stream"
+                             r"|\bmax(?:imum)?[- ](?:rate|throughput|bandwidth|uplink)\s+(?:search|sweep|run|test|study)\b"
+                             r"|\bwhat\s+(?:per[- ](?:robot|bot)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:the\s+rest|the\s+others|the\s+remaining(?:\s+\w+)?|those\s+left)\s+(?:stream|upload|send|get|do|sustain|have)\b"
                              r"|\b(?:the\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+what\s+(?:we'?re|we\s+are|i'?m|i\s+am)\s+(?:optimi[sz]ing|maximi[sz]ing|pushing|searching)\b"
                              r"|\b(?:" + _RATE_SUBJ + r")\b[^.;]{0,25}?\bas\s+(?:high|fast|much)\s+as\s+it\s+(?:goes|will\s+go|'?ll\s+go|gets)\b")
 # Issue 17, set Q as a development set: "push the whole fleet (13 robots) to its per-robot uplink limit"

@@ -247,3 +247,6 @@ REROUTE_NO += [
 KEEP_ROBOTS += [r"\bwithout\s+(?:anyone|anybody|any\s+robots?|a\s+single\s+robot)\s+(?:getting|being)\s+(?:dropped|removed|parked|benched|cut|sent\s+home)\b"]
 RELAX_RATE += [r"\bslower\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|alright)\b"]
 RELAX_ROBOTS += [r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+drop\s+out\b"]
+
+# issue 17, set V as a development set: "if we don't allow any detours"
+REROUTE_NO += [r"\b(?:don'?t|do\s+not|never|won'?t|will\s+not)\s+(?:allow|permit|want|accept|use)\s+(?:any\s+)?(?:detours?|re-?routing|rerouting|re-?routes?)\b"]

@@ -20,7 +20,7 @@ _GIVE_UP = re.compile(r"\b(?:give\s+up|giving\s+up|sacrific\w*|los[ei]\w*|shav\w
 
 
 # Issue 17, set D as a development set: shares and bounds worded against the current value
-_UPW = r"(?:raise|increase|boost|bump|lift|push|grow|bring|take|put)"
+_UPW = r"(?:raise|increase|boost|bump|lift|push|grow|bring|take|put|scale|expand)"  # (set V: "scale the fleet up by a third")
 _DOWNW = r"(?:lower|reduce|decrease|cut|drop|trim|shrink|bring|take|slash)"
 _BY_SHARE = re.compile(r"\b(" + _UPW + "|" + _DOWNW + r")\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|" + ROBOT
                        + r"|robot\s+count)\s+(up\s+|down\s+)?by\s+" + _FR + r"\b")
