@@ -167,112 +167,74 @@ def extract_updown(t: str, f: _Found) -> None:
         f.take(m)
 
 
-# set N: "bring it down by a third of the fleet" (x2/3, not a third kept), "let each robot go 1.5
-# Mbit/s faster" (a step of the rate)
-_BY_SHARE_OF_FLEET = re.compile(r"\b(down|up)\s+by\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b")
-_STEP_FASTER = re.compile(r"(?<![\w.])" + NUM + r"\s*(" + UNIT + r")\s+(faster|slower|quicker)\b")
+# Step rules added from set N on, one table (the extension point: a new wording class is one row).
+# Each row is (pattern, the group whose start must still be unread, ``rule(m, t)`` -> (field
+# "robots" | "rate", "add" | "mul", value) or None to leave the match for the other rules); the rows
+# run in order and each match read is marked used.
+def _fraction_share(up_word: str):
+    return lambda m, t: ("robots", "mul", 1 + _frac(m.group(2)) if m.group(1) == up_word else 1 - _frac(m.group(2)))
 
 
-def extract_shares_and_steps(t: str, f: _Found) -> None:
-    """Adds the share of the fleet and the speed step above to ``f.robots_ops`` / ``f.rate_ops``."""
-    for m in _BY_SHARE_OF_FLEET.finditer(t):
-        if not f.is_used(m.start(2)):
-            x = _frac(m.group(2))
-            f.robots_ops.append((m.start(), "mul", 1 - x if m.group(1) == "down" else 1 + x))
-            f.take(m)
-    for m in _STEP_FASTER.finditer(t):
-        if not f.is_used(m.start(1)):
-            sign = -1 if m.group(3) == "slower" else 1
-            f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(2))))
-            f.take(m)
+def _bare_fleet_step(m: re.Match, t: str):
+    sentence = re.split(r"[.;!?]", t[:m.start()])[-1]
+    if not re.search(r"\b(?:fleet|" + ROBOT + r"|robot\s+count)\b", sentence):
+        return None  # "to 3 fewer" counts robots only in a sentence about the fleet
+    return "robots", "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))
 
 
-# set O: "go from the current fleet to 3 fewer" (a bare count step in a sentence about the fleet),
-# "take a third off the rate" (x2/3)
-_TO_N_FEWER = re.compile(r"\bto\s+" + NUM + r"\s+(fewer|more|less)\b(?!\s+(?:than|" + UNIT + r"|" + ROBOT + r")\b)")
-_RATE_SHARE_OFF = re.compile(r"\b(?:trim|take|cut|knock|shave|chop)\s+" + _FR + r"\s+off\s+(?:of\s+)?(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b")
+def _go_by_on(m: re.Match, t: str):
+    x = _frac(m.group(2)) if m.group(2) else float(m.group(3)) / 100
+    return ("rate" if re.match(RATEW, m.group(4)) else "robots"), "mul", 1 + x if m.group(1) == "up" else 1 - x
 
 
-def extract_bare_steps(t: str, f: _Found) -> None:
-    """Adds the bare fleet step and the share taken off the rate above."""
-    for m in _TO_N_FEWER.finditer(t):
-        sentence = re.split(r"[.;!?]", t[:m.start()])[-1]
-        if not f.is_used(m.start(1)) and re.search(r"\b(?:fleet|" + ROBOT + r"|robot\s+count)\b", sentence):
-            f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))))
-            f.take(m)
-    for m in _RATE_SHARE_OFF.finditer(t):
-        if not f.is_used(m.start()):
-            f.rate_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
-            f.take(m)
+def _times_word(w: str) -> float:
+    w = re.sub(r"\s+", " ", w)
+    return {"twice": 2.0, "double": 2.0, "triple": 3.0, "half": 0.5}.get(w) or float(re.match(r"\d+(?:\.\d+)?", w).group(0))
 
 
-# set P: "go down by a third on robots", "go up by 20 % on the rate"
-_GO_BY_ON = re.compile(r"\bgo\s+(up|down)\s+by\s+(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|robot\s+count|count|" + ROBOT + r")\b")
+STEP_RULES = [
+    # set N: "bring it down by a third of the fleet" (x2/3, not a third kept)
+    (re.compile(r"\b(down|up)\s+by\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b"), 2, _fraction_share("up")),
+    # set N: "let each robot go 1.5 Mbit/s faster" (a step of the rate)
+    (re.compile(r"(?<![\w.])" + NUM + r"\s*(" + UNIT + r")\s+(faster|slower|quicker)\b"), 1,
+     lambda m, t: ("rate", "add", (-1 if m.group(3) == "slower" else 1) * _to_mbps(float(m.group(1)), m.group(2)))),
+    # set O: "go from the current fleet to 3 fewer" (a bare count step in a sentence about the fleet)
+    (re.compile(r"\bto\s+" + NUM + r"\s+(fewer|more|less)\b(?!\s+(?:than|" + UNIT + r"|" + ROBOT + r")\b)"), 1, _bare_fleet_step),
+    # set O: "take a third off the rate" (x2/3)
+    (re.compile(r"\b(?:trim|take|cut|knock|shave|chop)\s+" + _FR + r"\s+off\s+(?:of\s+)?(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"), 0,
+     lambda m, t: ("rate", "mul", 1 - _frac(m.group(1)))),
+    # set P: "go down by a third on robots", "go up by 20 % on the rate"
+    (re.compile(r"\bgo\s+(up|down)\s+by\s+(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|robot\s+count|count|" + ROBOT + r")\b"), 0, _go_by_on),
+    # set R: "take out a third of the robots", "pull out a fifth of the fleet" (x2/3, x4/5)
+    (re.compile(r"\b(?:take|taking|pull|pulling|bring|bringing|send|sending)\s+out\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r"|them)\b"), 0,
+     lambda m, t: ("robots", "mul", 1 - _frac(m.group(1)))),
+    # set S: "scale the fleet to 1.5x", "take the fleet to 0.5x"
+    (re.compile(r"\b(?:scale|take|bring|set|grow|shrink|move|go)\s+(?:the\s+)?(?:fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:up\s+|down\s+)?to\s+(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)"), 1,
+     lambda m, t: (("rate" if re.search(r"\b(?:" + RATEW + r")\b", m.group(0)) else "robots"), "mul", float(m.group(1)))),
+    # set S: "see how many robots we can get, at most twice what we run now": the bound as a multiple
+    # of the fleet (the search's upper bound is the count field)
+    (re.compile(r"\b(?:at\s+most|up\s+to|no\s+more\s+than|max(?:imum)?\s+of|capped\s+at)\s+(twice|double|triple|half|\d+(?:\.\d+)?\s*(?:times|x))\s+"
+                r"(?:what\s+we\s+(?:run|have|'ve\s+got)(?:\s+now|\s+today)?|the\s+current\s+(?:fleet|count|number)|(?:the\s+|our\s+)?(?:current\s+)?fleet|now|today)\b"), 1,
+     lambda m, t: ("robots", "mul", _times_word(m.group(1)))),
+    # set U: "go two robots below the current count"
+    (re.compile(r"\b(?:go|be|run|sit)\s+" + NUM + r"\s+(?:" + ROBOT + r")\s+(below|under|above|over)\s+(?:the\s+)?(?:current|present|existing)\s+(?:count|fleet|number|level)\b"), 1,
+     lambda m, t: ("robots", "add", (-1 if m.group(2) in ("below", "under") else 1) * float(m.group(1)))),
+    # set U: "lose a quarter of the fleet"
+    (re.compile(r"\b(?:lose|losing|shed|shedding|drop|dropping|retire|retiring)\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b"), 0,
+     lambda m, t: ("robots", "mul", 1 - _frac(m.group(1)))),
+]
 
 
-def extract_go_by_on(t: str, f: _Found) -> None:
-    """Adds the share changes above to the field they name."""
-    for m in _GO_BY_ON.finditer(t):
-        if f.is_used(m.start()):
-            continue
-        x = _frac(m.group(2)) if m.group(2) else float(m.group(3)) / 100
-        is_rate = bool(re.match(RATEW, m.group(4)))
-        (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + x if m.group(1) == "up" else 1 - x))
-        f.take(m)
-
-
-# set R: "take out a third of the robots", "pull out a fifth of the fleet" (x2/3, x4/5)
-_TAKE_OUT_SHARE = re.compile(r"\b(?:take|taking|pull|pulling|bring|bringing|send|sending)\s+out\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r"|them)\b")
-
-
-def extract_take_out(t: str, f: _Found) -> None:
-    """Adds the share taken out above to ``f.robots_ops``."""
-    for m in _TAKE_OUT_SHARE.finditer(t):
-        if not f.is_used(m.start()):
-            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
-            f.take(m)
-
-
-# set S: "scale the fleet to 1.5x", "take the fleet to 0.5x"
-_FLEET_TO_X = re.compile(r"\b(?:scale|take|bring|set|grow|shrink|move|go)\s+(?:the\s+)?(?:fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:up\s+|down\s+)?to\s+(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)")
-
-
-def extract_fleet_to_x(t: str, f: _Found) -> None:
-    """Adds the factor above to the field it names."""
-    for m in _FLEET_TO_X.finditer(t):
-        if not f.is_used(m.start(1)):
-            (f.rate_ops if re.search(r"\b(?:" + RATEW + r")\b", m.group(0)) else f.robots_ops).append((m.start(), "mul", float(m.group(1))))
-            f.take(m)
-
-
-# set S: "see how many robots we can get, at most twice what we run now": the bound as a multiple of
-# the fleet (the search's upper bound is the count field)
-_BOUND_TIMES_CURRENT = re.compile(r"\b(?:at\s+most|up\s+to|no\s+more\s+than|max(?:imum)?\s+of|capped\s+at)\s+(twice|double|triple|half|\d+(?:\.\d+)?\s*(?:times|x))\s+"
-                                  r"(?:what\s+we\s+(?:run|have|'ve\s+got)(?:\s+now|\s+today)?|the\s+current\s+(?:fleet|count|number)|(?:the\s+|our\s+)?(?:current\s+)?fleet|now|today)\b")
-
-
-def extract_bound_times_current(t: str, f: _Found) -> None:
-    """Adds the multiple of the fleet above as a factor on the count."""
-    for m in _BOUND_TIMES_CURRENT.finditer(t):
-        if not f.is_used(m.start(1)):
-            w = re.sub(r"\s+", " ", m.group(1))
-            x = {"twice": 2.0, "double": 2.0, "triple": 3.0, "half": 0.5}.get(w) or float(re.match(r"\d+(?:\.\d+)?", w).group(0))
-            f.robots_ops.append((m.start(), "mul", x))
-            f.take(m)
-
-
-# set U: "go two robots below the current count", "lose a quarter of the fleet"
-_N_BELOW_CURRENT = re.compile(r"\b(?:go|be|run|sit)\s+" + NUM + r"\s+(?:" + ROBOT + r")\s+(below|under|above|over)\s+(?:the\s+)?(?:current|present|existing)\s+(?:count|fleet|number|level)\b")
-_LOSE_SHARE = re.compile(r"\b(?:lose|losing|shed|shedding|drop|dropping|retire|retiring)\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b")
-
-
-def extract_below_current(t: str, f: _Found) -> None:
-    """Adds the steps and shares above to ``f.robots_ops``."""
-    for m in _N_BELOW_CURRENT.finditer(t):
-        if not f.is_used(m.start(1)):
-            f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("below", "under") else 1) * float(m.group(1))))
-            f.take(m)
-    for m in _LOSE_SHARE.finditer(t):
-        if not f.is_used(m.start()):
-            f.robots_ops.append((m.start(), "mul", 1 - _frac(m.group(1))))
+def extract_steps(t: str, f: _Found) -> None:
+    """Runs ``STEP_RULES`` on the normalised text ``t``: each match adds its step or factor to
+    ``f.robots_ops`` / ``f.rate_ops`` (resolved against the operating state later)."""
+    for rx, group, rule in STEP_RULES:
+        for m in rx.finditer(t):
+            if f.is_used(m.start(group)):
+                continue
+            step = rule(m, t)
+            if step is None:
+                continue
+            field_, op, value = step
+            (f.rate_ops if field_ == "rate" else f.robots_ops).append((m.start(), op, value))
             f.take(m)
