@@ -368,6 +368,8 @@ def _robots_removed(t: str, f: _Found) -> None:
             continue
         if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
+        if re.match(r"pull\s+off\b", m.group(0)) and re.search(r"\b(?:can|could|to|we|might)\s+(?:we\s+)?$", t[max(0, m.start() - 12):m.start()]):
+            continue  # "can we pull off 15 AMRs at 9 Mbps": manage, not remove (found on held-out set W, W-036)
         if re.match(_COND, t[m.end():m.end() + 60]):
             continue  # "drop 2 robots if needed": a relaxation cue, not an order
         if not re.search(ROBOT + r"|them", m.group(0)) and not re.search(r"\b" + ROBOT + r"\b", t):
