@@ -156,6 +156,7 @@ _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(
 _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+(?:fewest|smallest)\b|\bminimi[sz](?:e|ing)\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
                        # set K: "and also the smallest fleet at 7 Mbps" (not "a minimum fleet of 8", a bound)
                        r"|\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+(?:we|you)\s+(?:can|could)(?:\s+get\s+away\s+with)?\b"  # set L
+                       r"|\band\s+(?:also\s+)?minimi[sz](?:e|ing)\s+(?:it|that|them)\b"  # set W: "maximize the number of robots and also minimize it"
                        r"|\b(?:fleet(?:\s+size)?|robot\s+count|number\s+of\s+" + ROBOT + r"|count)\s+as\s+(?:small|low|few)\s+as\s+(?:possible|we\s+can|you\s+can)\b"  # set M
                        r"|\b(?:smallest|minimum|minimal)\s+(?:possible\s+)?(?:fleet(?:\s+size)?|number\s+of\s+" + ROBOT + r"|robot\s+count)\b(?!\s*(?:of\s+|is\s+|at\s+)?\d+(?!\.?\d*\s*" + UNIT + r"))")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
@@ -168,7 +169,8 @@ _RATE_SAME = re.compile(r"\bsame\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s
 _RATE_VAGUE_CHANGE = re.compile(r"\b(?:raise|increase|boost|bump|lift|lower|reduce|cut|drop|decrease|change)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:up\s+|down\s+)?(?:by|to)\b)(?!\s*\d)")
 _COUNT_UNCHANGED = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:change|touch|alter)\s+the\s+(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b"  # set R
                               r"|\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+" + _UNCHANGED
-                              + r"|\bsame\s+(?:fleet|robots|number\s+of\s+robots|robot\s+count|count)\s+as\s+(?:now|today|before|currently|we\s+have)\b")  # set J
+                              + r"|\bsame\s+(?:fleet|robots|number\s+of\s+robots|robot\s+count|count)\s+as\s+(?:now|today|before|currently|we\s+have)\b"  # set J
+                              r"|\bkeep\s+the\s+same\s+(?:count|fleet(?:\s+size)?|number(?:\s+of\s+robots)?|robot\s+count|headcount)\b(?!\s+(?:as|at)\b)")  # set W
 
 
 def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> None:
@@ -200,7 +202,8 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
     if same and not in_fallback(t, same.start()):
         ch = _RATE_VAGUE_CHANGE.search(t, same.end())
         # "same rate, ..., lower bandwidth if needed": a conditional relaxation, not a change
-        if ch and not in_fallback(t, ch.start()) and not re.match(r"[^.;!?]{0,20}?\b(?:if|when|should|unless|in\s+case)\b", t[ch.end():]):
+        if ch and not in_fallback(t, ch.start()) and not re.match(r"[^.;!?]{0,20}?\b(?:if|when|should|unless|in\s+case)\b", t[ch.end():]) \
+                and not re.search(r"\bif\s+(?:needed|necessary|required|need\s+be|it\s+comes\s+to\s+that)\b[^.;]{0,10}$", t[:ch.start()]):  # set W
             f.conflicts.append("keeps the rate the same and changes it")
 
 
@@ -256,7 +259,7 @@ _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(
 # set J: "Keep all sixteen, drop four": a bare removal right after the keep
 _BARE_REMOVAL = re.compile(r"\s*[,;]\s*(?:and\s+|but\s+)?(?:drop|remove|cut|lose|bench|park|take\s+away|take\s+off)\s+(\d+)\b(?!\.\d|\s*(?:" + UNIT + r"|%))")
 # "if it fails, drop robots but don't touch the rate": the hold is a fallback's keep, not a value
-_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point|the\s+(?:radio|network|system|floor|cell))?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t|cannot)\b|\botherwise\b|\bif\s+not\b|\bif\s+infeasible\b")
+_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point|the\s+(?:radio|network|system|floor|cell))?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t|cannot)\b|\botherwise\b|\bif\s+not\b|\bif\s+(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:infeasible|too\s+much|not\s+feasible|a\s+no-go)\b")
 
 
 def in_fallback(t: str, pos: int) -> bool:
@@ -361,7 +364,7 @@ def fixed_count_changed(t: str, f: _Found) -> None:
 
 
 # set S: "Drop 3 robots but keep all of them running": a removal and a keep of every robot
-_KEEP_ALL_THEM = re.compile(r"\bkeep\s+(?:all\s+of\s+them|them\s+all|every\s+one\s+of\s+them|everyone|everybody)\b(?:\s+(?:running|on|going|active|working))?")
+_KEEP_ALL_THEM = re.compile(r"\bkeep\s+(?:all\s+of\s+them|them\s+all|every\s+one\s+of\s+them|everyone|everybody|all\s+(?:the\s+)?(?:" + ROBOT + r"))\b(?:\s+(?:running|on|going|active|working))?")
 
 
 def removed_and_all_kept(t: str, f: _Found) -> None:

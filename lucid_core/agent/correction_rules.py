@@ -48,7 +48,7 @@ _WITHDRAWN_REPLACED = re.compile(
 # with its own label after a correction cue; the restated value replaces the first
 _BOUND_RESTATED = re.compile(
     r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least|bound|ceiling)(?:\s+(?:at|of|to))?)"
-    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er|hm+|um|well|let'?s\s+say)\b[\s,.;!:-]*)+"
+    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er|hm+|um|well|let'?s\s+say|scratch\s+that|strike\s+that)\b[\s,.;!:-]*)+"
     # set O: the bound restated with its own label ("capped at 15 - hmm, cap at 17 instead")
     r"(?:\1\s+|(?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|upper\s+bound|bound|ceiling)(?:\s+(?:at|of|to|is))?\s+)?(\d+(?:\.\d+)?)\b")
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after

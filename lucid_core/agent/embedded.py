@@ -953,6 +953,9 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
+        if re.match(r"(?:the\s+)?(?:fleet|robot\s+count|" + ROBOT + r")\b", tail) and re.match(r"rather", m.group(0)) \
+                and any(p < m.start() for p, _ in relax_q) and not any(m.start() <= h[0] <= m.end() for h in relax_r):
+            relax_r.append((m.start() + 1, tail))  # set W: "reduce the rate rather than the fleet": rate, then robots
         if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific|touch)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
             keep_q.append((m.start(), m.group(0)))
             relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]

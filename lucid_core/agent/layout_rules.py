@@ -98,7 +98,7 @@ def drop_negated(t: str) -> str:
 # across aisle 7 now"), re-racking ("they've re-racked half of it"), and the twin said to be out of
 # date ("the floor isn't what the twin has")
 LAYOUT_FACTS += [
-    r"\b" + _OBJ + r"\b[^.;]{0,20}?\b(?:is|are|was|were|got|have\s+been|has\s+been)\s+(?:now\s+)?(?:piled|stacked|heaped|lined\s+up|stored|staged)\s+(?:up\s+)?(?:across|in|along|inside|into|blocking)\s+(?:the\s+)?(?:middle\s+of\s+)?" + _PASSAGE + r"\b",
+    r"\b" + _OBJ + r"\b[^.;]{0,20}?\b(?:is|are|was|were|got|have\s+been|has\s+been)\s+(?:now\s+)?(?:piled|stacked|heaped|lined\s+up|stored|staged)\s+(?:up\s+)?(?:across|in|along|inside|into|blocking)\s+(?:the\s+)?(?:middle\s+of\s+)?(?:(?:main|central|north|south|east|west|back|front|first|last)\s+)?" + _PASSAGE + r"\b",
     r"\bre-?rack(?:ed|ing)?\b|\bre-?shelv(?:ed|ing)\b",
     r"\b(?:floor|warehouse|site|layout|building)\s+(?:isn'?t|is\s+not|no\s+longer|doesn'?t|does\s+not)\s+(?:what|like|look\s+like|match|matches|the\s+same\s+as)\s+(?:what\s+)?(?:the\s+|our\s+)?(?:twin|model|scan|map|digital\s+twin)\b"
     r"|\b(?:twin|scan|model|map)\s+(?:is\s+|got\s+)?(?:out\s+of\s+date|outdated|stale|no\s+longer\s+(?:matches|accurate|right|current))\b",

@@ -148,6 +148,8 @@ _HOW_FAR_CAN_WE = re.compile(r"\bhow\s+(?:far|high|much)\s+(?:can|could|might|wi
                              r"|\bmax(?:imum)?[- ](?:rate|throughput|bandwidth|uplink)\s+(?:search|sweep|run|test|study)\b"
                              r"|\bwhat\s+(?:per[- ](?:robot|bot)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will)\s+(?:the\s+rest|the\s+others|the\s+remaining(?:\s+\w+)?|those\s+left)\s+(?:stream|upload|send|get|do|sustain|have)\b"
                              r"|\b(?:the\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+what\s+(?:we'?re|we\s+are|i'?m|i\s+am)\s+(?:optimi[sz]ing|maximi[sz]ing|pushing|searching)\b"
+                             # set W: "I want the throughput per robot maxed out"
+                             r"|\b(?:" + _RATE_SUBJ + r")(?:\s+per\s+(?:robot|bot|amr|unit))?\s+(?:maxed\s+out|maximi[sz]ed|pushed\s+to\s+the\s+max)\b"
                              r"|\b(?:" + _RATE_SUBJ + r")\b[^.;]{0,25}?\bas\s+(?:high|fast|much)\s+as\s+it\s+(?:goes|will\s+go|'?ll\s+go|gets)\b")
 # Issue 17, set Q as a development set: "push the whole fleet (13 robots) to its per-robot uplink limit"
 _PUSH_TO_LIMIT = re.compile(r"\bpush\w*\s+(?:the\s+|all\s+|our\s+|all\s+the\s+)?(?:whole\s+|entire\s+)?(?:fleet|\d+\s+(?:" + ROBOT + r")|(?:" + ROBOT + r"))\b[^.;]{0,25}?"

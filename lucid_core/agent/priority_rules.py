@@ -250,3 +250,6 @@ RELAX_ROBOTS += [r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)
 
 # issue 17, set V as a development set: "if we don't allow any detours"
 REROUTE_NO += [r"\b(?:don'?t|do\s+not|never|won'?t|will\s+not)\s+(?:allow|permit|want|accept|use)\s+(?:any\s+)?(?:detours?|re-?routing|rerouting|re-?routes?)\b"]
+
+# issue 17, set W as a development set: "without anybody taking a detour"
+REROUTE_NO += [r"\bwithout\s+(?:anybody|anyone|any\s+robot|a\s+single\s+robot|them)\s+(?:taking|making|doing|needing)\s+(?:a\s+|any\s+)?(?:detours?|re-?routes?|longer\s+routes?)\b"]
