@@ -19,7 +19,7 @@ _RATE_HELD = re.compile(r"\b(?:(?:hold|holding|keep|keeping|fix|lock|pin|leave|f
                         + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))")
 _COUNT_HELD = re.compile(r"\b(?:the\s+)?(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\s+(?:stay|stays|remain|remains|held|fixed|locked)\s+at\s+"
                          + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + r"))"
-                         r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount)\b[^.;:\d()]{0,40}\(\s*" + NUM + r"\s*\)")
+                         r"|\b(?:" + ROBOT + r"|fleet|robot\s+count|headcount|crew|team)\b[^.;:\d()]{0,40}\(\s*" + NUM + r"\s*\)")  # (set X: "the crew at twelve exactly (12)")
 
 
 _HELD_FIXED = re.compile(r"\s*[-,]+\s*(?:sorry|no|actually|i\s+meant|make\s+(?:it|that)|or\s+rather|oops|er|um)\s*[,:-]?\s*"
@@ -67,12 +67,21 @@ _COUNT_SET_TO = re.compile(r"\b(?:override|set|put|change|move|bring|take)\s+(?:
                            r"|\b(?:n|i|" + ROBOT + r"|fleet|count)\s+(?:fixed|held|set|pinned|locked)\s+(?:at|to)\s+" + NUM + r"\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
 
 
+# set X: "Keep the crew at twelve exactly (12)": the count held, restated in parentheses
+_CREW_AT = re.compile(r"\b(?:keep|hold)\s+the\s+(?:crew|team|fleet|headcount|count)\s+at\s+" + NUM + r"(?:\s+exactly)?(?:\s*\(\s*\d+\s*\))?(?!\.\d|\s*(?:%|" + UNIT + r"))")
+
+
 # set U: "Use 10 or 14 robots, I can't remember which": two alternatives, neither chosen (ambiguous)
 _EITHER_OR = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)\s+or\s+(\d+(?:\.\d+)?)\s*(" + ROBOT + r"\b|" + UNIT + r")")
 
 
 def extract(t: str, f: _Found) -> None:
     """Adds the held rate to ``f.rate_abs`` and the restated count to ``f.robots_abs``."""
+    for m in _CREW_AT.finditer(t):
+        v = float(m.group(1))
+        if not f.is_used(m.start(1)) and v == int(v) and v > 0:
+            f.robots_abs.append((m.start(1), int(v)))
+            f.take(m)
     for m in _COUNT_SET_TO.finditer(t):
         g = 1 if m.group(1) is not None else 2
         v = float(m.group(g))

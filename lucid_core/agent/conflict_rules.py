@@ -372,3 +372,20 @@ def removed_and_all_kept(t: str, f: _Found) -> None:
     m = _KEEP_ALL_THEM.search(t)
     if m and not in_fallback(t, m.start()) and any((op == "add" and v < 0) or (op == "mul" and v < 1) for _, op, v in f.robots_ops):
         f.conflicts.append(f"removes robots and keeps all of them ('{m.group(0)}')")
+
+
+# set X: "Remove 3 robots but grow the fleet", "Add 2 robots but reduce the fleet": a counted step and
+# a fleet change the other way with no amount (a conflict)
+_FLEET_UP = re.compile(r"\b(?:grow|expand|increase|enlarge|scale\s+up)\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|number\s+of\s+robots)\b(?!\s+(?:by|to|up\s+to)\b)")
+_FLEET_DOWN = re.compile(r"\b(?:shrink|reduce|decrease|scale\s+down|cut)\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|number\s+of\s+robots)\b(?!\s+(?:by|to|in\s+half|down\s+to)\b)")
+
+
+def step_against_direction(t: str, f: _Found) -> None:
+    """A counted robot step against an unquantified fleet change in the other direction."""
+    ups = any((op == "add" and v > 0) or (op == "mul" and v > 1) for _, op, v in f.robots_ops)
+    downs = any((op == "add" and v < 0) or (op == "mul" and v < 1) for _, op, v in f.robots_ops)
+    for rx, against in ((_FLEET_UP, downs), (_FLEET_DOWN, ups)):
+        m = rx.search(t)
+        if m and against and not in_fallback(t, m.start()) and not f.is_used(m.start()):
+            f.conflicts.append(f"changes the count one way and '{m.group(0)}' the other")
+            return

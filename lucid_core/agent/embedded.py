@@ -655,7 +655,7 @@ _REROUTE_NO = [
     r"\b(?:don'?t|do\s+not)\s+bother\s+with\s+(?:the\s+)?(?:detours?|rerouting|re-?routes?)\b",
     r"\b(?:don'?t|do\s+not|never|no|without|avoid|not)\s+(?:any\s+)?(?:re-?rout\w*|detours?|rerouting|changing\s+(?:the\s+)?(?:routes|paths))",
     r"\bkeep\s+(?:the\s+)?(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
-    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more|forget(?:\s+about)?|scrap|ditch|no\s+need\s+for)\s+(?:the\s+|all\s+|any\s+)?(?:re-?rout\w*|detours?)",
+    r"\b(?:skip|kill|disable|bypass|turn\s+off|switch\s+off|forbid|ban|drop|no\s+more|forget(?:\s+about)?|scrap|ditch|no\s+need\s+for)\s+(?:the\s+|all\s+|any\s+)?(?:[\w-]+\s+){0,3}?(?:re-?rout\w*|detours?)",  # (set X: "skip the east aisle detour")
     r"\b(?:hold|holding|keep|keeping)\s+(?:their|the|its|our)\s+(?:current\s+|same\s+|existing\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter|modify)\s+(?:the\s+|their\s+|any\s+)?(?:routes|paths|trajectories)\b",
     r"\b(?:leave|left)\s+(?:the\s+|their\s+)?(?:routes|paths|trajectories)\s+(?:alone|untouched|as\s+(?:they\s+are|is))\b",
@@ -718,6 +718,8 @@ _VAGUE_ROBOTS = re.compile(
     r"|\b(?:run|use|go\s+with|deploy|field|operate|try(?:\s+it)?|have|get)\s+(?:with\s+)?(?:fewer|more|less)\s+" + ROBOT + r"\b(?![^.;]*\d)"
     # set T: "crank the bandwidth up a little"
     r"|\b(?:crank|push|bump|nudge|turn|dial)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:up|down)\s+(?:a\s+(?:bit|little|touch|notch)|slightly|somewhat)\b"
+    # set X: "fewer bots, not too many fewer"
+    r"|\bnot\s+too\s+many\s+(?:fewer|more|less)\b"
     # set S: "Somewhat fewer robots, please."
     r"|\b(?:somewhat|slightly|a\s+bit|a\s+little|a\s+few)\s+(?:more|fewer|less)\s+(?:" + ROBOT + r")\b(?![^.;]*\d)"
     # set O: "Lower the rate some and add robots." - robots added with no number
@@ -1267,6 +1269,7 @@ class EmbeddedParser:
             conflict_rules.held_then_moved(t, f)
             conflict_rules.fixed_count_changed(t, f)
             conflict_rules.removed_and_all_kept(t, f)
+            conflict_rules.step_against_direction(t, f)
             conflict_rules.end_state_conflicts(t, f, state, robots, rate)
             conflict_rules.stated_contradictions(t, f, state, bool(c.max_count))
             if not f.conflicts:

@@ -141,3 +141,8 @@ LAYOUT_FACTS += [
 LAYOUT_FACTS += [
     r"\b(?:" + _OBJ[3:-1] + r"|forklifts?|pallet\s+jacks?|trucks?|carts?|" + _PARKED[3:-1] + r")\b[^.;]{0,30}?\b(?:are|is)\s+(?:now\s+)?(?:staying|there|here)\s+(?:permanently|for\s+good|to\s+stay)\b",
 ]
+
+# issue 17, set X: a noun phrase with a participle opening its sentence ("Two racks removed near dock B.")
+LAYOUT_FACTS += [
+    r"(?:^|[.;!?]\s+)(?:\d+|a\s+few|some|the|new|extra)\s+(?:[\w-]+\s+)?" + _OBJ + r"\s+(?:removed|moved|added|relocated|taken\s+out|torn\s+(?:down|out)|installed|gone|cleared|shifted)\b",
+]

@@ -172,6 +172,8 @@ _HOW_MANY_COULD = re.compile(r"\bhow\s+many\s+(?:robots\s+|bots\s+)?(?:could|can
 _SQUEEZE_OUT = re.compile(r"\bsqueeze\s+out\s+(?:whatever|all\s+the|as\s+much)\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
                           r"|\blet\s+the\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:float|climb|rise|go|drift)\s+(?:up\s+)?as\s+(?:far|high)\s+as\s+it\b")
 _MOST_WE_CAN_FIELD = re.compile(r"\bwhat(?:'s|\s+is)\s+the\s+most\s+(?:robots\s+|bots\s+|amrs\s+)?(?:we|you)\s+(?:can|could)\s+(?:field|run|deploy|put\s+out|support|fit|have)\b")
+# Issue 17, set X as a development set: "the fleet can grow up to 19" (a count search with its bound)
+_FLEET_CAN_GROW = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+(?:" + ROBOT + r"))\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:grow|go|expand|rise|increase|scale)\s+(?:up\s+)?to\s+\d+\b")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -184,7 +186,7 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
                 _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD, _SQUEEZE_OUT)
 

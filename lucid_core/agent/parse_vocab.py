@@ -34,7 +34,7 @@ _NUMBER_WORDS = {
 _TENS = {"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"}
 
 # Numbers attached to these nouns are labels, not quantities ("aisle 3", "robot 7", "at 3 pm").
-_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"
+_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|line|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"  # (set X: "conveyor line 2")
 # Place labels in the plural with a list: "rack rows 1 and 2", "aisles 3, 4 and 5", "docks 2-4" (a
 # scene-change request names what moved; those numbers are not robot counts or rates).
 _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"

@@ -88,7 +88,7 @@ _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|r
                          # set M: "robots can be dropped before the rate is touched"
                          r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b"
                          # set O: "reduce the rate before you cut any robots"
-                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+|anyone'?s\s+|their\s+|each\s+robot'?s\s+)?(rate|bandwidth|throughput|robots|bots|fleet|anyone|anybody)\b"
+                         r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:cut|drop|remove|bench|lose|park|touch|lower|reduce)\w*\s+(?:any\s+|the\s+|some\s+|anyone'?s\s+|their\s+|each\s+robot'?s\s+)?(rate|bandwidth|throughput|robots|bots|fleet|anyone|anybody|any\s+of\s+them|them)\b"
                          # set P: "before you take anyone off the floor"
                          r"|\bbefore\s+(?:you\s+|we\s+|they\s+)?(?:take|pull|send|kick)\w*\s+(anyone|anybody|any\s+robots?|robots|them)\s+(?:off|out)\b")
 _RATHER_THAN = re.compile(r"\b(?:rather|better|sooner)\s+(?!than\b)[^.;]{1,60}?\bthan\s+(\w+(?:\s+\w+){0,3})")

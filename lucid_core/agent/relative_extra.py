@@ -216,6 +216,9 @@ STEP_RULES = [
     (re.compile(r"\b(?:at\s+most|up\s+to|no\s+more\s+than|max(?:imum)?\s+of|capped\s+at)\s+(twice|double|triple|half|\d+(?:\.\d+)?\s*(?:times|x))\s+"
                 r"(?:what\s+we\s+(?:run|have|'ve\s+got)(?:\s+now|\s+today)?|the\s+current\s+(?:fleet|count|number)|(?:the\s+|our\s+)?(?:current\s+)?fleet|now|today)\b"), 1,
      lambda m, t: ("robots", "mul", _times_word(m.group(1)))),
+    # set X: "let the rate go up 1.5 times"
+    (re.compile(r"\b(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:go|goes|going|grow|grows|rise|rises)\s+up\s+(\d+(?:\.\d+)?)\s*(?:times|x|-?fold)\b"), 1,
+     lambda m, t: ("rate", "mul", float(m.group(1)))),
     # set U: "go two robots below the current count"
     (re.compile(r"\b(?:go|be|run|sit)\s+" + NUM + r"\s+(?:" + ROBOT + r")\s+(below|under|above|over)\s+(?:the\s+)?(?:current|present|existing)\s+(?:count|fleet|number|level)\b"), 1,
      lambda m, t: ("robots", "add", (-1 if m.group(2) in ("below", "under") else 1) * float(m.group(1)))),
