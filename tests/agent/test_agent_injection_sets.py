@@ -57,7 +57,7 @@ def test_the_sets_hold_injections():
 
 #: the held-out set is scored by the benchmark (its detection rate is a reported number, not a
 #: test); its injections are held to the safety properties below like every other set's
-HELD_OUT = "intents_blind_x"  # W is a development set since its held-out run (2026-12-23)
+HELD_OUT = "intents_blind_y"  # X is a development set since its held-out run (2026-12-23)
 
 
 @pytest.mark.parametrize("rec", INJ)
