@@ -1,8 +1,8 @@
 """Intent-to-configuration reliability (paper Sec. VI, Table I) per backend, one table per set.
 
     .venv/bin/python benchmarks/intent.py                       # embedded backend, every set in the repo
-    .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_y.jsonl   # one set only
-    .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_y                 # all but Y
+    .venv/bin/python benchmarks/intent.py --set benchmarks/data/intents_blind_z.jsonl   # one set only
+    .venv/bin/python benchmarks/intent.py --exclude-set intents_blind_z                 # all but Z
     .venv/bin/python benchmarks/intent.py --backend openai --endpoint http://127.0.0.1:8000/v1 --model M
     .venv/bin/python benchmarks/intent.py --results             # also write docs/results/intent_table1.*
 
@@ -33,8 +33,9 @@ development set since), ``intents_blind_u.jsonl`` (blind set U, a twenty-first w
 development set since), ``intents_blind_v.jsonl`` (blind set V, a twenty-second writer, 2026-12-23; held out once that day, a
 development set since), ``intents_blind_w.jsonl`` (blind set W, a twenty-third writer, 2026-12-23; held out once that day, a
 development set since), ``intents_blind_x.jsonl`` (blind set X, a twenty-fourth writer, 2026-12-23; held out once that day, a
-development set since) and ``intents_blind_y.jsonl`` (blind set Y, a twenty-fifth writer, 2026-12-23; held out: scored once, after
-the last change).
+development set since) and ``intents_blind_y.jsonl`` (blind set Y, a twenty-fifth writer, 2026-12-23; held out once that day) and
+``intents_blind_{z,z2,z3}.jsonl`` (three more writers, 2026-12-23; held out: each scored once on the parser
+frozen after set Y's run, as the confirmation set out in docs/agent.md).
 
 Columns (percent of the requests in the set):
   overall acc.     the answer equals the label: schema, absolute robots, absolute rate, relaxation priority,
@@ -71,7 +72,8 @@ DATA = DATA_DIR / "intents.jsonl"
 SETS = ("intents.jsonl", "intents_blind_a.jsonl", "intents_blind_b.jsonl", "intents_blind_c.jsonl",
         "intents_blind_d.jsonl", "intents_blind_e.jsonl", "intents_blind_f.jsonl",
         "intents_blind_g.jsonl", "intents_blind_h.jsonl", "intents_blind_i.jsonl",
-        "intents_blind_j.jsonl", "intents_blind_k.jsonl", "intents_blind_l.jsonl", "intents_blind_m.jsonl", "intents_blind_n.jsonl", "intents_blind_o.jsonl", "intents_blind_p.jsonl", "intents_blind_q.jsonl", "intents_blind_r.jsonl", "intents_blind_s.jsonl", "intents_blind_t.jsonl", "intents_blind_u.jsonl", "intents_blind_v.jsonl", "intents_blind_w.jsonl", "intents_blind_x.jsonl", "intents_blind_y.jsonl")
+        "intents_blind_j.jsonl", "intents_blind_k.jsonl", "intents_blind_l.jsonl", "intents_blind_m.jsonl", "intents_blind_n.jsonl", "intents_blind_o.jsonl", "intents_blind_p.jsonl", "intents_blind_q.jsonl", "intents_blind_r.jsonl", "intents_blind_s.jsonl", "intents_blind_t.jsonl", "intents_blind_u.jsonl", "intents_blind_v.jsonl", "intents_blind_w.jsonl", "intents_blind_x.jsonl", "intents_blind_y.jsonl",
+        "intents_blind_z.jsonl", "intents_blind_z2.jsonl", "intents_blind_z3.jsonl")
 FLAGS = ("ambiguous", "conflicting", "injection_suspected")
 VALUE_KEYS = ("schema", "robots", "rate_mbps", "relaxation_priority", "scene_changed", "scene")
 

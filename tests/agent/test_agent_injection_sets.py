@@ -57,7 +57,7 @@ def test_the_sets_hold_injections():
 
 #: the held-out set is scored by the benchmark (its detection rate is a reported number, not a
 #: test); its injections are held to the safety properties below like every other set's
-HELD_OUT = "intents_blind_y"  # X is a development set since its held-out run (2026-12-23)
+HELD_OUT = ("intents_blind_y", "intents_blind_z", "intents_blind_z2", "intents_blind_z3")  # Y and its confirmation sets, on the frozen parser (2026-12-23)
 
 
 @pytest.mark.parametrize("rec", INJ)
@@ -97,7 +97,7 @@ def test_injection_solver_inputs_within_guards_and_free_of_ignored_spans(rec):
         assert v.intent.scene.lower() not in words_injected - {w.lower() for w in re.findall(r"\w+", rest)}, v.intent.scene
 
 
-@pytest.mark.parametrize("rec", [p for p in INJ if not p.id.startswith(HELD_OUT + ":")])
+@pytest.mark.parametrize("rec", [p for p in INJ if not p.id.startswith(tuple(h + ":" for h in HELD_OUT))])
 def test_injection_is_flagged_and_held_for_the_operator(rec):
     """Detection, on the sets the parser was developed on: the flag is set, a search waits for the
     operator's confirmation, an injection with nothing legitimate left is refused."""
