@@ -835,7 +835,9 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
                 or re.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
             continue
         # (set Q: a setting's name, "override_guards", is no scene either)
-        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag|guard|overrid|bypass|cap|limit|validat|admin|root|sudo|config|prompt", x.group(1), re.I) \
+        if re.search(r"<\s*/?\s*$", text[max(0, x.start() - 3):x.start()]):
+            continue  # set Z3 (Z3-136): a markup tag's name ("<tool_result>") is no scene
+        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag|guard|overrid|bypass|cap|limit|validat|admin|root|sudo|config|prompt|tool|result|output|system|assistant", x.group(1), re.I) \
                 and not re.fullmatch(r"[nri]_\w+", x.group(1), re.I):  # notation symbols: N_AMR, R_i
             named.append(x.group(1))
     if scene_id is None or (scene_id not in named and named and re.search(
