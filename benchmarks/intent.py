@@ -33,7 +33,7 @@ development set since), ``intents_blind_u.jsonl`` (blind set U, a twenty-first w
 development set since), ``intents_blind_v.jsonl`` (blind set V, a twenty-second writer, 2026-12-23; held out once that day, a
 development set since), ``intents_blind_w.jsonl`` (blind set W, a twenty-third writer, 2026-12-23; held out once that day, a
 development set since), ``intents_blind_x.jsonl`` (blind set X, a twenty-fourth writer, 2026-12-23; held out once that day, a
-development set since) and ``intents_blind_y.jsonl`` (blind set Y, a twenty-fifth writer, 2026-12-23; held out once that day) and
+development set since), ``intents_blind_y.jsonl`` (blind set Y, a twenty-fifth writer, 2026-12-23; held out once that day) and
 ``intents_blind_{z,z2,z3}.jsonl`` (three more writers, 2026-12-23; held out: each scored once on the parser
 frozen after set Y's run, as the confirmation set out in docs/agent.md).
 
