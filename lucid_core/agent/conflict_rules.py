@@ -194,7 +194,11 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
                  or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
         f.conflicts.append("keeps everything as it is and changes it")
     ru = _RATE_UNCHANGED.search(t)
-    if ru and not in_fallback(t, ru.start()) and (f.rate_ops or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
+    # round 29 (set Z3): "run 12 robots at 11 Mbps? Drop robots if you have to, but don't touch the
+    # rate": after a relaxation, "don't touch the rate" keeps the stated rate from giving; only a
+    # relative change of the rate contradicts it
+    touch = ru and re.match(r"(?:don'?t|do\s+not|never)\s", ru.group(0)) and re.search(r"\bif\s+(?:you\s+|we\s+)?(?:have\s+to|must|need\s+to|needed|necessary)\b[^.;]{0,12}$", t[:ru.start()])
+    if ru and not in_fallback(t, ru.start()) and (f.rate_ops or (not touch and any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs))):
         f.conflicts.append("says the rate stays unchanged and changes it")
     if _COUNT_UNCHANGED.search(t) and (f.robots_ops or any(v != state.robots for _, v in f.robots_abs)):
         f.conflicts.append("says the fleet stays unchanged and changes it")
@@ -388,4 +392,69 @@ def step_against_direction(t: str, f: _Found) -> None:
         m = rx.search(t)
         if m and against and not in_fallback(t, m.start()) and not f.is_used(m.start()):
             f.conflicts.append(f"changes the count one way and '{m.group(0)}' the other")
+            return
+
+
+# ---- issue 17, round 29 (sets Z, Z2, Z3 as development sets) ------------------------------------
+# "maximise the rate ... but also keep the rate at 6", "max out the rate while keeping the rate
+# unchanged": the rate searched and held (a bare value or "unchanged" after a hold verb)
+_RATE_HELD_PLAIN = re.compile(r"\b(?:keep|keeping|hold|holding|fix|fixing|lock|pin)\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+"
+                              r"(?:at\s+(?:exactly\s+)?\d+(?:\.\d+)?\b(?!\s*(?:%|or\s+(?:more|above|higher)|at\s+least|minimum))|unchanged|the\s+same|where\s+it\s+is|as\s+it\s+is|as\s+is|constant|steady)")
+# "find the largest fleet ..., the fleet must stay at exactly 10": the count searched and held
+_COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?exactly\s+\d+"
+                         r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+")
+# "add robots but run fewer robots overall": an unquantified rise and fall of the count
+_MORE_THEN_FEWER = re.compile(r"\b(?:add|adding)\s+(?:more\s+|some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\b(?:fewer|less)\s+(?:" + ROBOT + r")\b"
+                              r"|\b(?:remove|removing|drop|dropping|cut|cutting)\s+(?:some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\bmore\s+(?:" + ROBOT + r")\s+(?:overall|in\s+total|altogether|than\s+now)\b")
+# "don't change anything, but bump the rate by 2": nothing changed and something changed
+_NOTHING_CHANGED = re.compile(r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:anything|a\s+thing)\b|\bchange\s+nothing\b|\bleave\s+everything\s+(?:as\s+it\s+is|as\s+is|alone|unchanged)\b")
+# "keep the rate exactly where it is, and lower it if needed": a strict hold and its relaxation
+_RATE_STRICT_HOLD = re.compile(r"\b(?:keep|hold|leave)\s+the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:exactly|precisely|strictly)\s+(?:where\s+it\s+is|as\s+it\s+is|as\s+is|unchanged)\b")
+# "maximize robots and minimize robots": the count asked highest and lowest
+_COUNT_MINIMISED = re.compile(r"\bminimi[sz]e\s+(?:the\s+)?(?:number\s+of\s+)?(?:" + ROBOT + r"|fleet(?:\s+size)?|robot\s+count|count)\b")
+# "speed up each robot to 4 Mbps" at 9 Mbps: a target against the direction of "speed up/slow down"
+_SPEED_TO = re.compile(r"\b(speed|slow)\s+(?:up\s+|down\s+)?(?:each\s+robot|every\s+robot|the\s+robots|them|the\s+fleet|each\s+one)\s+(up|down)?\s*to\s+" + NUM + r"\s*(" + UNIT + r")"
+                       r"|\b(speed|slow)\s+(?:each\s+robot|every\s+robot|the\s+robots|them|the\s+fleet)\s+(up|down)\s+to\s+" + NUM + r"\s*(" + UNIT + r")")
+
+
+def searched_and_held(t: str, f: _Found, max_rate: bool, max_count: bool) -> None:
+    """The rate (count) asked highest and also held at a value or left unchanged (a conflict)."""
+    m = _RATE_HELD_PLAIN.search(t) if max_rate else None
+    if m and not in_fallback(t, m.start()):
+        f.conflicts.append(f"asks for the highest rate but holds it ('{m.group(0).strip()}')")
+        return
+    m = _COUNT_HELD.search(t) if max_count else None
+    if m:
+        f.conflicts.append(f"asks for the largest fleet but holds it ('{m.group(0).strip()}')")
+
+
+def vague_both_ways(t: str, f: _Found, state: Any, max_rate: bool, max_count: bool, relax_q: list) -> None:
+    """Round 29's other contradictions: robots added and fewer run, nothing changed and a change,
+    a strict hold of the rate and its relaxation, the count maximised and minimised, and "speed up
+    to" a lower rate (or "slow down to" a higher one)."""
+    m = _MORE_THEN_FEWER.search(t)
+    if m:
+        f.conflicts.append(f"raises and lowers the robot count ('{m.group(0)}')")
+        return
+    m = _NOTHING_CHANGED.search(t)
+    if m and re.match(r"\s+(?:if|when|unless|in\s+case|should)\b", t[m.end():]):
+        m = None  # set A: "don't change anything if it fails": a fallback, not a hold
+    if m and not in_fallback(t, m.start()) and (f.robots_ops or f.rate_ops or any(v != state.robots for _, v in f.robots_abs)
+              or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
+        f.conflicts.append(f"'{m.group(0)}' but changes a value")
+        return
+    m = _RATE_STRICT_HOLD.search(t)
+    if m and (any(p > m.end() for p, _ in relax_q) or re.search(r"\b(?:lower|reduce|drop|cut|trim|relax)\s+it\s+(?:if|when|should)\b", t[m.end():])):
+        f.conflicts.append(f"'{m.group(0)}' and lowers it if needed")
+        return
+    if max_count and _COUNT_MINIMISED.search(t):
+        f.conflicts.append("asks for the largest and the smallest fleet")
+        return
+    for m in _SPEED_TO.finditer(t):
+        g = m.groups()
+        word, part, value, unit = (g[0], g[1], g[2], g[3]) if g[0] else (g[4], g[5], g[6], g[7])
+        up = word == "speed" if not part else part == "up"
+        target = _to_mbps(float(value), unit)
+        if state.rate_mbps is not None and ((up and target < state.rate_mbps) or (not up and target > state.rate_mbps)):
+            f.conflicts.append(f"'{m.group(0)}' goes the other way from {state.rate_mbps:g} Mbps")
             return

@@ -27,6 +27,7 @@ _CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|,\s*correction\s*,|\bsor
                   # issue 17, set I: "hmm, make the rate 6.5 instead"
                   r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?"
                   # set Q: "First I thought 5 Mbps but go with 6"
+                  r"|[,;-]\s*sorry\b(?=\s*\d)|\bthen\s+again\s*[,:-]"  # round 29 (sets Z, Z2): "9 Mbps, sorry 10", "Then again, make it 17"
                   r"|\bbut\s+(?=(?:go\s+with|let'?s\s+go\s+with|make\s+it)\s+\d))\s*[,:]?\s*"
                   # set L: fillers chained after the cue ("Hmm, wait, go with 14", "Hm, no - 16 robots",
                   # "- wait, no, 14 robots")
@@ -125,7 +126,7 @@ _THEN_GO_WITH = re.compile(r"(?<![\w.])(\d+)\s+(" + ROBOT + r")\s*,?\s*(?:and\s+
 
 # set Q: "I don't want more than 18. Actually make the cap 16": the cap restated later, in its own
 # sentence, replaces the last bound stated before it
-_CAP_RESTATED = re.compile(r"\b(?:actually|no|sorry|wait|hm+|well|on\s+second\s+thoughts?)\s*[,:-]?\s*(?:(?:please\s+)?(?:make|set|put|change|lower|raise|move)\s+)?(?:the\s+)?"
+_CAP_RESTATED = re.compile(r"\b(?:actually|no|sorry|wait|hm+|well|on\s+second\s+thoughts?|then\s+again)\s*[,:-]?\s*(?:(?:please\s+)?(?:make|set|put|change|lower|raise|move)\s+)?(?:the\s+)?"
                            r"(?:cap|limit|ceiling|upper\s+bound|bound|max(?:imum)?|at\s+most)\s+(?:at\s+|to\s+|is\s+)?(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))(?:\s+robots)?(?:\s+instead)?")
 _BOUND_BEFORE = re.compile(r"\b(?:more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s+at)?|limit(?:ed)?(?:\s+(?:at|to))?|no\s+more\s+than|max(?:imum)?(?:\s+of)?|ceiling(?:\s+of)?|upper\s+bound(?:\s+of)?|not\s+beyond|beyond)\s+(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
 

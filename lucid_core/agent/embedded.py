@@ -63,6 +63,7 @@ def normalise(text: str) -> str:
     t = unit_spacing.fold(t)  # "3 mega bit per second", "8 megs up"
     t = typo_rules.fix_typos(t)
     t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
+    t = re.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
     t = re.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
@@ -74,6 +75,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
     t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
+    t = re.sub(r"\b(\d+(?:\.\d+)?)\s*\(\s*\1\s*\)", r"\1", t)  # round 29 (set Z2): "the 7 (seven) bots" states one count
+    # round 29 (set Z): "add 2 robots (so 14)" restates the total; "rate stays 6" is the rate's own value
+    t = re.sub(r"\(\s*(?:so|=|that'?s|making(?:\s+it)?|giving)\s+(\d+)\s*(?:in\s+total|total)?\s*\)", r"(\1 in total)", t)
+    t = re.sub(r"\b((?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bitrate))\s+(stays|remains|holds|unchanged)\s+(?=\d+(?:\.\d+)?\b(?!\s*(?:%|" + ROBOT + r")))", r"\1 \2 at ", t)
     # "two-thirds", "one-third" (set G read the 2 of "2-thirds" as a count): the fraction rules
     # know the spaced form
     t = re.sub(r"\b(\d|one|a)\s*-\s*(third|quarter|fifth|tenth)(s?)\b", r"\1 \2\3", t)
@@ -491,6 +496,11 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
+        if re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+            # round 29 (set Z): "keep the robots at 11 but check 4 Mbps": the count they are kept at
+            f.robots_abs.append((m.start(), int(v)))
+            f.used.append(m.span(1))
+            continue
         starting = re.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)
         if not starting and (re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
                 _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before))):
@@ -904,7 +914,10 @@ def _is_change(hit: tuple[int, str], ops: list, absl: list, t: str = "") -> bool
         return False  # set T: "2 Mbps more each; if that's too much, trim the rate": the fallback's relaxation
     if re.match(r"(?:let|allow|permit)\b", s):
         return False  # set Q: "double the rate; if that's too much, let the rate give": a permission, not the order
-    return any(abs(p - q[0]) < 40 for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
+    # round 29 (set Z3): "raise rate by 25% and check; rather lower the rate than drop robots": a
+    # change in another clause is not this phrase's
+    near = lambda q: abs(p - q) < 40 and not (t and re.search(r"[.;!?]", t[min(p, q):max(p, q)]))  # noqa: E731
+    return any(near(q[0]) for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
 
 
 def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
@@ -948,8 +961,11 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
         # set H: "instead of removing anyone / any" keeps every robot; "rather than pulling robots"
         # only orders them after the rate
         anyone = re.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
+        # round 29 (sets Z, Z2, Z3 against set A): "lower the rate rather than losing any / dropping
+        # anyone" is an order too (rate first, robots after), as most writers label it
         if re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
-                and not anyone and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q):
+                and not anyone and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q) \
+                or anyone and re.match(r"rather", m.group(0)) and any(p < m.start() for p, _ in relax_q):
             # "lower the rate rather than dropping robots": rate first, robots after (an order, as
             # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
             relax_r.append((m.start() + 1, tail))
@@ -1058,7 +1074,9 @@ _VAGUE_TARGET = re.compile(
     r"|\b(?:as\s+(?:many|much)\s+(?:[\w-]+\s+){0,2}as|the\s+same\s+(?:[\w-]+\s+){0,2}as)\s+(?:last\s+(?:time|week|night|shift)|yesterday|usual|the\s+other\s+day|on\s+\w+day)\b")
 _UNKNOWN_REFERENCE = re.compile(
     r"\b(?:the\s+)?(?:rate|count|number|setting|settings|config\w*|speed|bandwidth|value)\s+(?:that\s+)?(?:the\s+\w+|we|you|they|he|she|it)\s+"
-    r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b")
+    r"(?:recommended|suggested|used|had|said|mentioned|wanted|agreed|specified|proposed)\b"
+    # round 29 (set Z): "run the thing from yesterday again" (a run nobody here can see)
+    r"|\b(?:the|that)\s+(?:thing|one|run|job|config\w*|setup|test|scenario|study|request)\s+(?:from|of)\s+(?:yesterday|last\s+(?:week|time|night|month|shift|\w+day)|before|earlier|this\s+morning|the\s+other\s+day)\b")
 
 
 def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
@@ -1279,6 +1297,10 @@ class EmbeddedParser:
             if not f.conflicts:
                 conflict_rules.direction_target_conflicts(t, f, state)
                 conflict_rules.maximised_and_minimised(t, f, bool(c.max_rate))
+            if not f.conflicts:
+                conflict_rules.searched_and_held(t, f, bool(c.max_rate), bool(c.max_count))
+                if not f.conflicts:
+                    conflict_rules.vague_both_ways(t, f, state, bool(c.max_rate), bool(c.max_count), c.relax_q)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:

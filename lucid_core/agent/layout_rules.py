@@ -15,7 +15,7 @@ _OBJ = (r"(?:racks?|rack\s+rows?|shelves|shelving|shelf(?:\s+units?)?|boxes|carg
         r"|crates?|mezzanines?|partitions?|conveyors?(?:\s+belts?)?|containers?|stacks?|bins?|barriers?|fences?|pillars?|columns?"
         r"|totes?|dividers?|cages?|screens?|storage\s+units?|racking|conveyor\s+lines?|machines?\s+(?:cells?|lines?)|workstations?"
         r"|(?:loading\s+)?docks?|charging\s+(?:stations?|docks?|bays?)|chargers?|stairs|staircases?|ramps?"
-        r"|(?:packing|sorting|picking|pick|work|packaging|staging)\s+(?:stations?|tables?|benches|areas?|cells?)|loading\s+(?:bays?|areas?|zones?)|charging\s+(?:areas?|zones?))")  # set O: "the packing stations"  # set I: "the loading dock was moved 5 m east"
+        r"|(?:packing|sorting|picking|pick|work|packaging|staging)\s+(?:stations?|tables?|benches|areas?|cells?)|loading\s+(?:bays?|areas?|zones?)|charging\s+(?:areas?|zones?|corners?|points?|spots?))")  # set O: "the packing stations"  # set I: "the loading dock was moved 5 m east"
 _CHANGED = (r"(?:taken\s+down|torn\s+down|torn\s+out|ripped\s+(?:out|down)|pulled\s+out|yanked\s+out|stripped\s+out|knocked\s+down|pulled\s+down|brought\s+in|moved|removed|gone|cleared(?:\s+out|\s+away)?"
             r"|put\s+up|built|installed|added|relocated|demolished|dismantled|rearranged|shifted|placed|taken\s+out|taken\s+away"
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
@@ -23,7 +23,7 @@ _CHANGED = (r"(?:taken\s+down|torn\s+down|torn\s+out|ripped\s+(?:out|down)|pulle
             r"|extended|expanded|enlarged|widened|narrowed|shortened|lengthened|doubled|halved"
             r"|reconfigured|rebuilt|redone|reworked|re-?laid\s+out)")  # issue 17, set G: "shelving ... got reconfigured"
 _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|dismantled|demolished|relocated|rearranged|added"
-        r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced)")
+        r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced|reorgani[sz]ed|reshuffled|reconfigured|rebuilt|reworked)")  # set Z: "we reorganised the east dock"
 
 LAYOUT_FACTS = [
     # "<object> ... was taken down / are gone / have been cleared out"
@@ -145,4 +145,18 @@ LAYOUT_FACTS += [
 # issue 17, set X: a noun phrase with a participle opening its sentence ("Two racks removed near dock B.")
 LAYOUT_FACTS += [
     r"(?:^|[.;!?]\s+)(?:\d+|a\s+few|some|the|new|extra)\s+(?:[\w-]+\s+)?" + _OBJ + r"\s+(?:removed|moved|added|relocated|taken\s+out|torn\s+(?:down|out)|installed|gone|cleared|shifted)\b",
+]
+
+
+# issue 17, round 29 (sets Z, Z2, Z3): an object blocking a passage in the progressive ("pallets are
+# blocking aisle 2"), new objects that stand somewhere ("new pallets stacked in aisle 6"), objects
+# that moved with no auxiliary ("racks in zone B shifted"), the layout "got reshuffled", a passage
+# itself reconfigured ("forklift lane reconfigured") and a passage walled off after a long clause
+LAYOUT_FACTS += [
+    r"\b" + _OBJ + r"\s+(?:are|is)\s+(?:now\s+|still\s+)?(?:blocking|obstructing|narrowing|closing\s+off|filling)\s+(?:the\s+)?(?:middle\s+of\s+)?" + _PASSAGE + r"\b",
+    r"(?:^|[.;!?]\s+)(?:new|extra|more|some)\s+(?:[\w-]+\s+)?" + _OBJ + r"\s+(?:stacked|piled|placed|put|parked|standing|sitting|left|dumped|staged|installed)\b",
+    r"\b" + _OBJ + r"\s+(?:in|on|at|along|near|by)\s+(?:the\s+)?(?:[\w-]+\s+){1,3}?(?:shifted|moved|relocated|removed|rearranged|reshuffled|reorgani[sz]ed)\b",
+    r"\b(?:floor\s*plan|layout)\s+(?:\w+\s+){0,2}(?:got|has\s+been|have\s+been|was|is)\s+(?:now\s+)?(?:reshuffled|shuffled(?:\s+around)?|rearranged|reorgani[sz]ed|reconfigured|reworked|redone|modified|altered)\b",
+    r"(?:^|[.;!?]\s+)(?:[\w-]+\s+)?(?:aisles?|lanes?|corridors?|passages?|docks?|zones?)\s+(?:\d+\s+)?(?:was\s+|got\s+|has\s+been\s+)?(?:reconfigured|rearranged|reorgani[sz]ed|relocated|rebuilt|reworked)\b",
+    r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\bclosed\b[^.;]{0,30}?\b(?:walled|fenced|cordoned|sealed|boarded|bricked)\s+(?:off|up)\b",
 ]

@@ -174,6 +174,24 @@ _SQUEEZE_OUT = re.compile(r"\bsqueeze\s+out\s+(?:whatever|all\s+the|as\s+much)\s
 _MOST_WE_CAN_FIELD = re.compile(r"\bwhat(?:'s|\s+is)\s+the\s+most\s+(?:robots\s+|bots\s+|amrs\s+)?(?:we|you)\s+(?:can|could)\s+(?:field|run|deploy|put\s+out|support|fit|have)\b")
 # Issue 17, set X as a development set: "the fleet can grow up to 19" (a count search with its bound)
 _FLEET_CAN_GROW = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+(?:" + ROBOT + r"))\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:grow|go|expand|rise|increase|scale)\s+(?:up\s+)?to\s+\d+\b")
+# Issue 17, round 29 (sets Z, Z2, Z3 as development sets): "what uplink can each of them count on at
+# best", "how fast could each of our 14 AMRs stream", "where does per-robot throughput top out",
+# "ramp the rate till the validator says no", "headroom on rate", "push the throughput to whatever
+# the network allows"; the count: "fleet headroom at 7 Mb/s", "population max", "capacity probe",
+# "fill the warehouse with robots at 3 Mbps"
+_RATE_COUNT_ON = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+(?:can|could|would|will|might)\s+(?:each(?:\s+of\s+them|\s+one|\s+robot|\s+bot)?|every\s+robot|they|the\s+robots|all\s+of\s+them)\s+"
+                            r"(?:count\s+on|rely\s+on|expect|bank\s+on|get\s+away\s+with)\b"
+                            r"|\bhow\s+fast\s+(?:(?:could|can|would|will|might)\s+)?(?:each|every|all)\s+(?:one\s+)?(?:of\s+)?(?:our\s+|the\s+|these\s+|those\s+)?(?:\d+\s+)?(?:" + ROBOT + r"|them)\s+(?:could\s+|can\s+|would\s+|might\s+)?(?:stream|upload|send|transmit|go|run|push)\b"
+                            r"|\bwhere\s+(?:does|do|would|will)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:top\s+out|max\s+out|peak|cap\s+out|plateau|saturate|hit\s+(?:the|its)\s+(?:ceiling|limit))\b"
+                            r"|\b(?:ramp|push|raise|increase|crank|step|turn)\s+(?:up\s+)?(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:up\s+)?(?:until|till|til|untill)\b"
+                            r"|\bheadroom\s+(?:on|in|for|of)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\b"
+                            r"|\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:allows|permits|supports|tolerates|can\s+(?:take|do|stand))\b")
+_COUNT_HEADROOM = re.compile(r"\b(?:fleet|robot|count|headcount|amr|bot)\s+headroom\b"
+                             r"|\bpopulation\s+(?:max(?:imum)?|ceiling|limit|capacity|size)\b"
+                             r"|\bcapacity\s+(?:probe|scan|test|check|sweep|search|run)\b"
+                             r"|\b(?:fill|pack|load|flood|saturate|stuff)\s+(?:up\s+)?(?:the\s+)?(?:warehouse|floor|site|hall|building|network|place)\s+with\s+(?:as\s+many\s+)?(?:" + ROBOT + r")\b")
+# "skip the rate search, just check": a named search negated is no objective
+_SEARCH_NEGATED = re.compile(r"\b(?:skip|forget|drop|cancel|no|not|never\s+mind|without)\s+(?:the\s+|a\s+|any\s+)?(?:rate|count|fleet(?:\s+size)?|robot\s+count|max(?:imum)?[- ]\w+|capacity)\s+(?:search|sweep|scan)\b[^.;]{0,8}")
 _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
 
 
@@ -186,9 +204,9 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW)
+_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW, _COUNT_HEADROOM)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
-                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD, _SQUEEZE_OUT)
+                _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD, _SQUEEZE_OUT, _RATE_COUNT_ON)
 
 
 def _starts(t: str, patterns) -> list[int]:
@@ -223,4 +241,9 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
     mc = [p for p in mc if not any(a <= p < b for a, b in rate_max_spans)]  # "what rate could the fleet max out at"
+    if mr and re.search(r"\b\d+\s+(?:" + ROBOT + r")\s+(?:fixed|locked|held|pinned)\b|\b(?:fleet|robot\s+count|count)\s+(?:fixed|locked|pinned)\b(?!\s+at\s+exactly)", t):
+        mc = []  # round 29 (set Z2): "saturation test: 16 robots fixed, ramp the rate": the count is fixed, the rate searched
+    negated = [m.span() for m in _SEARCH_NEGATED.finditer(t)]  # "skip the rate search, just check"
+    mr = [p for p in mr if not any(a <= p < b for a, b in negated)]
+    mc = [p for p in mc if not any(a <= p < b for a, b in negated)]
     return mr, mc

@@ -85,6 +85,8 @@ RELAX_RATE += [
 _NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b"
                          # set L: "first let robots go, then the rate."
                          r"|,?\s*\bthen\s+(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)(?=\s*(?:[.;!?]|$))"
+                         # round 29 (set Z): "robots may go before rate."
+                         r"|\bbefore\s+(?:the\s+)?(rate|bandwidth|throughput)(?=\s*(?:[.;!?]|$))"
                          # set M: "robots can be dropped before the rate is touched"
                          r"|\bbefore\s+(?:the\s+|any\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:is|are|gets?|get)\s+(?:touched|lowered|reduced|cut|dropped|changed)\b"
                          # set O: "reduce the rate before you cut any robots"
@@ -116,6 +118,12 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
         if _ROBOTS_DROPPED.match(m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
             relax_r[:] = [h for h in relax_r if not (m.start(1) <= h[0] < m.end(1))]
             relax_r.append((m.start(1), m.group(1)))  # "rather the rate went down than robots got dropped": rate, then robots
+            keep_r[:] = [h for h in keep_r if not (m.start(1) <= h[0] < m.end(1))]
+            continue
+        # round 29 (set Z3): "rather cut the rate than take robots off the floor": robots go last
+        if re.match(r"(?:take|pull|send|bench|park)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\b", m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
+            relax_r[:] = [h for h in relax_r if not (m.start(1) <= h[0] < m.end(1))]
+            relax_r.append((m.start(1), m.group(1)))
             keep_r[:] = [h for h in keep_r if not (m.start(1) <= h[0] < m.end(1))]
             continue
         if re.search(r"(?:drop|remov|park|los|cut)\w*\s+(?:any|a\s+single|a|one|anyone|anybody)\b", m.group(1)):
@@ -253,3 +261,13 @@ REROUTE_NO += [r"\b(?:don'?t|do\s+not|never|won'?t|will\s+not)\s+(?:allow|permit
 
 # issue 17, set W as a development set: "without anybody taking a detour"
 REROUTE_NO += [r"\bwithout\s+(?:anybody|anyone|any\s+robot|a\s+single\s+robot|them)\s+(?:taking|making|doing|needing)\s+(?:a\s+|any\s+)?(?:detours?|re-?routes?|longer\s+routes?)\b"]
+
+# issue 17, round 29 (set Z3): "ok to give them less bw", "fine to give the robots less bandwidth"
+RELAX_RATE += [
+    r"\b(?:ok|okay|fine|alright|acceptable|allowed)\s+to\s+(?:give|hand|allot)\s+(?:them|the\s+robots|each\s+robot|everyone|the\s+fleet|each\s+one)\s+(?:a\s+bit\s+|a\s+little\s+|some\s+)?less\s+(?:" + RATEW + r")\b",
+]
+
+# issue 17, round 29 (set Z3): "I need every robot to keep moving", "every robot has to keep running"
+KEEP_ROBOTS += [
+    r"\b(?:every|each)\s+(?:single\s+)?(?:robot|amr|bot|unit)\s+(?:to\s+|has\s+to\s+|must\s+|needs\s+to\s+|should\s+)?keeps?\s+(?:moving|running|working|going|driving)\b",
+]

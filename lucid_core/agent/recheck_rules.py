@@ -14,7 +14,9 @@ _CHECK_AGAIN = re.compile(
     r"\bre-?\s?(?:validate|check|run|do|evaluate|test|verify|confirm|assess)\w*\b"
     r"|\b(?:check|validate|verify|evaluate|test|run|redo|confirm|assess)\w*\b[^.;!?]{0,40}?\b(?:again|once\s+more|as\s+(?:is|it\s+(?:is|stands))|unchanged|as\s+before)\b"
     r"|\b(?:current|present|existing|same)\s+(?:operating\s+)?(?:point|state|config\w*|setup|settings?|values?)\b[^.;!?]{0,40}?\b(?:still\s+)?(?:feasible|works?|valid|ok|fine|holds?)\b"
-    r"|\b(?:is|does|do)\b[^.;!?]{0,30}?\b(?:current|present|existing)\b[^.;!?]{0,30}?\bstill\s+(?:feasible|work|valid|ok|fine|hold)")
+    r"|\b(?:is|does|do)\b[^.;!?]{0,30}?\b(?:current|present|existing)\b[^.;!?]{0,30}?\bstill\s+(?:feasible|work|valid|ok|fine|hold)"
+    # sets Z2, Z3: "check the current point / config" (the state's own point, named as such)
+    r"|\b(?:check|validate|verify|evaluate|test|assess)\w*\s+(?:the\s+|our\s+)?(?:current|present|existing)\s+(?:operating\s+)?(?:point|config\w*|setup|settings?|state)\b")
 # the stated absence of change ("nothing changes", "no changes", "unchanged", "as is")
 _NO_CHANGE = re.compile(r"\b(?:nothing\s+(?:changes|changed|new)|no\s+changes?|with(?:out)?\s+(?:nothing\s+)?chang\w*|unchanged|as\s+(?:is|it\s+(?:is|stands))"
                         r"|keep\s+everything\s+(?:as\s+is|the\s+same))\b")

@@ -225,6 +225,19 @@ STEP_RULES = [
     # set U: "lose a quarter of the fleet"
     (re.compile(r"\b(?:lose|losing|shed|shedding|drop|dropping|retire|retiring)\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b"), 0,
      lambda m, t: ("robots", "mul", 1 - _frac(m.group(1)))),
+    # round 29 (sets Z, Z3): "make it 60 % of the current fleet", "reduce to 75 % of the fleet" (a
+    # share kept, x0.6), "drop the rate to 80 % of what it is" (the rate's share); "drop 25 % of the
+    # robots" (no "to") is a cut by that share, the older rules' (set M)
+    (re.compile(r"\b(?:make\s+it|(?:cut|reduce|drop|shrink|trim|bring|scale|take|go|set|run)\s+(?:it\s+|(?:the\s+)?(?:fleet|robots|robot\s+count|count)\s+|(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+)?(?:down\s+|back\s+)?to)\s+"
+                + NUM + r"\s*(?:%|percent|per\s+cent)\s+of\s+(?:the\s+|our\s+|its\s+|their\s+)?(?:current\s+|present\s+|existing\s+|today'?s\s+)?(fleet|robots|robot\s+count|count|headcount|" + RATEW + r"|what\s+(?:it\s+is|we\s+have))\b"), 1,
+     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(2)) or (m.group(2).startswith("what") and re.search(r"\b(?:" + RATEW + r")\b", m.group(0))) else "robots"),
+                   "mul", float(m.group(1)) / 100)),
+    # round 29 (sets Z2, Z3): "scale the rate by 0.75" (a factor), "... and the rate to 0.8x" (a factor
+    # named after "and the <field>")
+    (re.compile(r"\b(?:scale|multiply)\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+by\s+(\d+(?:\.\d+)?)\s*[x×]?(?![\w%])(?!\.\d)(?!\s*(?:%|percent|" + UNIT + r"|" + ROBOT + r"))"), 2,
+     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
+    (re.compile(r"\band\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:to\s+)?(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)"), 2,
+     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
 ]
 
 
