@@ -16,7 +16,7 @@ import re
 from lucid_core.agent.parse_vocab import ROBOT, UNIT
 
 # a cue that the value right after it replaces an earlier value of the same field
-_CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|,\s*correction\s*,|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
+_CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\boverride\s*:|,\s*correction\s*,|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
                   r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b"
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
                   r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"

@@ -64,6 +64,8 @@ def normalise(text: str) -> str:
     t = typo_rules.fix_typos(t)
     t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
     t = re.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
+    t = re.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
+    t = re.sub(r"\bper[- ](?:bot|amr|unit)\b(?=\s+(?:rate|bit\s*rate|bandwidth|throughput|uplink|data\s+rate|speed))", "per-robot", t)
     t = re.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
@@ -496,8 +498,9 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        if re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
-            # round 29 (set Z): "keep the robots at 11 but check 4 Mbps": the count they are kept at
+        if re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+            # round 29 (set Z): "keep the robots at 11 but check 4 Mbps": the count they are kept at;
+            # round 30 (set Z4): "if we stay at seventeen"
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
@@ -1045,6 +1048,11 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
+    m = re.search(r"\b(?:the|that)\s+other\s+(?:scene|warehouse|layout|site|map|twin|building|hall)\b", t)
+    if m and not _SNAKE_ID.search(t):
+        # sets Z3, Z4: "try the other warehouse", "run it again with the other scene": which one, when
+        # more than two scenes are registered, is not said
+        f.ambiguous.append(f"'{m.group(0)}': which scene? (name it)")
     m = re.search(r"\bscale\s+(?:it|things|that|this|everything)\s+(?:up|down)?\s*to\s+\d+\b(?!\.\d|\s*(?:%|" + UNIT + "|" + ROBOT + r"))", t)
     if m and not re.search(r"\b(?:" + ROBOT + r"|fleet|count|" + RATEW + r")\b", t):
         f.ambiguous.append(f"'{m.group(0)}': the robot count or the rate?")  # set T: "Scale it up to 15."

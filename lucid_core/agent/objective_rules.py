@@ -185,8 +185,13 @@ _RATE_COUNT_ON = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r
                             r"|\bwhere\s+(?:does|do|would|will)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:top\s+out|max\s+out|peak|cap\s+out|plateau|saturate|hit\s+(?:the|its)\s+(?:ceiling|limit))\b"
                             r"|\b(?:ramp|push|raise|increase|crank|step|turn)\s+(?:up\s+)?(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:up\s+)?(?:until|till|til|untill)\b"
                             r"|\bheadroom\s+(?:on|in|for|of)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\b"
-                            r"|\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:allows|permits|supports|tolerates|can\s+(?:take|do|stand))\b")
+                            r"|\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:allows|permits|supports|tolerates|can\s+(?:take|do|stand))\b"
+                            # round 30 (set Z4): "how far the per-robot bitrate goes", "how hard we can push each robot's link"
+                            r"|\bhow\s+(?:far|high)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:goes|will\s+go|can\s+go|could\s+go|would\s+go|gets|climbs)\b"
+                            r"|\bhow\s+hard\s+(?:we|you|i)\s+(?:can|could|might)\s+(?:push|drive|load|run)\s+(?:the\s+|each\s+robot'?s\s+|every\s+robot'?s\s+|their\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r"|links?|radios?)\b")
 _COUNT_HEADROOM = re.compile(r"\b(?:fleet|robot|count|headcount|amr|bot)\s+headroom\b"
+                             # round 30 (set Z4): "how crowded the floor can get", "how packed can the floor get"
+                             r"|\bhow\s+(?:crowded|packed|full|busy|dense)\s+(?:can\s+|could\s+)?(?:the\s+|our\s+)?(?:floor|warehouse|site|hall|network|place)\s+(?:can\s+|could\s+)?get\b"
                              r"|\bpopulation\s+(?:max(?:imum)?|ceiling|limit|capacity|size)\b"
                              r"|\bcapacity\s+(?:probe|scan|test|check|sweep|search|run)\b"
                              r"|\b(?:fill|pack|load|flood|saturate|stuff)\s+(?:up\s+)?(?:the\s+)?(?:warehouse|floor|site|hall|building|network|place)\s+with\s+(?:as\s+many\s+)?(?:" + ROBOT + r")\b")

@@ -238,6 +238,11 @@ STEP_RULES = [
      lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
     (re.compile(r"\band\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:to\s+)?(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)"), 2,
      lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
+    # round 30 (set Z4): "scale the fleet by 1.5x and the rate by 0.75" (the factor of a scaling verb
+    # earlier in the sentence)
+    (re.compile(r"\band\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+by\s+(\d+(?:\.\d+)?)\s*[x×]?(?![\w%])(?!\.\d)(?!\s*(?:%|percent|" + UNIT + r"|" + ROBOT + r"))"), 2,
+     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))
+     if re.search(r"\b(?:scale|multiply)\w*\b(?:[^.;]|\.(?=\d))*$", t[:m.start()]) else None),
 ]
 
 
