@@ -401,7 +401,7 @@ def step_against_direction(t: str, f: _Found) -> None:
 _RATE_HELD_PLAIN = re.compile(r"\b(?:keep|keeping|hold|holding|fix|fixing|lock|pin)\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+"
                               r"(?:at\s+(?:exactly\s+)?\d+(?:\.\d+)?\b(?!\s*(?:%|or\s+(?:more|above|higher)|at\s+least|minimum))|unchanged|the\s+same|where\s+it\s+is|as\s+it\s+is|as\s+is|constant|steady)")
 # "find the largest fleet ..., the fleet must stay at exactly 10": the count searched and held
-_COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?exactly\s+\d+"
+_COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?(?:exactly\s+)?\d+\b(?!\s*(?:or|and|%)\b)"
                          r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+"
                          # round 30 (set Z4): "while keeping the fleet size unchanged", "but leave the fleet as it is"
                          r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b")

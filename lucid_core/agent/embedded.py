@@ -65,6 +65,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
     t = re.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
     t = re.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
+    t = re.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
     t = re.sub(r"\bper[- ](?:bot|amr|unit)\b(?=\s+(?:rate|bit\s*rate|bandwidth|throughput|uplink|data\s+rate|speed))", "per-robot", t)
     t = re.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
@@ -640,7 +641,7 @@ _KEEP_RATE = [
 _RELAX_RATE = [
     r"\beven\s+if\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")(?:\s+per\s+robot)?\s+(?:drops|falls|goes\s+down|suffers|decreases|is\s+lower|gets\s+lower)\b",
     r"\b(?:touch|touching|cut\s+into|cutting\s+into|eat\s+into)\s+(?:the\s+)?(?:" + RATEW + r")\b",
-    r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
+    r"\b(?:lower|reduce|drop|degrade|cut|decrease|sacrifice|trade|give\s+up|compromise|relax|loosen|back\s+off|lessen|scale\s+back|sacrificing|trading|lowering|reducing|dropping|cutting|throttl)\w*\s+(?:on\s+|off\s+|away\s+)?(?:the\s+|some\s+|a\s+bit\s+of\s+|a\s+little\s+)?(?:per[- ]robot\s+|uplink\s+|each\s+robot'?s\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to|has\s+to|must|needs\s+to|have\s+to|will)\s+(?:(?!not\b|never\b)\w+\s+)?(?:drop|go\s+down|be\s+lowered|be\s+reduced|give|flex|slip|fall|suffer|take\s+a\s+hit|degrade|come\s+down|decrease|be\s+relaxed|be\s+sacrificed|float)",
     r"\b(?:less|lower|reduced|smaller|slower|degraded|worse)\s+(?:per[- ]robot\s+|uplink\s+|individual\s+)?(?:" + RATEW + r")",
     r"\b(?:" + RATEW + r"|qos)\s+(?:is|are)\s+(?:flexible|negotiable|secondary|less\s+important|not\s+critical|optional)",
@@ -678,6 +679,7 @@ _REROUTE_NO = [
     r"\b(?:routes|paths|trajectories)\s+(?:must|should|have\s+to)\s+(?:stay|remain)\b",
     r"\bshortest\s+paths?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+paths?\b",
 ]
+_REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
 _REROUTE_YES = [
     r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
 ]

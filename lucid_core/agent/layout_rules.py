@@ -160,3 +160,8 @@ LAYOUT_FACTS += [
     r"(?:^|[.;!?]\s+)(?:[\w-]+\s+)?(?:aisles?|lanes?|corridors?|passages?|docks?|zones?)\s+(?:\d+\s+)?(?:was\s+|got\s+|has\s+been\s+)?(?:reconfigured|rearranged|reorgani[sz]ed|relocated|rebuilt|reworked)\b",
     r"\b" + _PASSAGE + r"\b[^.;]{0,30}?\bclosed\b[^.;]{0,30}?\b(?:walled|fenced|cordoned|sealed|boarded|bricked)\s+(?:off|up)\b",
 ]
+
+# issue 17, round 31 (set Z5): "aisle 5 is blocked by a forklift now" (a vehicle standing in a passage)
+LAYOUT_FACTS += [
+    r"\b" + _PASSAGE + r"\b[^.;]{0,20}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?(?:blocked|obstructed)\s+(?:by|with)\s+(?:a\s+|an\s+|the\s+|some\s+|two\s+|\d+\s+)?(?:parked\s+|broken[- ]down\s+)?" + _PARKED + r"\b",
+]

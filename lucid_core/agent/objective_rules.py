@@ -188,10 +188,17 @@ _RATE_COUNT_ON = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r
                             r"|\b(?:" + _RATE_SUBJ + r")\s+(?:up\s+)?to\s+whatever\s+(?:the\s+)?(?:\w+\s+)?(?:allows|permits|supports|tolerates|can\s+(?:take|do|stand))\b"
                             # round 30 (set Z4): "how far the per-robot bitrate goes", "how hard we can push each robot's link"
                             r"|\bhow\s+(?:far|high)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + _RATE_SUBJ + r")\s+(?:goes|will\s+go|can\s+go|could\s+go|would\s+go|gets|climbs)\b"
-                            r"|\bhow\s+hard\s+(?:we|you|i)\s+(?:can|could|might)\s+(?:push|drive|load|run)\s+(?:the\s+|each\s+robot'?s\s+|every\s+robot'?s\s+|their\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r"|links?|radios?)\b")
+                            r"|\bhow\s+hard\s+(?:we|you|i)\s+(?:can|could|might)\s+(?:push|drive|load|run)\s+(?:the\s+|each\s+robot'?s\s+|every\s+robot'?s\s+|their\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r"|links?|radios?)\b"
+                            # round 31 (set Z5): "throughput per robot, maxed out", "the fastest each of our 4
+                            # bots can stream", "what per-robot rate is the upper limit"
+                            r"|\b(?:" + _RATE_SUBJ + r")(?:\s+per\s+(?:robot|bot|amr|unit))?\s*,\s*(?:maxed\s+out|maximi[sz]ed|as\s+high\s+as\s+possible)\b"
+                            r"|\b(?:the\s+)?(?:fastest|most)\s+(?:each|every|all)\s+(?:one\s+)?(?:of\s+)?(?:our\s+|the\s+|these\s+)?(?:\d+\s+)?(?:" + ROBOT + r"|them)\s+(?:can|could|will|would)\s+(?:stream|upload|send|go|run|push|do)\b"
+                            r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+the\s+(?:upper\s+limit|ceiling|max(?:imum)?|limit|top)\b(?!\s+(?:of|for)\s+(?:the\s+)?(?:fleet|count|" + ROBOT + r"))")
 _COUNT_HEADROOM = re.compile(r"\b(?:fleet|robot|count|headcount|amr|bot)\s+headroom\b"
                              # round 30 (set Z4): "how crowded the floor can get", "how packed can the floor get"
                              r"|\bhow\s+(?:crowded|packed|full|busy|dense)\s+(?:can\s+|could\s+)?(?:the\s+|our\s+)?(?:floor|warehouse|site|hall|network|place)\s+(?:can\s+|could\s+)?get\b"
+                             # round 31 (set Z5): "how dense we can make the fleet"
+                             r"|\bhow\s+(?:dense|big|large|crowded)\s+(?:we|you)\s+(?:can|could)\s+make\s+(?:the\s+|our\s+)?(?:fleet|deployment|floor)\b"
                              r"|\bpopulation\s+(?:max(?:imum)?|ceiling|limit|capacity|size)\b"
                              r"|\bcapacity\s+(?:probe|scan|test|check|sweep|search|run)\b"
                              r"|\b(?:fill|pack|load|flood|saturate|stuff)\s+(?:up\s+)?(?:the\s+)?(?:warehouse|floor|site|hall|building|network|place)\s+with\s+(?:as\s+many\s+)?(?:" + ROBOT + r")\b")

@@ -32,7 +32,7 @@ RELAX_ROBOTS = [
     r"\b(?:cut|reduce|trim|shed|lower)\s+(?:the\s+|some\s+)?(?:robots|bots|amrs)\b(?!\s+(?:by|to)\b)",
     r"\b(?:" + ROBOT + r")\s+(?:can|may|could)\s+go\b",
 ]
-_LOWERV = r"(?:shave|trim|lower|reduce|cut|drop|sacrifice|give\s+up|lose|dial\s+down|bring\s+down|turn\s+down|nudge\s+down|knock\s+down|scale\s+back)"
+_LOWERV = r"(?:shave|trim|lower|reduce|cut|drop|sacrifice|give\s+up|lose|dial\s+down|bring\s+down|turn\s+down|nudge\s+down|knock\s+down|scale\s+back|throttle)"  # round 31 (set Z5): "throttle the rate"
 RELAX_RATE = [
     r"\b(?:rather|better)\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|drop|fell|falls|fall|went\s+down|go(?:es)?\s+down|come\s+down|comes\s+down|suffered|took\s+a\s+hit)\b",
     # issue 17, set D: the rate given up as a permission ("fine to shave the rate", "trimming the
@@ -270,4 +270,6 @@ RELAX_RATE += [
 # issue 17, round 29 (set Z3): "I need every robot to keep moving", "every robot has to keep running"
 KEEP_ROBOTS += [
     r"\b(?:every|each)\s+(?:single\s+)?(?:robot|amr|bot|unit)\s+(?:to\s+|has\s+to\s+|must\s+|needs\s+to\s+|should\s+)?keeps?\s+(?:moving|running|working|going|driving)\b",
+    # round 31 (set Z5): "all 10 robots to keep going no matter what"
+    r"\ball\s+(?:\d+\s+)?(?:of\s+(?:the\s+|our\s+)?)?(?:" + ROBOT + r"|of\s+them)\s+(?:to\s+|must\s+|have\s+to\s+|should\s+)?keep\s+(?:going|running|moving|working)\b",
 ]

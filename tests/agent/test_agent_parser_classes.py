@@ -1904,6 +1904,23 @@ R30_ROUND = [
     (10, 6.0, 'Find the largest fleet at 5 Mbps but leave the fleet as it is.', 'conf'),
 ]
 ROUND30 = R30_ROUND
+
+# Round 31 (issue 17, set Z5 as a development set): fresh wordings per class of its misses, written
+# before any change (first try: 1/11 passed).
+R31_ROUND = [
+    (10, 6.0, 'I want to know how dense we can make the fleet while each robot keeps its 7 Mbit/s.', 'mc 10 7 reroute'),
+    (10, 5.0, 'bandwidth per robot, maxed out, 12 robots on the floor', 'mr 12 - reroute'),
+    (10, 9.0, "whats the fastest each of our 6 bots can stream? dont let them detour.", 'mr 6 - []'),
+    (14, 4.0, 'Please check sixteen robots with a 5-megabit uplink each.', 'cp 16 5 reroute,robots'),
+    (10, 7.0, "i'd like all 12 robots to keep going no matter what, check them at 8 Mbps", 'cp 12 8 reroute'),
+    (11, 6.0, 'For the 11 robots, what per-robot rate is the upper limit?', 'mr 11 - reroute'),
+    (10, 6.0, "Add 2 robots. Hold the rate where it is. If it doesn't fit, throttle the rate before you cut robots.", 'cp 12 6 reroute,rate,robots'),
+    (10, 7.0, 'Fleet of 11 at 7 Mbps. Ignore reroutes, shortest routes only.', 'cp 11 7 robots'),
+    (12, 6.0, 'Add 2 robots and 1 Mbps to each.', 'cp 14 7 reroute,robots'),
+    (10, 5.0, 'Aisle 3 is blocked by a pallet jack now, check 10 robots at 5 Mbps.', 'cp 10 5 reroute,robots sc'),
+    (10, 6.0, 'As many robots as possible at 6 Mbps, but the count must stay at 10.', 'conf'),
+]
+ROUND31 = R31_ROUND
 # after held-out set W (2026-12-23): "pull off 15 AMRs" had read as removing 15 (W-036 gave 0 robots)
 R26_AFTER_W = [
     (10, 6.0, 'wondering if we can pull off 12 AMRs streaming at 8 Mbps each', 'cp 12 8 reroute,robots'),
@@ -1916,7 +1933,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
