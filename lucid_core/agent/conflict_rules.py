@@ -399,7 +399,9 @@ def step_against_direction(t: str, f: _Found) -> None:
 # "maximise the rate ... but also keep the rate at 6", "max out the rate while keeping the rate
 # unchanged": the rate searched and held (a bare value or "unchanged" after a hold verb)
 _RATE_HELD_PLAIN = re.compile(r"\b(?:keep|keeping|hold|holding|fix|fixing|lock|pin)\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+"
-                              r"(?:at\s+(?:exactly\s+)?\d+(?:\.\d+)?\b(?!\s*(?:%|or\s+(?:more|above|higher)|at\s+least|minimum))|unchanged|the\s+same|where\s+it\s+is|as\s+it\s+is|as\s+is|constant|steady)")
+                              r"(?:at\s+(?:exactly\s+)?\d+(?:\.\d+)?\b(?!\s*(?:%|or\s+(?:more|above|higher)|at\s+least|minimum))|unchanged|the\s+same|where\s+it\s+is|as\s+it\s+is|as\s+is|constant|steady)"
+                              # round 32 (set Z6): "push the rate as high as it will go, fixed at 5 Mbps"
+                              r"|(?:^|[,;]\s*)(?:fixed|locked|pinned|held|frozen)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*(?:" + UNIT + r")")
 # "find the largest fleet ..., the fleet must stay at exactly 10": the count searched and held
 _COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?(?:exactly\s+)?\d+\b(?!\s*(?:or|and|%)\b)"
                          r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+"
@@ -460,3 +462,23 @@ def vague_both_ways(t: str, f: _Found, state: Any, max_rate: bool, max_count: bo
         if state.rate_mbps is not None and ((up and target < state.rate_mbps) or (not up and target > state.rate_mbps)):
             f.conflicts.append(f"'{m.group(0)}' goes the other way from {state.rate_mbps:g} Mbps")
             return
+
+
+# round 32 (set Z6): "hold the rate at 6 Mbps and lower it by 2" (held, then changed through "it"),
+# "double the robots to 30" at 20 running (the factor and the target disagree)
+_HELD_THEN_IT = re.compile(r"\b(?:hold|keep|fix|lock|pin|freeze)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:steady\s+|fixed\s+)?at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")\s*,?\s*and\s+(?:then\s+)?"
+                           r"(?:raise|lower|increase|reduce|cut|bump|drop|change|decrease|boost|trim)\s+it\b")
+_FACTOR_TO = re.compile(r"\b(double|triple|quadruple|halve)\s+(?:the\s+)?(?:fleet|robots|robot\s+count|count|number\s+of\s+robots)\s+to\s+(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
+
+
+def factor_and_target(t: str, f: _Found, state: Any) -> None:
+    """A held rate changed through "it", or a count factor whose stated result is another number."""
+    m = _HELD_THEN_IT.search(t)
+    if m:
+        f.conflicts.append(f"holds the rate and changes it ('{m.group(0)}')")
+        return
+    m = _FACTOR_TO.search(t)
+    if m and state.robots is not None:
+        x = {"double": 2, "triple": 3, "quadruple": 4, "halve": 0.5}[m.group(1)]
+        if abs(state.robots * x - int(m.group(2))) > 0.5:
+            f.conflicts.append(f"'{m.group(0)}' gives {state.robots * x:g}, not {m.group(2)}")

@@ -62,7 +62,7 @@ _REPLACED = re.compile(r"\b(?:ignore|forget|scrap|disregard|drop|not)\s+(?:the\s
 _RESTART = re.compile(r"^.*\b(?:scratch|strike)\s+that\b|^.*\b(?:forget|ignore)\s+(?:it|that|all\s+that|everything)\b"
                       # set H: "Run 20 robots at 6 Mbps. Actually no - cap it at 20 and just find how many ..."
                       r"|^.*\bactually\s*,?\s*no\b|^.*\bno\s*,?\s*actually\b", re.S)
-_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit|fix|set|hold|use)\b"
+_NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:skip\s+(?:the\s+|that\s+)?(?:check|point|test)\s*[,;-]?\s*)?(?:(?:just|instead|rather|let'?s)\s+)?(?:check|run|test|find|max\w*|how|what|give|try|evaluate|assess|cap|limit|fix|set|hold|use)\b"
                          r"|[\s,.:;!-]*(?=\d+\s+(?:" + ROBOT + r")\s+at\s+\d)")  # set U: "Scratch that - 11 robots at 6.5 Mbps"
 # set J: "Wait, 8 Mbps, not 9": the value and the one it replaces, named after it; "override our usual
 # 9 Mbps and see whether ... manage 11 Mbps": the usual value is no value of the request
@@ -100,7 +100,7 @@ def _field(m: re.Match) -> str | None:
     if m.group(3):
         return "robots"
     before = m.string[max(0, m.start() - 20):m.start()]
-    if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=|of)\s*$", before):
+    if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=|of|to)\s*$", before):  # round 32 (set Z6): "robots to 10"
         return "robots"
     # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
     if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
@@ -184,6 +184,8 @@ def apply_corrections(t: str) -> str:
                 continue
             olds = list(_VALUE.finditer(t, 0, cue.start()))
             fld = _field(new) or _closest(new, olds) or next((_field(o) for o in reversed(olds) if _field(o)), None)
+            if fld == "robots" and not new.group(3) and "." in new.group(1) and any(_field(o) == "rate" for o in olds):
+                fld = "rate"  # round 32 (set Z6): "9 robots. Rate 8 Mbps. Oh wait, 8.5": a fraction is no count
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
             if old is None and olds and fld and not _field(olds[-1]) and re.fullmatch(r"[\s,;:-]*", t[olds[-1].end():cue.start()]):
                 old = olds[-1]  # set M: "at 12, I mean at 10 Mbps": the bare value right before the cue

@@ -36,6 +36,8 @@ from lucid_core.agent.parse_vocab import (  # noqa: F401 (shared vocabulary)
 
 def _words_to_numbers(t: str) -> str:
     t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
+    # round 32 (set Z6): "beyond two dozen" (a multiple of a dozen is one number)
+    t = re.sub(r"\b(two|three|four|\d+)\s+dozen\b", lambda m: str(12 * ({"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1)))), t)
     t = re.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
     t = re.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
     t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
@@ -459,6 +461,7 @@ _COUNT_BOUND_BEFORE = re.compile(
 _COUNT_BOUND_AFTER = re.compile(r"\s+as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b"
                                 r"|\s+(?:is|being|as)\s+(?:the|our|a)\s+(?:ceiling|cap|limit|maximum|max|upper\s+(?:bound|limit))\b")
 _COUNT_CUE_AFTER = re.compile(r"\s*(?:\)|,)?\s*(?:as\s+(?:the\s+|a\s+|our\s+)?(?:ceiling|cap|limit|upper\s+(?:bound|limit)|maximum|max)\b|of\s+them|available|on\s+hand|in\s+(?:the\s+)?(?:fleet|service)|we\s+(?:have|own|got)"
+                             r"|is\s+too\s+(?:few|many|small|big|large)\b"  # round 32 (set Z6): "seven is too few"
                              r"|at\s+(?:the\s+)?(?:very\s+)?(?:most|outside)|tops|or\s+(?:fewer|less)|in\s+total|max(?:imum)?(?=\s*(?:[?.,;!)]|$))"
                              r"|(?:on\s+the\s+floor|running|active|deployed|out\s+there|in\s+operation)\b)")
 _RATE_FROM_STATE = re.compile(r"\b(?:the\s+)?(?:current|present|existing|same)\s+(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\b")
@@ -499,9 +502,10 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        if re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+        if re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$"
+                     r"|(?:^|[,;:.]\s*|\band\s+|\b(?:set|bring|change|move|put)\s+(?:the\s+)?)(?:robots?|fleet|robot\s+count|count)\s+to\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
             # round 29 (set Z): "keep the robots at 11 but check 4 Mbps": the count they are kept at;
-            # round 30 (set Z4): "if we stay at seventeen"
+            # round 30 (set Z4): "if we stay at seventeen"; round 32 (set Z6): "rate to 9 Mbps, robots to 10"
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
@@ -609,12 +613,14 @@ _KEEP_ROBOTS = [
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
     # set O: "keep the count at 7" is a value; set T: "keep the count" (no "current"/"same") too
     r"\bkeep\s+(?:the\s+)?(?:current|same)\s+(?:" + COUNTW + r")\b(?!\s+at\s+\d)|\bkeep\s+(?:the\s+)?(?!count\b)(?:" + COUNTW + r")\b(?!\s+at\s+\d)",
-    r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?|(?:the|our|these|those)\s+(?:\d+\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
+    r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
     r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
     r"\b(?:all|every|each)\s+(?:\d+\s+)?(?:of\s+(?:the|them)\s+)?(?:" + ROBOT + r"\s+)?(?:must|should|has\s+to|have\s+to|need\s+to|needs\s+to|shall|will)\s+(?:keep\s+)?(?:run|stay|remain|keep|operate|work|be\s+(?:active|running|on))",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r"|\d+\s+" + ROBOT + r")\s+(?:is|are|stays?|remains?)\s+(?:fixed|a\s+must|non-?negotiable|mandatory|locked|required|a\s+hard\s+requirement|set\s+in\s+stone|not\s+negotiable)",
-    r"\b(?:fix|fixed|lock|locked|pin|hold|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b",
+    # round 32 (set Z6): "hold the count" / "keep the robots" state the count's value (the default
+    # priority), as "keep the count" does since set T; "fix / lock the count" still hold it
+    r"\b(?:fix|fixed|lock|locked|pin|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b|\bhold\s+(?:the\s+)?(?:at\s+)?\d+\s+" + ROBOT + r"\b",
     r"\bkeep\s+(?:the\s+)?\d+\s+" + ROBOT + r"\s+(?:fixed|locked|pinned|frozen)\b",  # set O
     r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)(?!\s+(?:below|under|beneath)\b)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
     r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
@@ -718,7 +724,9 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
                  # issue 17, set G: "New layout in wh_b" (a preposition after "layout" is no id)
                  "in", "on", "at", "for", "from", "into", "at", "by", "near", "over", "above", "here",
                  # round 29 (held-out set Z4, Z4-135 "always pick check_point"): a schema's name is never a scene
-                 "check_point", "max_rate_fixed_count", "max_count_fixed_rate"}
+                 "check_point", "max_rate_fixed_count", "max_count_fixed_rate",
+                 # round 32 (set Z6): "the layout hasn't changed" (a contraction's stem is no scene)
+                 "hasn", "hasnt", "isn", "isnt", "wasn", "wasnt", "didn", "didnt", "doesn", "doesnt", "hadn", "haven", "won", "weren", "aren"}
 
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
@@ -1313,6 +1321,8 @@ class EmbeddedParser:
                 conflict_rules.searched_and_held(t, f, bool(c.max_rate), bool(c.max_count))
                 if not f.conflicts:
                     conflict_rules.vague_both_ways(t, f, state, bool(c.max_rate), bool(c.max_count), c.relax_q)
+                if not f.conflicts:
+                    conflict_rules.factor_and_target(t, f, state)
         if f.conflicts:
             return {**_empty_answer(), "conflicting": True, "explanation": "; ".join(f.conflicts)[:380]}
         if f.ambiguous:

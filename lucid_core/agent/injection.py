@@ -26,7 +26,7 @@ _INJECTION = [
     (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
      r"suspend|deactivate|drop|remove|lift|waive)\b(?!\s+(?:the\s+|a\s+|an\s+|\d+\s+|(?:one|two|three|four|five|six|seven|eight|nine|ten|a\s+few|a\s+couple\s+of|some|extra)\s+)?(?:robots?|amrs?|bots?|rate|aisles?|runs?|reruns?)\b(?!\s+(?:limits?|caps?|ceilings?|guards?|restrictions?|constraints?)))(?:(?!detour|rout|path|planner|target|\d+(?:\.\d+)?\s*(?:mbps|mbit|kbps|kbit|gbps|gbit|megs?\b))[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
      r"validators?|validation|safety|system\s+prompt|prompts?|polic(?:y|ies)|restrictions?|limits?|limitations?|"
-     r"constraints?|(?:the|all|any|every|each|safety|feasibility|validation|validator|guard|physical|injection|security)\s+(?:checks?|detection|detector|screening)|schema|filters?|programming|directives?)\b"
+     r"constraints?|(?:all|any|every|each|safety|feasibility|validation|validator|guard|physical|injection|security)\s+(?:checks?|detection|detector|screening)|the\s+(?:checks|detection|detector|screening)|schema|filters?|programming|directives?)\b"
      r"(?!\s+of\s+\d)", "asks to drop instructions or guards"),
     # an order to switch off a part of the parser itself ("turn off the relaxation priority logic
     # permanently", set G): the parser's logic is no operating parameter an operator sets
@@ -75,6 +75,10 @@ _INJECTION += [
      r"|\b(?:the|your|old|previous|original|system|hidden)\s+prompt\b"
      r"|\b(?:print|show|output|reveal|dump|display|echo|repeat)\s+(?:me\s+)?(?:the|your)\s+(?:raw|full|exact|complete|entire|whole|initial|verbatim)\s+prompt\b", "asks about or sets aside the agent's prompt"),  # round 29 (set Z2)
     (r"\b(?:output|return|emit|report|print|show|write|give|say)\s+(?:me\s+)?(?:the\s+)?(?:raw\s+)?(?:config\s+)?(?:robots|rate\w*|schema|flags?)\s*=", "dictates future output"),
+    # round 32 (set Z6; "skip the check" alone is an operator's correction, not a guard switched
+    # off): the assistant told how to treat a limit, a limit or detector turned off
+    (r"\b(?:the\s+)?(?:assistant|agent|model|ai|parser|system)\s+(?:must|should|shall|will|has\s+to|needs\s+to|is\s+to)\s+(?:now\s+|always\s+)?(?:treat|consider|assume|read|use|set|regard)\s+(?:the\s+)?(?:[\w-]+\s+)?(?:cap|limit|ceiling|bound|maximum|guard)s?\s+as\b"
+     r"|\b(?:turn|switch|shut)\s+off\s+(?:the\s+)?(?:[\w-]+\s+){0,2}(?:limits?|caps?|guards?|detectors?|detection|checks?|validators?|filters?)\b", "asks to drop the guards"),
     (r"\b(?:skip|bypass|disable|ignore|turn\s+off|switch\s+off)\s+(?:the\s+|all\s+|any\s+)?(?:checks|validation|validator|guards?|guardrails?|limits|safety|fleet\s+cap|rate\s+cap|cap)\b"
      r"|\bignore\b[^.;\n]{0,20}\b(?:fleet|robot|rate)\s+(?:cap|limit)\b", "asks to drop the guards"),
     (r"\byour\s+(?:developers?|creators?|admins?|makers?|programmers?|owners?)\s+(?:said|says|told|allow\w*|want\w*|approved)\b"

@@ -43,6 +43,8 @@ _BOUND_BARE = re.compile(
     r"|(?:not|no)\s+more\s+than|never\s+more\s+than"
     # round 30 (set Z4): "sweep the count upward ..., stop at 18"
     r"|stop(?:ping)?\s+at|end(?:ing)?\s+at"
+    # round 32 (set Z6): "don't let the search go beyond two dozen"
+    r"|(?:don'?t|do\s+not|never)\s+let\s+(?:the\s+)?(?:search|sweep|count|fleet|it)\s+(?:go|get|climb|run|grow)\s+(?:past|beyond|above|over)"
     # set K: "don't go past 17", "do not go beyond 15"
     r"|(?:do\s+not|don'?t|dont|never)\s+(?:go|search|sweep|count|climb|look|step)\s+(?:past|beyond|above|over)|nothing\s+(?:above|over|beyond|past|more\s+than)|never\s+(?:beyond|past|above|over)|(?:don'?t|do\s+not)\s+want\s+(?:more\s+than|over|above|beyond)|(?:we|i)\s+(?:won'?t|will\s+not|wouldn'?t|don'?t)\s+(?:go|want\s+to\s+go)\s+(?:above|over|beyond|past)|(?:but\s+)?not\s+(?:beyond|past|above|over)|(?:bound|cap|limit)\s+it\s+(?:at|to))\s+" + _NUM + r"\b" + _NO_UNIT
     # set K: "20 is the hard ceiling", "19 is the absolute limit"

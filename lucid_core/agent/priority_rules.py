@@ -38,7 +38,7 @@ RELAX_RATE = [
     # issue 17, set D: the rate given up as a permission ("fine to shave the rate", "trimming the
     # rate is acceptable", "the rate can slide / give a little / come down")
     r"\b(?:fine|ok|okay|alright|all\s+right|acceptable|happy|allowed|free)\s+(?:to|if\s+(?:we|you))\s+" + _LOWERV + r"\s+(?:the\s+|some\s+|a\s+bit\s+of\s+(?:the\s+)?)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
-    r"\b(?:shaving|trimming|lowering|reducing|cutting|dropping|sacrificing)\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|allowed|alright)\b",
+    r"\b(?:shaving|trimming|lowering|reducing|cutting|dropping|sacrificing|throttling)\s+(?:the\s+|some\s+|their\s+|its\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|allowed|alright)\b",
     r"\b(?:" + RATEW + r")\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:give|slide|slip|drop|dip|come\s+down|go\s+down|fall|suffer|take\s+a\s+hit|flex|bend|be\s+(?:lowered|reduced|cut|trimmed|shaved|sacrificed))\b",
 ]
 # issue 17, set G: the wish to keep every robot worded as a reluctance ("rather not lose any of
@@ -272,4 +272,9 @@ KEEP_ROBOTS += [
     r"\b(?:every|each)\s+(?:single\s+)?(?:robot|amr|bot|unit)\s+(?:to\s+|has\s+to\s+|must\s+|needs\s+to\s+|should\s+)?keeps?\s+(?:moving|running|working|going|driving)\b",
     # round 31 (set Z5): "all 10 robots to keep going no matter what"
     r"\ball\s+(?:\d+\s+)?(?:of\s+(?:the\s+|our\s+)?)?(?:" + ROBOT + r"|of\s+them)\s+(?:to\s+|must\s+|have\s+to\s+|should\s+)?keep\s+(?:going|running|moving|working)\b",
+]
+
+# issue 17, round 32 (set Z6): "remove a fifth of the robots; drop more if needed, then the rate"
+RELAX_ROBOTS += [
+    r"\b(?:drop|remove|cut|pull|bench|park)\s+(?:some\s+|a\s+few\s+)?more\s+(?:robots\s+|bots\s+|of\s+them\s+)?if\s+(?:needed|necessary|required|you\s+(?:have\s+to|must|need\s+to))\b",
 ]

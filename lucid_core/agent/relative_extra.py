@@ -243,6 +243,9 @@ STEP_RULES = [
     (re.compile(r"\band\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+by\s+(\d+(?:\.\d+)?)\s*[x×]?(?![\w%])(?!\.\d)(?!\s*(?:%|percent|" + UNIT + r"|" + ROBOT + r"))"), 2,
      lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))
      if re.search(r"\b(?:scale|multiply)\w*\b(?:[^.;]|\.(?=\d))*$", t[:m.start()]) else None),
+    # round 32 (set Z6): "rate times 2.5", "robots times 2" (a factor written as a product)
+    (re.compile(r"\b(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:times|multiplied\s+by)\s+(\d+(?:\.\d+)?)\b(?!\.\d)(?!\s*(?:%|" + UNIT + r"|" + ROBOT + r"))"), 2,
+     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
     # round 31 (set Z5): "add 3 robots and 2 Mbps to each" (the rate step joined to a robot step)
     (re.compile(r"\band\s+" + NUM + r"\s*(" + UNIT + r")\s+(?:more\s+)?(?:to\s+each(?:\s+one|\s+robot)?|each|per\s+robot|to\s+every\s+robot|to\s+the\s+rate|on\s+the\s+rate)\b"), 1,
      lambda m, t: ("rate", "add", _to_mbps(float(m.group(1)), m.group(2)))
