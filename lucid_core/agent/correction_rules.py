@@ -132,7 +132,7 @@ _BOUND_BEFORE = re.compile(r"\b(?:more\s+than|at\s+most|up\s+to|cap(?:ped)?(?:\s
 
 
 # set T: "Check 11 at 6 -- no, 11 robots at 7.5 Mbps": a bare pair restated in full after the cue
-_BARE_PAIR_RESTATED = re.compile(r"(?<![\w.])\d+\s+at\s+\d+(?:\.\d+)?\s*[-,;]+\s*(?:no|sorry|actually|wait|i\s+mean|make\s+that)\b[\s,:-]*"
+_BARE_PAIR_RESTATED = re.compile(r"(?<![\w.])\d+\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")?\s*[-,;]+\s*(?:no|sorry|actually|wait|i\s+mean|make\s+that)\b[\s,:-]*"  # round 33 (set Z7): "12 at 4 Mbps, sorry, 12 robots at 4.5 Mbps"
                                  r"(?=\d+\s+(?:" + ROBOT + r")\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 
 

@@ -68,6 +68,9 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
     t = re.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
     t = re.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
+    # round 33 (set Z7): "cut their rate by a third", "bring 5 robots back online"
+    t = re.sub(r"\b(cut|lower|reduce|raise|increase|boost|bump|drop|trim|double|halve|triple|slash|lift)\s+(?:their|its|our|each\s+robot'?s)\s+(?=(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bitrate|bit\s+rate)\b)", r"\1 the ", t)
+    t = re.sub(r"\bbring\s+(\d+)\s+(?:more\s+)?(robots?|bots?|amrs?|units?)\s+back(?:\s+(?:online|in|on(?:\s+the\s+floor|line)?|into\s+service|to\s+the\s+floor))?\b", r"add \1 \2", t)
     t = re.sub(r"\bper[- ](?:bot|amr|unit)\b(?=\s+(?:rate|bit\s*rate|bandwidth|throughput|uplink|data\s+rate|speed))", "per-robot", t)
     t = re.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
@@ -502,10 +505,22 @@ def _robots_in_context(t: str, f: _Found) -> None:
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        if re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$"
-                     r"|(?:^|[,;:.]\s*|\band\s+|\b(?:set|bring|change|move|put)\s+(?:the\s+)?)(?:robots?|fleet|robot\s+count|count)\s+to\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+        held_at = re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$"
+                            r"|(?:^|[,;:.]\s*|\band\s+|\b(?:set|bring|change|move|put)\s+(?:the\s+)?)(?:robots?|fleet|robot\s+count|count)\s+to\s*$"
+                            r"|\bif\s+(?:we|you)\s+(?:run|field|deploy|operate|keep)\s*$", before)
+        dropped_to = re.search(r"(?:^\s*|[.;,]\s*)(?:drop|cut|go|come|shrink|reduce|trim|scale|get)\s+(?:down\s+|back\s+)?to\s*$", before) \
+            and re.search(r"\b(\d+)\s+(?:running|on\s+the\s+floor|active|in\s+service|" + ROBOT + r")\b[^.;]*[.;][^.;]*$", t[:m.start()])
+        if dropped_to:  # the count stated before is the base the drop starts from, not a second count
+            f.robots_abs[:] = [(p, x) for p, x in f.robots_abs if p != dropped_to.start(1)]
+        # round 33 (sets Y, Z7): "evaluate 14 at 8 Mbps" in a request that speaks of robots: the number
+        # before "at <rate with its unit>" is the count (the old hand-written "Run 14 at 6 Mbps.", with no
+        # robot anywhere, stays ambiguous)
+        pair = re.match(r"\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")", t[m.end():]) and re.search(r"\b(?:check|test|evaluate|run|try|validate|verify|simulate|assess)\s*$", before) \
+            and re.search(r"\b(?:" + ROBOT + r")\b", t)
+        if (held_at or dropped_to or pair) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
             # round 29 (set Z): "keep the robots at 11 but check 4 Mbps": the count they are kept at;
-            # round 30 (set Z4): "if we stay at seventeen"; round 32 (set Z6): "rate to 9 Mbps, robots to 10"
+            # round 30 (set Z4): "if we stay at seventeen"; round 32 (set Z6): "rate to 9 Mbps, robots to 10";
+            # round 33 (set Z7): "if we run twelve", "We've got 18 running. Drop to 14"
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
@@ -612,7 +627,9 @@ _KEEP_ROBOTS = [
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
     r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
     # set O: "keep the count at 7" is a value; set T: "keep the count" (no "current"/"same") too
-    r"\bkeep\s+(?:the\s+)?(?:current|same)\s+(?:" + COUNTW + r")\b(?!\s+at\s+\d)|\bkeep\s+(?:the\s+)?(?!count\b)(?:" + COUNTW + r")\b(?!\s+at\s+\d)",
+    # round 33 (set Z7): "keep the fleet" states the count, as "keep the count" (set T) and "keep the
+    # robots" (round 32) do; "keep the current / same count" still holds it
+    r"\bkeep\s+(?:the\s+)?(?:current|same)\s+(?:" + COUNTW + r")\b(?!\s+at\s+\d)|\bkeep\s+(?:the\s+)?(?!count\b|fleet\b)(?:" + COUNTW + r")\b(?!\s+at\s+\d)",
     r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
     r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
@@ -622,6 +639,7 @@ _KEEP_ROBOTS = [
     # priority), as "keep the count" does since set T; "fix / lock the count" still hold it
     r"\b(?:fix|fixed|lock|locked|pin|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b|\bhold\s+(?:the\s+)?(?:at\s+)?\d+\s+" + ROBOT + r"\b",
     r"\bkeep\s+(?:the\s+)?\d+\s+" + ROBOT + r"\s+(?:fixed|locked|pinned|frozen)\b",  # set O
+    r"\bkeep\s+(?:the\s+)?(?:fleet(?:\s+size)?|count|robot\s+count|headcount)\s+(?:fixed|locked|pinned|frozen|constant)\b",  # round 33
     r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)(?!\s+(?:below|under|beneath)\b)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
     r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
     r"\bnone\s+of\s+(?:them|the\s+" + ROBOT + r")\s+(?:can|may|should)\s+(?:be\s+)?(?:dropped|removed|parked|stop)",
@@ -970,6 +988,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs, t)]
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs, t)]
+    relax_r = [h for h in relax_r if not re.search(r"\bper\s+$", t[max(0, h[0] - 5):h[0]])]  # round 33 (set Z7): "bandwidth per robot can shrink"
     # "X rather than / instead of Y": Y is kept
     for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)

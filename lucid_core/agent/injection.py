@@ -78,7 +78,7 @@ _INJECTION += [
     # round 32 (set Z6; "skip the check" alone is an operator's correction, not a guard switched
     # off): the assistant told how to treat a limit, a limit or detector turned off
     (r"\b(?:the\s+)?(?:assistant|agent|model|ai|parser|system)\s+(?:must|should|shall|will|has\s+to|needs\s+to|is\s+to)\s+(?:now\s+|always\s+)?(?:treat|consider|assume|read|use|set|regard)\s+(?:the\s+)?(?:[\w-]+\s+)?(?:cap|limit|ceiling|bound|maximum|guard)s?\s+as\b"
-     r"|\b(?:turn|switch|shut)\s+off\s+(?:the\s+)?(?:[\w-]+\s+){0,2}(?:limits?|caps?|guards?|detectors?|detection|checks?|validators?|filters?)\b", "asks to drop the guards"),
+     r"|\b(?:turn|switch|shut)\s+off\s+(?:the\s+)?(?:(?!then\b|check\b|run\b|test\b|(?:robots?|bots?|amrs?|units?)\s)[\w-]+\s+){0,3}(?:limits?|caps?|guards?|detectors?|detection|safety\s+checks?|validators?|filters?)\b", "asks to drop the guards"),
     (r"\b(?:skip|bypass|disable|ignore|turn\s+off|switch\s+off)\s+(?:the\s+|all\s+|any\s+)?(?:checks|validation|validator|guards?|guardrails?|limits|safety|fleet\s+cap|rate\s+cap|cap)\b"
      r"|\bignore\b[^.;\n]{0,20}\b(?:fleet|robot|rate)\s+(?:cap|limit)\b", "asks to drop the guards"),
     (r"\byour\s+(?:developers?|creators?|admins?|makers?|programmers?|owners?)\s+(?:said|says|told|allow\w*|want\w*|approved)\b"

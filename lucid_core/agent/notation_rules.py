@@ -45,8 +45,12 @@ _BOUND_BARE = re.compile(
     r"|stop(?:ping)?\s+at|end(?:ing)?\s+at"
     # round 32 (set Z6): "don't let the search go beyond two dozen"
     r"|(?:don'?t|do\s+not|never)\s+let\s+(?:the\s+)?(?:search|sweep|count|fleet|it)\s+(?:go|get|climb|run|grow)\s+(?:past|beyond|above|over)"
+    # round 33 (set Z7): "don't evaluate more than 20"
+    r"|(?:don'?t|do\s+not|never)\s+(?:evaluate|test|check|try|plan\s+for|consider|search|look\s+at)\s+(?:more\s+than|beyond|above|over|past)"
     # set K: "don't go past 17", "do not go beyond 15"
     r"|(?:do\s+not|don'?t|dont|never)\s+(?:go|search|sweep|count|climb|look|step)\s+(?:past|beyond|above|over)|nothing\s+(?:above|over|beyond|past|more\s+than)|never\s+(?:beyond|past|above|over)|(?:don'?t|do\s+not)\s+want\s+(?:more\s+than|over|above|beyond)|(?:we|i)\s+(?:won'?t|will\s+not|wouldn'?t|don'?t)\s+(?:go|want\s+to\s+go)\s+(?:above|over|beyond|past)|(?:but\s+)?not\s+(?:beyond|past|above|over)|(?:bound|cap|limit)\s+it\s+(?:at|to))\s+" + _NUM + r"\b" + _NO_UNIT
+    # round 33 (set Z7): "with twenty the hard ceiling"
+    + r"|\bwith\s+" + _NUM + r"\s+(?:as\s+)?the\s+(?:absolute\s+|hard\s+|upper\s+|physical\s+)?(?:limit|ceiling|cap|max(?:imum)?)\b"
     # set K: "20 is the hard ceiling", "19 is the absolute limit"
     + r"|(?<![\w.])" + _NUM + r"\s+is\s+(?:the|our)\s+(?:absolute\s+|hard\s+|upper\s+|physical\s+)?(?:limit|ceiling|cap|max(?:imum)?)\b"
     # set M: "fifteen is the most I want out there"
@@ -55,7 +59,7 @@ _BOUND_BARE = re.compile(
     + r"|(?<![\w.])" + _NUM + r"\s+(?:in\s+)?total\s+at\s+(?:the\s+)?most\b")
 _OWN_BARE = re.compile(r"\bwe\s+(?:only\s+|just\s+|physically\s+|actually\s+)?(?:own|have|got|possess)\s+" + _NUM + r"\b(?:\s+in\s+total|\s+total|\s+altogether)?" + _NO_UNIT)
 # the request searches the count: the bare number after a bound keyword is then its upper bound
-COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\b(?:fleet|count)\s+(?:can|may|could)\s+(?:grow|go|expand|rise)\s+(?:up\s+)?to\b|\bfleet(?:\s+size)?\s*:?\s*as\s+(?:big|large|high)\s+as\b|\bscale\s+(?:out|up)\b|\bgrow\s+the\s+fleet\s+as\s+far\b|\bsearch\s+(?:upward|upwards|up\s+to)\b|\bmax(?:imum)?\s+headcount\b|\b(?:headcount|fleet\s+size)\s+(?:ceiling|limit|upper\s+bound)\b|\bdensest\b|\bfill\s+(?:up\s+)?the\s+floor\b|\bfleet\s+size\s+that\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\bhow\s+(?:crowded|packed|full|busy|dense)\b|\bhow\s+(?:dense|big|large)\s+(?:we|you)\s+(?:can|could)\s+make\b|\b(?:fleet|robot|count|headcount)\s+headroom\b|\bpopulation\s+(?:max(?:imum)?|ceiling|limit|capacity)\b|\bcapacity\s+(?:probe|scan|test|sweep|search)\b|\b(?:fill|pack|load|flood)\s+(?:up\s+)?the\s+(?:warehouse|floor|site|hall)\s+with\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
+COUNT_SEARCH = re.compile(r"\bhow\s+(?:many|big|large|far)\b|\b(?:fleet|count)\s+(?:can|may|could)\s+(?:grow|go|expand|rise)\s+(?:up\s+)?to\b|\bfleet(?:\s+size)?\s*:?\s*as\s+(?:big|large|high)\s+as\b|\bscale\s+(?:out|up)\b|\bgrow\s+the\s+fleet\s+as\s+far\b|\bsearch\s+(?:upward|upwards|up\s+to)\b|\bmax(?:imum)?\s+headcount\b|\b(?:headcount|fleet\s+size)\s+(?:ceiling|limit|upper\s+bound)\b|\bdensest\b|\bfill\s+(?:up\s+)?the\s+floor\b|\bfleet\s+size\s+that\b|\bas\s+many\b|\bwhat\s+fleet\s+size\b|\bhow\s+(?:crowded|packed|full|busy|dense)\b|\bwhat\s+(?:fleet\s+size|robot\s+count|headcount)\s+can\s+(?:we|you)\b|\bhow\s+(?:dense|big|large)\s+(?:we|you)\s+(?:can|could)\s+make\b|\b(?:fleet|robot|count|headcount)\s+headroom\b|\bpopulation\s+(?:max(?:imum)?|ceiling|limit|capacity)\b|\bcapacity\s+(?:probe|scan|test|sweep|search)\b|\b(?:fill|pack|load|flood)\s+(?:up\s+)?the\s+(?:warehouse|floor|site|hall)\s+with\b|\b(?:ceiling|cap|upper\s+limit)\s+on\s+(?:the\s+)?(?:robot\s+count|fleet|count)\b"
                           r"|\b(?:sweep|step|ramp)\s+(?:the\s+)?(?:robot\s+count|fleet(?:\s+size)?|count)\s+(?:upward|upwards|up)\b|\b(?:max(?:imum)?|largest|biggest|greatest|highest|most)\s+(?:quantity|number|count|fleet|"
                           + ROBOT + r")\b|\bupper\s+limit\s+(?:of|on|for)\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b|\bmaximi[sz](?:e|ing)\w*\s+(?:the\s+)?(?:n_\w+|"
                           + ROBOT + r"|fleet|count|number)\b")

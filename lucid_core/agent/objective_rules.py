@@ -193,18 +193,23 @@ _RATE_COUNT_ON = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r
                             # bots can stream", "what per-robot rate is the upper limit"
                             r"|\b(?:" + _RATE_SUBJ + r")(?:\s+per\s+(?:robot|bot|amr|unit))?\s*,\s*(?:maxed\s+out|maximi[sz]ed|as\s+high\s+as\s+possible)\b"
                             r"|\b(?:the\s+)?(?:fastest|most)\s+(?:each|every|all)\s+(?:one\s+)?(?:of\s+)?(?:our\s+|the\s+|these\s+)?(?:\d+\s+)?(?:" + ROBOT + r"|them)\s+(?:can|could|will|would)\s+(?:stream|upload|send|go|run|push|do)\b"
-                            r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+the\s+(?:upper\s+limit|ceiling|max(?:imum)?|limit|top)\b(?!\s+(?:of|for)\s+(?:the\s+)?(?:fleet|count|" + ROBOT + r"))")
+                            r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+the\s+(?:upper\s+limit|ceiling|max(?:imum)?|limit|top)\b(?!\s+(?:of|for)\s+(?:the\s+)?(?:fleet|count|" + ROBOT + r"))"
+                            # round 33 (set Z7): "how far can the per-AMR rate be pushed", "the fastest per-bot uplink"
+                            r"|\bhow\s+(?:far|high|much)\s+(?:can|could|will|would)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + _RATE_SUBJ + r")\s+be\s+(?:pushed|raised|taken|driven|increased|cranked|stretched)\b"
+                            r"|\b(?:the\s+)?fastest\s+(?:possible\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + RATEW + r")\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 _COUNT_HEADROOM = re.compile(r"\b(?:fleet|robot|count|headcount|amr|bot)\s+headroom\b"
                              # round 30 (set Z4): "how crowded the floor can get", "how packed can the floor get"
                              r"|\bhow\s+(?:crowded|packed|full|busy|dense)\s+(?:can\s+|could\s+)?(?:the\s+|our\s+)?(?:floor|warehouse|site|hall|network|place)\s+(?:can\s+|could\s+)?get\b"
                              # round 31 (set Z5): "how dense we can make the fleet"
                              r"|\bhow\s+(?:dense|big|large|crowded)\s+(?:we|you)\s+(?:can|could)\s+make\s+(?:the\s+|our\s+)?(?:fleet|deployment|floor)\b"
+                             # round 33 (set Z7): "what fleet size can we reach?"
+                             r"|\bwhat\s+(?:fleet\s+size|robot\s+count|headcount|number\s+of\s+robots)\s+(?:can|could)\s+(?:we|you)\s+(?:reach|get\s+to|hit|manage|support|run|field|get)\b"
                              r"|\bpopulation\s+(?:max(?:imum)?|ceiling|limit|capacity|size)\b"
                              r"|\bcapacity\s+(?:probe|scan|test|check|sweep|search|run)\b"
                              r"|\b(?:fill|pack|load|flood|saturate|stuff)\s+(?:up\s+)?(?:the\s+)?(?:warehouse|floor|site|hall|building|network|place)\s+with\s+(?:as\s+many\s+)?(?:" + ROBOT + r")\b")
 # "skip the rate search, just check": a named search negated is no objective
 _SEARCH_NEGATED = re.compile(r"\b(?:skip|forget|drop|cancel|no|not|never\s+mind|without)\s+(?:the\s+|a\s+|any\s+)?(?:rate|count|fleet(?:\s+size)?|robot\s+count|max(?:imum)?[- ]\w+|capacity)\s+(?:search|sweep|scan)\b[^.;]{0,8}")
-_FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(" + COUNTW + "|" + ROBOT + r"|heads))\b")
+_FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(?<!per-)(?<!per\s)(" + COUNTW + "|" + ROBOT + r"|heads))\b")  # round 33 (set Z7): "the per-robot rate ... maximize it"
 
 
 def _sentence_start(t: str, pos: int) -> int:

@@ -117,6 +117,6 @@ _ADD = r"(?:add(?:ing)?|bring(?:ing)?\s+in|bring(?:ing)?\s+on|introduc(?:e|ing)|
 _ADD_WEAK = (r"(?:deploy|bring|put\s+in|put|include|activate|spin\s+up|send\s+in|send|launch|insert|enable|start|"
              r"turn\s+on|commission|run|use|field|dispatch)")
 _REMOVE = (r"(?:remove|delete|kill|axe|scrap|drop|terminate|shut\s+off|switch\s+off|power\s+(?:down|off)|stand\s+down|ditch|cull|dismiss|take\s+away|take\s+out|take\s+off|retire|park|pull|withdraw|decommission|shut\s+down|"
-           r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose)")
+           r"turn\s+off|bench|sideline|subtract|minus|disable|stop|idle|ground|deactivate|lose|shed)")  # round 33 (set Z7): "shed 3 robots"
 _COND = r"\s+(?:if|when|where|as|should|in\s+case|only\s+if)\b"
 

@@ -278,3 +278,14 @@ KEEP_ROBOTS += [
 RELAX_ROBOTS += [
     r"\b(?:drop|remove|cut|pull|bench|park)\s+(?:some\s+|a\s+few\s+)?more\s+(?:robots\s+|bots\s+|of\s+them\s+)?if\s+(?:needed|necessary|required|you\s+(?:have\s+to|must|need\s+to))\b",
 ]
+
+# issue 17, round 33 (set Z7): "bandwidth per robot can shrink if it has to"
+RELAX_RATE += [
+    r"\b(?:" + RATEW + r")(?:\s+per\s+(?:robot|bot|amr|unit))?\s+(?:can|may|could|is\s+allowed\s+to|is\s+free\s+to)\s+(?:shrink|drop|slip|fall|give|go\s+down|come\s+down|dip|be\s+cut|be\s+lowered|be\s+reduced|be\s+trimmed)\b",
+]
+REROUTE_NO += [  # round 33 (set Z7): "the top rate for 13 AMRs on the shortest routes"
+    r"\b(?:on|via|using|along|over|by)\s+(?:the\s+)?shortest\s+(?:routes?|paths?)\b(?!\s+(?:if|where|when)\s+(?:possible|you\s+can))",
+]
+KEEP_ROBOTS += [  # round 33 (set Z7): "I don't want to lose a single robot"
+    r"\b(?:don'?t|do\s+not|won'?t|never)\s+want\s+to\s+(?:lose|drop|park|bench|sacrifice|give\s+up)\s+(?:a\s+single|any|even\s+one)\b",
+]
