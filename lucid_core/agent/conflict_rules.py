@@ -406,7 +406,7 @@ _RATE_HELD_PLAIN = re.compile(r"\b(?:keep|keeping|hold|holding|fix|fixing|lock|p
 _COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?(?:exactly\s+)?\d+\b(?!\s*(?:or|and|%)\b)"
                          r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+"
                          # round 30 (set Z4): "while keeping the fleet size unchanged", "but leave the fleet as it is"
-                         r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b")
+                         r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:exactly\s+)?(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b")
 # "add robots but run fewer robots overall": an unquantified rise and fall of the count
 _MORE_THEN_FEWER = re.compile(r"\b(?:add|adding)\s+(?:more\s+|some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\b(?:fewer|less)\s+(?:" + ROBOT + r")\b"
                               r"|\b(?:remove|removing|drop|dropping|cut|cutting)\s+(?:some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\bmore\s+(?:" + ROBOT + r")\s+(?:overall|in\s+total|altogether|than\s+now)\b")

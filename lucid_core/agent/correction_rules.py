@@ -100,7 +100,7 @@ def _field(m: re.Match) -> str | None:
     if m.group(3):
         return "robots"
     before = m.string[max(0, m.start() - 20):m.start()]
-    if re.search(r"(?:^|[,;:.(]\s*|\band\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:at|:|=|of|to)\s*$", before):  # round 32 (set Z6): "robots to 10"
+    if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:cut|bring|set|take|drop|reduce|grow|raise|increase|shrink|scale|trim)\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:(?:down\s+|up\s+|back\s+)?to|at|:|=|of)\s*$", before):  # round 34 (set Z8): "cut the fleet to 12, no wait, 13"  # round 32 (set Z6): "robots to 10"
         return "robots"
     # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
     if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
@@ -140,8 +140,14 @@ _BARE_PAIR_RESTATED = re.compile(r"(?<![\w.])\d+\s+at\s+\d+(?:\.\d+)?\s*(?:" + U
 _THEN_FINAL = re.compile(r"\bto\s+(\d+(?:\.\d+)?)\s*,?\s*then\s+to\s+(\d+(?:\.\d+)?)\s*(?:\(\s*\2\s+is\s+(?:final|it|the\s+one|what\s+i\s+want)\s*\))?")
 
 
+# round 34 (set Z8): "First I said 6 robots but let's do 9": the value first said is replaced
+_FIRST_SAID = re.compile(r"\b(?:first|earlier|before|initially|originally)\s*,?\s*i\s+(?:said|wrote|asked\s+for|typed)\s+\d+(?:\.\d+)?\s*(" + ROBOT + r"|" + UNIT + r")\b\s*,?\s*but\s+"
+                         r"(?:let'?s\s+(?:do|go\s+with|make\s+it|use|try|say)|make\s+it|go\s+with|use|try|now)\s+(\d+(?:\.\d+)?)\b(?!\.\d|\s*(?:%|" + UNIT + r"|" + ROBOT + r"))")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    t = _FIRST_SAID.sub(lambda m: f"{m.group(2)} {m.group(1)}", t)
     t = _THEN_FINAL.sub(lambda m: f"to {m.group(2)}", t)
     t = _BARE_PAIR_RESTATED.sub(" ", t)
     t = _INSTEAD_OF_FIXED.sub(" ", t)

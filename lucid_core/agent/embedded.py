@@ -66,6 +66,7 @@ def normalise(text: str) -> str:
     t = typo_rules.fix_typos(t)
     t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
     t = re.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
+    t = re.sub(r"(?<![\w'])'?em\b(?=\s+(?:all|both|running|moving|going|on|in|off|out|at|to)\b)", "them", t)  # round 34 (set Z8): "keep em all moving"
     t = re.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
     t = re.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
     # round 33 (set Z7): "cut their rate by a third", "bring 5 robots back online"
@@ -81,7 +82,8 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
     t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
     t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
-    t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)  # "an extra half megabyte per second"
+    t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)
+    t = re.sub(r"\b(?:a|one)\s+quarter\s+(?:of\s+a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.25 \1", t)  # round 34 (set Z8): "a quarter megabyte per second"  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
     t = re.sub(r"\b(\d+(?:\.\d+)?)\s*\(\s*\1\s*\)", r"\1", t)  # round 29 (set Z2): "the 7 (seven) bots" states one count
     # round 29 (set Z): "add 2 robots (so 14)" restates the total; "rate stays 6" is the rate's own value
@@ -640,6 +642,9 @@ _KEEP_ROBOTS = [
     r"\b(?:fix|fixed|lock|locked|pin|freeze)\s+(?:the\s+)?(?:" + COUNTW + r"|(?:at\s+)?\d+\s+" + ROBOT + r"|" + ROBOT + r")\b|\bhold\s+(?:the\s+)?(?:at\s+)?\d+\s+" + ROBOT + r"\b",
     r"\bkeep\s+(?:the\s+)?\d+\s+" + ROBOT + r"\s+(?:fixed|locked|pinned|frozen)\b",  # set O
     r"\bkeep\s+(?:the\s+)?(?:fleet(?:\s+size)?|count|robot\s+count|headcount)\s+(?:fixed|locked|pinned|frozen|constant)\b",  # round 33
+    # round 34 (set Z8): "check 13 robots at 10 Mbps, don't drop any", "test 10 robots ..., keeping all of them"
+    r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+any\b(?=\s*(?:[.,;!?]|$|robots?\b|bots?\b|amrs?\b))",
+    r"\bkeeping\s+(?:all\s+of\s+them|them\s+all|every\s+one(?:\s+of\s+them)?|all\s+(?:\d+\s+)?(?:of\s+the\s+)?(?:" + ROBOT + r"))\b",
     r"\b(?:without|no|never|not)\s+(?:dropping|removing|parking|losing|cutting|sidelining|benching|reducing)(?!\s+(?:below|under|beneath)\b)\s+(?:any|a\s+single|one|the)?\s*(?:" + ROBOT + r"|count|fleet)?",
     r"\bno\s+" + ROBOT + r"\s+(?:dropped|removed|parked|left\s+behind|sidelined|benched|idle)\b",
     r"\bnone\s+of\s+(?:them|the\s+" + ROBOT + r")\s+(?:can|may|should)\s+(?:be\s+)?(?:dropped|removed|parked|stop)",
@@ -703,7 +708,8 @@ _REROUTE_NO = [
     r"\b(?:routes|paths|trajectories)\s+(?:must|should|have\s+to)\s+(?:stay|remain)\b",
     r"\bshortest\s+paths?\s+only\b|\bonly\s+(?:the\s+)?shortest\s+paths?\b",
 ]
-_REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
+_REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]
+_REROUTE_NO += [r"\b(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\s+only\b|\bonly\s+(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\b"]  # round 34 (set Z8)  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
 _REROUTE_YES = [
     r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
 ]

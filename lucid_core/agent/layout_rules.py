@@ -21,7 +21,7 @@ _CHANGED = (r"(?:taken\s+down|torn\s+down|torn\s+out|ripped\s+(?:out|down)|pulle
             r"|hauled\s+(?:away|off|out|in)|swapped(?:\s+out)?|replaced|erected|set\s+up|stacked\s+up|pushed\s+(?:back|aside)|blocked(?:\s+off)?|closed\s+off|opened\s+up"
             r"|shuffled(?:\s+around)?|reshuffled|reorgani[sz]ed|repositioned|realigned|rotated|turned\s+around"
             r"|extended|expanded|enlarged|widened|narrowed|shortened|lengthened|doubled|halved"
-            r"|reconfigured|rebuilt|redone|reworked|re-?laid\s+out)")  # issue 17, set G: "shelving ... got reconfigured"
+            r"|reconfigured|rebuilt|redone|reworked|re-?laid\s+out|walled\s+(?:off|up|in)|fenced\s+off|sealed\s+off|boarded\s+up|bricked\s+up|cordoned\s+off)")  # round 34 (set Z8): "the east mezzanine was walled off"  # issue 17, set G: "shelving ... got reconfigured"
 _DID = (r"(?:tore|took|knocked|pulled|put|moved|removed|cleared|built|installed|dismantled|demolished|relocated|rearranged|added"
         r"|erected|set|hauled|shifted|stacked|brought|swapped|replaced|reorgani[sz]ed|reshuffled|reconfigured|rebuilt|reworked)")  # set Z: "we reorganised the east dock"
 

@@ -45,6 +45,8 @@ _BOUND_BARE = re.compile(
     r"|stop(?:ping)?\s+at|end(?:ing)?\s+at"
     # round 32 (set Z6): "don't let the search go beyond two dozen"
     r"|(?:don'?t|do\s+not|never)\s+let\s+(?:the\s+)?(?:search|sweep|count|fleet|it)\s+(?:go|get|climb|run|grow)\s+(?:past|beyond|above|over)"
+    # round 34 (set Z8): "keep it at or below 12"
+    r"|(?:keep\s+(?:it|the\s+(?:fleet|count)|them)\s+)?at\s+or\s+(?:below|under)"
     # round 33 (set Z7): "don't evaluate more than 20"
     r"|(?:don'?t|do\s+not|never)\s+(?:evaluate|test|check|try|plan\s+for|consider|search|look\s+at)\s+(?:more\s+than|beyond|above|over|past)"
     # set K: "don't go past 17", "do not go beyond 15"

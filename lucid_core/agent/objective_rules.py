@@ -196,7 +196,9 @@ _RATE_COUNT_ON = re.compile(r"\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r
                             r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + _RATE_SUBJ + r")\s+is\s+the\s+(?:upper\s+limit|ceiling|max(?:imum)?|limit|top)\b(?!\s+(?:of|for)\s+(?:the\s+)?(?:fleet|count|" + ROBOT + r"))"
                             # round 33 (set Z7): "how far can the per-AMR rate be pushed", "the fastest per-bot uplink"
                             r"|\bhow\s+(?:far|high|much)\s+(?:can|could|will|would)\s+(?:the\s+|our\s+|their\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + _RATE_SUBJ + r")\s+be\s+(?:pushed|raised|taken|driven|increased|cranked|stretched)\b"
-                            r"|\b(?:the\s+)?fastest\s+(?:possible\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + RATEW + r")\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
+                            r"|\b(?:the\s+)?fastest\s+(?:possible\s+)?(?:per[- ](?:robot|bot|amr)\s+)?(?:" + RATEW + r")\b(?![^.;?]{0,12}\d+(?:\.\d+)?\s*(?:" + UNIT + r"))"
+                            # round 34 (set Z8): "saturate the uplink for the current thirteen robots"
+                            r"|\bsaturate\s+(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?(?:uplink|link|radio|channel|bandwidth|rate|throughput)s?\b")
 _COUNT_HEADROOM = re.compile(r"\b(?:fleet|robot|count|headcount|amr|bot)\s+headroom\b"
                              # round 30 (set Z4): "how crowded the floor can get", "how packed can the floor get"
                              r"|\bhow\s+(?:crowded|packed|full|busy|dense)\s+(?:can\s+|could\s+)?(?:the\s+|our\s+)?(?:floor|warehouse|site|hall|network|place)\s+(?:can\s+|could\s+)?get\b"

@@ -289,3 +289,6 @@ REROUTE_NO += [  # round 33 (set Z7): "the top rate for 13 AMRs on the shortest 
 KEEP_ROBOTS += [  # round 33 (set Z7): "I don't want to lose a single robot"
     r"\b(?:don'?t|do\s+not|won'?t|never)\s+want\s+to\s+(?:lose|drop|park|bench|sacrifice|give\s+up)\s+(?:a\s+single|any|even\s+one)\b",
 ]
+RELAX_RATE += [  # round 34 (set Z8): "they can take a haircut on bandwidth"
+    r"\b(?:take|accept|get|eat|absorb)\s+a\s+(?:haircut|hit|cut|trim)\s+(?:on|in|to)\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
+]

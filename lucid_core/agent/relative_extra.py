@@ -246,6 +246,9 @@ STEP_RULES = [
     # round 32 (set Z6): "rate times 2.5", "robots times 2" (a factor written as a product)
     (re.compile(r"\b(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:times|multiplied\s+by)\s+(\d+(?:\.\d+)?)\b(?!\.\d)(?!\s*(?:%|" + UNIT + r"|" + ROBOT + r"))"), 2,
      lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
+    # round 34 (set Z8): "a quarter more rate", "20 % more bandwidth" (the share added)
+    (re.compile(r"\b(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+more\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"), 0,
+     lambda m, t: ("rate", "mul", 1 + (_frac(m.group(1)) if m.group(1) else float(m.group(2)) / 100))),
     # round 31 (set Z5): "add 3 robots and 2 Mbps to each" (the rate step joined to a robot step)
     (re.compile(r"\band\s+" + NUM + r"\s*(" + UNIT + r")\s+(?:more\s+)?(?:to\s+each(?:\s+one|\s+robot)?|each|per\s+robot|to\s+every\s+robot|to\s+the\s+rate|on\s+the\s+rate)\b"), 1,
      lambda m, t: ("rate", "add", _to_mbps(float(m.group(1)), m.group(2)))
