@@ -34,8 +34,11 @@ development set since), ``intents_blind_v.jsonl`` (blind set V, a twenty-second 
 development set since), ``intents_blind_w.jsonl`` (blind set W, a twenty-third writer, 2026-12-23; held out once that day, a
 development set since), ``intents_blind_x.jsonl`` (blind set X, a twenty-fourth writer, 2026-12-23; held out once that day, a
 development set since), ``intents_blind_y.jsonl`` (blind set Y, a twenty-fifth writer, 2026-12-23; held out once that day) and
-``intents_blind_{z,z2,z3}.jsonl`` (three more writers, 2026-12-23; held out: each scored once on the parser
-frozen after set Y's run, as the confirmation set out in docs/agent.md).
+``intents_blind_{z,z2,z3}.jsonl`` (three more writers, 2026-12-23; each scored once on the parser frozen
+after set Y's run, as the confirmation sets out in docs/agent.md; development sets since),
+``intents_blind_{z4..z8}.jsonl`` (five more writers, 2026-12-23; each held out once after a round, a
+development set since) and ``intents_blind_{z9,z10,z11}.jsonl`` (three more writers, 2026-12-23; held out:
+each scored once on the parser frozen after round 34, the fourth stop's confirmation sets).
 
 Columns (percent of the requests in the set):
   overall acc.     the answer equals the label: schema, absolute robots, absolute rate, relaxation priority,
