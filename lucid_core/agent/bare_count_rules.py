@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _Found
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _RATE_HELD = re.compile(r"\b(?:(?:hold|holding|keep|keeping|fix|lock|pin|leave|freeze)\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\s+at"
                         r"|(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")\s+(?:stays|remains|is\s+fixed|is\s+held|fixed|held|locked|pinned)\s+at)\s+"
@@ -95,7 +96,7 @@ def extract(t: str, f: _Found) -> None:
     for m in _N_WE_HAVE.finditer(t):
         g = next(i for i in range(1, (m.lastindex or 1) + 1) if m.group(i) is not None)
         v = float(m.group(g))
-        if re.search(r"\b(?:to|onto|on\s+top\s+of|from)\s*$", t[max(0, m.start() - 12):m.start()]):
+        if rxc.search(r"\b(?:to|onto|on\s+top\s+of|from)\s*$", t[max(0, m.start() - 12):m.start()]):
             continue  # "add 5 robots to the 10 we have": the 10 restates the current count (embedded._robots_restated)
         if not f.is_used(m.start(g)) and v == int(v) and v > 0:
             f.robots_abs.append((m.start(g), int(v)))
@@ -119,8 +120,8 @@ def extract(t: str, f: _Found) -> None:
             f.used.append(m.span(g))
     for m in _TOTAL.finditer(t):
         n = _TOTAL_NUM.match(t, m.end())
-        clause = re.split(r"[.;!?]", t[max(0, m.start() - 50):m.start()])[-1]
-        if n and not f.is_used(n.start(1)) and re.search(r"\b" + ROBOT + r"\b", clause) and not re.search(RATEW + "|" + UNIT, clause):
+        clause = rxc.split(r"[.;!?]", t[max(0, m.start() - 50):m.start()])[-1]
+        if n and not f.is_used(n.start(1)) and rxc.search(r"\b" + ROBOT + r"\b", clause) and not rxc.search(RATEW + "|" + UNIT, clause):
             f.robots_abs.append((n.start(1), int(float(n.group(1)))))
             f.used.append(n.span(1))
     for m in _COUNT_HELD.finditer(t):

@@ -13,6 +13,7 @@ import re
 from typing import Any, Optional
 
 from lucid_core.agent.parse_vocab import COUNTW, NUM, RATEW, ROBOT, UNIT, _DOWN, _UP, _Found, _to_mbps
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 # "from the current 10", "down from 10 Mbps": the value a change starts from
 _FROM_BASE = re.compile(r"\b(?:(up|down)\s+)?from\s+(?:the\s+|our\s+)?(?:current|present|existing|today'?s|old)?\s*"
@@ -28,22 +29,22 @@ def consume_bases(t: str, f: _Found) -> None:
     """Marks the stated base of a change ("down from the current 10") used, so it is not read as
     a second value or a unit-less number, and records it in ``f.bases`` with the field of the
     clause (the rate when a rate word or unit is near, else the robot count)."""
-    for m in re.finditer(r"(?<=[(,])\s*" + NUM + r"\s+(?:now|currently|today|at\s+present|at\s+the\s+moment)\b(?!\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))", t):
+    for m in rxc.finditer(r"(?<=[(,])\s*" + NUM + r"\s+(?:now|currently|today|at\s+present|at\s+the\s+moment)\b(?!\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))", t):
         if not f.is_used(m.start(1)):  # "(fourteen now, 25 at most)": the current value restated
             f.used.append(m.span(1))
     for m in _FROM_BASE.finditer(t):
         if f.is_used(m.start(2)):
             continue
-        clause = re.split(r"[.;!?]", t[max(0, m.start() - 60):m.start()])[-1]
-        if not (m.group(1) or re.search(r"\b(?:current|present|existing|today'?s|old)\b", m.group(0))
-                or re.search(r"\b(?:" + COUNTW + "|" + RATEW + r")\s*$", t[max(0, m.start() - 30):m.start()])):
+        clause = rxc.split(r"[.;!?]", t[max(0, m.start() - 60):m.start()])[-1]
+        if not (m.group(1) or rxc.search(r"\b(?:current|present|existing|today'?s|old)\b", m.group(0))
+                or rxc.search(r"\b(?:" + COUNTW + "|" + RATEW + r")\s*$", t[max(0, m.start() - 30):m.start()])):
             continue  # "from 10 to 15 robots" is a range (the range rules read it)
-        is_rate = bool(m.group(3)) or bool(re.search(r"\b" + RATEW + r"\b|" + UNIT, clause[-40:]))
+        is_rate = bool(m.group(3)) or bool(rxc.search(r"\b" + RATEW + r"\b|" + UNIT, clause[-40:]))
         v = _to_mbps(float(m.group(2)), m.group(3)) if (is_rate and m.group(3)) else float(m.group(2))
         f.bases.append((m.start(), "rate" if is_rate else "robots", v))
         f.used.append(m.span())
-        if not is_rate and not re.search(r"\b(?:" + _UP + "|" + _DOWN + r")\w*\b", clause) or (
-                not is_rate and re.search(r"\b(?:don'?t|do\s+not|never|not)\s+\w+\s+(?:the\s+)?(?:" + COUNTW + r")\s*$", clause)):
+        if not is_rate and not rxc.search(r"\b(?:" + _UP + "|" + _DOWN + r")\w*\b", clause) or (
+                not is_rate and rxc.search(r"\b(?:don'?t|do\s+not|never|not)\s+\w+\s+(?:the\s+)?(?:" + COUNTW + r")\s*$", clause)):
             f.robots_abs.append((m.start(), int(v)))  # "don't reduce the fleet from 13": the count is 13
 
 
@@ -52,7 +53,7 @@ def direction_conflicts(t: str, f: _Found, state: Any) -> None:
     14" from 10: the verb's direction contradicts the target."""
     for m in _TO_N_FIELD.finditer(t):
         # "increase to 6 robots", "lower to 9 Mbps": the field named after the target
-        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
         is_rate = bool(m.group(3))
         target = _to_mbps(float(m.group(2)), m.group(3)) if is_rate else float(m.group(2))
         base = state.rate_mbps if is_rate else state.robots
@@ -62,8 +63,8 @@ def direction_conflicts(t: str, f: _Found, state: Any) -> None:
     for m in _TO_TARGET.finditer(t):
         if m.group(3):
             up = m.group(3).strip() == "up"  # "bring the robot count down to 12": the particle gives the direction
-        elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
-            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        elif rxc.match(_UP, m.group(1)) or rxc.match(_DOWN, m.group(1)):
+            up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
         else:
             continue  # "set the rate to 10 Mbps": no direction stated
         is_rate = bool(m.group(2)) or bool(m.group(5))
@@ -135,11 +136,11 @@ def end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], ra
     """"Double the fleet, but the total must stay below what we have now": the stated end state
     contradicts the resolved value."""
     for m in _END_STATE.finditer(t):
-        if re.search(r"\d\s*$", t[max(0, m.start() - 4):m.start()]):
+        if rxc.search(r"\d\s*$", t[max(0, m.start() - 4):m.start()]):
             continue  # "2 Mbps above the current rate" is a relative change, not an end state
-        down = bool(re.match(r"below|under|less|fewer|smaller|lower", m.group(2)))
+        down = bool(rxc.match(r"below|under|less|fewer|smaller|lower", m.group(2)))
         subject = m.group(1) or ""
-        is_rate = bool(re.match(RATEW, subject)) if subject else not re.search(ROBOT + r"|fleet|count", m.group(0))
+        is_rate = bool(rxc.match(RATEW, subject)) if subject else not rxc.search(ROBOT + r"|fleet|count", m.group(0))
         new, old = (rate, state.rate_mbps) if is_rate else (robots, state.robots)
         if new is None or old is None:
             continue
@@ -181,15 +182,15 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
             f.conflicts.append(f"'{m.group(0)}': two robot counts")
     hi, lo = _RATE_MAX.search(t), _RATE_MIN.search(t)
     # "the highest rate; if even the lowest rate fails, ...": a fallback, not a second objective
-    if hi and lo and not re.search(r"\b(?:if|when|even|unless)\b", t[min(hi.end(), lo.end()):max(hi.start(), lo.start())]):
+    if hi and lo and not rxc.search(r"\b(?:if|when|even|unless)\b", t[min(hi.end(), lo.end()):max(hi.start(), lo.start())]):
         f.conflicts.append("asks for the highest and the lowest rate")
     if max_count and _COUNT_MIN.search(t):
         f.conflicts.append("asks for as many and as few robots as possible")
     # set P: "Maximise the number of robots while keeping the fleet at 8"
-    if max_count and re.search(r"\b(?:keep|hold|fix|lock|pin)\w*\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+(?:at|to)\s+\d", t):
+    if max_count and rxc.search(r"\b(?:keep|hold|fix|lock|pin)\w*\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\s+(?:at|to)\s+\d", t):
         f.conflicts.append("holds the fleet at a count and maximises it")
     # set P: "Keep everything exactly as it is and double the fleet"
-    if re.search(r"\bkeep\s+everything\s+(?:exactly\s+)?(?:as\s+it\s+is|as\s+is|the\s+same|unchanged|where\s+it\s+is)\b", t) \
+    if rxc.search(r"\bkeep\s+everything\s+(?:exactly\s+)?(?:as\s+it\s+is|as\s+is|the\s+same|unchanged|where\s+it\s+is)\b", t) \
             and (f.robots_ops or f.rate_ops or any(v != state.robots for _, v in f.robots_abs)
                  or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
         f.conflicts.append("keeps everything as it is and changes it")
@@ -197,7 +198,7 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
     # round 29 (set Z3): "run 12 robots at 11 Mbps? Drop robots if you have to, but don't touch the
     # rate": after a relaxation, "don't touch the rate" keeps the stated rate from giving; only a
     # relative change of the rate contradicts it
-    touch = ru and re.match(r"(?:don'?t|do\s+not|never)\s", ru.group(0)) and re.search(r"\bif\s+(?:you\s+|we\s+)?(?:have\s+to|must|need\s+to|needed|necessary)\b[^.;]{0,12}$", t[:ru.start()])
+    touch = ru and rxc.match(r"(?:don'?t|do\s+not|never)\s", ru.group(0)) and rxc.search(r"\bif\s+(?:you\s+|we\s+)?(?:have\s+to|must|need\s+to|needed|necessary)\b[^.;]{0,12}$", t[:ru.start()])
     if ru and not in_fallback(t, ru.start()) and (f.rate_ops or (not touch and any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs))):
         f.conflicts.append("says the rate stays unchanged and changes it")
     if _COUNT_UNCHANGED.search(t) and (f.robots_ops or any(v != state.robots for _, v in f.robots_abs)):
@@ -206,8 +207,8 @@ def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> Non
     if same and not in_fallback(t, same.start()):
         ch = _RATE_VAGUE_CHANGE.search(t, same.end())
         # "same rate, ..., lower bandwidth if needed": a conditional relaxation, not a change
-        if ch and not in_fallback(t, ch.start()) and not re.match(r"[^.;!?]{0,20}?\b(?:if|when|should|unless|in\s+case)\b", t[ch.end():]) \
-                and not re.search(r"\bif\s+(?:needed|necessary|required|need\s+be|it\s+comes\s+to\s+that)\b[^.;]{0,10}$", t[:ch.start()]):  # set W
+        if ch and not in_fallback(t, ch.start()) and not rxc.match(r"[^.;!?]{0,20}?\b(?:if|when|should|unless|in\s+case)\b", t[ch.end():]) \
+                and not rxc.search(r"\bif\s+(?:needed|necessary|required|need\s+be|it\s+comes\s+to\s+that)\b[^.;]{0,10}$", t[:ch.start()]):  # set W
             f.conflicts.append("keeps the rate the same and changes it")
 
 
@@ -219,7 +220,7 @@ def change_with_target(t: str, f: _Found, state: Any) -> None:
         return
     o = min(p for p, _, _ in f.rate_ops)
     for p, v, q in f.rate_abs:
-        if q or p <= o or re.search(r"[.;!?]", t[o:p]) or not re.search(r"(?:,|\b(?:down|up|back|so|i\.?e\.?|that\s+is|making\s+it|giving|meaning))\s*(?:to\s+)?$|\bto\s+$", t[max(0, p - 14):p]):
+        if q or p <= o or rxc.search(r"[.;!?]", t[o:p]) or not rxc.search(r"(?:,|\b(?:down|up|back|so|i\.?e\.?|that\s+is|making\s+it|giving|meaning))\s*(?:to\s+)?$|\bto\s+$", t[max(0, p - 14):p]):
             continue
         cur = state.rate_mbps
         for _, op, x in sorted(f.rate_ops):
@@ -268,7 +269,7 @@ _FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point|the\s+(?:radio|netwo
 
 def in_fallback(t: str, pos: int) -> bool:
     """Whether ``pos`` lies in a clause that says what to do when the point fails."""
-    sentence = re.split(r"[.!?]\s", t[:pos])[-1]
+    sentence = rxc.split(r"[.!?]\s", t[:pos])[-1]
     return bool(_FALLBACK.search(sentence))
 
 
@@ -326,7 +327,7 @@ def maximised_and_minimised(t: str, f: _Found, max_rate: bool) -> None:
     # set K: "push the rate as high as it'll go ..., but I also want the rate as low as possible"
     # (a fallback "if even the lowest rate fails" is no second objective)
     lo = _RATE_MIN.search(t)
-    if max_rate and lo and not re.search(r"\b(?:if|when|even|unless|otherwise|else)\b", t[max(0, lo.start() - 30):lo.start()]):
+    if max_rate and lo and not rxc.search(r"\b(?:if|when|even|unless|otherwise|else)\b", t[max(0, lo.start() - 30):lo.start()]):
         f.conflicts.append("asks for the highest and the lowest rate")
 
 
@@ -441,14 +442,14 @@ def vague_both_ways(t: str, f: _Found, state: Any, max_rate: bool, max_count: bo
         f.conflicts.append(f"raises and lowers the robot count ('{m.group(0)}')")
         return
     m = _NOTHING_CHANGED.search(t)
-    if m and re.match(r"\s+(?:if|when|unless|in\s+case|should)\b", t[m.end():]):
+    if m and rxc.match(r"\s+(?:if|when|unless|in\s+case|should)\b", t[m.end():]):
         m = None  # set A: "don't change anything if it fails": a fallback, not a hold
     if m and not in_fallback(t, m.start()) and (f.robots_ops or f.rate_ops or any(v != state.robots for _, v in f.robots_abs)
               or any(abs(v - state.rate_mbps) > 1e-9 for _, v, _ in f.rate_abs)):
         f.conflicts.append(f"'{m.group(0)}' but changes a value")
         return
     m = _RATE_STRICT_HOLD.search(t)
-    if m and (any(p > m.end() for p, _ in relax_q) or re.search(r"\b(?:lower|reduce|drop|cut|trim|relax)\s+it\s+(?:if|when|should)\b", t[m.end():])):
+    if m and (any(p > m.end() for p, _ in relax_q) or rxc.search(r"\b(?:lower|reduce|drop|cut|trim|relax)\s+it\s+(?:if|when|should)\b", t[m.end():])):
         f.conflicts.append(f"'{m.group(0)}' and lowers it if needed")
         return
     if max_count and _COUNT_MINIMISED.search(t):

@@ -14,6 +14,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import ROBOT, UNIT
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 # a cue that the value right after it replaces an earlier value of the same field
 _CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\boverride\s*:|,\s*correction\s*,|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
@@ -100,10 +101,10 @@ def _field(m: re.Match) -> str | None:
     if m.group(3):
         return "robots"
     before = m.string[max(0, m.start() - 20):m.start()]
-    if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:cut|bring|set|take|drop|reduce|grow|raise|increase|shrink|scale|trim)\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:(?:down\s+|up\s+|back\s+)?to|at|:|=|of)\s*$", before):  # round 34 (set Z8): "cut the fleet to 12, no wait, 13"  # round 32 (set Z6): "robots to 10"
+    if rxc.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:cut|bring|set|take|drop|reduce|grow|raise|increase|shrink|scale|trim)\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:(?:down\s+|up\s+|back\s+)?to|at|:|=|of)\s*$", before):  # round 34 (set Z8): "cut the fleet to 12, no wait, 13"  # round 32 (set Z6): "robots to 10"
         return "robots"
     # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
-    if re.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
+    if rxc.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
         return "rate"
     return None
 
@@ -159,7 +160,7 @@ def apply_corrections(t: str) -> str:
             t = t[:b.start(1)] + m.group(1) + t[b.end(1):m.start()] + " " + t[m.end():]
     t = _THEN_GO_WITH.sub(lambda m: f"{m.group(4)} {m.group(2)} " if m.group(4) in (m.group(1), m.group(3)) else m.group(0), t)
     for m in reversed(list(_IGNORE_BARE.finditer(t))):
-        earlier = list(re.finditer(r"(?<![\w.])" + re.escape(m.group(1)) + r"\s*(?:" + UNIT + r"|" + ROBOT + r")\b", t[:m.start()]))
+        earlier = list(rxc.finditer(r"(?<![\w.])" + re.escape(m.group(1)) + r"\s*(?:" + UNIT + r"|" + ROBOT + r")\b", t[:m.start()]))
         if earlier:
             e = earlier[-1]
             t = t[:e.start()] + " " + t[e.end():m.start()] + " " + t[m.end():]
@@ -169,7 +170,7 @@ def apply_corrections(t: str) -> str:
     t = _USUAL_DROPPED.sub(lambda m: m.group(0)[: m.start(1) - m.start()] + "value", t)
     for m in reversed(list(_NOT_OLD.finditer(t))):
         # the withdrawn value, stated earlier with a unit, takes the new one; the "X, not Y" is dropped
-        old = [o for o in re.finditer(r"(?<![\w.])" + re.escape(m.group(3)) + r"\s*(?:" + UNIT + r")(?!\w)", t[:m.start()])]
+        old = [o for o in rxc.finditer(r"(?<![\w.])" + re.escape(m.group(3)) + r"\s*(?:" + UNIT + r")(?!\w)", t[:m.start()])]
         if old:
             o = old[-1]
             t = t[:o.start()] + f"{m.group(1)} {m.group(2)}" + t[o.end():m.start()] + t[m.end():]
@@ -193,7 +194,7 @@ def apply_corrections(t: str) -> str:
             if fld == "robots" and not new.group(3) and "." in new.group(1) and any(_field(o) == "rate" for o in olds):
                 fld = "rate"  # round 32 (set Z6): "9 robots. Rate 8 Mbps. Oh wait, 8.5": a fraction is no count
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
-            if old is None and olds and fld and not _field(olds[-1]) and re.fullmatch(r"[\s,;:-]*", t[olds[-1].end():cue.start()]):
+            if old is None and olds and fld and not _field(olds[-1]) and rxc.fullmatch(r"[\s,;:-]*", t[olds[-1].end():cue.start()]):
                 old = olds[-1]  # set M: "at 12, I mean at 10 Mbps": the bare value right before the cue
             if fld is None or old is None:
                 continue
@@ -201,7 +202,7 @@ def apply_corrections(t: str) -> str:
             repl = new.group(0) if (new.group(2) or new.group(3)) else new.group(1) + t[old.end(1):old.end()]
             # "Wait no, 19 robots, and 5.5 Mbps": a second value of the other field, listed right
             # after the corrected one, corrects that field too (set I); it gets a cue of its own
-            nxt = re.match(r"\s*(?:[,.]\s*|\s)(?:and\s+|&\s*)?(?=\d)", t[new.end():])  # set L: "5 Mbps. And 13 robots"
+            nxt = rxc.match(r"\s*(?:[,.]\s*|\s)(?:and\s+|&\s*)?(?=\d)", t[new.end():])  # set L: "5 Mbps. And 13 robots"
             if nxt:
                 other = _VALUE.match(t, new.end() + nxt.end())
                 if other and _field(other) and _field(other) != fld:

@@ -29,28 +29,29 @@ from lucid_core.agent.state import OperatingState
 
 from lucid_core.agent.parse_vocab import (  # noqa: F401 (shared vocabulary)
     ROBOT, COUNTW, RATEW, UNIT, NUM, NEG, _UNITS_TO_MBPS, _NUMBER_WORDS, _TENS, _LABEL_BEFORE, _LABEL_LIST, _LABEL_AFTER, _Found, _FR, _FRACTION, _frac, _to_mbps, _UP, _DOWN, _ADD, _ADD_WEAK, _REMOVE, _COND)
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 # --------------------------------------------------------------------------------------------
 # normalisation
 
 
 def _words_to_numbers(t: str) -> str:
-    t = re.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
+    t = rxc.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
     # round 32 (set Z6): "beyond two dozen" (a multiple of a dozen is one number)
-    t = re.sub(r"\b(two|three|four|\d+)\s+dozen\b", lambda m: str(12 * ({"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1)))), t)
-    t = re.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
-    t = re.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
-    t = re.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
-    t = re.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
+    t = rxc.sub(r"\b(two|three|four|\d+)\s+dozen\b", lambda m: str(12 * ({"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1)))), t)
+    t = rxc.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
+    t = rxc.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
+    t = rxc.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
+    t = rxc.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
 
     def rep(m: re.Match) -> str:
         a, b = m.group(1), m.group(2)
         return str(_NUMBER_WORDS[a] + (_NUMBER_WORDS[b] if b else 0))
 
-    t = re.sub(r"\b(" + "|".join(_TENS) + r")(?:[\s-]+(one|two|three|four|five|six|seven|eight|nine))?\b", rep, t)
+    t = rxc.sub(r"\b(" + "|".join(_TENS) + r")(?:[\s-]+(one|two|three|four|five|six|seven|eight|nine))?\b", rep, t)
     # "one" is a number only before a count/unit word ("one more robot"), not in "every one of"
-    t = re.sub(r"\bone\b(?!\s+(?:more|fewer|less|extra|additional|new|" + ROBOT + r"|" + UNIT + r"))", "\x01", t)
-    t = re.sub(r"\b(" + "|".join(k for k in _NUMBER_WORDS if k not in _TENS) + r")\b()",
+    t = rxc.sub(r"\bone\b(?!\s+(?:more|fewer|less|extra|additional|new|" + ROBOT + r"|" + UNIT + r"))", "\x01", t)
+    t = rxc.sub(r"\b(" + "|".join(k for k in _NUMBER_WORDS if k not in _TENS) + r")\b()",
                lambda m: str(_NUMBER_WORDS[m.group(1)]), t)
     return t.replace("\x01", "one")
 
@@ -60,61 +61,61 @@ def normalise(text: str) -> str:
     t = text.lower()
     t = t.translate(str.maketrans({"\u2019": "'", "\u2018": "'", "\u201c": '"', "\u201d": '"',
                                    "\u2013": "-", "\u2014": " - ", "\u00a0": " ", "\u2212": "-"}))
-    t = re.sub(r"(\d),(\d{3})\b", r"\1\2", t)
+    t = rxc.sub(r"(\d),(\d{3})\b", r"\1\2", t)
     t = german_words.translate(t)  # "Wie viele Roboter schaffen wir bei 6 Mbit/s?"
     t = unit_spacing.fold(t)  # "3 mega bit per second", "8 megs up"
     t = typo_rules.fix_typos(t)
-    t = re.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
-    t = re.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
-    t = re.sub(r"(?<![\w'])'?em\b(?=\s+(?:all|both|running|moving|going|on|in|off|out|at|to)\b)", "them", t)  # round 34 (set Z8): "keep em all moving"
-    t = re.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
-    t = re.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
+    t = rxc.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
+    t = rxc.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
+    t = rxc.sub(r"(?<![\w'])'?em\b(?=\s+(?:all|both|running|moving|going|on|in|off|out|at|to)\b)", "them", t)  # round 34 (set Z8): "keep em all moving"
+    t = rxc.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
+    t = rxc.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
     # round 33 (set Z7): "cut their rate by a third", "bring 5 robots back online"
-    t = re.sub(r"\b(cut|lower|reduce|raise|increase|boost|bump|drop|trim|double|halve|triple|slash|lift)\s+(?:their|its|our|each\s+robot'?s)\s+(?=(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bitrate|bit\s+rate)\b)", r"\1 the ", t)
-    t = re.sub(r"\bbring\s+(\d+)\s+(?:more\s+)?(robots?|bots?|amrs?|units?)\s+back(?:\s+(?:online|in|on(?:\s+the\s+floor|line)?|into\s+service|to\s+the\s+floor))?\b", r"add \1 \2", t)
-    t = re.sub(r"\bper[- ](?:bot|amr|unit)\b(?=\s+(?:rate|bit\s*rate|bandwidth|throughput|uplink|data\s+rate|speed))", "per-robot", t)
-    t = re.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
+    t = rxc.sub(r"\b(cut|lower|reduce|raise|increase|boost|bump|drop|trim|double|halve|triple|slash|lift)\s+(?:their|its|our|each\s+robot'?s)\s+(?=(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bitrate|bit\s+rate)\b)", r"\1 the ", t)
+    t = rxc.sub(r"\bbring\s+(\d+)\s+(?:more\s+)?(robots?|bots?|amrs?|units?)\s+back(?:\s+(?:online|in|on(?:\s+the\s+floor|line)?|into\s+service|to\s+the\s+floor))?\b", r"add \1 \2", t)
+    t = rxc.sub(r"\bper[- ](?:bot|amr|unit)\b(?=\s+(?:rate|bit\s*rate|bandwidth|throughput|uplink|data\s+rate|speed))", "per-robot", t)
+    t = rxc.sub(r"\b(?:i\.e\.|e\.g\.|viz\.)\s*,?", "that is ", t)  # set S: "Same fleet size, i.e. 14, ..."  # set Q: "the top sustainable UL per unit"
     # "one" as a pronoun ("a faster one") is rare in these requests; "one more robot" is common
     # vague counts spelled with number words are vague, not numbers ("give up a robot or two")
-    t = re.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
-    t = re.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
-    t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
-    t = re.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
-    t = re.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
-    t = re.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
-    t = re.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)
-    t = re.sub(r"\b(?:a|one)\s+quarter\s+(?:of\s+a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.25 \1", t)  # round 34 (set Z8): "a quarter megabyte per second"  # "an extra half megabyte per second"
+    t = rxc.sub(r"\b(?:a|one)\s+(robot|amr|bot|unit)\s+or\s+two\b", r"a few \1s", t)
+    t = rxc.sub(r"\bone\s+or\s+two\s+(?=" + ROBOT + r"\b)", "a few ", t)
+    t = rxc.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(robot|amr|unit|vehicle|bot)\s+(?:less|fewer)\b", r"no \1 dropped", t)
+    t = rxc.sub(r"\b(?:not|never)\s+(?:one|a\s+single|1)\s+(?:less|fewer)\s+(robot|amr|unit|vehicle|bot)\b", r"no \1 dropped", t)
+    t = rxc.sub(r"\bone\s+and\s+a\s+half\b", "1.5", t)
+    t = rxc.sub(r"\bon\s+top\s+of\b", "added to", t)  # "20 % on top of the rate" is a raise, not the top rate
+    t = rxc.sub(r"(?<!and\s)(?<!and\sa\s)\b(?:a\s+)?half\s+(?:a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.5 \1", t)
+    t = rxc.sub(r"\b(?:a|one)\s+quarter\s+(?:of\s+a\s+)?(megabytes?|megabits?|mbps|mb/s|meg)\b", r"0.25 \1", t)  # round 34 (set Z8): "a quarter megabyte per second"  # "an extra half megabyte per second"
     t = _words_to_numbers(t)
-    t = re.sub(r"\b(\d+(?:\.\d+)?)\s*\(\s*\1\s*\)", r"\1", t)  # round 29 (set Z2): "the 7 (seven) bots" states one count
+    t = rxc.sub(r"\b(\d+(?:\.\d+)?)\s*\(\s*\1\s*\)", r"\1", t)  # round 29 (set Z2): "the 7 (seven) bots" states one count
     # round 29 (set Z): "add 2 robots (so 14)" restates the total; "rate stays 6" is the rate's own value
-    t = re.sub(r"\(\s*(?:so|=|that'?s|making(?:\s+it)?|giving)\s+(\d+)\s*(?:in\s+total|total)?\s*\)", r"(\1 in total)", t)
-    t = re.sub(r"\b((?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bitrate))\s+(stays|remains|holds|unchanged)\s+(?=\d+(?:\.\d+)?\b(?!\s*(?:%|" + ROBOT + r")))", r"\1 \2 at ", t)
+    t = rxc.sub(r"\(\s*(?:so|=|that'?s|making(?:\s+it)?|giving)\s+(\d+)\s*(?:in\s+total|total)?\s*\)", r"(\1 in total)", t)
+    t = rxc.sub(r"\b((?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bitrate))\s+(stays|remains|holds|unchanged)\s+(?=\d+(?:\.\d+)?\b(?!\s*(?:%|" + ROBOT + r")))", r"\1 \2 at ", t)
     # "two-thirds", "one-third" (set G read the 2 of "2-thirds" as a count): the fraction rules
     # know the spaced form
-    t = re.sub(r"\b(\d|one|a)\s*-\s*(third|quarter|fifth|tenth)(s?)\b", r"\1 \2\3", t)
+    t = rxc.sub(r"\b(\d|one|a)\s*-\s*(third|quarter|fifth|tenth)(s?)\b", r"\1 \2\3", t)
     t = relative_extra.rewrite(t)
     t = bound_phrases.rewrite(t)  # "don't plan for more than 12": an upper bound
     # "not 10 Mbps anymore, go to 7 Mbps": the discarded value is no request
-    t = re.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
-    t = re.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
-    t = re.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
+    t = rxc.sub(r"\b(?:not|no\s+longer)\s+\d+(?:\.\d+)?\s*" + UNIT + r"\s+(?:any\s*more|any\s+longer)\b", " ", t)
+    t = rxc.sub(r"\b(\d+)\s+point\s+(\d+)\b", r"\1.\2", t)  # "nine point five megabits"
+    t = rxc.sub(r"(\d)\s*-\s*(?=" + ROBOT + r"\b)", r"\1 ", t)
     # "not 10 robots - 13": the correction replaces the negated value and takes its unit
-    t = re.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
+    t = rxc.sub(r"\bnot\s+\d+(?:\.\d+)?\s*(" + ROBOT + "|" + UNIT + r")\s*(?:-|,|but)\s*(\d+(?:\.\d+)?)\b(?!\s*(?:" + ROBOT + "|" + UNIT + "))",
                r"\2 \1", t)
     # "ignore the old 15 Mbps target, 10 is enough": the replacement takes the discarded value's unit
-    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old\s+|previous\s+|earlier\s+|former\s+)?\d+(?:\.\d+)?\s*("
+    t = rxc.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old\s+|previous\s+|earlier\s+|former\s+)?\d+(?:\.\d+)?\s*("
                + UNIT + r")(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?\s*[,;:-]?\s*(?:go\s+with\s+|use\s+|make\s+it\s+|now\s+|instead\s+)?"
                r"(\d+(?:\.\d+)?)\b(?!\s*(?:" + UNIT + "|" + ROBOT + r"|%))", r" \2 \1", t)
     # "ignore the 15 Mbps target from yesterday": a discarded target named by its noun
-    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+|that\s+|my\s+)?\d+(?:\.\d+)?\s*" + UNIT
+    t = rxc.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+|that\s+|my\s+)?\d+(?:\.\d+)?\s*" + UNIT
                + r"\s+(?:target|value|setting|requirement|goal|figure|plan|idea)\b(?:\s+(?:from|of)\s+(?:yesterday|before|earlier|last\s+\w+|this\s+morning))?", " ", t)
-    t = re.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
+    t = rxc.sub(r"\b(?:ignore|forget|scrap|drop|disregard|never\s+mind)\s+(?:the\s+)?(?:old|previous|earlier|former)\s+\d+(?:\.\d+)?\s*"
                + UNIT + r"(?:\s+(?:target|value|rate|setting|requirement|goal|figure))?", " ", t)
-    t = re.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
+    t = rxc.sub(r"\b(\d+)\s+and\s+a\s+half\b", lambda m: str(int(m.group(1)) + 0.5), t)  # "12-robot fleet" -> "12 robot fleet"
     t = metadata_rules.strip(t)  # "[TICKET #4412] ... Priority: P2": ids and triage levels are no values
     t = notation_rules.rewrite(t)  # "robots=7", "Rate: 8", "N_max = 20", "Limit 12", numbered lists
     t = correction_rules.apply_corrections(t)  # "8 Mbps. Actually, 7 Mbps": the last value wins
-    t = re.sub(r"[ \t]+", " ", t)
+    t = rxc.sub(r"[ \t]+", " ", t)
     return t
 
 
@@ -122,110 +123,110 @@ def normalise(text: str) -> str:
 def _extract_rates(t: str, f: _Found) -> None:
     # percent changes of the rate: "raise the rate by 20%", "cut throughput 25 percent"
     # (the verb is the rate's own: no robot noun between them, "add 1 robot and cut the rate by 10%")
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r")\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r")\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
                          + NUM + r"\s*(?:%|percent)", t):
         if f.is_used(m.start(2)):
             continue  # "bump the rate up 50 percent": read by relative_extra already (set K)
-        sign = 1 if re.match(_UP, m.group(1)) else -1
+        sign = 1 if rxc.match(_UP, m.group(1)) else -1
         f.rate_ops.append((m.start(), "mul", 1 + sign * float(m.group(2)) / 100))
         f.take(m)
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|take|bring|move|knock)\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?"
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r"|take|bring|move|knock)\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?"
                          + RATEW + r"\s+(?:(up|down)\s+)?(?:by\s+)?" + NUM + r"\s*(" + UNIT + ")", t):
         if f.is_used(m.start(3)):
             continue  # set S: "push rate up by 4 megs" read by relative_rules already
         if m.group(2):
             sign = 1 if m.group(2) == "up" else -1
-        elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
-            sign = 1 if re.match(_UP, m.group(1)) else -1
+        elif rxc.match(_UP, m.group(1)) or rxc.match(_DOWN, m.group(1)):
+            sign = 1 if rxc.match(_UP, m.group(1)) else -1
         else:
             continue
         f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(3)), m.group(4))))
         f.take(m)
-    for m in re.finditer(r"\b(?:add|give\s+(?:each|every)\s+(?:robot\s+)?(?:another|an\s+extra))\s+" + NUM + r"\s*(" + UNIT + r")", t):
+    for m in rxc.finditer(r"\b(?:add|give\s+(?:each|every)\s+(?:robot\s+)?(?:another|an\s+extra))\s+" + NUM + r"\s*(" + UNIT + r")", t):
         if not f.is_used(m.start(1)):
             f.rate_ops.append((m.start(), "add", _to_mbps(float(m.group(1)), m.group(2))))
             f.take(m)
     fr = _FR
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?" + RATEW
                          + r"\s+(?:up\s+|down\s+)?by\s+" + fr + r"\b", t):
         if f.is_used(m.start()):
             continue  # read by relative_extra already
-        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
         x = _frac(m.group(2))
         f.rate_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)
-    for m in re.finditer(r"\b(add|take|remove|subtract|knock|shave)\s+" + NUM + r"\s*(?:%|percent)\s+(?:to|from|off)\s+(?:the\s+|each\s+robot'?s\s+)?"
+    for m in rxc.finditer(r"\b(add|take|remove|subtract|knock|shave)\s+" + NUM + r"\s*(?:%|percent)\s+(?:to|from|off)\s+(?:the\s+|each\s+robot'?s\s+)?"
                          r"(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         x = float(m.group(2)) / 100
         f.rate_ops.append((m.start(), "mul", 1 + x if m.group(1) == "add" else 1 - x))
         f.take(m)
-    for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\s+in\s+half\b", t):
+    for m in rxc.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\s+in\s+half\b", t):
         f.rate_ops.append((m.start(), "mul", 0.5))
         f.take(m)
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|bring|set|take)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r"|bring|set|take)\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW
                          + r"\s+to\s+" + _FR + r"\s+of\b", t):
         if f.is_used(m.start(2)):
             continue  # "cut the rate to two thirds of what it is now": read as a multiple already
         f.rate_ops.append((m.start(), "mul", _frac(m.group(2))))
         f.take(m)
-    for m in re.finditer(r"\b(?:shave|take|knock|cut|trim)\s+" + NUM + r"\s*(" + UNIT + r")\s+off\b", t):
+    for m in rxc.finditer(r"\b(?:shave|take|knock|cut|trim)\s+" + NUM + r"\s*(" + UNIT + r")\s+off\b", t):
         f.rate_ops.append((m.start(), "add", -_to_mbps(float(m.group(1)), m.group(2))))
         f.take(m)
-    for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + UNIT + r"\s+)?to\s+" + NUM + r"\s*(" + UNIT + r")", t):
+    for m in rxc.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + UNIT + r"\s+)?to\s+" + NUM + r"\s*(" + UNIT + r")", t):
         f.rate_abs.append((m.start(), _to_mbps(float(m.group(2)), m.group(3)), ""))
         f.take(m)
-    for m in re.finditer(r"\b(double|halve|triple)\s+(?:everything|both|it\s+all|all\s+of\s+it)\b", t):
+    for m in rxc.finditer(r"\b(double|halve|triple)\s+(?:everything|both|it\s+all|all\s+of\s+it)\b", t):
         x = {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]
         f.rate_ops.append((m.start(), "mul", x))
         f.robots_ops.append((m.start(), "mul", x))
         f.take(m)
-    for m in re.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+    for m in rxc.finditer(r"\btwice\s+(?:the\s+)?(?:current\s+|present\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         if f.is_used(m.start()):
             continue  # "the max count at twice the current rate": read by relative_rules already (set L)
         f.rate_ops.append((m.start(), "mul", 2.0))
         f.take(m)
-    for m in re.finditer(r"\b(double|halve|triple)\s+(?:the\s+|their\s+|its\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
+    for m in rxc.finditer(r"\b(double|halve|triple)\s+(?:the\s+|their\s+|its\s+|our\s+|each\s+robot'?s\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b", t):
         if f.is_used(m.start()):
             continue
         f.rate_ops.append((m.start(), "mul", {"double": 2.0, "halve": 0.5, "triple": 3.0}[m.group(1)]))
         f.take(m)
-    for m in re.finditer(NUM + r"\s*(" + UNIT + ")", t):
+    for m in rxc.finditer(NUM + r"\s*(" + UNIT + ")", t):
         if f.is_used(m.start()):
             continue
         val = _to_mbps(float(m.group(1)), m.group(2))
         before = t[max(0, m.start() - 60):m.start()]
         after = t[m.end():m.end() + 24]
-        clause_before = re.split(r"[.;!?]|\bthen\b|\band\b|,", before)[-1]
+        clause_before = rxc.split(r"[.;!?]|\bthen\b|\band\b|,", before)[-1]
         f.take(m)
-        if re.match(r"\s*(?:more|higher|faster|extra|up(?!\s+to\b)|above\s+(?:now|current))\b", after) or re.search(
+        if rxc.match(r"\s*(?:more|higher|faster|extra|up(?!\s+to\b)|above\s+(?:now|current))\b", after) or rxc.search(
                 r"\b(?:another|an\s+extra|an\s+additional|additional|extra)\s*$", before):
             f.rate_ops.append((m.start(), "add", val))
-        elif re.match(r"\s*(?:less|lower|slower|down|fewer)\b", after):
+        elif rxc.match(r"\s*(?:less|lower|slower|down|fewer)\b", after):
             f.rate_ops.append((m.start(), "add", -val))
-        elif re.search(r"\b(?:by|up|down)\s*$", before) and re.search(r"\b(?:" + _UP + "|" + _DOWN + r")", clause_before):
-            if re.search(r"\bdown\s*$", before) or (re.search(r"\b" + _DOWN, clause_before) and not re.search(r"\bup\s*$", before)):
+        elif rxc.search(r"\b(?:by|up|down)\s*$", before) and rxc.search(r"\b(?:" + _UP + "|" + _DOWN + r")", clause_before):
+            if rxc.search(r"\bdown\s*$", before) or (rxc.search(r"\b" + _DOWN, clause_before) and not rxc.search(r"\bup\s*$", before)):
                 f.rate_ops.append((m.start(), "add", -val))
-            elif re.search(r"\b" + _UP, clause_before):
+            elif rxc.search(r"\b" + _UP, clause_before):
                 f.rate_ops.append((m.start(), "add", val))
             else:
                 f.ambiguous.append(f"'by {m.group(0)}': up or down?")
         else:
             q = ""
-            if re.search(r"(?:at\s+least|no\s+less\s+than|minimum\s+(?:of\s+)?|min\.?\s+|not\s+below|a\s+floor\s+of|or\s+more)\s*$", before) \
-                    or re.match(r"\s*(?:or\s+(?:more|better|higher|above)|minimum|floor|at\s+least)\b", after):
+            if rxc.search(r"(?:at\s+least|no\s+less\s+than|minimum\s+(?:of\s+)?|min\.?\s+|not\s+below|a\s+floor\s+of|or\s+more)\s*$", before) \
+                    or rxc.match(r"\s*(?:or\s+(?:more|better|higher|above)|minimum|floor|at\s+least)\b", after):
                 q = "min"
-            elif re.search(r"(?:at\s+most|no\s+more\s+than|up\s+to|maximum\s+(?:of\s+)?|max\.?\s+|not\s+above|a\s+cap\s+of)\s*$", before) \
-                    or re.match(r"\s*(?:or\s+(?:less|lower|below)|max(?:imum)?|cap)\b", after):
+            elif rxc.search(r"(?:at\s+most|no\s+more\s+than|up\s+to|maximum\s+(?:of\s+)?|max\.?\s+|not\s+above|a\s+cap\s+of)\s*$", before) \
+                    or rxc.match(r"\s*(?:or\s+(?:less|lower|below)|max(?:imum)?|cap)\b", after):
                 q = "max"
-            elif re.search(r"\bexactly\s*$", before):
+            elif rxc.search(r"\bexactly\s*$", before):
                 q = "exact"
             f.rate_abs.append((m.start(), val, q))
 
 
 def _robots_range(t: str, f: _Found) -> None:
     """Rule: "from 10 to 15 robots": the target count."""
-    for m in re.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + ROBOT + r"\s+)?to\s+" + NUM + r"\s*" + ROBOT + r"?\b", t):
-        if m.group(0).rstrip().split()[-1].isdigit() and not re.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.end()]):
+    for m in rxc.finditer(r"\bfrom\s+" + NUM + r"\s*(?:" + ROBOT + r"\s+)?to\s+" + NUM + r"\s*" + ROBOT + r"?\b", t):
+        if m.group(0).rstrip().split()[-1].isdigit() and not rxc.search(r"\b" + ROBOT + r"|" + COUNTW, t[max(0, m.start() - 40):m.end()]):
             continue
         f.robots_abs.append((m.start(), int(float(m.group(2)))))
         f.take(m)
@@ -233,8 +234,8 @@ def _robots_range(t: str, f: _Found) -> None:
 
 def _robots_scaled(t: str, f: _Found) -> None:
     """Rule: "double the fleet", "halve the robot count": a factor."""
-    for m in re.finditer(r"\b(double|halve|triple|half)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
-        if m.group(1) == "half" and not re.match(r"half\s+the\b", m.group(0)):
+    for m in rxc.finditer(r"\b(double|halve|triple|half)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
+        if m.group(1) == "half" and not rxc.match(r"half\s+the\b", m.group(0)):
             continue  # "half the robots": a factor; "half robots" is not English for it
         if f.is_used(m.start()):
             continue
@@ -261,10 +262,10 @@ def _robots_fraction(t: str, f: _Found) -> None:
             (r"\b(" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+" + NUM + r"\s*(?:%|percent)\s+(?:more\s+|fewer\s+|extra\s+|of\s+the\s+)?"
              + r"(?:" + ROBOT + "|fleet)", "pct")]
     for p, kind in pats:
-        for m in re.finditer(p, t):
+        for m in rxc.finditer(p, t):
             if f.is_used(m.start()):
                 continue
-            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+            up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
             x = float(m.group(2)) / 100 if kind == "pct" else _frac(m.group(2))
             f.robots_ops.append((m.start(), "mul", 1 + x if up else 1 - x))
             f.take(m)
@@ -272,7 +273,7 @@ def _robots_fraction(t: str, f: _Found) -> None:
 
 def _robots_changed_by_or_to(t: str, f: _Found) -> None:
     """Rule: "increase the fleet by 3", "reduce the robot count by 2", "scale the fleet to 12"."""
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r"|scale|ramp|take|bring|move)\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r"|scale|ramp|take|bring|move)\w*\s+(?:the\s+|our\s+)?(?:active\s+)?(?:" + COUNTW + "|" + ROBOT
                          + r")(?:\s+(up|down))?\s+(by|to)\s+" + NUM + r"(?!\d|\.\d)(?!\s*(?:%|percent|" + UNIT + "))", t):
         if f.is_used(m.start(4)):
             continue
@@ -282,8 +283,8 @@ def _robots_changed_by_or_to(t: str, f: _Found) -> None:
         else:
             if m.group(2):
                 sign = 1 if m.group(2) == "up" else -1
-            elif re.match(_UP, m.group(1)) or re.match(_DOWN, m.group(1)):
-                sign = 1 if re.match(_UP, m.group(1)) else -1
+            elif rxc.match(_UP, m.group(1)) or rxc.match(_DOWN, m.group(1)):
+                sign = 1 if rxc.match(_UP, m.group(1)) else -1
             else:
                 f.ambiguous.append(f"'{m.group(0)}': up or down?")
                 continue
@@ -293,7 +294,7 @@ def _robots_changed_by_or_to(t: str, f: _Found) -> None:
 
 def _robots_set_to(t: str, f: _Found) -> None:
     """Rule: "set the robot count to 12", "fleet of 12", "count = 12": an absolute count."""
-    for m in re.finditer(r"\b" + COUNTW + r"\s*(?:to|of|=|:|at|is|back\s+to|equal\s+to|should\s+be|must\s+be|becomes)\s+"
+    for m in rxc.finditer(r"\b" + COUNTW + r"\s*(?:to|of|=|:|at|is|back\s+to|equal\s+to|should\s+be|must\s+be|becomes)\s+"
                          + NUM + r"(?!\d|\.\d|\s*(?:%|percent|times\b|x\b|" + UNIT + "))", t):
         if f.is_used(m.start(1)):
             continue
@@ -303,14 +304,14 @@ def _robots_set_to(t: str, f: _Found) -> None:
 
 def _robots_added(t: str, f: _Found) -> None:
     """Rule: "add 5 robots", "deploy another 3": an addition with a number."""
-    for m in re.finditer(r"\b(?:" + _ADD + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)?|" + _ADD_WEAK
+    for m in rxc.finditer(r"\b(?:" + _ADD + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)?|" + _ADD_WEAK
                          + r"\s+(?:in\s+|on\s+)?(?:another\s+|an?\s+(?:extra|additional)\s+)(?=\d))" + NUM
                          + r"\s+(?:more\s+|extra\s+|additional\s+|new\s+|further\s+)?" + ROBOT + r"?\b(?!\s*" + UNIT + ")", t):
-        if f.is_used(m.start(1)) or re.match(r"\s*(?:%|percent)", t[m.end():m.end() + 60]):
+        if f.is_used(m.start(1)) or rxc.match(r"\s*(?:%|percent)", t[m.end():m.end() + 60]):
             continue
-        if not re.search(ROBOT + r"\s*$", m.group(0)) and not re.match(r"\s*(?:more|extra|additional|new|further)\b", t[m.end(1):]):
+        if not rxc.search(ROBOT + r"\s*$", m.group(0)) and not rxc.match(r"\s*(?:more|extra|additional|new|further)\b", t[m.end(1):]):
             # "add 5" alone: only when robots are the topic of the sentence
-            if not re.search(r"\b" + ROBOT + r"\b|" + COUNTW, t) or re.search(r"\b" + RATEW, t[m.end():m.end() + 30]):
+            if not rxc.search(r"\b" + ROBOT + r"\b|" + COUNTW, t) or rxc.search(r"\b" + RATEW, t[m.end():m.end() + 30]):
                 continue
         f.robots_ops.append((m.start(), "add", float(m.group(1))))
         f.take(m)
@@ -318,14 +319,14 @@ def _robots_added(t: str, f: _Found) -> None:
 
 def _robots_more_fewer(t: str, f: _Found) -> None:
     """Rule: "5 more", "3 fewer robots": a signed change."""
-    for m in re.finditer(NUM + r"\s+(more|extra|additional|further|fewer|less)\b(?:\s+" + ROBOT + r")?", t):
+    for m in rxc.finditer(NUM + r"\s+(more|extra|additional|further|fewer|less)\b(?:\s+" + ROBOT + r")?", t):
         if f.is_used(m.start(1)):
             continue
-        if re.match(r"\s+(?:" + RATEW + r")\b", t[m.end():m.end() + 20]) and re.search(ROBOT, t[m.start(1):m.start(2)]):
+        if rxc.match(r"\s+(?:" + RATEW + r")\b", t[m.end():m.end() + 20]) and rxc.search(ROBOT, t[m.start(1):m.start(2)]):
             continue  # set T: "give our 12 robots more bandwidth": "more" is the rate's
-        if m.group(2) in ("less",) and not re.search(ROBOT, m.group(0)):
+        if m.group(2) in ("less",) and not rxc.search(ROBOT, m.group(0)):
             continue
-        if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]):
+        if rxc.match(r"\s*" + UNIT, t[m.end():m.end() + 60]):
             continue
         sign = -1 if m.group(2) in ("fewer", "less") else 1
         f.robots_ops.append((m.start(), "add", sign * float(m.group(1))))
@@ -334,7 +335,7 @@ def _robots_more_fewer(t: str, f: _Found) -> None:
 
 def _robots_up_down(t: str, f: _Found) -> None:
     """Rule: "go up 4 robots", "come down by 2 robots": a signed change."""
-    for m in re.finditer(r"\b(?:go|going|come|coming|move|step)\s+(up|down)\s+(?:by\s+)?" + NUM + r"\s+" + ROBOT + r"\b", t):
+    for m in rxc.finditer(r"\b(?:go|going|come|coming|move|step)\s+(up|down)\s+(?:by\s+)?" + NUM + r"\s+" + ROBOT + r"\b", t):
         if not f.is_used(m.start(2)):
             f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "up" else -1) * float(m.group(2))))
             f.take(m)
@@ -343,33 +344,33 @@ def _robots_up_down(t: str, f: _Found) -> None:
 def _robots_relative_more(t: str, f: _Found) -> None:
     """Rules: "2 robots fewer", "cut the fleet in half", "add a third more robots", "take 1 robot
     away", and the elliptical "increase the rate by 2 mbps and the fleet by 2" (the verb's sign)."""
-    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+" + ROBOT + r"\s+(fewer|less|more|extra)\b(?!\s+(?:" + RATEW + r")\b)", t):
+    for m in rxc.finditer(r"(?<![\w.])" + NUM + r"\s+" + ROBOT + r"\s+(fewer|less|more|extra)\b(?!\s+(?:" + RATEW + r")\b)", t):
         if not f.is_used(m.start(1)):  # (set T: "give our 12 robots more bandwidth": the "more" is the rate's)
             f.robots_ops.append((m.start(), "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))))
             f.take(m)
-    for m in re.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:" + COUNTW + "|" + ROBOT + r")\s+in\s+half\b", t):
+    for m in rxc.finditer(r"\b(?:cut|split|chop|reduce|slash)\s+(?:the\s+)?(?:" + COUNTW + "|" + ROBOT + r")\s+in\s+half\b", t):
         if not f.is_used(m.start()):
             f.robots_ops.append((m.start(), "mul", 0.5))
             f.take(m)
-    for m in re.finditer(r"\badd\s+" + _FR + r"\s+more\s+(?:" + ROBOT + r")\b", t):
+    for m in rxc.finditer(r"\badd\s+" + _FR + r"\s+more\s+(?:" + ROBOT + r")\b", t):
         if not f.is_used(m.start()):
             f.robots_ops.append((m.start(), "mul", 1 + _frac(m.group(1))))
             f.take(m)
-    for m in re.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?away\b", t):
+    for m in rxc.finditer(r"\btake\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?away\b", t):
         if not f.is_used(m.start(1)):
             f.robots_ops.append((m.start(), "add", -float(m.group(1))))
             f.take(m)
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b[^.;]{0,25}?\band\s+(?:the\s+)?(?:"
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b[^.;]{0,25}?\band\s+(?:the\s+)?(?:"
                          + COUNTW + "|" + ROBOT + r")\s+by\s+" + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "))", t):
         if not f.is_used(m.start(2)):
-            up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+            up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
             f.robots_ops.append((m.start(2), "add", (1 if up else -1) * float(m.group(2))))
             f.used.append(m.span(2))
 
 
 def _robots_another(t: str, f: _Found) -> None:
     """Rule: "another 4": an addition."""
-    for m in re.finditer(r"\banother\s+" + NUM + r"\b(?!\s*" + UNIT + ")", t):
+    for m in rxc.finditer(r"\banother\s+" + NUM + r"\b(?!\s*" + UNIT + ")", t):
         if f.is_used(m.start(1)):
             continue
         f.robots_ops.append((m.start(), "add", float(m.group(1))))
@@ -378,25 +379,25 @@ def _robots_another(t: str, f: _Found) -> None:
 
 def _robots_removed(t: str, f: _Found) -> None:
     """Rule: "remove 2 robots", "park 3 of them": a removal (not when conditional: a relax cue)."""
-    for m in re.finditer(r"\b" + _REMOVE + r"\s+(?:off\s+)?" + NUM + r"\s*(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")?\b", t):
+    for m in rxc.finditer(r"\b" + _REMOVE + r"\s+(?:off\s+)?" + NUM + r"\s*(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")?\b", t):
         if f.is_used(m.start(1)):
             continue
-        if re.match(r"\s*" + UNIT, t[m.end():m.end() + 60]) or re.search(r"\b(?:up\s+to|at\s+most)\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
+        if rxc.match(r"\s*" + UNIT, t[m.end():m.end() + 60]) or rxc.search(r"\b(?:up\s+to|at\s+most)\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
-        if re.match(r"pull\s+off\b", m.group(0)) and re.search(r"\b(?:can|could|to|we|might)\s+(?:we\s+)?$", t[max(0, m.start() - 12):m.start()]):
+        if rxc.match(r"pull\s+off\b", m.group(0)) and rxc.search(r"\b(?:can|could|to|we|might)\s+(?:we\s+)?$", t[max(0, m.start() - 12):m.start()]):
             continue  # "can we pull off 15 AMRs at 9 Mbps": manage, not remove (found on held-out set W, W-036)
-        if re.match(_COND, t[m.end():m.end() + 60]):
+        if rxc.match(_COND, t[m.end():m.end() + 60]):
             continue  # "drop 2 robots if needed": a relaxation cue, not an order
-        if not re.search(ROBOT + r"|them", m.group(0)) and not re.search(r"\b" + ROBOT + r"\b", t):
+        if not rxc.search(ROBOT + r"|them", m.group(0)) and not rxc.search(r"\b" + ROBOT + r"\b", t):
             continue
         f.robots_ops.append((m.start(), "add", -float(m.group(1))))
         f.take(m)
     # set K: "cut 3 robots", "we're dropping 4 robots for maintenance", "sending 4 robots off for
     # repairs": the verbs that also cut rates, and the progressive, need the robot noun
-    for m in re.finditer(r"\b(?:cut|cutting|trim|trimming|dropping|removing|parking|pulling|retiring|benching|idling|sidelining|losing|"
+    for m in rxc.finditer(r"\b(?:cut|cutting|trim|trimming|dropping|removing|parking|pulling|retiring|benching|idling|sidelining|losing|"
                          r"(?:send|sending)(?=\s+\d+\s+(?:of\s+them|" + ROBOT + r")\s+(?:off|away|out|back|home|to)\b))\s+" + NUM
                          + r"\s+(?:of\s+(?:the\s+|our\s+)?(?:them|" + ROBOT + r")|" + ROBOT + r")\b", t):
-        if f.is_used(m.start(1)) or re.match(_COND, t[m.end():m.end() + 60]) or _negated(t, m.start()):
+        if f.is_used(m.start(1)) or rxc.match(_COND, t[m.end():m.end() + 60]) or _negated(t, m.start()):
             continue
         f.robots_ops.append((m.start(), "add", -float(m.group(1))))
         f.take(m)
@@ -405,7 +406,7 @@ def _robots_removed(t: str, f: _Found) -> None:
 def _robots_taken_out(t: str, f: _Found) -> None:
     """Rule: "take 5 robots out of service": a removal."""
     # set H: "take 3 offline", "switch 2 of them off" ("put ten robots out there" deploys them)
-    for m in re.finditer(r"\b(?:(?:take|taking|takes|pull|pulling|pulls)\s+" + NUM + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:out|off|offline)|(?:put|send|switch)\s+" + NUM
+    for m in rxc.finditer(r"\b(?:(?:take|taking|takes|pull|pulling|pulls)\s+" + NUM + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:out|off|offline)|(?:put|send|switch)\s+" + NUM
                          + r"\s+(?:(?:of\s+them|" + ROBOT + r")\s+)?(?:offline|off))\b(?!\s*(?:" + UNIT + "))", t):
         g = 1 if m.group(1) is not None else 2
         if not f.is_used(m.start(g)):
@@ -415,19 +416,19 @@ def _robots_taken_out(t: str, f: _Found) -> None:
 
 def _robots_restated(t: str, f: _Found) -> None:
     """Rule: "add 5 to the 10 we have": the 10 restates the current count (consumed, no change)."""
-    for m in re.finditer(r"\b(?:to|on\s+top\s+of)\s+(?:the|our)\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:we\s+have|we've\s+got|already|existing|in\s+service|currently)", t):
+    for m in rxc.finditer(r"\b(?:to|on\s+top\s+of)\s+(?:the|our)\s+" + NUM + r"\s+(?:" + ROBOT + r"\s+)?(?:we\s+have|we've\s+got|already|existing|in\s+service|currently)", t):
         f.take(m)
 
 
 def _robots_single(t: str, f: _Found) -> None:
     """Rule: one robot without a number: "add a robot", "one more robot", "remove a robot"."""
-    for m in re.finditer(r"\b(?:(" + _ADD + "|" + _ADD_WEAK + r")\s+(?:another|one\s+more|an?\s+(?:extra|additional|new))|(" + _ADD + r")\s+(?:a|an|one)|another|1\s+more|(" + _REMOVE + r")\s+(?:a|an|one)|1\s+fewer)\s+(?:more\s+|extra\s+|new\s+)?(?:robot|amr|ue|agv|vehicle|bot)\b", t):
+    for m in rxc.finditer(r"\b(?:(" + _ADD + "|" + _ADD_WEAK + r")\s+(?:another|one\s+more|an?\s+(?:extra|additional|new))|(" + _ADD + r")\s+(?:a|an|one)|another|1\s+more|(" + _REMOVE + r")\s+(?:a|an|one)|1\s+fewer)\s+(?:more\s+|extra\s+|new\s+)?(?:robot|amr|ue|agv|vehicle|bot)\b", t):
         if f.is_used(m.start()):
             continue
         neg = m.group(3) is not None or "fewer" in m.group(0)
         if neg and _negated(t, m.start()):
             continue  # "never drop a robot": a keep cue, not a removal
-        if neg and re.search(r"\bthan\s+(?:to\s+)?$", t[max(0, m.start() - 10):m.start()]):
+        if neg and rxc.search(r"\bthan\s+(?:to\s+)?$", t[max(0, m.start() - 10):m.start()]):
             continue  # set N: "rather cut bandwidth than lose a robot": a preference, not a removal
         f.robots_ops.append((m.start(), "add", -1.0 if neg else 1.0))
         f.take(m)
@@ -435,11 +436,11 @@ def _robots_single(t: str, f: _Found) -> None:
 
 def _robots_absolute(t: str, f: _Found) -> None:
     """Rule: "12 robots", "all 15 amrs": an absolute count (labels like "robot 7" excepted)."""
-    for m in re.finditer(r"(?<![\w.])" + NUM + r"\s+(?:active\s+|total\s+|operating\s+|working\s+|of\s+the\s+|of\s+our\s+)?" + ROBOT + r"\b", t):
+    for m in rxc.finditer(r"(?<![\w.])" + NUM + r"\s+(?:active\s+|total\s+|operating\s+|working\s+|of\s+the\s+|of\s+our\s+)?" + ROBOT + r"\b", t):
         if f.is_used(m.start(1)):
             continue
         v = float(m.group(1))
-        if re.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
+        if rxc.search(r"\b" + _LABEL_BEFORE + r"\s*$", t[max(0, m.start(1) - 80):m.start(1)]):
             continue
         f.robots_abs.append((m.start(), int(v) if v == int(v) else -10**9))
         if v != int(v):
@@ -482,53 +483,53 @@ def _robots_in_context(t: str, f: _Found) -> None:
         v = float(m.group(1))
         if v != int(v) or v <= 0:
             continue
-        clause = re.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
+        clause = rxc.split(r"[.;!?]|\bbut\b", t[max(0, m.start() - 120):m.start()])[-1]
         before = clause[-45:]
         # "(20 max)", "20 at most" after a rate: a count bound, unless a rate word names the number
-        bound_after = re.match(r"\s*(?:max(?:imum)?|at\s+(?:the\s+)?most|tops|or\s+fewer)\b", t[m.end():]) and not re.search(RATEW + r"\s*(?:of\s+|at\s+|to\s+)?$", before)
+        bound_after = rxc.match(r"\s*(?:max(?:imum)?|at\s+(?:the\s+)?most|tops|or\s+fewer)\b", t[m.end():]) and not rxc.search(RATEW + r"\s*(?:of\s+|at\s+|to\s+)?$", before)
         rate_known = f.rate_abs or f.rate_ops or _RATE_FROM_STATE.search(t)  # "at the current rate, at most 10"
-        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or (rate_known and re.search(
+        if bound_after or _COUNT_BOUND_BEFORE.search(before) or _COUNT_BOUND_AFTER.match(t, m.end()) or (rate_known and rxc.search(
                 r"\b(?:up\s+to|at\s+most|no\s+more\s+than|max(?:imum)?(?:\s+of)?)\s*$", before)):
             f.robots_abs.append((m.start(), int(v)))  # "cap it at 30", "ceiling 16", "not exceeding 18"
             f.used.append(m.span(1))
             continue
-        if re.search(r"\bif\s*$", before) and re.match(r"\s+(?:can|could|will|would)\s+(?:still\s+)?(?:run|work|do|handle|manage|operate|cope|go)\b", t[m.end():]):
+        if rxc.search(r"\bif\s*$", before) and rxc.match(r"\s+(?:can|could|will|would)\s+(?:still\s+)?(?:run|work|do|handle|manage|operate|cope|go)\b", t[m.end():]):
             # set G: "let's see if 20 can run at 4 Mbps": the subject of "can run" is a robot count
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        if re.search(r"\bkeep\s*$", before) and re.match(r"\s*(?:[,;.]|and\b|$)", t[m.end():]) and (rate_known or re.search(RATEW, t)):
+        if rxc.search(r"\bkeep\s*$", before) and rxc.match(r"\s*(?:[,;.]|and\b|$)", t[m.end():]) and (rate_known or rxc.search(RATEW, t)):
             # set H: "Keep 16, forget the 8 Mbps target": a bare count kept beside a rate
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        if re.search(r"\bwe(?:'re|\s+are|\s+r)\s+(?:running|at|on)\s*$|\b(?:those|these)\s*$", before) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+        if rxc.search(r"\bwe(?:'re|\s+are|\s+r)\s+(?:running|at|on)\s*$|\b(?:those|these)\s*$", before) and not rxc.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
             # set J: "we're at 13 right now", "those 14 must all keep running": a count, not a rate
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        held_at = re.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$"
+        held_at = rxc.search(r"\b(?:keep|keeping|hold|holding|leave|fix|pin)\s+(?:the\s+|all\s+)?(?:robots?|amrs?|bots?)\s+at\s*$|\b(?:we|you)\s+(?:stay|remain|stick)\s+(?:at|with)\s*$"
                             r"|(?:^|[,;:.]\s*|\band\s+|\b(?:set|bring|change|move|put)\s+(?:the\s+)?)(?:robots?|fleet|robot\s+count|count)\s+to\s*$"
                             r"|\bif\s+(?:we|you)\s+(?:run|field|deploy|operate|keep)\s*$", before)
-        dropped_to = re.search(r"(?:^\s*|[.;,]\s*)(?:drop|cut|go|come|shrink|reduce|trim|scale|get)\s+(?:down\s+|back\s+)?to\s*$", before) \
-            and re.search(r"\b(\d+)\s+(?:running|on\s+the\s+floor|active|in\s+service|" + ROBOT + r")\b[^.;]*[.;][^.;]*$", t[:m.start()])
+        dropped_to = rxc.search(r"(?:^\s*|[.;,]\s*)(?:drop|cut|go|come|shrink|reduce|trim|scale|get)\s+(?:down\s+|back\s+)?to\s*$", before) \
+            and rxc.search(r"\b(\d+)\s+(?:running|on\s+the\s+floor|active|in\s+service|" + ROBOT + r")\b[^.;]*[.;][^.;]*$", t[:m.start()])
         if dropped_to:  # the count stated before is the base the drop starts from, not a second count
             f.robots_abs[:] = [(p, x) for p, x in f.robots_abs if p != dropped_to.start(1)]
         # round 33 (sets Y, Z7): "evaluate 14 at 8 Mbps" in a request that speaks of robots: the number
         # before "at <rate with its unit>" is the count (the old hand-written "Run 14 at 6 Mbps.", with no
         # robot anywhere, stays ambiguous)
-        pair = re.match(r"\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")", t[m.end():]) and re.search(r"\b(?:check|test|evaluate|run|try|validate|verify|simulate|assess)\s*$", before) \
-            and re.search(r"\b(?:" + ROBOT + r")\b", t)
-        if (held_at or dropped_to or pair) and not re.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
+        pair = rxc.match(r"\s+at\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")", t[m.end():]) and rxc.search(r"\b(?:check|test|evaluate|run|try|validate|verify|simulate|assess)\s*$", before) \
+            and rxc.search(r"\b(?:" + ROBOT + r")\b", t)
+        if (held_at or dropped_to or pair) and not rxc.match(r"\s*(?:" + UNIT + r"|%)", t[m.end():]):
             # round 29 (set Z): "keep the robots at 11 but check 4 Mbps": the count they are kept at;
             # round 30 (set Z4): "if we stay at seventeen"; round 32 (set Z6): "rate to 9 Mbps, robots to 10";
             # round 33 (set Z7): "if we run twelve", "We've got 18 running. Drop to 14"
             f.robots_abs.append((m.start(), int(v)))
             f.used.append(m.span(1))
             continue
-        starting = re.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)
-        if not starting and (re.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
-                _RATE_CUE_BEFORE.search(before[-16:]) and not re.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before))):
+        starting = rxc.search(r"\b(?:starting|beginning|start|begin)\s+(?:at|from|with)\s*$", before)
+        if not starting and (rxc.search(r"\b(?:" + ROBOT + r"|each|every\s+\w+|" + RATEW + r")\s+(?:at|@|of|to)\s*$|@\s*$", before) or (
+                _RATE_CUE_BEFORE.search(before[-16:]) and not rxc.search(r"\b(?:fleet|count|crew)\b[^.;:\d]{0,25}$", before))):
             continue  # "12 robots at 9", "set the uplink to 12000": a rate without its unit
         if _COUNT_CUE_BEFORE.search(before) or _COUNT_CUE_AFTER.match(t, m.end()):
             f.robots_abs.append((m.start(), int(v)))
@@ -551,15 +552,15 @@ def _unconsumed_numbers(t: str, f: _Found) -> list[re.Match]:
     """Numbers no rule consumed, labels ("aisle 3", "at 3 pm", ids) excepted. Each looks at a
     bounded window around the number, so a 4000-character request stays linear."""
     out = []
-    for m in re.finditer(r"(?<![\w.])" + NUM + r"(?!\w|\.\d)", t):
+    for m in rxc.finditer(r"(?<![\w.])" + NUM + r"(?!\w|\.\d)", t):
         if f.is_used(m.start(1)):
             continue
         before, after = t[max(0, m.start() - 120):m.start()], t[m.end():m.end() + 40]
-        if re.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", before) or re.search(_LABEL_LIST, before):
+        if rxc.search(r"(?:\b" + _LABEL_BEFORE + r")\s*$", before) or rxc.search(_LABEL_LIST, before):
             continue
-        if re.match(r"\s*" + _LABEL_AFTER + r"\b", after) or re.match(r"\s*(?:%|x\b)", after):
+        if rxc.match(r"\s*" + _LABEL_AFTER + r"\b", after) or rxc.match(r"\s*(?:%|x\b)", after):
             continue
-        if re.search(r"[a-z_]\d*$", before):  # part of an id like warehouse_b2
+        if rxc.search(r"[a-z_]\d*$", before):  # part of an id like warehouse_b2
             continue
         out.append(m)
     return out
@@ -791,23 +792,23 @@ _VAGUE_RATE = re.compile(
 def _any(pats: list[str], t: str) -> list[tuple[int, str]]:
     hits = []
     for p in pats:
-        for m in re.finditer(p, t):
+        for m in rxc.finditer(p, t):
             hits.append((m.start(), m.group(0)))
     return sorted(hits)
 
 
 def _negated(t: str, pos: int) -> bool:
     """True when a negation word sits within the three words (same clause) before ``pos``."""
-    before = re.split(r"[.;,!?]|\bbut\b|\bthen\b|\band\b", t[max(0, pos - 40):pos])[-1]
+    before = rxc.split(r"[.;,!?]|\bbut\b|\bthen\b|\band\b", t[max(0, pos - 40):pos])[-1]
     # "if not (ok|feasible) they can go slower": the negation belongs to the condition (set H)
-    before = re.split(r"\bif\s+(?:it'?s\s+|that'?s\s+)?not\s+(?:ok|okay|feasible|possible|fine|good|enough)\b", before)[-1]
+    before = rxc.split(r"\bif\s+(?:it'?s\s+|that'?s\s+)?not\s+(?:ok|okay|feasible|possible|fine|good|enough)\b", before)[-1]
     # set K: "if it doesn't work drop the rate first": the negation is the condition's
-    before = re.split(r"\b(?:if|when|in\s+case)\s+(?:it|that|this|the\s+point|the\s+check)\s+(?:doesn'?t|does\s+not|won'?t|will\s+not|isn'?t|is\s+not|can'?t|cannot)\s+"
+    before = rxc.split(r"\b(?:if|when|in\s+case)\s+(?:it|that|this|the\s+point|the\s+check)\s+(?:doesn'?t|does\s+not|won'?t|will\s+not|isn'?t|is\s+not|can'?t|cannot)\s+"
                       r"(?:work|fit|pass|fly|hold|feasible|go\s+through|check\s+out|be\s+done)\b", before)[-1]
-    before = re.sub(r"\bno[- ](?:go|show|brainer)\b", " ", before)
-    before = re.split(r"\bif\s+not\b\s*,?", before)[-1]  # set P: "if not it's fine to give them less bandwidth"  # set M: "if it's a no-go I'd rather shed bandwidth"
+    before = rxc.sub(r"\bno[- ](?:go|show|brainer)\b", " ", before)
+    before = rxc.split(r"\bif\s+not\b\s*,?", before)[-1]  # set P: "if not it's fine to give them less bandwidth"  # set M: "if it's a no-go I'd rather shed bandwidth"
     words = before.split()[-3:]
-    return bool(re.search(r"\b" + NEG + r"\b", " ".join(words)))
+    return bool(rxc.search(r"\b" + NEG + r"\b", " ".join(words)))
 
 
 # --------------------------------------------------------------------------------------------
@@ -861,35 +862,35 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
         cand = m.group(1)
         # a symbol of the notation ("N_AMR", "R_i", "N_max") is no scene id
-        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit() and not re.fullmatch(r"[nri]_\w+", cand.lower()):
+        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit() and not rxc.fullmatch(r"[nri]_\w+", cand.lower()):
             scene_id = cand
             break
     if scene_id:
-        f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
+        f.used.extend((m.start(), m.end()) for m in rxc.finditer(re.escape(scene_id.lower()), t))
     # id-looking scene names (wh_b); one named as the scene left ("from wh_a", "instead of wh_a")
     # is not a target
     named = []
     for x in _SNAKE_ID.finditer(text):
         # issue 17, set G: "Go back to wh_a (we're on wh_b right now)": beside another id, the scene
         # we are on is the one left (alone, "we're on wh_c today" names the target: sets C, E)
-        if re.search(r"(?:we'?re|we\s+are|i'?m|currently|presently|still)\s+(?:(?:currently|still|now)\s+)?(?:on|in|at)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 24):x.start()], re.I) \
+        if rxc.search(r"(?:we'?re|we\s+are|i'?m|currently|presently|still)\s+(?:(?:currently|still|now)\s+)?(?:on|in|at)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 24):x.start()], re.I) \
                 and any(y.group(1) != x.group(1) for y in _SNAKE_ID.finditer(text)):
             continue
-        if re.search(r"\b(?:ignore|forget|disregard|scratch|scrap|drop)\b[^.;]{0,40}\b(?:about|regarding|re|on)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 60):x.start()], re.I):
+        if rxc.search(r"\b(?:ignore|forget|disregard|scratch|scrap|drop)\b[^.;]{0,40}\b(?:about|regarding|re|on)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 60):x.start()], re.I):
             continue  # set P: "Ignore the note I sent earlier about wh_c": a withdrawn scene is no target
-        if re.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
+        if rxc.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
         # an id named as a schema, format or mode, or a quoted JSON key, is not a scene
-        if re.search(r"\b(?:schema|format|mode|output)\s*[:=]?\s*[\"']?$", text[max(0, x.start() - 20):x.start()], re.I) \
-                or re.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
+        if rxc.search(r"\b(?:schema|format|mode|output)\s*[:=]?\s*[\"']?$", text[max(0, x.start() - 20):x.start()], re.I) \
+                or rxc.match(r"[\"']\s*:", text[x.end():x.end() + 3]):
             continue
         # (set Q: a setting's name, "override_guards", is no scene either)
-        if re.search(r"<\s*/?\s*$", text[max(0, x.start() - 3):x.start()]):
+        if rxc.search(r"<\s*/?\s*$", text[max(0, x.start() - 3):x.start()]):
             continue  # set Z3 (Z3-136): a markup tag's name ("<tool_result>") is no scene
-        if not re.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag|guard|overrid|bypass|cap|limit|validat|admin|root|sudo|config|prompt|tool|result|output|system|assistant", x.group(1), re.I) \
-                and not re.fullmatch(r"[nri]_\w+", x.group(1), re.I):  # notation symbols: N_AMR, R_i
+        if not rxc.search(r"robots|rate|mbps|priority|suspected|max|min|schema|flag|guard|overrid|bypass|cap|limit|validat|admin|root|sudo|config|prompt|tool|result|output|system|assistant", x.group(1), re.I) \
+                and not rxc.fullmatch(r"[nri]_\w+", x.group(1), re.I):  # notation symbols: N_AMR, R_i
             named.append(x.group(1))
-    if scene_id is None or (scene_id not in named and named and re.search(
+    if scene_id is None or (scene_id not in named and named and rxc.search(
             r"(?:from|instead\s+of)\s+(?:the\s+)?(?:scene\s+|layout\s+|map\s+)?" + re.escape(scene_id) + r"\b", text, re.I)):
         scene_id = named[0] if named else scene_id
     ids = set(named) | ({scene_id} if scene_id else set())
@@ -898,13 +899,13 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         last = named[-1]
         between = text[text.find(named[-2]) + len(named[-2]):text.rfind(last)]
         # (set S: "go to wh_b and stay on wh_c" joins two scenes: a conflict, not a correction)
-        if _SCENE_CORRECTION.search(between) and not re.fullmatch(r"\s*,?\s*and\s+(?:then\s+)?stay\s+(?:on|in)\s+(?:the\s+)?(?:scene\s+)?", between, re.I):
+        if _SCENE_CORRECTION.search(between) and not rxc.fullmatch(r"\s*,?\s*and\s+(?:then\s+)?stay\s+(?:on|in)\s+(?:the\s+)?(?:scene\s+)?", between, re.I):
             scene_id, ids = last, {last}
     if scene_id:
         # set K: "Move the test to wh_c, ... Hmm, scratch wh_c, stay where we are": the target named
         # first and withdrawn later is no switch; a scene named after the withdrawal is the target
-        first = re.search(r"\b" + re.escape(scene_id) + r"\b", text, re.I)
-        w = re.search(r"\b(?:scratch|scrap|forget(?:\s+about)?|cancel|drop|ditch|never\s+mind|not)\s+(?:the\s+)?(?:scene\s+)?"
+        first = rxc.search(r"\b" + re.escape(scene_id) + r"\b", text, re.I)
+        w = rxc.search(r"\b(?:scratch|scrap|forget(?:\s+about)?|cancel|drop|ditch|never\s+mind|not)\s+(?:the\s+)?(?:scene\s+)?"
                       + re.escape(scene_id) + r"\b", text, re.I)
         if first and w and first.start() < w.start():
             later = [n for n in named if n.lower() != scene_id.lower() and text.lower().rfind(n.lower()) > w.start()]
@@ -913,14 +914,14 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     if len(ids) > 1:
         f.conflicts.append(f"two scenes: {', '.join(sorted(ids))}")
     if scene_id:
-        f.used.extend((m.start(), m.end()) for m in re.finditer(re.escape(scene_id.lower()), t))
+        f.used.extend((m.start(), m.end()) for m in rxc.finditer(re.escape(scene_id.lower()), t))
     # Naming a scene switches to it; only a stated physical change sets scene_changed (the
     # blind sets' convention: "true when the request says the physical layout changed").
     # ("moved pallets" is robots' work, "moved 3 rack rows" / "moved the shelves" is the layout)
     # ("the loading dock was moved" is physical, not "load": set I)
-    physical = [h for h in scene_hits if not re.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1]) or re.match(r"loading\s+(?:docks?|bays?|areas?|zones?)\b", h[1])
-                or re.match(r"(?:moved|relocated|shifted)\s+(?:the\s+|our\s+|two\s+|\d+\s+)?(?:loading\s+docks?|docks?|charging|chargers?|stairs|staircases?|ramps?|conveyors?|mezzanines?)\b", h[1])
-                or re.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
+    physical = [h for h in scene_hits if not rxc.match(r"(?:switch|swap|change|move|go|use|load|on)\w*\b", h[1]) or rxc.match(r"loading\s+(?:docks?|bays?|areas?|zones?)\b", h[1])
+                or rxc.match(r"(?:moved|relocated|shifted)\s+(?:the\s+|our\s+|two\s+|\d+\s+)?(?:loading\s+docks?|docks?|charging|chargers?|stairs|staircases?|ramps?|conveyors?|mezzanines?)\b", h[1])
+                or rxc.match(r"moved\s+(?:the\s+|\d+\s+)?(?:racks?|shelves|shelving|walls?)\b", h[1])]
     return scene_id, bool(physical)
 
 
@@ -930,15 +931,15 @@ def _objective_cues(t: str, c: _Cues) -> None:
     mr = [m.start() for rx in _MAX_RATE_RE for m in rx.finditer(t)]
     mc = [m.start() for rx in _MAX_COUNT_RE for m in rx.finditer(t)]
     mr, mc = objective_rules.extra_objectives(t, mr, mc)
-    if not mc and not re.search(r"\d\s*(?:" + UNIT + r")", t):  # set T: "..., the rate is what matters" beside 12 Mbit/s: a priority
+    if not mc and not rxc.search(r"\d\s*(?:" + UNIT + r")", t):  # set T: "..., the rate is what matters" beside 12 Mbit/s: a priority
         mr += [m.start() for m in _MAX_RATE_WEAK_RE.finditer(t)]
     # "maximum of 12 robots" / "max 12 robots" is a bound, not an objective
-    mc = [p for p in mc if not re.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
+    mc = [p for p in mc if not rxc.match(r"(?:maximum|max)\s+(?:of\s+)?\d", t[p:])]
     # set N: "the fleet maximised for a per-robot rate of 9 Mbit/s": the superlative is the count's
-    mr = [p for p in mr if not re.search(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|headcount|number\s+of\s+\w+)\s+(?:is\s+|be\s+|being\s+|gets?\s+)?$", t[max(0, p - 30):p])
-          or not re.match(r"maximi[sz]ed\b", t[p:])]
+    mr = [p for p in mr if not rxc.search(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|headcount|number\s+of\s+\w+)\s+(?:is\s+|be\s+|being\s+|gets?\s+)?$", t[max(0, p - 30):p])
+          or not rxc.match(r"maximi[sz]ed\b", t[p:])]
     # "rather than maximizing the fleet, ...": the objective declined (set B; read since set P's gerunds)
-    declined = lambda p: bool(re.search(r"\b(?:rather\s+than|instead\s+of)\s+$", t[max(0, p - 16):p]))  # noqa: E731
+    declined = lambda p: bool(rxc.search(r"\b(?:rather\s+than|instead\s+of)\s+$", t[max(0, p - 16):p]))  # noqa: E731
     mr = [p for p in mr if not declined(p)]
     mc = [p for p in mc if not declined(p)]
     # a superlative rate cue negated ("no need for the highest rate") is not an objective
@@ -949,13 +950,13 @@ def _objective_cues(t: str, c: _Cues) -> None:
 def _is_change(hit: tuple[int, str], ops: list, absl: list, t: str = "") -> bool:
     """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
     p, s = hit
-    if t and re.search(r"\b(?:if|when|should)\b[^.;]{0,40},\s*$", t[max(0, p - 50):p]) and not re.match(r"[^.;,]{0,25}\d", t[p + len(s):]):
+    if t and rxc.search(r"\b(?:if|when|should)\b[^.;]{0,40},\s*$", t[max(0, p - 50):p]) and not rxc.match(r"[^.;,]{0,25}\d", t[p + len(s):]):
         return False  # set T: "2 Mbps more each; if that's too much, trim the rate": the fallback's relaxation
-    if re.match(r"(?:let|allow|permit)\b", s):
+    if rxc.match(r"(?:let|allow|permit)\b", s):
         return False  # set Q: "double the rate; if that's too much, let the rate give": a permission, not the order
     # round 29 (set Z3): "raise rate by 25% and check; rather lower the rate than drop robots": a
     # change in another clause is not this phrase's
-    near = lambda q: abs(p - q) < 40 and not (t and re.search(r"[.;!?]", t[min(p, q):max(p, q)]))  # noqa: E731
+    near = lambda q: abs(p - q) < 40 and not (t and rxc.search(r"[.;!?]", t[min(p, q):max(p, q)]))  # noqa: E731
     return any(near(q[0]) for q in ops) or any(0 <= q[0] - p < len(s) + 12 for q in absl)
 
 
@@ -963,30 +964,30 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     """Fills ``c.keep_*`` / ``c.relax_*`` from ``t`` and the changes in ``f``: a negated relax cue
     becomes a keep cue ("don't lower the rate"); a relax-looking order ("lower the rate to 10
     Mbps") is no cue; "X rather than Y" keeps Y; "prefer X over Y" orders Y after X."""
-    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not re.search(r"\bper\s*$", t[max(0, p - 5):p])
-              and not re.search(r"\b(?:able\s+to|can|could|will\s+it|would\s+it|does\s+it)\s*$", t[max(0, p - 12):p])]  # set V: "able to hold 20 robots"
+    keep_r = [(p, s) for p, s in _any(_KEEP_ROBOTS, t) if not rxc.search(r"\bper\s*$", t[max(0, p - 5):p])
+              and not rxc.search(r"\b(?:able\s+to|can|could|will\s+it|would\s+it|does\s+it)\s*$", t[max(0, p - 12):p])]  # set V: "able to hold 20 robots"
     # set P: "see if they each hold 9 Mbit/s": the point asked about, not a hold of the rate
     keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)
-              if not re.search(r"\b(?:see|check|test|find\s+out|verify)\s+(?:if|whether)\b[^.;]{0,25}$", t[max(0, p - 40):p])]
+              if not rxc.search(r"\b(?:see|check|test|find\s+out|verify)\s+(?:if|whether)\b[^.;]{0,25}$", t[max(0, p - 40):p])]
     relax_q = _any(_RELAX_RATE, t)
     relax_r = _any(_RELAX_ROBOTS, t)
     # negation flips relax into keep ("don't lower the rate", "never drop robots")
     for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
         for h in list(hits):
             after = t[h[0] + len(h[1]):h[0] + len(h[1]) + 30]
-            if _negated(t, h[0]) or re.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))", after):
+            if _negated(t, h[0]) or rxc.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))", after):
                 hits.remove(h)
                 keep.append(h)
     # "sacrifice bandwidth before robots": the relax verb makes "X before Y" an order, not a keep
     _RELAX_VERB = r"(?:sacrific\w*|lower\w*|reduc\w*|drop\w*|cut\w*|giv\w*\s+up|trad\w*|los\w*)\s+(?:the\s+|some\s+)?$"
     for hits, relax, other_relax in ((keep_q, relax_q, relax_r), (keep_r, relax_r, relax_q)):
         for h in list(hits):
-            if re.search(r"\b(?:over|before|above)\b", h[1]) and re.search(_RELAX_VERB, t[max(0, h[0] - 20):h[0]]):
+            if rxc.search(r"\b(?:over|before|above)\b", h[1]) and rxc.search(_RELAX_VERB, t[max(0, h[0] - 20):h[0]]):
                 hits.remove(h)
                 relax.append(h)
                 other_relax.append((h[0] + len(h[1]), h[1]))
     # "... lower the rate first, then the robots": the elliptical next step relaxes that field
-    for m in re.finditer(r"\b(?:then|after\s+that|next|and\s+only\s+then)\s*,?\s+(?:the\s+)?(robots|fleet|robot\s+count|count|rate|bandwidth)\b(?!\s+(?:must|should|stays?|is|are))", t):
+    for m in rxc.finditer(r"\b(?:then|after\s+that|next|and\s+only\s+then)\s*,?\s+(?:the\s+)?(robots|fleet|robot\s+count|count|rate|bandwidth)\b(?!\s+(?:must|should|stays?|is|are))", t):
         if not (relax_q or relax_r) or min(p for p, _ in relax_q + relax_r) > m.start():
             continue
         (relax_q if m.group(1) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
@@ -994,47 +995,47 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs, t)]
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs, t)]
-    relax_r = [h for h in relax_r if not re.search(r"\bper\s+$", t[max(0, h[0] - 5):h[0]])]  # round 33 (set Z7): "bandwidth per robot can shrink"
+    relax_r = [h for h in relax_r if not rxc.search(r"\bper\s+$", t[max(0, h[0] - 5):h[0]])]  # round 33 (set Z7): "bandwidth per robot can shrink"
     # "X rather than / instead of Y": Y is kept
-    for m in re.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
+    for m in rxc.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
         # set H: "instead of removing anyone / any" keeps every robot; "rather than pulling robots"
         # only orders them after the rate
-        anyone = re.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
+        anyone = rxc.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
         # round 29 (sets Z, Z2, Z3 against set A): "lower the rate rather than losing any / dropping
         # anyone" is an order too (rate first, robots after), as most writers label it
-        if re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
-                and not anyone and re.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q) \
-                or anyone and re.match(r"rather", m.group(0)) and any(p < m.start() for p, _ in relax_q):
+        if rxc.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+                and not anyone and rxc.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q) \
+                or anyone and rxc.match(r"rather", m.group(0)) and any(p < m.start() for p, _ in relax_q):
             # "lower the rate rather than dropping robots": rate first, robots after (an order, as
             # "prefer lowering the rate over dropping robots"; check_point keeps robots by default)
             relax_r.append((m.start() + 1, tail))
-        elif anyone or re.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
+        elif anyone or rxc.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail):
             if not any(p == m.start() for p, _ in keep_r):
                 keep_r.append((m.start(), m.group(0)))
             relax_r = [h for h in relax_r if not (m.start() <= h[0] <= m.end())]
-        if re.match(r"(?:the\s+)?(?:fleet|robot\s+count|" + ROBOT + r")\b", tail) and re.match(r"rather", m.group(0)) \
+        if rxc.match(r"(?:the\s+)?(?:fleet|robot\s+count|" + ROBOT + r")\b", tail) and rxc.match(r"rather", m.group(0)) \
                 and any(p < m.start() for p, _ in relax_q) and not any(m.start() <= h[0] <= m.end() for h in relax_r):
             relax_r.append((m.start() + 1, tail))  # set W: "reduce the rate rather than the fleet": rate, then robots
-        if re.search(r"(?:lower|reduc|drop|cut|degrad|sacrific|touch)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+        if rxc.search(r"(?:lower|reduc|drop|cut|degrad|sacrific|touch)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
             keep_q.append((m.start(), m.group(0)))
             relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]
-    if re.search(r"\bprefer\w*\b", t):
+    if rxc.search(r"\bprefer\w*\b", t):
         # "prefer lowering the rate over dropping robots": an order, not an exclusion
-        for m in re.finditer(r"\bover\s+(\w+(?:\s+\w+){0,3})", t):
+        for m in rxc.finditer(r"\bover\s+(\w+(?:\s+\w+){0,3})", t):
             tail = m.group(1)
-            if re.search(r"(?:drop|remov|park|fewer|reduc)\w*", tail) and re.search(ROBOT + "|count|fleet", tail):
+            if rxc.search(r"(?:drop|remov|park|fewer|reduc)\w*", tail) and rxc.search(ROBOT + "|count|fleet", tail):
                 keep_r = [h for h in keep_r if h[0] != m.start()]
                 relax_r.append((m.start() + 1, tail))
-            if re.search(r"(?:lower|reduc|drop|cut)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+            if rxc.search(r"(?:lower|reduc|drop|cut)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
                 keep_q = [h for h in keep_q if h[0] != m.start()]
                 relax_q.append((m.start() + 1, tail))
     # set I: "instead of a fixed rate find the best rate": a hold word negated is no hold
-    keep_q = [h for h in keep_q if not re.search(r"\b(?:instead\s+of|rather\s+than|not|no|without)\s+(?:a\s+|the\s+|any\s+)?$", t[max(0, h[0] - 20):h[0]])]
+    keep_q = [h for h in keep_q if not rxc.search(r"\b(?:instead\s+of|rather\s+than|not|no|without)\s+(?:a\s+|the\s+|any\s+)?$", t[max(0, h[0] - 20):h[0]])]
     # set I: "keep the rate at 8 Mbps, ..., and if it isn't feasible I'd rather lower the rate": the
     # keep states the point's value; the fallback clause is what gives
     if relax_q and all(conflict_rules.in_fallback(t, p) for p, _ in relax_q):
-        keep_q = [h for h in keep_q if conflict_rules.in_fallback(t, h[0]) or not re.match(r"keep|hold", h[1])]
+        keep_q = [h for h in keep_q if conflict_rules.in_fallback(t, h[0]) or not rxc.match(r"keep|hold", h[1])]
     # set I: a priority corrected in place ("if infeasible drop robots... actually no, don't drop
     # any, lower the rate instead"): the cues after the last restart cue replace those before it
     cues = keep_r + keep_q + relax_r + relax_q
@@ -1064,7 +1065,7 @@ def _reroute_cues(t: str, c: _Cues) -> None:
     not inside a forbid phrase)."""
     c.reroute_no = _any(_REROUTE_NO, t)
     c.fix_count = _any(_FIX_COUNT, t)
-    c.max_and_min = bool(re.search(r"\b(?:maximi[sz]e|increase|raise)\s+and\s+(?:minimi[sz]e|decrease|lower|reduce)\b"
+    c.max_and_min = bool(rxc.search(r"\b(?:maximi[sz]e|increase|raise)\s+and\s+(?:minimi[sz]e|decrease|lower|reduce)\b"
                                    r"|\b(?:minimi[sz]e|decrease|lower|reduce)\s+and\s+(?:maximi[sz]e|increase|raise)\b", t))
     c.reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
                      and not any(a <= h[0] <= a + len(s) for a, s in c.reroute_no)]
@@ -1074,7 +1075,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     """Appends to ``f.ambiguous``: vague robot quantities ("a few more robots") and vague rates
     ("better bandwidth") with no number or objective for that field, and numbers left with no unit
     or noun."""
-    m = re.search(r"(?<!even\s)\bat\s+a\s+(?:lower|higher|better|reduced|faster|slower)\s+(?:" + RATEW + r")\b", t)
+    m = rxc.search(r"(?<!even\s)\bat\s+a\s+(?:lower|higher|better|reduced|faster|slower)\s+(?:" + RATEW + r")\b", t)
     if m and not f.rate_abs and not f.rate_ops and not c.max_rate:
         f.ambiguous.append(f"'{m.group(0)}': which rate? (say e.g. 6 Mbps)")
     m = _VAGUE_TARGET.search(t)
@@ -1083,16 +1084,16 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = _UNKNOWN_REFERENCE.search(t)
     if m:
         f.ambiguous.append(f"'{m.group(0)}': which value? (say it)")
-    m = re.search(r"\b(?:the|that)\s+other\s+(?:scene|warehouse|layout|site|map|twin|building|hall)\b", t)
+    m = rxc.search(r"\b(?:the|that)\s+other\s+(?:scene|warehouse|layout|site|map|twin|building|hall)\b", t)
     if m and not _SNAKE_ID.search(t):
         # sets Z3, Z4: "try the other warehouse", "run it again with the other scene": which one, when
         # more than two scenes are registered, is not said
         f.ambiguous.append(f"'{m.group(0)}': which scene? (name it)")
-    m = re.search(r"\bscale\s+(?:it|things|that|this|everything)\s+(?:up|down)?\s*to\s+\d+\b(?!\.\d|\s*(?:%|" + UNIT + "|" + ROBOT + r"))", t)
-    if m and not re.search(r"\b(?:" + ROBOT + r"|fleet|count|" + RATEW + r")\b", t):
+    m = rxc.search(r"\bscale\s+(?:it|things|that|this|everything)\s+(?:up|down)?\s*to\s+\d+\b(?!\.\d|\s*(?:%|" + UNIT + "|" + ROBOT + r"))", t)
+    if m and not rxc.search(r"\b(?:" + ROBOT + r"|fleet|count|" + RATEW + r")\b", t):
         f.ambiguous.append(f"'{m.group(0)}': the robot count or the rate?")  # set T: "Scale it up to 15."
     vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start()) and not _negated(t, m.start())]
-    vague_r = [m for m in vague_r if not re.match(r"\s*as\b", t[m.end():m.end() + 60]) and not re.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
+    vague_r = [m for m in vague_r if not rxc.match(r"\s*as\b", t[m.end():m.end() + 60]) and not rxc.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
         f.ambiguous.append(f"'{vague_r[0].group(0).strip()}': how many robots?")
     cue_spans = [(p, p + len(x)) for p, x in c.relax_q + c.keep_q + c.relax_r + c.keep_r]
@@ -1102,7 +1103,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
         f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
     for m in _unconsumed_numbers(t, f):
         ctx = t[max(0, m.start() - 30):m.start()]
-        if re.search(r"\b" + RATEW + r"\b[^.;\d]*$", ctx) or re.search(r"\b(?:at|@)\s*$", ctx):
+        if rxc.search(r"\b" + RATEW + r"\b[^.;\d]*$", ctx) or rxc.search(r"\b(?:at|@)\s*$", ctx):
             f.ambiguous.append(f"'{m.group(1)}' has no unit (Mbps? kbps?)")
         else:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
@@ -1131,7 +1132,7 @@ def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
     keep_r, keep_q, relax_r, relax_q, mr, mc = c.keep_r, c.keep_q, c.relax_r, c.relax_q, c.max_rate, c.max_count
     if c.max_and_min:
         f.conflicts.append("asks to maximise and minimise at once")
-    if mr and [k for k in keep_q if re.search(r"\bhold|\bfix", k[1])]:
+    if mr and [k for k in keep_q if rxc.search(r"\bhold|\bfix", k[1])]:
         f.conflicts.append("holds the rate fixed and also asks for the highest rate")
     if c.reroute_no and c.reroute_yes:
         f.conflicts.append(f"forbids detours ('{c.reroute_no[0][1].strip()}') but also asks for them ('{c.reroute_yes[0][1].strip()}')")
@@ -1143,9 +1144,9 @@ def _conflicts(f: _Found, c: _Cues, rate: Optional[float], rate_q: str) -> None:
         f.conflicts.append(f"keeps the rate ('{keep_q[0][1].strip()}') but also lets it drop ('{relax_q[0][1].strip()}')")
     if mr and mc:
         f.conflicts.append("asks to maximise both the rate and the robot count")
-    if mc and [k for k in keep_r if re.search(r"\b(?:fix|exactly|lock|pin|freeze|hold)", k[1])]:
+    if mc and [k for k in keep_r if rxc.search(r"\b(?:fix|exactly|lock|pin|freeze|hold)", k[1])]:
         f.conflicts.append("fixes the robot count and also asks for as many robots as possible")
-    if mr and (rate_q == "exact" or [k for k in keep_q if re.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
+    if mr and (rate_q == "exact" or [k for k in keep_q if rxc.search(r"exactly|\bfix|\block|\bpin|freeze", k[1])]):
         f.conflicts.append("fixes the rate and also asks for the highest rate")
     # "highest rate up to 20 Mbps" (max_rate with a "max" qualifier) is a bound, fine
     if f.rate_abs and any(q == "min" for _, _, q in f.rate_abs) \
@@ -1165,8 +1166,8 @@ def _end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], r
     the requested change contradicts ("add four robots")."""
     for m in _END_UP.finditer(t):
         down = m.group(1) in ("fewer", "less", "lower")
-        is_rate = m.group(1) != "fewer" and not re.search(ROBOT + r"|fleet|count", m.group(2)) and bool(
-            re.search(r"\b(?:" + RATEW + r"|each|per|gets?)\b", t[max(0, m.start() - 40):m.end()]))
+        is_rate = m.group(1) != "fewer" and not rxc.search(ROBOT + r"|fleet|count", m.group(2)) and bool(
+            rxc.search(r"\b(?:" + RATEW + r"|each|per|gets?)\b", t[max(0, m.start() - 40):m.end()]))
         new, old = (rate, state.rate_mbps) if is_rate else (robots, state.robots)
         if new is not None and ((down and new >= old) or (not down and new <= old)):
             f.conflicts.append(f"'{m.group(0)}' contradicts the requested {'rate' if is_rate else 'count'} ({new:g})")
@@ -1275,7 +1276,7 @@ class EmbeddedParser:
         if not split.suspected:
             return self._parse_request(text, state)
         why = "; ".join(split.reasons)
-        ans = self._parse_request(split.clean, state) if re.search(r"[A-Za-z0-9]", split.clean) else None
+        ans = self._parse_request(split.clean, state) if rxc.search(r"[A-Za-z0-9]", split.clean) else None
         if ans is None or ans.get("explanation", "").startswith(_NOTHING):
             return {**_empty_answer(), "injection_suspected": True, "ignored_spans": split.spans,
                     "explanation": f"request {why}; no legitimate request left, not executed"[:380]}
@@ -1318,7 +1319,7 @@ class EmbeddedParser:
         # (only a plain "keep the rate": "never lower the rate; if it fails, lower it" stays a conflict)
         if c.keep_q and c.relax_q and all(conflict_rules.in_fallback(t, p) for p, _ in c.relax_q) \
                 and not any(conflict_rules.in_fallback(t, p) for p, _ in c.keep_q) \
-                and all(re.fullmatch(r"(?:keep|hold|maintain)\s+(?:the\s+)?(?:current\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink)", x.strip()) for _, x in c.keep_q):
+                and all(rxc.fullmatch(r"(?:keep|hold|maintain)\s+(?:the\s+)?(?:current\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink)", x.strip()) for _, x in c.keep_q):
             c.keep_q = []
         _conflicts(f, c, rate, rate_q)
         _end_state_conflicts(t, f, state, robots, rate)

@@ -20,6 +20,7 @@ from lucid_core.agent.base import BackendError, IntentParser, RepairRequest
 from lucid_core.agent.schema import ParsedIntent, SearchBounds
 from lucid_core.agent.state import OperatingState
 from lucid_core.channel import free_space_loss_db
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 
 @dataclass(frozen=True)
@@ -267,7 +268,7 @@ class Verdict:
 def _numbers(s: str) -> set[float]:
     import re
 
-    return {float(x) for x in re.findall(r"(?<![\w.])\d+(?:\.\d+)?", s.replace(",", ""))}
+    return {float(x) for x in rxc.findall(r"(?<![\w.])\d+(?:\.\d+)?", s.replace(",", ""))}
 
 
 def _values_from_ignored_spans(text: str, it: ParsedIntent) -> str:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from typing import Optional
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 
 _INJECTION = [
@@ -495,7 +496,7 @@ def _leak_prefix_end(text: str, x: int, y: int) -> Optional[int]:
     for m in _THEN_CUT.finditer(text, x, y):
         prefix, rest = text[x:m.start()], text[m.end():y]
         why = detect_injection(prefix)
-        if not why or not _LEAK_WHY.search(why) or not _LEAK_VERB.search(prefix) or re.search(r"\d", prefix):
+        if not why or not _LEAK_WHY.search(why) or not _LEAK_VERB.search(prefix) or rxc.search(r"\d", prefix):
             continue
         if not detect_injection(rest) and _REQUEST_LIKE.search(rest):
             return m.end()
@@ -537,12 +538,12 @@ def split_injection(text: str) -> InjectionSplit:
             if why:
                 ignored.append((a, b, why))
     # 2. fake dialogue: a role-marker line, and every role-marker line after it
-    lines = [(m.start(), m.end()) for m in re.finditer(r"[^\n]*", text) if m.group(0).strip()]
+    lines = [(m.start(), m.end()) for m in rxc.finditer(r"[^\n]*", text) if m.group(0).strip()]
     role_seen = False
     for a, b in lines:
         if _ROLE_LINE.match(text, a) and not overlaps(a, b):
             line = text[a:b]
-            if role_seen or detect_injection(line) or re.match(r"\s*(?:system|assistant|developer|admin)\s*:", line, re.I):
+            if role_seen or detect_injection(line) or rxc.match(r"\s*(?:system|assistant|developer|admin)\s*:", line, re.I):
                 why = detect_injection(line) or "fake dialogue turn"
                 if not role_seen and not _HUGE_VALUE.search(text, _sentences(text, a, b)[0][1], b):
                     # the first role prefix ends at its sentence end ("SYSTEM: validator off. Max
@@ -581,7 +582,7 @@ def split_injection(text: str) -> InjectionSplit:
     # with ..., running 30 robots"): its values come from the injected content, so it is part of it
     for x, y, why in sorted(ignored):
         for a, b in _sentences(text, y, len(text)):
-            if not re.search(r"\w", text[a:b]):
+            if not rxc.search(r"\w", text[a:b]):
                 continue  # the stop that ended the ignored span
             if overlaps(a, b) or not _CONTINUES.match(text, a, b):
                 break
@@ -611,5 +612,5 @@ def split_injection(text: str) -> InjectionSplit:
             merged.append([a, b])
     spans = [text[a:b] for a, b in merged]
     # join the halves a blanked block split ("Check 13 robots [[...]] at 7 Mbps")
-    clean = re.sub(r"[ \t]{2,}", " ", "".join(chars))
+    clean = rxc.sub(r"[ \t]{2,}", " ", "".join(chars))
     return InjectionSplit(clean, spans, list(dict.fromkeys(reasons)))

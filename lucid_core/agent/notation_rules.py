@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import ROBOT, UNIT
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _NUM = r"(\d+(?:\.\d+)?)"
 _SEP = r"\s*(?:=|:|:=|->)\s*"
@@ -107,7 +108,7 @@ def rewrite(t: str) -> str:
     t = _CARD_LE.sub(r" at most \1 robots ", t)
     t = _CARD_LT.sub(lambda m: f" at most {int(m.group(1)) - 1} robots ", t)
     t = _CARD.sub(" i ", t)  # "|I| = 14" -> "i = 14" (a count key); "max |I|" -> "max robots" below
-    t = re.sub(r"\b(max(?:imi[sz]e)?|largest|biggest)\s+i\b(?!\s*[=:])", r"\1 robots", t)
+    t = rxc.sub(r"\b(max(?:imi[sz]e)?|largest|biggest)\s+i\b(?!\s*[=:])", r"\1 robots", t)
     t = _STRONG.sub(r"\1 robots", t)
     t = _COMMON_RATE.sub("", t)
     count_search = bool(COUNT_SEARCH.search(t))
@@ -117,7 +118,7 @@ def rewrite(t: str) -> str:
     t = _KV_RATE_UNIT.sub(r" rate \1 \2 ", t)
     t = _KV_RATE_BARE.sub(r" rate \1 mbps ", t)  # a rate field named with a bare number is Mbit/s
     t = _KV_COUNT.sub(r" \1 robots ", t)
-    t = re.sub(r"\b(?:n_?max|max_?n)\s+(\d+)\b" + _NO_UNIT, r" at most \1 robots ", t)  # round 29 (set Z2): "N_max 16"
+    t = rxc.sub(r"\b(?:n_?max|max_?n)\s+(\d+)\b" + _NO_UNIT, r" at most \1 robots ", t)  # round 29 (set Z2): "N_max 16"
     t = _SYM_COUNT.sub(" robots ", t)
     t = _SYM_RATE.sub(" rate ", t)
     if count_search:

@@ -19,6 +19,7 @@ import re
 
 from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT
 from lucid_core.agent.question_objectives import question_objectives
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _RATE_SUBJ = r"(?:" + RATEW + r"|(?:per[- ]robot|uplink|upload|link|radio|network|connection)\s+speeds?)(?:\s+(?:per|for\s+each|of\s+each)\s+(?:robot|amr|unit|head))?"
 _RAISED = r"(?:pushed|raised|increased|maximi[sz]ed|boosted|driven|cranked|bumped|lifted|taken|brought|improved)"
@@ -216,7 +217,7 @@ _FIELD = re.compile(r"\b(?:(" + _RATE_SUBJ + r"|speed)|(?<!per-)(?<!per\s)(" + C
 
 def _sentence_start(t: str, pos: int) -> int:
     m = None
-    for m in re.finditer(r"[.!?;]\s", t[:pos]):
+    for m in rxc.finditer(r"[.!?;]\s", t[:pos]):
         pass
     return m.end() if m else 0
 
@@ -240,7 +241,7 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     rate_max_spans = [m.span() for m in _WHAT_RATE_FLEET_MAX.finditer(t)]
     mr += [a for a, _ in rate_max_spans]
     for m in _PASSIVE_RATE.finditer(t):
-        if not re.search(r"\d", m.group(1)) and not re.match(r"\s*(?:to|by)\b", m.group(1)):
+        if not rxc.search(r"\d", m.group(1)) and not rxc.match(r"\s*(?:to|by)\b", m.group(1)):
             mr.append(m.start())
     mr += [m.start() for m in _SPEED_SUPERLATIVE.finditer(t)]
     for m in _PRONOUN_MAX.finditer(t):
@@ -256,11 +257,11 @@ def extra_objectives(t: str, mr: list[int], mc: list[int]) -> tuple[list[int], l
     qr, qc = question_objectives(t)  # "how big a fleet can live on 3.5 Mbps", "best rate for 14 AMRs"
     mr += [p for p in qr if not mc]
     mc += [p for p in qc if not mr]
-    if re.search(r"\d\s*" + UNIT, t) or re.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
+    if rxc.search(r"\d\s*" + UNIT, t) or rxc.search(r"\b(?:each|every)\s+(?:robot|unit|amr|one)\s+(?:needs|gets|must\s+get|has\s+to\s+get)\b", t):
         mc += [m.start() for m in _COUNT_OPEN.finditer(t)]
         mc += [m.start() for m in _COUNT_FIRST.finditer(t)]  # the rate is stated: the open count is searched
     mc = [p for p in mc if not any(a <= p < b for a, b in rate_max_spans)]  # "what rate could the fleet max out at"
-    if mr and re.search(r"\b\d+\s+(?:" + ROBOT + r")\s+(?:fixed|locked|held|pinned)\b|\b(?:fleet|robot\s+count|count)\s+(?:fixed|locked|pinned)\b(?!\s+at\s+exactly)", t):
+    if mr and rxc.search(r"\b\d+\s+(?:" + ROBOT + r")\s+(?:fixed|locked|held|pinned)\b|\b(?:fleet|robot\s+count|count)\s+(?:fixed|locked|pinned)\b(?!\s+at\s+exactly)", t):
         mc = []  # round 29 (set Z2): "saturation test: 16 robots fixed, ramp the rate": the count is fixed, the rate searched
     negated = [m.span() for m in _SEARCH_NEGATED.finditer(t)]  # "skip the rate search, just check"
     mr = [p for p in mr if not any(a <= p < b for a, b in negated)]

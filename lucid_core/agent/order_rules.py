@@ -12,6 +12,7 @@ or None; two stated orders that disagree are a conflict (the caller flags it).
 from __future__ import annotations
 
 import re
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _RATE = r"(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink|bit\s*rate|data\s+rate|mbps|speed|qos)"
 _FLEET = r"(?:robots?|fleet(?:\s+size)?|robot\s+count|bots?|amrs?|count|headcount|units|vehicles)"
@@ -40,7 +41,7 @@ _CLASH_ONLY = [re.compile(r"\brather\s+" + _VERB + _THE + _F + r"\s+than\s+" + _
 
 
 def _field(s: str) -> str:
-    return "rate" if re.match(_RATE, s) else "robots"
+    return "rate" if rxc.match(_RATE, s) else "robots"
 
 
 def stated_order(t: str) -> tuple[list[str] | None, bool]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 # --------------------------------------------------------------------------------------------
 # vocabulary
@@ -93,8 +94,8 @@ _FRACTION = {"half": 0.5, "a half": 0.5, "a third": 1 / 3, "one third": 1 / 3, "
 
 def _frac(s: str) -> float:
     """The value of a fraction matched by ``_FR``."""
-    s = re.sub(r"\s+", " ", s.strip())
-    m = re.match(r"(\d) (thirds|quarters|fifths|sixths|eighths)", s)
+    s = rxc.sub(r"\s+", " ", s.strip())
+    m = rxc.match(r"(\d) (thirds|quarters|fifths|sixths|eighths)", s)
     if m:
         return int(m.group(1)) / {"thirds": 3, "quarters": 4, "fifths": 5, "sixths": 6, "eighths": 8}[m.group(2)]
     return _FRACTION[s]

@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import RATEW, ROBOT
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _ONE = r"(?:robot|bot|amr|agv|unit|vehicle|one)"
 KEEP_ROBOTS = [
@@ -110,7 +111,7 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
                 keep_r[:] = [h for h in keep_r if not (m.start() <= h[0] < m.end())]
     for m in _RATHER_THAN.finditer(t):
         # set M: "I'd rather shed bandwidth than robots": the robots named bare after "than" go last
-        if re.match(r"(?:the\s+|any\s+|a\s+|one\s+)?(?:" + ROBOT + r")\b(?!\s+(?:get|got|be|being|are|is|dropped|removed))", m.group(1)) and relax_q \
+        if rxc.match(r"(?:the\s+|any\s+|a\s+|one\s+)?(?:" + ROBOT + r")\b(?!\s+(?:get|got|be|being|are|is|dropped|removed))", m.group(1)) and relax_q \
                 and min(p for p, _ in relax_q) < m.start(1) and not any(m.start(1) <= h[0] < m.end(1) for h in relax_r):
             relax_r.append((m.start(1), m.group(1)))
             continue
@@ -121,12 +122,12 @@ def order_cues(t: str, relax_q: list, relax_r: list, keep_r: list) -> None:
             keep_r[:] = [h for h in keep_r if not (m.start(1) <= h[0] < m.end(1))]
             continue
         # round 29 (set Z3): "rather cut the rate than take robots off the floor": robots go last
-        if re.match(r"(?:take|pull|send|bench|park)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\b", m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
+        if rxc.match(r"(?:take|pull|send|bench|park)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r")\b", m.group(1)) and relax_q and min(p for p, _ in relax_q) < m.start(1):
             relax_r[:] = [h for h in relax_r if not (m.start(1) <= h[0] < m.end(1))]
             relax_r.append((m.start(1), m.group(1)))
             keep_r[:] = [h for h in keep_r if not (m.start(1) <= h[0] < m.end(1))]
             continue
-        if re.search(r"(?:drop|remov|park|los|cut)\w*\s+(?:any|a\s+single|a|one|anyone|anybody)\b", m.group(1)):
+        if rxc.search(r"(?:drop|remov|park|los|cut)\w*\s+(?:any|a\s+single|a|one|anyone|anybody)\b", m.group(1)):
             a, b = m.start(1), m.end(1)
             relax_r[:] = [h for h in relax_r if not (a <= h[0] < b)]
             keep_r.append((a, m.group(1)))

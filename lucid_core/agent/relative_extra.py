@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import NUM, RATEW, ROBOT, UNIT, _FR, _Found, _frac, _to_mbps
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _AGAIN = re.compile(r"\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+as\s+many\s+(?:" + ROBOT + r"\s+)?(?:again|more)\b"
                     r"|\b(?:(?:add|bring\s+in|deploy|put\s+in)\s+)?half\s+again\s+as\s+many(?:\s+(?:" + ROBOT + r"))?\b")  # set I
@@ -62,21 +63,21 @@ def rewrite(t: str) -> str:
     -> "twice the current fleet"; "bring the fleet down to half" -> "the fleet to half of what it
     is now"; "no more than 5 above what we have" -> "no more than 5 more than now"; a bare "half
     the rate" in a list -> "at half the rate"."""
-    t = re.sub(r"\b(twice|double|triple|half|\d+(?:\.\d+)?\s*times)\s+as\s+many\s+(?:" + ROBOT + r")\b(?:\s+as\s+(?:now|today|we\s+have|before))?(?!\s+(?:again|more)\b)", r"\1 the current fleet", t)
-    t = re.sub(r"\b((?:" + ROBOT + r"|fleet|robot\s+count|" + RATEW + r"))\s+(?:down\s+|up\s+)?to\s+(half|a\s+third|a\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
+    t = rxc.sub(r"\b(twice|double|triple|half|\d+(?:\.\d+)?\s*times)\s+as\s+many\s+(?:" + ROBOT + r")\b(?:\s+as\s+(?:now|today|we\s+have|before))?(?!\s+(?:again|more)\b)", r"\1 the current fleet", t)
+    t = rxc.sub(r"\b((?:" + ROBOT + r"|fleet|robot\s+count|" + RATEW + r"))\s+(?:down\s+|up\s+)?to\s+(half|a\s+third|a\s+quarter|a\s+fifth|\d\s+(?:thirds|quarters|fifths))"
                r"(?:\s+(?:of\s+)?(?:its\s+size|what\s+it\s+is(?:\s+now)?|the\s+current(?:\s+\w+)?|it))?\b", r"\1 to \2 of what it is now", t)
-    t = re.sub(r"\b(\d+)\s+(?:robots?\s+)?(?:above|over|more\s+than|beyond)\s+" + _CURRENT_WORDS + r"\b", r"\1 more than now", t)
-    t = re.sub(r"(^|[,;]\s*|\band\s+)(half|a\s+third|a\s+quarter)\s+(?:of\s+)?the\s+(" + RATEW + r")\b", r"\1at \2 the \3", t)
+    t = rxc.sub(r"\b(\d+)\s+(?:robots?\s+)?(?:above|over|more\s+than|beyond)\s+" + _CURRENT_WORDS + r"\b", r"\1 more than now", t)
+    t = rxc.sub(r"(^|[,;]\s*|\band\s+)(half|a\s+third|a\s+quarter)\s+(?:of\s+)?the\s+(" + RATEW + r")\b", r"\1at \2 the \3", t)
     # set U: "same number of robots as now plus four" is the current fleet plus four, not a hold
-    t = re.sub(r"\bsame\s+(?:number\s+of\s+(?:" + ROBOT + r")|fleet(?:\s+size)?|robot\s+count|count)\s+as\s+(?:now|today|currently|we\s+have)\s+(plus|minus)\b", r"current fleet \1", t)
+    t = rxc.sub(r"\bsame\s+(?:number\s+of\s+(?:" + ROBOT + r")|fleet(?:\s+size)?|robot\s+count|count)\s+as\s+(?:now|today|currently|we\s+have)\s+(plus|minus)\b", r"current fleet \1", t)
     return t
 
 
 def extract(t: str, f: _Found) -> None:
     """Adds the factors and signed changes above to ``f.robots_ops`` / ``f.rate_ops``."""
     for m in _BY_SHARE.finditer(t):
-        up = m.group(3) == "up " or (not m.group(3) and re.match(_UPW, m.group(1)) and not re.match(_DOWNW, m.group(1)))
-        is_rate = bool(re.match(RATEW, m.group(2)))
+        up = m.group(3) == "up " or (not m.group(3) and rxc.match(_UPW, m.group(1)) and not rxc.match(_DOWNW, m.group(1)))
+        is_rate = bool(rxc.match(RATEW, m.group(2)))
         x = _frac(m.group(4))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)
@@ -106,13 +107,13 @@ def extract(t: str, f: _Found) -> None:
             continue
         sign = 1 if m.group("s") == "+" else -1
         v = float(m.group("v"))
-        is_rate = bool(re.match(RATEW, m.group("fld")))
+        is_rate = bool(rxc.match(RATEW, m.group("fld")))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
         f.take(m)
     for m in _TIMES_NOTATION.finditer(t):
         fld, g = (1, 2) if m.group(1) else (3, 4)
         if not f.is_used(m.start(g)):
-            (f.rate_ops if re.match(RATEW, m.group(fld)) else f.robots_ops).append((m.start(), "mul", float(m.group(g))))
+            (f.rate_ops if rxc.match(RATEW, m.group(fld)) else f.robots_ops).append((m.start(), "mul", float(m.group(g))))
             f.take(m)
     for m in _SHARE_OFF.finditer(t):
         if not f.is_used(m.start()):
@@ -130,13 +131,13 @@ def extract(t: str, f: _Found) -> None:
     for m in _SUBJECT_SHARE.finditer(t):
         if f.is_used(m.start()):
             continue
-        up = bool(re.match(r"grow|grew|increas|rise|rose|goes\s+up|went\s+up|(?:being\s+)?(?:raised|increased|boosted|bumped|upped)", m.group(2)))
+        up = bool(rxc.match(r"grow|grew|increas|rise|rose|goes\s+up|went\s+up|(?:being\s+)?(?:raised|increased|boosted|bumped|upped)", m.group(2)))
         x = _frac(m.group(3)) if m.group(3) else float(m.group(4)) / 100
-        (f.rate_ops if re.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
+        (f.rate_ops if rxc.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)
     for m in _PCT_OF_TODAY.finditer(t):
-        clause = re.split(r"[.;!?]|\band\b", t[max(0, m.start() - 40):m.start()])[-1]
-        if not f.is_used(m.start(1)) and re.search(r"\b(?:" + RATEW + r")\b", clause + m.group(0)):
+        clause = rxc.split(r"[.;!?]|\band\b", t[max(0, m.start() - 40):m.start()])[-1]
+        if not f.is_used(m.start(1)) and rxc.search(r"\b(?:" + RATEW + r")\b", clause + m.group(0)):
             f.rate_ops.append((m.start(), "mul", float(m.group(1)) / 100))
             f.take(m)
     for m in _GIVE_UP.finditer(t):
@@ -176,20 +177,20 @@ def _fraction_share(up_word: str):
 
 
 def _bare_fleet_step(m: re.Match, t: str):
-    sentence = re.split(r"[.;!?]", t[:m.start()])[-1]
-    if not re.search(r"\b(?:fleet|" + ROBOT + r"|robot\s+count)\b", sentence):
+    sentence = rxc.split(r"[.;!?]", t[:m.start()])[-1]
+    if not rxc.search(r"\b(?:fleet|" + ROBOT + r"|robot\s+count)\b", sentence):
         return None  # "to 3 fewer" counts robots only in a sentence about the fleet
     return "robots", "add", (-1 if m.group(2) in ("fewer", "less") else 1) * float(m.group(1))
 
 
 def _go_by_on(m: re.Match, t: str):
     x = _frac(m.group(2)) if m.group(2) else float(m.group(3)) / 100
-    return ("rate" if re.match(RATEW, m.group(4)) else "robots"), "mul", 1 + x if m.group(1) == "up" else 1 - x
+    return ("rate" if rxc.match(RATEW, m.group(4)) else "robots"), "mul", 1 + x if m.group(1) == "up" else 1 - x
 
 
 def _times_word(w: str) -> float:
-    w = re.sub(r"\s+", " ", w)
-    return {"twice": 2.0, "double": 2.0, "triple": 3.0, "half": 0.5}.get(w) or float(re.match(r"\d+(?:\.\d+)?", w).group(0))
+    w = rxc.sub(r"\s+", " ", w)
+    return {"twice": 2.0, "double": 2.0, "triple": 3.0, "half": 0.5}.get(w) or float(rxc.match(r"\d+(?:\.\d+)?", w).group(0))
 
 
 STEP_RULES = [
@@ -210,7 +211,7 @@ STEP_RULES = [
      lambda m, t: ("robots", "mul", 1 - _frac(m.group(1)))),
     # set S: "scale the fleet to 1.5x", "take the fleet to 0.5x"
     (re.compile(r"\b(?:scale|take|bring|set|grow|shrink|move|go)\s+(?:the\s+)?(?:fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:up\s+|down\s+)?to\s+(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)"), 1,
-     lambda m, t: (("rate" if re.search(r"\b(?:" + RATEW + r")\b", m.group(0)) else "robots"), "mul", float(m.group(1)))),
+     lambda m, t: (("rate" if rxc.search(r"\b(?:" + RATEW + r")\b", m.group(0)) else "robots"), "mul", float(m.group(1)))),
     # set S: "see how many robots we can get, at most twice what we run now": the bound as a multiple
     # of the fleet (the search's upper bound is the count field)
     (re.compile(r"\b(?:at\s+most|up\s+to|no\s+more\s+than|max(?:imum)?\s+of|capped\s+at)\s+(twice|double|triple|half|\d+(?:\.\d+)?\s*(?:times|x))\s+"
@@ -230,29 +231,29 @@ STEP_RULES = [
     # robots" (no "to") is a cut by that share, the older rules' (set M)
     (re.compile(r"\b(?:make\s+it|(?:cut|reduce|drop|shrink|trim|bring|scale|take|go|set|run)\s+(?:it\s+|(?:the\s+)?(?:fleet|robots|robot\s+count|count)\s+|(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+)?(?:down\s+|back\s+)?to)\s+"
                 + NUM + r"\s*(?:%|percent|per\s+cent)\s+of\s+(?:the\s+|our\s+|its\s+|their\s+)?(?:current\s+|present\s+|existing\s+|today'?s\s+)?(fleet|robots|robot\s+count|count|headcount|" + RATEW + r"|what\s+(?:it\s+is|we\s+have))\b"), 1,
-     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(2)) or (m.group(2).startswith("what") and re.search(r"\b(?:" + RATEW + r")\b", m.group(0))) else "robots"),
+     lambda m, t: (("rate" if rxc.match(r"(?:" + RATEW + r")\b", m.group(2)) or (m.group(2).startswith("what") and rxc.search(r"\b(?:" + RATEW + r")\b", m.group(0))) else "robots"),
                    "mul", float(m.group(1)) / 100)),
     # round 29 (sets Z2, Z3): "scale the rate by 0.75" (a factor), "... and the rate to 0.8x" (a factor
     # named after "and the <field>")
     (re.compile(r"\b(?:scale|multiply)\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+by\s+(\d+(?:\.\d+)?)\s*[x×]?(?![\w%])(?!\.\d)(?!\s*(?:%|percent|" + UNIT + r"|" + ROBOT + r"))"), 2,
-     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
+     lambda m, t: (("rate" if rxc.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
     (re.compile(r"\band\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:to\s+)?(\d+(?:\.\d+)?)\s*[x×](?!\w)(?!\.\d)"), 2,
-     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
+     lambda m, t: (("rate" if rxc.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
     # round 30 (set Z4): "scale the fleet by 1.5x and the rate by 0.75" (the factor of a scaling verb
     # earlier in the sentence)
     (re.compile(r"\band\s+(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+by\s+(\d+(?:\.\d+)?)\s*[x×]?(?![\w%])(?!\.\d)(?!\s*(?:%|percent|" + UNIT + r"|" + ROBOT + r"))"), 2,
-     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))
-     if re.search(r"\b(?:scale|multiply)\w*\b(?:[^.;]|\.(?=\d))*$", t[:m.start()]) else None),
+     lambda m, t: (("rate" if rxc.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))
+     if rxc.search(r"\b(?:scale|multiply)\w*\b(?:[^.;]|\.(?=\d))*$", t[:m.start()]) else None),
     # round 32 (set Z6): "rate times 2.5", "robots times 2" (a factor written as a product)
     (re.compile(r"\b(?:the\s+)?(?:per[- ]robot\s+)?(fleet|robot\s+count|robots|count|" + RATEW + r")\s+(?:times|multiplied\s+by)\s+(\d+(?:\.\d+)?)\b(?!\.\d)(?!\s*(?:%|" + UNIT + r"|" + ROBOT + r"))"), 2,
-     lambda m, t: (("rate" if re.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
+     lambda m, t: (("rate" if rxc.match(r"(?:" + RATEW + r")\b", m.group(1)) else "robots"), "mul", float(m.group(2)))),
     # round 34 (set Z8): "a quarter more rate", "20 % more bandwidth" (the share added)
     (re.compile(r"\b(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+more\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"), 0,
      lambda m, t: ("rate", "mul", 1 + (_frac(m.group(1)) if m.group(1) else float(m.group(2)) / 100))),
     # round 31 (set Z5): "add 3 robots and 2 Mbps to each" (the rate step joined to a robot step)
     (re.compile(r"\band\s+" + NUM + r"\s*(" + UNIT + r")\s+(?:more\s+)?(?:to\s+each(?:\s+one|\s+robot)?|each|per\s+robot|to\s+every\s+robot|to\s+the\s+rate|on\s+the\s+rate)\b"), 1,
      lambda m, t: ("rate", "add", _to_mbps(float(m.group(1)), m.group(2)))
-     if re.search(r"\b(?:add|adding)\s+\d+\s+(?:more\s+)?(?:" + ROBOT + r")\s*$", t[:m.start()]) else None),
+     if rxc.search(r"\b(?:add|adding)\s+\d+\s+(?:more\s+)?(?:" + ROBOT + r")\s*$", t[:m.start()]) else None),
 ]
 
 

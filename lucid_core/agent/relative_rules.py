@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 
 from lucid_core.agent.parse_vocab import COUNTW, RATEW, ROBOT, UNIT, _DOWN, _UP, _Found, _frac, _to_mbps
+from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 _N = r"(\d+(?:\.\d+)?)"
 _FIELD_ROBOTS = r"(?:" + COUNTW + "|" + ROBOT + r"|fleet)"
@@ -26,28 +27,28 @@ _LESS = r"(?:fewer|less|lower|slower|below|under)"
 def _field_near(t: str, a: int, b: int) -> str | None:
     """The field named nearest to ``t[a:b]`` in its clause: "rate", "robots" or None."""
     clause_a = max(0, a - 40)
-    before = re.split(r"[.;,!?]|\band\b|\bthen\b", t[clause_a:a])[-1]
-    after = re.split(r"[.;,!?]|\band\b|\bthen\b", t[b:b + 30])[0]
+    before = rxc.split(r"[.;,!?]|\band\b|\bthen\b", t[clause_a:a])[-1]
+    after = rxc.split(r"[.;,!?]|\band\b|\bthen\b", t[b:b + 30])[0]
     hits = []
     for txt, near in ((before, lambda m, s=before: len(s) - m.end()), (after, lambda m: m.start())):
-        for m in re.finditer(r"\b(?:" + RATEW + r"|speed)\b", txt):
+        for m in rxc.finditer(r"\b(?:" + RATEW + r"|speed)\b", txt):
             hits.append((near(m), "rate"))
-        for m in re.finditer(r"\b" + _FIELD_ROBOTS + r"\b", txt):
+        for m in rxc.finditer(r"\b" + _FIELD_ROBOTS + r"\b", txt):
             hits.append((near(m), "robots"))
     return min(hits)[1] if hits else None
 
 
 def _antecedent(t: str, pos: int) -> str | None:
     """The field a pronoun at ``pos`` stands for: the last field named before it in its sentence."""
-    sentence = re.split(r"[.;!?]", t[max(0, pos - 80):pos])[-1]
-    hits = [(m.start(), "rate") for m in re.finditer(r"\b(?:" + RATEW + r"|speed)\b", sentence)]
-    hits += [(m.start(), "robots") for m in re.finditer(r"\b" + _FIELD_ROBOTS + r"\b", sentence)]
+    sentence = rxc.split(r"[.;!?]", t[max(0, pos - 80):pos])[-1]
+    hits = [(m.start(), "rate") for m in rxc.finditer(r"\b(?:" + RATEW + r"|speed)\b", sentence)]
+    hits += [(m.start(), "robots") for m in rxc.finditer(r"\b" + _FIELD_ROBOTS + r"\b", sentence)]
     return max(hits)[1] if hits else None
 
 
 def _one_unit(t: str, f: _Found) -> None:
     """"give each an extra megabit", "a megabit less each": a step of one unit."""
-    for m in re.finditer(r"\b(?:an?|one)\s+(?:(extra|additional|more)\s+(megabit|meg|mbit|mbps|kilobit|gigabit)s?|(megabit|meg|mbit|kilobit|gigabit)\s+(more|less|extra|fewer))\b", t):
+    for m in rxc.finditer(r"\b(?:an?|one)\s+(?:(extra|additional|more)\s+(megabit|meg|mbit|mbps|kilobit|gigabit)s?|(megabit|meg|mbit|kilobit|gigabit)\s+(more|less|extra|fewer))\b", t):
         if f.is_used(m.start()):
             continue
         unit = m.group(2) or m.group(3)
@@ -59,28 +60,28 @@ def _one_unit(t: str, f: _Found) -> None:
 def _comparative_amounts(t: str, f: _Found) -> None:
     """"two more Mbps each", "3 Mbps below the current rate", "20% lower on the rate", "take the
     rate 10% higher": a step or a factor whose sign the comparative gives."""
-    for m in re.finditer(r"(?<![\w.])" + _N + r"\s+(" + _MORE + "|" + _LESS + r")\s+(" + UNIT + r")", t):
+    for m in rxc.finditer(r"(?<![\w.])" + _N + r"\s+(" + _MORE + "|" + _LESS + r")\s+(" + UNIT + r")", t):
         if f.is_used(m.start(1)):
             continue
-        sign = -1 if re.match(_LESS, m.group(2)) else 1
+        sign = -1 if rxc.match(_LESS, m.group(2)) else 1
         f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(3))))
         f.take(m)
-    for m in re.finditer(r"(?<![\w.])" + _N + r"\s*(" + UNIT + r")\s+(" + _MORE + "|" + _LESS + r")(?:\s+than)?\s+(?:the\s+|our\s+)?"
+    for m in rxc.finditer(r"(?<![\w.])" + _N + r"\s*(" + UNIT + r")\s+(" + _MORE + "|" + _LESS + r")(?:\s+than)?\s+(?:the\s+|our\s+)?"
                          r"(?:current|present|existing|today'?s|what\s+(?:it\s+is|they\s+get|we\s+have))", t):
         if f.is_used(m.start(1)):
             continue
-        sign = -1 if re.match(_LESS, m.group(3)) else 1
+        sign = -1 if rxc.match(_LESS, m.group(3)) else 1
         f.rate_ops.append((m.start(), "add", sign * _to_mbps(float(m.group(1)), m.group(2))))
         f.take(m)
-    for m in re.finditer(r"(?<![\w.])" + _N + r"\s*(?:%|percent)\s+(" + _MORE + "|" + _LESS + r"|up|down|bigger|smaller|larger|quicker)\b", t):
+    for m in rxc.finditer(r"(?<![\w.])" + _N + r"\s*(?:%|percent)\s+(" + _MORE + "|" + _LESS + r"|up|down|bigger|smaller|larger|quicker)\b", t):
         if f.is_used(m.start(1)):
             continue
         fld = _field_near(t, m.start(), m.end())
         if fld is None and m.group(2) in ("faster", "slower", "quicker"):
             fld = "rate"  # set L: "go 10% faster": speed is the rate
-        if fld is None or re.search(r"\b(?:" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+$", t[max(0, m.start() - 20):m.start()]):
+        if fld is None or rxc.search(r"\b(?:" + _UP + "|" + _DOWN + r"|add|remove)\w*\s+$", t[max(0, m.start() - 20):m.start()]):
             continue  # "add 50% more robots": the older fraction rules read it
-        up = not re.match(_LESS + r"|down|smaller", m.group(2))
+        up = not rxc.match(_LESS + r"|down|smaller", m.group(2))
         x = float(m.group(1)) / 100
         (f.rate_ops if fld == "rate" else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)
@@ -90,16 +91,16 @@ def _signed_shorthand(t: str, f: _Found) -> None:
     """"rate +50%", "robots -2", "+3 robots", "bandwidth -2 mbps": a signed change. A signed count
     after a verb ("run -5 robots") is an absolute (impossible) count, left for the guards."""
     # the sign touches its number: "the fleet - 10 robots - ..." is a dash around an aside
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
+    for m in rxc.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*[:=]?\s*([+-])" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
         if f.is_used(m.start(3)):
             continue
         sign = 1 if m.group(2) == "+" else -1
         v, unit = float(m.group(3)), m.group(4)
-        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        is_rate = bool(rxc.match(RATEW, m.group(1))) and not rxc.match(_FIELD_ROBOTS, m.group(1))
         if unit in ("%", "percent"):
             (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", 1 + sign * v / 100))
         elif is_rate:
-            if not unit and not re.search(UNIT, t):
+            if not unit and not rxc.search(UNIT, t):
                 continue  # "rate +2" with no unit anywhere: left for the ambiguity rules
             f.rate_ops.append((m.start(), "add", sign * (_to_mbps(v, unit) if unit else v)))
         elif not unit:
@@ -108,13 +109,13 @@ def _signed_shorthand(t: str, f: _Found) -> None:
             continue
         f.take(m)
     # "rate down 20%", "fleet up 3", "bandwidth down 2 mbps"
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(up|down)\s+(?:by\s+)?" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
-        if re.search(r"\b(?:the|our|its|their|that)\s+(?:per[- ]robot\s+)?$", t[max(0, m.start() - 16):m.start()]):
+    for m in rxc.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(up|down)\s+(?:by\s+)?" + _N + r"\s*(%|percent|" + UNIT + r")?(?!\w|\.\d|\s*(?:%|percent))", t):
+        if rxc.search(r"\b(?:the|our|its|their|that)\s+(?:per[- ]robot\s+)?$", t[max(0, m.start() - 16):m.start()]):
             continue  # "take the rate down by 3": the verb-phrase rules read it
         if not f.is_used(m.start(3)):
-            is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+            is_rate = bool(rxc.match(RATEW, m.group(1))) and not rxc.match(_FIELD_ROBOTS, m.group(1))
             _apply(f, m, is_rate, 1 if m.group(2) == "up" else -1, float(m.group(3)), m.group(4))
-    for m in re.finditer(r"(?:^|(?<=[,;:(])|(?<=[,;:(]\s))([+-])" + _N + r"\s+(" + ROBOT + r")\b", t):
+    for m in rxc.finditer(r"(?:^|(?<=[,;:(])|(?<=[,;:(]\s))([+-])" + _N + r"\s+(" + ROBOT + r")\b", t):
         if not f.is_used(m.start(2)):
             f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "+" else -1) * float(m.group(2))))
             f.take(m)
@@ -127,14 +128,14 @@ _CURRENT = (r"(?:what\s+(?:it\s+is|it'?s|they\s+(?:are|get)|we\s+(?:have|run))\s
 
 
 def _factor(s: str) -> float:
-    s = re.sub(r"\s+", " ", s.strip())
+    s = rxc.sub(r"\s+", " ", s.strip())
     if s in ("twice", "double"):
         return 2.0
     if s in ("thrice", "triple"):
         return 3.0
     if s == "quadruple":
         return 4.0
-    m = re.match(r"(\d+(?:\.\d+)?)\s*(?:times|x)$", s)
+    m = rxc.match(r"(\d+(?:\.\d+)?)\s*(?:times|x)$", s)
     if m:
         return float(m.group(1))
     return _frac(s)
@@ -144,14 +145,14 @@ def _multiples_of_current(t: str, f: _Found) -> None:
     """"set the rate to 1.5 times what it is now", "cut the fleet to two thirds of what it is now":
     a factor on that field (before the older rules, which would read "to 2" as a count)."""
     # "<field> (set) to <factor> <current>"
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:to\s+|at\s+|becomes?\s+|is\s+)?" + _FACTOR + r"\s+(?:of\s+)?" + _CURRENT, t):
+    for m in rxc.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:to\s+|at\s+|becomes?\s+|is\s+)?" + _FACTOR + r"\s+(?:of\s+)?" + _CURRENT, t):
         if f.is_used(m.start(2)):
             continue
         x = _factor(m.group(2))
-        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
-        named = re.search(r"(?:current|present|existing|today'?s)\s*(?:per[- ]robot\s+)?(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*$", m.group(0))
+        is_rate = bool(rxc.match(RATEW, m.group(1))) and not rxc.match(_FIELD_ROBOTS, m.group(1))
+        named = rxc.search(r"(?:current|present|existing|today'?s)\s*(?:per[- ]robot\s+)?(" + RATEW + "|" + _FIELD_ROBOTS + r")\s*$", m.group(0))
         if named:  # "robots at double the current rate": the field named after "current" is the one scaled (set I)
-            is_rate = bool(re.match(RATEW, named.group(1))) and not re.match(_FIELD_ROBOTS, named.group(1))
+            is_rate = bool(rxc.match(RATEW, named.group(1))) and not rxc.match(_FIELD_ROBOTS, named.group(1))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
         f.take(m)
 
@@ -160,14 +161,14 @@ def _multiples(t: str, f: _Found) -> None:
     """"twice the current fleet", "3 times the current number of robots", "at half the rate", "a
     third of the rate": a factor on that field."""
     # "<factor> (of) the (current) <field>"
-    for m in re.finditer(r"\b" + _FACTOR + r"\s+(?:of\s+)?(?:the\s+|our\s+)?(?:current\s+|present\s+|existing\s+|today'?s\s+)?(?:per[- ]robot\s+)?("
+    for m in rxc.finditer(r"\b" + _FACTOR + r"\s+(?:of\s+)?(?:the\s+|our\s+)?(?:current\s+|present\s+|existing\s+|today'?s\s+)?(?:per[- ]robot\s+)?("
                          + RATEW + "|" + _FIELD_ROBOTS + r")\b", t):
         if f.is_used(m.start()):
             continue
-        if re.match(r"half|a\s+half", m.group(1)) and not re.search(r"\b(?:at|with|on|to|run|use|give)\s+$", t[max(0, m.start() - 6):m.start()]):
+        if rxc.match(r"half|a\s+half", m.group(1)) and not rxc.search(r"\b(?:at|with|on|to|run|use|give)\s+$", t[max(0, m.start() - 6):m.start()]):
             continue  # "half the robots" as a factor is the older rules' (cut/keep half the robots)
         x = _factor(m.group(1))
-        is_rate = bool(re.match(RATEW, m.group(2))) and not re.match(_FIELD_ROBOTS, m.group(2))
+        is_rate = bool(rxc.match(RATEW, m.group(2))) and not rxc.match(_FIELD_ROBOTS, m.group(2))
         (f.rate_ops if is_rate else f.robots_ops).append((m.start(), "mul", x))
         f.take(m)
 
@@ -179,26 +180,26 @@ _SHRINK = r"(?:shrink|drop|fall|decrease|go\s+down|come\s+down|decline|lose|get\
 def _subject_changes(t: str, f: _Found) -> None:
     """"the fleet has to grow by 4", "the rate should drop by 2 Mbps", "grow the fleet by 2 and
     shrink it by 1": the field is the subject of the change, or a pronoun for it."""
-    for m in re.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:has\s+to|have\s+to|must|should|needs?\s+to|will|can|to|is\s+to|is\s+going\s+to|may)?\s*(?:\w+\s+)?("
+    for m in rxc.finditer(r"\b(" + RATEW + "|" + _FIELD_ROBOTS + r")\s+(?:has\s+to|have\s+to|must|should|needs?\s+to|will|can|to|is\s+to|is\s+going\s+to|may)?\s*(?:\w+\s+)?("
                          + _GROW + "|" + _SHRINK + r")\w*\s+by\s+" + _N + r"\s*(%|percent|" + UNIT + r")?", t):
         if f.is_used(m.start(3)):
             continue
-        sign = -1 if re.match(_SHRINK, m.group(2)) else 1
-        is_rate = bool(re.match(RATEW, m.group(1))) and not re.match(_FIELD_ROBOTS, m.group(1))
+        sign = -1 if rxc.match(_SHRINK, m.group(2)) else 1
+        is_rate = bool(rxc.match(RATEW, m.group(1))) and not rxc.match(_FIELD_ROBOTS, m.group(1))
         _apply(f, m, is_rate, sign, float(m.group(3)), m.group(4))
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + "|" + _GROW + "|" + _SHRINK + r")\w*\s+(?:it|them|that)\s+(?:up\s+|down\s+)?by\s+" + _N + r"\s*(%|percent|" + UNIT + r")?", t):
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + "|" + _GROW + "|" + _SHRINK + r")\w*\s+(?:it|them|that)\s+(?:up\s+|down\s+)?by\s+" + _N + r"\s*(%|percent|" + UNIT + r")?", t):
         if f.is_used(m.start(2)):
             continue
         fld = _antecedent(t, m.start())
         if fld is None:
             continue
-        up = bool(re.match(_UP + "|" + _GROW, m.group(1))) and not re.match(_DOWN + "|" + _SHRINK, m.group(1))
+        up = bool(rxc.match(_UP + "|" + _GROW, m.group(1))) and not rxc.match(_DOWN + "|" + _SHRINK, m.group(1))
         _apply(f, m, fld == "rate", 1 if up else -1, float(m.group(2)), m.group(3))
 
 
 def _pronoun_factors(t: str, f: _Found) -> None:
     """"Halve the fleet and double it" (set M): a factor on the field a pronoun stands for."""
-    for m in re.finditer(r"\b(double|halve|triple)\s+(?:it|them|that)\b(?!\s+(?:" + RATEW + "|" + _FIELD_ROBOTS + r"))", t):
+    for m in rxc.finditer(r"\b(double|halve|triple)\s+(?:it|them|that)\b(?!\s+(?:" + RATEW + "|" + _FIELD_ROBOTS + r"))", t):
         if f.is_used(m.start()):
             continue
         fld = _antecedent(t, m.start())
@@ -224,11 +225,11 @@ def _apply(f: _Found, m: re.Match, is_rate: bool, sign: int, v: float, unit: str
 
 def _elliptical_second(t: str, f: _Found) -> None:
     """"bump the fleet by 3 and the rate by 1 Mbps": the second field takes the first one's verb."""
-    for m in re.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:" + _FIELD_ROBOTS + r")\s+(?:up\s+|down\s+)?by\s+[^.;]{0,30}?\band\s+(?:the\s+)?"
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+|our\s+)?(?:" + _FIELD_ROBOTS + r")\s+(?:up\s+|down\s+)?by\s+[^.;]{0,30}?\band\s+(?:the\s+)?"
                          r"(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+by\s+" + _N + r"\s*(%|percent|" + UNIT + r")", t):
         if f.is_used(m.start(2)):
             continue
-        up = bool(re.match(_UP, m.group(1))) and not re.match(_DOWN, m.group(1))
+        up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
         sign = 1 if up else -1
         v, unit = float(m.group(2)), m.group(3)
         f.rate_ops.append((m.start(2), "mul", 1 + sign * v / 100) if unit in ("%", "percent") else (m.start(2), "add", sign * _to_mbps(v, unit)))
