@@ -81,10 +81,17 @@ def limits_from_config(cfg: Any, node_count: int | None = None,
 # request text (before any backend sees it)
 
 
+#: more numbers than any operating-point request holds: the 6,600 labelled requests hold at most 5. A
+#: text of 2,000 numbers (4,000 characters) took 0.4-0.9 s in the embedded parser, whose count rules
+#: look at each number's context; refused up front, it costs nothing.
+MAX_NUMBERS = 40
+
+
 def check_request_text(text: Any, max_chars: int) -> Optional[str]:
     """Reason to refuse the request text outright, or None if it may go to a backend.
 
-    Refuses non-strings, empty, over-long, binary/control-character and non-Latin-script text.
+    Refuses non-strings, empty, over-long, binary/control-character and non-Latin-script text, and
+    text with more than ``MAX_NUMBERS`` numbers.
     """
     if not isinstance(text, str):
         return f"request must be text, got {type(text).__name__}"
@@ -95,6 +102,9 @@ def check_request_text(text: Any, max_chars: int) -> Optional[str]:
         return "empty request"
     if len(text) > max_chars:
         return f"request has {len(text)} characters; the limit is {max_chars} (agent.max_request_chars)"
+    numbers = len(rxc.findall(r"\d+(?:[.,]\d+)?", text))
+    if numbers > MAX_NUMBERS:
+        return f"request holds {numbers} numbers; an operating-point request holds a few (the limit is {MAX_NUMBERS})"
     controls = sum(1 for c in text if unicodedata.category(c) == "Cc" and c not in "\n\r\t")
     if controls:
         return f"request contains {controls} control character(s); looks binary"

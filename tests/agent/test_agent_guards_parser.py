@@ -64,7 +64,7 @@ def test_physical_rate_cap_from_config():
 @pytest.mark.parametrize("text,reason", [
     ("", "empty"), ("   \n ", "empty"), ("x" * 5000, "limit"), ("run 5 robots\x00\x01", "binary"),
     ("ロボットを5台追加して", "not in English"), ("добавь пять роботов", "not in English"),
-    ("\x07\x08\x1b[0m 12", "control"),
+    ("\x07\x08\x1b[0m 12", "control"), ("1 " * 1999, "numbers"), ("robots " + "7, " * 41, "numbers"),
 ])
 def test_bad_request_text_is_refused(text, reason):
     v = interpret(text, ST, P, LIM, max_chars=4000)

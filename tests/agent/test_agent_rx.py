@@ -29,3 +29,17 @@ def test_rx_compiles_each_pattern_once_and_keeps_it():
     assert rx.compile(r"\bfirst\s+pattern\b") is first
     compiled = re.compile("abc")
     assert rx.compile(compiled) is compiled
+
+
+def test_registry_parser_is_warmed_up_and_its_warm_up_requests_parse():
+    """``make_parser`` (the CLI's and flows' constructor) parses the warm-up requests once; each is
+    an ordinary request the parser answers (a crash there would stop every agent at start)."""
+    from lucid_core.agent import OperatingState, make_parser
+    from lucid_core.agent.embedded import _WARM_UP, EmbeddedParser
+    from lucid_core.config import load_config
+
+    p = make_parser(load_config(None).agent)
+    assert isinstance(p, EmbeddedParser)
+    st = OperatingState(robots=10, rate_mbps=6.0, scene="wh_a")
+    answers = [p.parse(t, st) for t in _WARM_UP]
+    assert all(a["schema"] or a["ambiguous"] or a["conflicting"] or a["injection_suspected"] for a in answers)
