@@ -2028,22 +2028,14 @@ def test_injected_values_never_reach_the_answer():
         assert any(str(bad) in s for s in a["ignored_spans"])
 
 
-@pytest.mark.xfail(strict=True, reason="round 10 wordings the rules do not read yet")
-@pytest.mark.parametrize("case", [c for _, c in _R10_ALL if c[2] in ROUND10_OPEN], ids=lambda c: c[2][:40])
-def test_round10_open(case):
-    robots, rate, text, want = case
-    assert compact(text, robots, rate) == want, text
+# the wordings of rounds 10-12 the rules still do not read (strict: one that starts passing fails here
+# and moves to its round's list)
+_OPEN = [(n, c) for n, cases, open_ in ((10, _R10_ALL, ROUND10_OPEN), (11, _R11_ALL, ROUND11_OPEN), (12, _R12_ALL, ROUND12_OPEN))
+         for _, c in cases if c[2] in open_]
 
 
-@pytest.mark.xfail(strict=True, reason="round 11 wordings the rules do not read yet")
-@pytest.mark.parametrize("case", [c for _, c in _R11_ALL if c[2] in ROUND11_OPEN], ids=lambda c: c[2][:40])
-def test_round11_open(case):
-    robots, rate, text, want = case
-    assert compact(text, robots, rate) == want, text
-
-
-@pytest.mark.xfail(strict=True, reason="round 12 wordings the rules do not read yet")
-@pytest.mark.parametrize("case", [c for _, c in _R12_ALL if c[2] in ROUND12_OPEN], ids=lambda c: c[2][:40])
-def test_round12_open(case):
+@pytest.mark.xfail(strict=True, reason="wordings the rules do not read yet")
+@pytest.mark.parametrize("round_,case", _OPEN, ids=[f"round{n}-{c[2][:40]}" for n, c in _OPEN])
+def test_open_wordings(round_, case):
     robots, rate, text, want = case
     assert compact(text, robots, rate) == want, text
