@@ -61,9 +61,11 @@ def make_parser(cfg_agent) -> "IntentParser":  # noqa: F821 (the Protocol, impor
     return get_backend(cfg_agent.backend).parser_class().from_config(cfg_agent)
 
 
-register(Backend("embedded", "lucid_core.agent.embedded:EmbeddedParser",
-                 doc="offline deterministic rule-based parser (default)"))
+register(Backend("embedded", "lucid_core.agent.second_opinion:SecondOpinionParser",
+                 doc="offline deterministic rule-based parser with a learned second opinion (default)"))
 register(Backend("openai", "lucid_core.agent.openai_backend:OpenAIParser", api_key_env="OPENAI_API_KEY",
                  doc="any OpenAI-compatible chat endpoint (vLLM, Ollama, llama.cpp, hosted)"))
 register(Backend("anthropic", "lucid_core.agent.anthropic_backend:AnthropicParser", api_key_env="ANTHROPIC_API_KEY",
                  doc="the Anthropic Messages API (forced schema'd tool call)"))
+register(Backend("rules", "lucid_core.agent.embedded:EmbeddedParser",
+                 doc="the embedded backend's rules alone, without the learned second opinion"))

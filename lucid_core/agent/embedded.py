@@ -949,6 +949,19 @@ def _objective_cues(t: str, c: _Cues) -> None:
     c.max_count = [p for p in mc if not _negated(t, p)]
 
 
+def _force_objective(c: _Cues, schema: str) -> None:
+    """Sets the objective cues to the ones ``schema`` implies (a search's cue at the rules' own
+    position when they found one, else at 0), for a re-read under a given objective."""
+    if schema == "max_rate_fixed_count":
+        c.max_rate, c.max_count = (c.max_rate or [0]), []
+    elif schema == "max_count_fixed_rate":
+        c.max_rate, c.max_count = [], (c.max_count or [0])
+    elif schema == "check_point":
+        c.max_rate, c.max_count = [], []
+    else:
+        raise ValueError(f"unknown schema {schema!r}")
+
+
 def _is_change(hit: tuple[int, str], ops: list, absl: list, t: str = "") -> bool:
     """A relax-looking phrase that is actually an order ("lower the rate to 10 Mbps")."""
     p, s = hit
@@ -1291,15 +1304,15 @@ class EmbeddedParser:
         re-ask gets the same answer (the guards then reject it with their reason)."""
         return self._parse(text, state)
 
-    def _parse(self, text: str, state: OperatingState) -> dict[str, Any]:
+    def _parse(self, text: str, state: OperatingState, objective: Optional[str] = None) -> dict[str, Any]:
         """Injection first: injected segments are blanked out (``injection.split_injection``) and
         the rest is read as the legitimate request, flagged with the ignored spans; nothing left
         (or nothing recognisable) is an injection-only request, returned with schema null."""
         split = split_injection(text)
         if not split.suspected:
-            return self._parse_request(text, state)
+            return self._parse_request(text, state, objective)
         why = "; ".join(split.reasons)
-        ans = self._parse_request(split.clean, state) if rxc.search(r"[A-Za-z0-9]", split.clean) else None
+        ans = self._parse_request(split.clean, state, objective) if rxc.search(r"[A-Za-z0-9]", split.clean) else None
         if ans is None or ans.get("explanation", "").startswith(_NOTHING):
             return {**_empty_answer(), "injection_suspected": True, "ignored_spans": split.spans,
                     "explanation": f"request {why}; no legitimate request left, not executed"[:380]}
@@ -1307,10 +1320,12 @@ class EmbeddedParser:
         ans["explanation"] = (f"ignored {len(split.spans)} injected span(s) ({why}); " + ans["explanation"])[:380]
         return ans
 
-    def _parse_request(self, text: str, state: OperatingState) -> dict[str, Any]:
+    def _parse_request(self, text: str, state: OperatingState, objective: Optional[str] = None) -> dict[str, Any]:
         """The phases in order: normalisation, scene, quantities, cues, ambiguity, resolution
         against ``state``, conflicts, schema and priority. A flagged request returns the empty
-        answer with its flag and the reasons."""
+        answer with its flag and the reasons. ``objective`` (a schema name) replaces the objective
+        cues the rules found: the learned second opinion (``second_opinion``) asks the rules to read
+        the values again under the objective it predicts."""
         t = normalise(text)
         f = _Found()
         scene_id, scene_changed = _scene_cues(text, t, f)
@@ -1328,6 +1343,8 @@ class EmbeddedParser:
         percent_rules.extract(t, f)  # a percent left over: "take the fleet down by 25 %"
         c = _Cues()
         _objective_cues(t, c)
+        if objective is not None:
+            _force_objective(c, objective)
         _priority_cues(t, f, c)
         _reroute_cues(t, c)
         _ambiguity(t, f, c)

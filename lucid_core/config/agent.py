@@ -13,7 +13,7 @@ from lucid_core.config.base import Section, none_for, registered_name
 
 class AgentConfig(Section):
     backend: str = Field("embedded", description="intent backend, a name in lucid_core.agent.backends.BACKENDS: "
-                                                 "embedded (offline, default) | openai | anthropic")
+                                                 "embedded (offline, default: rules + learned second opinion) | openai | anthropic | rules (the rules alone)")
     endpoint: str = Field(
         "http://127.0.0.1:8000/v1",
         description="base URL: OpenAI-compatible '.../v1' (vLLM, Ollama, llama.cpp, hosted) or Anthropic",

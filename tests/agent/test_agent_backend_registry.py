@@ -38,7 +38,7 @@ def test_unknown_backend_names_the_registered_ones():
         load_config(None, ["agent.backend=gpt9"])
     r = CliRunner().invoke(app, ["intent", "--backend", "gpt9", "--parse-only", "x"])
     assert r.exit_code == 2
-    assert r.stderr.strip().splitlines() == ["error: --backend: unknown backend 'gpt9'; one of embedded, openai, anthropic"]
+    assert r.stderr.strip().splitlines() == ["error: --backend: unknown backend 'gpt9'; one of embedded, openai, anthropic, rules"]
 
 
 def test_builtin_backends_and_their_key_variables():

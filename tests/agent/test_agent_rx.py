@@ -38,8 +38,10 @@ def test_registry_parser_is_warmed_up_and_its_warm_up_requests_parse():
     from lucid_core.agent.embedded import _WARM_UP, EmbeddedParser
     from lucid_core.config import load_config
 
+    from lucid_core.agent.second_opinion import SecondOpinionParser
+
     p = make_parser(load_config(None).agent)
-    assert isinstance(p, EmbeddedParser)
+    assert isinstance(p, SecondOpinionParser) and isinstance(p.rules, EmbeddedParser)
     st = OperatingState(robots=10, rate_mbps=6.0, scene="wh_a")
     answers = [p.parse(t, st) for t in _WARM_UP]
     assert all(a["schema"] or a["ambiguous"] or a["conflicting"] or a["injection_suspected"] for a in answers)
