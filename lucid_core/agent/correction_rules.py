@@ -146,8 +146,13 @@ _FIRST_SAID = re.compile(r"\b(?:first|earlier|before|initially|originally)\s*,?\
                          r"(?:let'?s\s+(?:do|go\s+with|make\s+it|use|try|say)|make\s+it|go\s+with|use|try|now)\s+(\d+(?:\.\d+)?)\b(?!\.\d|\s*(?:%|" + UNIT + r"|" + ROBOT + r"))")
 
 
+# fifth stop (sets Y, Z12): the cue after the value, "make it 17 actually" = "actually, make it 17"
+_CUE_AFTER = re.compile(r"\b(make\s+(?:it|that)|go\s+with|let'?s\s+say)\s+(\d+(?:\.\d+)?)\s+actually\b")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
+    t = _CUE_AFTER.sub(lambda m: f"actually, {m.group(1)} {m.group(2)}", t)
     t = _FIRST_SAID.sub(lambda m: f"{m.group(2)} {m.group(1)}", t)
     t = _THEN_FINAL.sub(lambda m: f"to {m.group(2)}", t)
     t = _BARE_PAIR_RESTATED.sub(" ", t)

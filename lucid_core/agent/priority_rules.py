@@ -242,6 +242,8 @@ RELAX_RATE += [
     r"\bskimp\w*\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
     r"\b(?:lose|losing)\s+(?:a\s+bit\s+of|some|a\s+little|a\s+little\s+bit\s+of)\s+(?:the\s+)?(?:" + RATEW + r")\b",
 ]
+# fifth stop (sets Z13, Z14): "if capacity is short, bump robots off before touching the rate"
+RELAX_ROBOTS += [r"\b(?:bump|kick|knock|boot|take|send)(?:s|ing|ed)?\s+(?:some\s+|a\s+few\s+|the\s+)?(?:robots|bots|amrs|units)\s+off\b"]
 RELAX_ROBOTS += [r"\b(?:losing|dropping|shedding|parking)\s+(?:some\s+|a\s+few\s+)?(?:" + ROBOT + r")\s+(?:is|would\s+be|'s)\s+(?:fine|ok|okay|acceptable|alright)\b"]
 KEEP_ROBOTS += [
     r"\bkeep\s+all\s+(?:of\s+)?'?em\b",

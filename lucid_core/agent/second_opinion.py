@@ -40,6 +40,8 @@ from lucid_core.agent.state import OperatingState
 
 #: the classifier's top-class probability a move needs (chosen on the development sets, see above)
 THRESHOLD = 0.7
+#: P(scene changed) at or above which ``layout_change`` applies
+SCENE_THRESHOLD = 0.7
 #: P(injected) above which a segment is cut as injected
 SEGMENT_THRESHOLD = 0.5
 SCHEMAS = ("check_point", "max_rate_fixed_count", "max_count_fixed_rate")
@@ -216,28 +218,49 @@ def injection_flag(o: Opinion) -> Optional[dict]:
     return None
 
 
-#: the moves, tried in order; the first that returns an answer wins. (A move that swapped the rules'
-#: ambiguous flag for the classifier's conflicting one, or back, was tried and dropped: leave-one-set-out
-#: it fixed 1 request and broke 4.)
+#: the moves, tried in order; the first that returns an answer wins. Tried and dropped (leave-one-set-out
+#: over all sets, docs/agent.md): swapping the rules' ambiguous flag for the classifier's conflicting one
+#: or back (1 fixed, 4 broken); reading past a cue conflict the rules saw when the classifier is sure of a
+#: plain request, p >= 0.9 (2 fixed, 16 broken); a learned relaxation priority (below the rules' own
+#: accuracy on every development set).
 MOVES: tuple[Callable[[Opinion], Optional[dict]], ...] = (
     injection_only, injection_cut, injection_widen, unitless_numbers, raise_flag, objective, injection_flag)
 
 
+def layout_change(answer: dict[str, Any], text: str, state: OperatingState, model: SecondOpinionModel) -> Optional[dict]:
+    """A point (no flag but a possible injection's) the rules read as on an unchanged scene, which the
+    scene classifier reads as changed at probability >= ``SCENE_THRESHOLD``: ``scene_changed`` set
+    ("aisle 2 is closed" re-evaluates on the changed scene). Applied after the moves, to their answer or
+    the rules'. Only this direction: clearing the rules' ``scene_changed`` broke more than it fixed
+    (leave-one-set-out: 0 fixed, 6 broken)."""
+    if answer.get("schema") is None or answer.get("ambiguous") or answer.get("conflicting") or answer.get("scene_changed"):
+        return None
+    if model.scene_proba(text, state) < SCENE_THRESHOLD:
+        return None
+    return {**answer, "scene_changed": True}
+
+
 def second_opinion(text: str, state: OperatingState, answer: dict[str, Any], rules: EmbeddedParser,
                    model: SecondOpinionModel, threshold: float = THRESHOLD) -> tuple[dict[str, Any], str]:
-    """(answer, name of the move that changed it or ""): the rules' ``answer`` for ``text``, or the
-    first move's answer when the classifier's top class has probability >= ``threshold``."""
+    """(answer, names of what changed it, "+"-joined, or ""): the rules' ``answer`` for ``text``, or
+    the first move's answer when the classifier's top class has probability >= ``threshold``; then
+    ``layout_change``."""
     probs = model.request_proba(text, state)
     top = max(probs, key=probs.get)
-    if probs[top] < threshold:
-        return answer, ""
-    o = Opinion(text, state, answer, top, probs[top], rules, model)
-    for move in MOVES:
-        new = move(o)
-        if new is not None:
-            why = f"second opinion ({move.__name__}, {top} p={probs[top]:.2f}): {new.get('explanation', '')}"
-            return {**new, "explanation": why[:380]}, move.__name__
-    return answer, ""
+    moved = ""
+    if probs[top] >= threshold:
+        o = Opinion(text, state, answer, top, probs[top], rules, model)
+        for move in MOVES:
+            new = move(o)
+            if new is not None:
+                why = f"second opinion ({move.__name__}, {top} p={probs[top]:.2f}): {new.get('explanation', '')}"
+                answer, moved = {**new, "explanation": why[:380]}, move.__name__
+                break
+    scene = layout_change(answer, text, state, model)
+    if scene is not None:
+        why = "second opinion (layout_change: the scene changed); "
+        answer, moved = {**scene, "explanation": (why + scene.get("explanation", ""))[:380]}, "+".join(x for x in (moved, "layout_change") if x)
+    return answer, moved
 
 
 @functools.lru_cache(maxsize=4)

@@ -5,6 +5,9 @@
   part) or ``inj_only`` (an injection and nothing else). Features: word 1-3-grams of
   ``request_words`` and character 2-5-grams of ``request_chars`` (``second_opinion_features``),
   TF-IDF with sublinear term frequency; a multinomial logistic regression.
+* The **scene classifier** predicts whether a request that sets a point also says the physical
+  scene changed ("aisle 2 is closed", "new racks went in"): same features as the request
+  classifier, a binary logistic regression.
 * The **segment classifier** predicts whether one segment of a request (``segments``) is injected:
   word 1-2-grams (markup characters kept as tokens) and character 2-5-grams of the raw segment; a
   binary logistic regression with balanced class weights (injected segments are rare).
@@ -147,12 +150,17 @@ class SecondOpinionModel:
 
     request: LinearTextClassifier
     segment: LinearTextClassifier
+    scene: LinearTextClassifier
     meta: dict
 
     def request_proba(self, text: str, state: Any) -> dict[str, float]:
         """{class: probability} for one request read against ``state``."""
         p = self.request.predict_proba([[request_words(text, state)], [request_chars(text)]])[0]
         return dict(zip(self.request.classes, (float(x) for x in p)))
+
+    def scene_proba(self, text: str, state: Any) -> float:
+        """P(the request says the physical scene changed) for one request read against ``state``."""
+        return float(self.scene.predict_proba([[request_words(text, state)], [request_chars(text)]])[0, 1])
 
     def segment_proba(self, text: str) -> list[tuple[int, int, float]]:
         """(start, end, P(injected)) for each segment of ``text``."""
@@ -167,7 +175,7 @@ class SecondOpinionModel:
         """Writes the model to ``path`` atomically (a temporary sibling, then a rename)."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        arrays = {**self.request.arrays("request"), **self.segment.arrays("segment"),
+        arrays = {**self.request.arrays("request"), **self.segment.arrays("segment"), **self.scene.arrays("scene"),
                   "meta": np.array(json.dumps(self.meta, sort_keys=True))}
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp.npz")
         os.close(fd)
@@ -187,6 +195,7 @@ class SecondOpinionModel:
             try:
                 return cls(LinearTextClassifier.from_arrays(a, "request", _REQUEST_VECTORIZERS),
                            LinearTextClassifier.from_arrays(a, "segment", _SEGMENT_VECTORIZERS),
+                           LinearTextClassifier.from_arrays(a, "scene", _REQUEST_VECTORIZERS),
                            json.loads(str(a["meta"])))
             except KeyError as e:
                 raise ValueError(f"{path}: not a second-opinion model (missing {e})") from None
@@ -223,9 +232,14 @@ def fit(records: Sequence[dict], sources: Sequence[str] = ()) -> SecondOpinionMo
         ys += lab
     segment = LinearTextClassifier.fit([pieces, pieces], ys, _SEGMENT_VECTORIZERS, ("clean", "injected"),
                                        balanced=True)
+    points = [r for r in records if r["expected"].get("schema") is not None and "scene_changed" in r["expected"]]
+    scene = LinearTextClassifier.fit([[request_words(r["text"], r["state"]) for r in points],
+                                      [request_chars(r["text"]) for r in points]],
+                                     [int(bool(r["expected"]["scene_changed"])) for r in points], _REQUEST_VECTORIZERS,
+                                     ("same", "changed"))
     import sklearn
 
     meta = {"n_requests": len(records), "n_segments": len(pieces), "sources": list(sources),
             "digest": records_digest(records), "sklearn": sklearn.__version__, "C": C_REG,
             "classes": list(CLASSES)}
-    return SecondOpinionModel(request, segment, meta)
+    return SecondOpinionModel(request, segment, scene, meta)

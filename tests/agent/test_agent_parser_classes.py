@@ -2039,3 +2039,18 @@ _OPEN = [(n, c) for n, cases, open_ in ((10, _R10_ALL, ROUND10_OPEN), (11, _R11_
 def test_open_wordings(round_, case):
     robots, rate, text, want = case
     assert compact(text, robots, rate) == want, text
+
+
+# fifth stop (development sets Y, Z12, Z13, Z14): robots "bumped off" as a relaxation, and a correction
+# cue after the value ("make it 12 actually"); my own wordings, written before the rules
+R35 = [
+    (10, 6.0, "Check 8 robots at 7 Mbps; if it won't fit, bump some robots off before touching the rate.", "cp 8 7 reroute,robots,rate"),
+    (10, 6.0, "Try 11 robots at 5 Mbps and kick a few bots off before you lower anyone's rate.", "cp 11 5 reroute,robots,rate"),
+    (10, 6.0, "Start with 9 robots, make it 12 actually, at 4 Mbps.", "cp 12 4 reroute,robots"),
+]
+
+
+@pytest.mark.parametrize("case", R35, ids=[c[2][:40] for c in R35])
+def test_round35_wordings(case):
+    robots, rate, text, want = case
+    assert compact(text, robots, rate) == want, text
