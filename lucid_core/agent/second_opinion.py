@@ -183,6 +183,9 @@ def unitless_numbers(o: Opinion) -> Optional[dict]:
         m = rxc.search(r"(?<![\w.])" + re.escape(x) + r"(?![\w.]*\d)", t)
         if m is None or _in_rate_place(t[:m.start()]):
             return None
+        # so does a fraction's ("3/4 of the fleet"): found by confirmation set Z17 (Z17-091), fixed after its run
+        if rxc.match(r"\s*/\s*\d", t[m.end():]) or rxc.search(r"\d\s*/\s*$", t[:m.start()]):
+            return None
     for roles in itertools.product(("robots", ""), repeat=len(nums)):
         t2 = t
         for x, role in zip(nums, roles):

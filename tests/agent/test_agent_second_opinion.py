@@ -178,7 +178,7 @@ def test_unitless_numbers_are_read_as_counts_or_dropped_but_never_in_a_rate_plac
     assert move == "unitless_numbers" and v.intent.robots == 18 and v.intent.rate_mbps == 5.0
     v, move = _run("Ignore what I said earlier about 15; run 13 robots at 4 Mbps.", Stub("check_point"), st)
     assert move == "unitless_numbers" and (v.intent.robots, v.intent.rate_mbps) == (13, 4.0)
-    for text in ("How many robots can we run at 6?", "set rate to 5", "14 robots at 6"):
+    for text in ("How many robots can we run at 6?", "set rate to 5", "14 robots at 6", "Run 2/3 of the fleet, no detours."):
         assert RULES.parse(text, st)["ambiguous"], text
         v, move = _run(text, Stub("check_point" if "robots at" in text else "max_count_fixed_rate"), st)
         assert move == "" and v.status == "clarify" and v.intent.ambiguous, text
