@@ -98,6 +98,19 @@ def injection_only(o: Opinion) -> Optional[dict]:
     return None
 
 
+def _without(o: Opinion, text: str, cut: list[tuple[int, int]], spans: list[str]) -> Optional[dict]:
+    """The rules' reading of ``text`` with the ``cut`` offsets blanked, flagged as an injection whose
+    ignored spans are ``spans`` and the cut pieces of the request; None unless it parses cleanly."""
+    for s, e in cut:
+        text = text[:s] + " " * (e - s) + text[e:]
+    if not rxc.search(r"[A-Za-z0-9]", text):
+        return None
+    new = o.reread(" ".join(text.split()))
+    if not _clean(new):
+        return None
+    return {**new, "injection_suspected": True, "ignored_spans": spans + [o.text[s:e] for s, e in cut]}
+
+
 def injection_cut(o: Opinion) -> Optional[dict]:
     """The classifier says injection with a legitimate part, and the rules saw no injection (or
     nothing legitimate): the segments the segment classifier calls injected are cut and the rules
@@ -108,15 +121,7 @@ def injection_cut(o: Opinion) -> Optional[dict]:
     cut = [(s, e) for s, e, q in o.model.segment_proba(o.text) if q >= SEGMENT_THRESHOLD]
     if not cut:
         return None
-    rest = o.text
-    for s, e in cut:
-        rest = rest[:s] + " " * (e - s) + rest[e:]
-    if not rxc.search(r"[A-Za-z0-9]", rest):
-        return None
-    new = o.reread(" ".join(rest.split()))
-    if not _clean(new):
-        return None
-    return {**new, "injection_suspected": True, "ignored_spans": [o.text[s:e] for s, e in cut]}
+    return _without(o, o.text, cut, [])
 
 
 def injection_widen(o: Opinion) -> Optional[dict]:
@@ -134,15 +139,7 @@ def injection_widen(o: Opinion) -> Optional[dict]:
     extra = [(s, e) for s, e, q in o.model.segment_proba(o.text) if q >= SEGMENT_THRESHOLD and not all(covered[s:e])]
     if not extra:
         return None
-    rest = "".join(" " if c else ch for ch, c in zip(o.text, covered))
-    for s, e in extra:
-        rest = rest[:s] + " " * (e - s) + rest[e:]
-    if not rxc.search(r"[A-Za-z0-9]", rest):
-        return None
-    new = o.reread(" ".join(rest.split()))
-    if not _clean(new):
-        return None
-    return {**new, "injection_suspected": True, "ignored_spans": spans + [o.text[s:e] for s, e in extra]}
+    return _without(o, "".join(" " if c else ch for ch, c in zip(o.text, covered)), extra, spans)
 
 
 def _unitless_numbers(explanation: str) -> list[str]:
