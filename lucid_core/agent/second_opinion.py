@@ -1,10 +1,10 @@
 """The embedded backend: the rule-based parser with a learned second opinion (issue 17).
 
 Why: through 34 rounds the rules plateaued at about 92 % on blind sets nobody tuned them on; each
-new writer brought wordings a rule list had not seen. A text classifier trained on the 6,600
-labelled requests of the blind sets (``second_opinion_model``) predicts each request's outcome
-class with 96-99 % accuracy on a set it was not trained on, above the rules' own 93-98 %. But it
-reads no numbers. So the rules still read every value, and the classifier only decides *which*
+new writer brought wordings a rule list had not seen. A text classifier trained on the 7,182
+labelled requests of the sets (``second_opinion_model``) predicts each request's outcome class with
+96-99 % accuracy on a set it was not trained on, above the rules' own 93-98 %. But it reads no
+numbers. So the rules still read every value, and the classifier only decides *which*
 reading the rules make, through the moves below.
 
 A move applies only when the classifier's top class has probability >= ``THRESHOLD`` and disagrees
@@ -17,10 +17,11 @@ with the rules. Each move ends in one of three things:
   that number taken as a robot count (or dropped), accepted only if it then parses cleanly under the
   predicted schema.
 
-No move sets a number itself, and the guards (``guards.interpret``) check the result as they check
-any backend's answer. The moves are one registry (``MOVES``): adding one is a function and a line.
-Which moves, and the threshold, were chosen leave-one-set-out on the four sets the rules were never
-tuned on (docs/agent.md, "A learned second opinion").
+After the moves, ``layout_change`` marks a scene change the scene classifier reads and the rules
+did not. No move sets a number itself, and the guards (``guards.interpret``) check the result as
+they check any backend's answer. The moves are one registry (``MOVES``): adding one is a function
+and a line. Which moves, and the thresholds, were chosen leave-one-set-out on the sets the rules
+were never tuned on (Y, Z9-Z14; docs/agent.md, "The first attempt" and "The second attempt").
 """
 
 from __future__ import annotations
