@@ -1,4 +1,4 @@
-"""The learned second opinion's two classifiers, their training, and their file.
+"""The learned second opinion's three classifiers, their training, and their file.
 
 * The **request classifier** predicts a request's outcome class (``CLASSES``): one of the three
   schemas, ``amb`` (ambiguous), ``conf`` (conflicting), ``inj`` (an injection with a legitimate
@@ -12,9 +12,10 @@
   word 1-2-grams (markup characters kept as tokens) and character 2-5-grams of the raw segment; a
   binary logistic regression with balanced class weights (injected segments are rare).
 
-Both are scikit-learn models at training time and numpy at inference: the file holds each
-vectorizer's vocabulary and IDF weights and each linear layer's weights, in one compressed ``.npz``
-without pickles (``allow_pickle=False``), so loading it runs no code. Training is deterministic (L-BFGS
+All three are fitted with scikit-learn. At inference the vectorizers are scikit-learn's, rebuilt from
+the file's fixed vocabularies and IDF weights, and the linear layers are numpy: the file holds those
+vocabularies and weights in one compressed ``.npz`` without pickles (``allow_pickle=False``), so
+loading it runs no code. Training is deterministic (L-BFGS
 from zeros on the same data gives the same weights), and ``fit`` records a SHA-256 of its labelled
 requests so a test can tell when the shipped file is stale.
 """
@@ -25,6 +26,7 @@ import hashlib
 import json
 import os
 import tempfile
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Sequence
@@ -146,7 +148,7 @@ class LinearTextClassifier:
 
 @dataclass
 class SecondOpinionModel:
-    """The request and segment classifiers, and what they were trained on (``meta``)."""
+    """The request, segment and scene classifiers, and what they were trained on (``meta``)."""
 
     request: LinearTextClassifier
     segment: LinearTextClassifier
@@ -181,7 +183,11 @@ class SecondOpinionModel:
         os.close(fd)
         try:
             np.savez_compressed(tmp, **arrays)
-            os.chmod(tmp, 0o644)  # mkstemp makes it private; the model is no secret
+            with open(tmp, "rb") as fh:  # on disk before the rename, so a crash leaves the old file
+                os.fsync(fh.fileno())
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; the model is no secret
             os.replace(tmp, path)
         finally:
             if os.path.exists(tmp):
@@ -191,14 +197,19 @@ class SecondOpinionModel:
     @classmethod
     def load(cls, path: Path = DEFAULT_PATH) -> "SecondOpinionModel":
         """Reads a file written by ``save``; ``FileNotFoundError`` / ``ValueError`` on a missing or bad file."""
-        with np.load(Path(path), allow_pickle=False) as a:
-            try:
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such model file")
+        try:
+            with np.load(path, allow_pickle=False) as a:
                 return cls(LinearTextClassifier.from_arrays(a, "request", _REQUEST_VECTORIZERS),
                            LinearTextClassifier.from_arrays(a, "segment", _SEGMENT_VECTORIZERS),
                            LinearTextClassifier.from_arrays(a, "scene", _REQUEST_VECTORIZERS),
                            json.loads(str(a["meta"])))
-            except KeyError as e:
-                raise ValueError(f"{path}: not a second-opinion model (missing {e})") from None
+        except KeyError as e:
+            raise ValueError(f"{path}: not a second-opinion model (missing {e})") from None
+        except (TypeError, ValueError, OSError, zipfile.BadZipFile, json.JSONDecodeError) as e:
+            raise ValueError(f"{path}: not a second-opinion model ({type(e).__name__}: {e})") from None
 
 
 def records_digest(records: Iterable[dict]) -> str:
@@ -211,7 +222,7 @@ def records_digest(records: Iterable[dict]) -> str:
 
 
 def fit(records: Sequence[dict], sources: Sequence[str] = ()) -> SecondOpinionModel:
-    """Trains both classifiers on labelled requests (the benchmark sets' format: ``text``,
+    """Trains the three classifiers on labelled requests (the benchmark sets' format: ``text``,
     ``state``, ``expected``). ``sources`` (the set files' names) goes into ``meta``."""
     records = list(records)
     if not records:
