@@ -1989,6 +1989,18 @@ R34_ROUND = [
     (10, 3.0, 'keep the fleet exactly as it is and find the max number of robots at 4 Mbps', 'conf'),
 ]
 ROUND34 = R34_ROUND
+
+
+# fifth stop (development sets Y, Z12, Z13, Z14): robots "bumped off" as a relaxation, and a correction
+# cue after the value ("make it 12 actually"); my own wordings, written before the rules
+R35 = [
+    (10, 6.0, "Check 8 robots at 7 Mbps; if it won't fit, bump some robots off before touching the rate.", "cp 8 7 reroute,robots,rate"),
+    (10, 6.0, "Try 11 robots at 5 Mbps and kick a few bots off before you lower anyone's rate.", "cp 11 5 reroute,robots,rate"),
+    (10, 6.0, "Start with 9 robots, make it 12 actually, at 4 Mbps.", "cp 12 4 reroute,robots"),
+]
+
+ROUND35 = R35
+
 # after held-out set W (2026-12-23): "pull off 15 AMRs" had read as removing 15 (W-036 gave 0 robots)
 R26_AFTER_W = [
     (10, 6.0, 'wondering if we can pull off 12 AMRs streaming at 8 Mbps each', 'cp 12 8 reroute,robots'),
@@ -2001,7 +2013,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
@@ -2040,17 +2052,3 @@ def test_open_wordings(round_, case):
     robots, rate, text, want = case
     assert compact(text, robots, rate) == want, text
 
-
-# fifth stop (development sets Y, Z12, Z13, Z14): robots "bumped off" as a relaxation, and a correction
-# cue after the value ("make it 12 actually"); my own wordings, written before the rules
-R35 = [
-    (10, 6.0, "Check 8 robots at 7 Mbps; if it won't fit, bump some robots off before touching the rate.", "cp 8 7 reroute,robots,rate"),
-    (10, 6.0, "Try 11 robots at 5 Mbps and kick a few bots off before you lower anyone's rate.", "cp 11 5 reroute,robots,rate"),
-    (10, 6.0, "Start with 9 robots, make it 12 actually, at 4 Mbps.", "cp 12 4 reroute,robots"),
-]
-
-
-@pytest.mark.parametrize("case", R35, ids=[c[2][:40] for c in R35])
-def test_round35_wordings(case):
-    robots, rate, text, want = case
-    assert compact(text, robots, rate) == want, text
