@@ -263,7 +263,7 @@ def _robots_fraction(t: str, f: _Found) -> None:
              + r"(?:" + ROBOT + "|fleet)", "pct")]
     for p, kind in pats:
         for m in rxc.finditer(p, t):
-            if f.is_used(m.start()):
+            if f.is_used(m.start()) or f.is_used(m.start(2)):  # (set Z12: "by 150 percent" was read twice)
                 continue
             up = bool(rxc.match(_UP, m.group(1))) and not rxc.match(_DOWN, m.group(1))
             x = float(m.group(2)) / 100 if kind == "pct" else _frac(m.group(2))
