@@ -1116,12 +1116,49 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
                and (not any(a <= m.start() < b or m.start() <= a < m.end() for a, b in cue_spans) or _VAGUE_DEGREE_ORDER.match(t, m.start()))]
     if vague_q and not f.rate_ops and not f.rate_abs and not c.max_rate:
         f.ambiguous.append(f"'{vague_q[0].group(0).strip(' .,;!?')}': to what rate? (say e.g. 12 Mbps or 'the highest')")
-    for m in _unconsumed_numbers(t, f):
+    left = _unconsumed_numbers(t, f)
+    m = _count_by_elimination(t, f, c, left)
+    if m is not None:
+        f.robots_abs.append((m.start(), int(m.group(1))))
+        f.take(m)
+        left = []
+    for m in left:
         ctx = t[max(0, m.start() - 30):m.start()]
         if rxc.search(r"\b" + RATEW + r"\b[^.;\d]*$", ctx) or rxc.search(r"\b(?:at|@)\s*$", ctx):
             f.ambiguous.append(f"'{m.group(1)}' has no unit (Mbps? kbps?)")
         else:
             f.ambiguous.append(f"number '{m.group(1)}' without a unit or a noun (robots? Mbps?)")
+
+
+def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> Optional[re.Match]:
+    """The one bare whole number of a request whose rate is settled otherwise is its robot count
+    (sixth stop, sets Z12-Z17 as development sets): "hold at eighteen and see what rate we top out
+    at" (the rate is searched), "find N_max for R=7 Mbps, N <= 19", "lose two-thirds of the rate and
+    check whether 14 still works", "every bot at 10 Mbps, all ten of them". The rate is settled when
+    the request gives it with a unit, changes it, or searches it; no robot count may be given. A
+    number in a rate's place ("make the rate 5", "at 10" with no rate searched) stays asked back,
+    and so does a number with a decimal or beyond any fleet (it reads as a rate or an id)."""
+    if len(left) != 1 or f.robots_abs or f.robots_ops:
+        return None
+    m = left[0]
+    if "." in m.group(1) or m.group(1).startswith("-") or not 1 <= int(m.group(1)) <= 200:
+        return None
+    if c.max_rate:
+        settled = True
+    else:
+        settled = bool(f.rate_ops) or any(q in ("", "exact") for _, _, q in f.rate_abs)
+        ctx = t[max(0, m.start() - 30):m.start()]
+        if rxc.search(r"\b(?:at|@)\s*$", ctx):
+            return None
+    if not settled:
+        return None
+    clause = t[max(0, m.start() - 40):m.start()]
+    clause = rxc.split(r"[.;!?]", clause)[-1]
+    if rxc.search(r"\b" + RATEW + r"\b[^\d]*$", clause) and not rxc.search(r"\b" + ROBOT + r"\b|\b" + COUNTW + r"\b|\bn\s*(?:<=|<|=)\s*$", clause):
+        return None  # "make the rate 5": the number sits in the rate's place
+    if rxc.match(r"\s*(?:" + RATEW + r")\b", t[m.end():m.end() + 20]):
+        return None  # "5 uplink"
+    return m
 
 
 # "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
