@@ -777,6 +777,16 @@ _VAGUE_ROBOTS = re.compile(
     # set O: "Lower the rate some and add robots." - robots added with no number
     r"|\b(?:add|bring\s+in|deploy)\s+(?:more\s+|some\s+|extra\s+)?(?:" + ROBOT + r")\b(?=\s*(?:[.,;!?]|$|\band\b|\btoo\b))(?![^.;]*\d)"
     r"|\b(?:bigger|larger|smaller)\s+fleet\b|\b(?:scale|grow|expand|increase|shrink|reduce)\s+(?:up\s+|down\s+)?(?:the\s+)?(?:fleet|robots?|count|number\s+of\s+robots)(?:\s+(?:up|down|a\s+bit|a\s+little|somewhat|slightly))*\s*(?:[.,;!?]|$|\band\b|\bplease\b)")
+# sixth stop (sets Z15, Z17 as development sets): a direction or a part of the fleet with no number
+# for it ("fewer robots please", "a bit higher on the robots", "for some of the robots"); read only
+# outside permissions ("fewer robots if needed" is a relaxation, not an order)
+_VAGUE_DIRECTION_ROBOTS = re.compile(
+    r"^\s*(?:fewer|more|less)\s+" + ROBOT + r"\b"
+    r"|\b(?:higher|lower|up|down)\s+on\s+(?:the\s+)?(?:" + ROBOT + r"|fleet|count|headcount)\b"
+    r"|\b(?:for|to|on)\s+(?:some|a\s+few|several|part|half|most)\s+of\s+(?:the\s+|our\s+)?" + ROBOT + r"\b")
+_PERMISSION_NEAR = re.compile(r"\b(?:if|when|unless|as\s+needed|if\s+needed|fine\s+with|ok(?:ay)?\s+with|accept|allowed|may|rather|before|after|than|first|then|last\s+resort|fallback|otherwise)\b")
+
+
 _VAGUE_RATE = re.compile(
     r"\b(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?(?:\s+(?:by\s+)?(?:a\s+(?:bit|little|lot|notch|touch)|(?:some|an|a\s+(?:small|certain|little))\s+amount|somewhat|slightly|some|more|further|significantly|substantially))?\s*(?:[.,;!?]|$|\band\b|\bplease\b|\bfor\b)"
     r"|\b(?:more|higher|better|faster|extra|increased|improved|stronger)\s+(?:uplink\s+)?(?:" + RATEW + r")\b"
@@ -1107,6 +1117,14 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = rxc.search(r"\bscale\s+(?:it|things|that|this|everything)\s+(?:up|down)?\s*to\s+\d+\b(?!\.\d|\s*(?:%|" + UNIT + "|" + ROBOT + r"))", t)
     if m and not rxc.search(r"\b(?:" + ROBOT + r"|fleet|count|" + RATEW + r")\b", t):
         f.ambiguous.append(f"'{m.group(0)}': the robot count or the rate?")  # set T: "Scale it up to 15."
+    if not rxc.search(r"\d|\b(?:" + ROBOT + r"|" + COUNTW + r"|" + RATEW + r"|" + UNIT + r"|speed|fast|faster|slow|quality|stream\w*|video|capacity|wh_\w+|scene|layout|detours?|routes?|routing|paths?"
+                      r"|setup|set-up|config\w*|point)\b", t) and not recheck_rules.is_recheck(t):
+        # sixth stop (set Z14): "what's the max we can get?" names no field: the max of what?
+        f.ambiguous.append("no field named (the robot count or the rate?)")
+    m = _VAGUE_DIRECTION_ROBOTS.search(t)
+    if m and not f.robots_abs and not f.robots_ops and not c.max_count and not _negated(t, m.start()) \
+            and not _PERMISSION_NEAR.search(t[max(0, m.start() - 60):m.end() + 40]):
+        f.ambiguous.append(f"'{m.group(0).strip()}': how many robots?")
     vague_r = [m for m in _VAGUE_ROBOTS.finditer(t) if not f.is_used(m.start()) and not _negated(t, m.start())]
     vague_r = [m for m in vague_r if not rxc.match(r"\s*as\b", t[m.end():m.end() + 60]) and not rxc.search(r"\bas\s+many\s*$", t[max(0, m.start() - 80):m.start()])]
     if vague_r and not f.robots_ops and not f.robots_abs and not c.max_count:
