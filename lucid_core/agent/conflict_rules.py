@@ -402,12 +402,19 @@ def step_against_direction(t: str, f: _Found) -> None:
 _RATE_HELD_PLAIN = re.compile(r"\b(?:keep|keeping|hold|holding|fix|fixing|lock|pin)\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+"
                               r"(?:at\s+(?:exactly\s+)?\d+(?:\.\d+)?\b(?!\s*(?:%|or\s+(?:more|above|higher)|at\s+least|minimum))|unchanged|the\s+same|where\s+it\s+is|as\s+it\s+is|as\s+is|constant|steady)"
                               # round 32 (set Z6): "push the rate as high as it will go, fixed at 5 Mbps"
-                              r"|(?:^|[,;]\s*)(?:fixed|locked|pinned|held|frozen)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*(?:" + UNIT + r")")
+                              r"|(?:^|[,;]\s*)(?:fixed|locked|pinned|held|frozen)\s+at\s+(?:exactly\s+)?\d+(?:\.\d+)?\s*(?:" + UNIT + r")"
+                              # sixth stop (sets Z12-Z15): "keep the rate fixed", "keep every robot's uplink at the minimum",
+                              # "as high as possible and also cut it to 5 Mbps"
+                              r"|\b(?:keep|keeping|hold|holding)\s+(?:the\s+|our\s+)?(?:(?:every|each)\s+robot'?s\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+"
+                              r"(?:fixed|frozen|locked|at\s+(?:the|its|their)\s+(?:minimum|lowest)|minimal)\b"
+                              r"|\b(?:and\s+)?also\s+(?:cut|lower|drop|reduce|set|put|bring)\s+it\s+(?:down\s+)?to\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")")
 # "find the largest fleet ..., the fleet must stay at exactly 10": the count searched and held
 _COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?(?:exactly\s+)?\d+\b(?!\s*(?:or|and|%)\b)"
                          r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+"
                          # round 30 (set Z4): "while keeping the fleet size unchanged", "but leave the fleet as it is"
-                         r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:exactly\s+)?(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b")
+                         r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:exactly\s+)?(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b"
+                         # sixth stop (set Z17): "find the maximum robot count at 5 Mbps, and keep the count at exactly 16"
+                         r"|\b(?:keep|keeping|hold|holding|pin|lock)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+at\s+exactly\s+\d+\b")
 # "add robots but run fewer robots overall": an unquantified rise and fall of the count
 _MORE_THEN_FEWER = re.compile(r"\b(?:add|adding)\s+(?:more\s+|some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\b(?:fewer|less)\s+(?:" + ROBOT + r")\b"
                               r"|\b(?:remove|removing|drop|dropping|cut|cutting)\s+(?:some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\bmore\s+(?:" + ROBOT + r")\s+(?:overall|in\s+total|altogether|than\s+now)\b")
