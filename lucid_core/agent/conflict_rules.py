@@ -313,6 +313,26 @@ def direction_target_conflicts(t: str, f: _Found, state: Any) -> None:
             return
 
 
+# sixth stop (sets Z16, Z17): "add robots until we're at 12", "add robots so we end up at 12", "remove
+# robots until 15 are left": an unquantified change of the count and the total it should reach
+_DIRECTION_UNTIL = re.compile(
+    r"\b(?:(add|adding|more|deploy|bring\s+in|grow|increase|expand|scale\s+up)|(remove|removing|drop|dropping|fewer|cut|cutting|bench|benching|park|parking|shrink|reduce|decrease|scale\s+down|take\s+out|pull))"
+    r"\s+(?:some\s+|more\s+)?(?:the\s+)?(?:" + ROBOT + r"|fleet|count)\b[^.;\d]{0,12}?"
+    r"\b(?:until|till|so\s+(?:that\s+)?(?:we|it|the\s+fleet)\s+(?:end\s+up|ends\s+up|are|is|get|gets|land|lands|sit|sits)|to\s+(?:reach|get\s+to|end\s+up))\s+"
+    r"(?:we'?re\s+|we\s+are\s+|it'?s\s+|there\s+are\s+|we\s+have\s+|we\s+hit\s+)?(?:at\s+|with\s+|on\s+)?(?:exactly\s+)?(\d+)\b(?!\.\d|\s*(?:%|" + UNIT + r"))")
+
+
+def direction_until_target(t: str, f: _Found, state: Any) -> None:
+    """"Add robots until we're at 12" with 18 running: the total goes against the change (a
+    conflict). A total on the change's side is the count and is read by the count rules."""
+    m = _DIRECTION_UNTIL.search(t)
+    if m is None or state.robots is None:
+        return
+    n, up = int(m.group(3)), bool(m.group(1))
+    if (up and n <= state.robots) or (not up and n >= state.robots):
+        f.conflicts.append(f"'{m.group(0).strip()}' goes against the stated direction of the robot count ({state.robots} now)")
+
+
 # "push the rate as high as it goes, but also keep it as low as possible": the rate maximised and
 # minimised through a pronoun or an ellipsis
 _MIN_IT = re.compile(r"\b(?:keep|get|make|push|hold|have)\w*\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|you\s+can|it\s+(?:can|goes))\b"

@@ -1437,6 +1437,7 @@ class EmbeddedParser:
                 conflict_rules.strong_hold_and_changed(t, f, state)
             if not f.conflicts:
                 conflict_rules.direction_target_conflicts(t, f, state)
+                conflict_rules.direction_until_target(t, f, state)
                 conflict_rules.maximised_and_minimised(t, f, bool(c.max_rate))
             if not f.conflicts:
                 conflict_rules.searched_and_held(t, f, bool(c.max_rate), bool(c.max_count))
