@@ -713,8 +713,15 @@ _REROUTE_NO = [
 ]
 _REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]
 _REROUTE_NO += [r"\b(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\s+only\b|\bonly\s+(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\b"]  # round 34 (set Z8)  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
+# sixth stop (sets Z14, Z16 as development sets): "strictly shortest paths", "don't send anyone on a
+# detour", "don't touch routing"
+_REROUTE_NO += [r"\b(?:strictly|stick\s+(?:to|with)|stay\s+on|keep\s+(?:to|on)|must\s+(?:use|take|follow))\s+(?:the\s+)?shortest\s+(?:paths?|routes?)\b"
+                r"|\bshortest\s+(?:paths?|routes?)\s+(?:only|strictly)\b",
+                r"\b(?:don'?t|do\s+not|never)\s+(?:send|put|route|take|move)\s+(?:anyone|anybody|any\s+(?:robot|bot|amr)s?|(?:the\s+)?(?:robots|bots|amrs)|them|a\s+(?:robot|bot|amr))\s+"
+                r"(?:on|onto|along|via)\s+(?:a\s+|any\s+)?(?:detours?|longer\s+(?:routes?|paths?))\b",
+                r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|alter|modify)\s+(?:the\s+)?(?:routing|rerouting)\b"]
 _REROUTE_YES = [
-    r"\b(?:re-?rout\w*|detours?|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
+    r"\b(?:re-?rout\w*|(?:detours?|detour)(?!\s+(?:lanes?|aisles?|corridors?|signs?))|take\s+longer\s+(?:routes|paths)|change\s+(?:the\s+)?(?:routes|paths)|alternative\s+(?:routes|paths)|longer\s+(?:routes|paths))\b",
 ]
 _SCENE_CHANGE = [
     r"\b(?:moving|relocating|rearranging|shifting|removing|clearing|adding|installing|reorgani[sz]ing)\s+(?:the\s+|some\s+|a\s+few\s+|\d+\s+)?(?:racks?|shelves|shelving|boxes|pallets?|walls?|obstacles?|crates?)\b",
