@@ -1049,7 +1049,12 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
         if rxc.match(r"(?:the\s+)?(?:fleet|robot\s+count|" + ROBOT + r")\b", tail) and rxc.match(r"rather", m.group(0)) \
                 and any(p < m.start() for p, _ in relax_q) and not any(m.start() <= h[0] <= m.end() for h in relax_r):
             relax_r.append((m.start() + 1, tail))  # set W: "reduce the rate rather than the fleet": rate, then robots
-        if rxc.search(r"(?:lower|reduc|drop|cut|degrad|sacrific|touch)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
+        if rxc.search(r"(?:lower|reduc|drop|cut|degrad|sacrific)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail) and rxc.match(r"rather", m.group(0)) \
+                and any(p < m.start() for p, _ in relax_r) and not any(p < m.start() for p, _ in relax_q):
+            # sixth stop (set Z15): "drop robots rather than lowering the rate" is the mirror of
+            # "lower the rate rather than dropping robots": robots first, the rate after (the brief's order)
+            relax_q.append((m.start() + 1, tail))
+        elif rxc.search(r"(?:lower|reduc|drop|cut|degrad|sacrific|touch)\w*\s+(?:the\s+)?(?:" + RATEW + r")", tail):
             keep_q.append((m.start(), m.group(0)))
             relax_q = [h for h in relax_q if not (m.start() <= h[0] <= m.end())]
     if rxc.search(r"\bprefer\w*\b", t):
