@@ -1007,7 +1007,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     for hits, keep in ((relax_q, keep_q), (relax_r, keep_r)):
         for h in list(hits):
             after = t[h[0] + len(h[1]):h[0] + len(h[1]) + 30]
-            if _negated(t, h[0]) or rxc.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))", after):
+            if _negated(t, h[0]) or rxc.match(r"\s+(?:is|are)\s+(?:not\b|out\b|off\s+the\s+table|forbidden|not\s+(?:ok|allowed))|\s+(?:isn'?t|aren'?t)\b(?!\s+(?:a\s+problem|an\s+issue))", after):
                 hits.remove(h)
                 keep.append(h)
     # "sacrifice bandwidth before robots": the relax verb makes "X before Y" an order, not a keep

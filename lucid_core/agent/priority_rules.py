@@ -295,3 +295,16 @@ KEEP_ROBOTS += [  # round 33 (set Z7): "I don't want to lose a single robot"
 RELAX_RATE += [  # round 34 (set Z8): "they can take a haircut on bandwidth"
     r"\b(?:take|accept|get|eat|absorb)\s+a\s+(?:haircut|hit|cut|trim)\s+(?:on|in|to)\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
 ]
+
+
+# sixth stop (sets Z14, Z15, Z17 as development sets): "every single robot stays on", "nobody gets
+# dropped", "dropping bots isn't" (fine), "rates can give a bit", "the rate only as a last resort"
+KEEP_ROBOTS += [
+    r"\b(?:every|each)\s+(?:single\s+)?(?:robot|bot|amr|agv|unit|vehicle)\s+(?:stays|remains|keeps\s+running)\s+(?:on|in|running|active|online|in\s+service)\b",
+    r"\b(?:nobody|no\s+one|no\s+robot|no\s+bot|none\s+of\s+(?:them|the\s+(?:robots|bots|amrs)))\s+(?:gets|is|will\s+be|may\s+be|should\s+be)\s+(?:dropped|removed|cut|benched|parked|taken\s+off)\b",
+    r"\b(?:dropping|removing|losing|cutting|benching|parking)\s+(?:any\s+)?(?:robots|bots|amrs|units)\s+(?:isn'?t|is\s+not)\b(?!\s+(?:a\s+problem|an\s+issue))",
+]
+RELAX_RATE += [
+    r"\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rates?|bandwidth|throughput|uplink)\s+(?:can|may|could)\s+(?:give|slip|dip|sag|suffer|take\s+a\s+hit|bend|flex)\b",
+    r"\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink)\s+(?:only\s+)?as\s+a\s+last\s+resort\b",
+]
