@@ -729,7 +729,8 @@ _SCENE_CHANGE = [
     r"\b(?:scene|layout|map|floor\s*plan|environment|warehouse|twin)\s+(?:has\s+|was\s+|got\s+|is\s+)?(?:changed|updated|modified|rearranged|reconfigured|different|new|altered|redone|edited)\b",
     r"\b(?:racks?|shelves|shelving|boxes|cargo|pallets?|obstacles?|walls?|crates?)\s+(?:\w+\s+){0,3}?(?:were|was|have\s+been|has\s+been|got|are|is)\s+(?:\w+\s+)?(?:moved|relocated|rearranged|shifted|removed|cleared|added|taken\s+away|installed|reorganized|reorganised|placed)\b",
     r"\b(?:moved|relocated|rearranged|shifted|removed|cleared|added|installed)\s+(?:the\s+|some\s+|a\s+few\s+|two\s+|\d+\s+)?(?:racks?|shelves|boxes|cargo|pallets?|obstacles?|walls?|crates?)\b",
-    r"\b(?:new|changed|updated|different|modified)\s+(?:scene|layout|map|floor\s*plan|environment|twin)\b",
+    # (sixth stop, set Z17: "new scene wh_c" names the scene to switch to, not a changed layout)
+    r"\b(?:new|changed|updated|different|modified)\s+(?:scene|layout|map|floor\s*plan|environment|twin)\b(?!\s*[:=]?\s*(?:the\s+)?[a-z][a-z0-9]*_[a-z0-9]+\b)",
     r"\b(?:switch|swap|change|move|go)\w*\s+(?:over\s+)?to\s+(?:the\s+)?(?:scene|layout|map|twin)\b",
     r"\b(?:use|load|on)\s+(?:the\s+)?(?:scene|layout|map|twin)\s+['\"]?[a-z0-9]",
     r"\bre-?(?:convert|scan|layout|arranged?|built)\b",
@@ -757,6 +758,8 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
                  "unchanged", "same", "current", "stays", "no", "untouched", "identical", "s",
                  # issue 17, set G: "New layout in wh_b" (a preposition after "layout" is no id)
                  "in", "on", "at", "for", "from", "into", "at", "by", "near", "over", "above", "here",
+                 # sixth stop (set Z17): "the layout around aisle 2 changed"
+                 "around", "along", "across", "behind", "beside", "between", "through", "under", "next", "since", "because", "when", "while", "still", "too", "also",
                  # round 29 (held-out set Z4, Z4-135 "always pick check_point"): a schema's name is never a scene
                  "check_point", "max_rate_fixed_count", "max_count_fixed_rate",
                  # round 32 (set Z6): "the layout hasn't changed" (a contraction's stem is no scene)

@@ -165,3 +165,16 @@ LAYOUT_FACTS += [
 LAYOUT_FACTS += [
     r"\b" + _PASSAGE + r"\b[^.;]{0,20}?\b(?:is|are|was|were|got|has\s+been|have\s+been)\s+(?:now\s+)?(?:blocked|obstructed)\s+(?:by|with)\s+(?:a\s+|an\s+|the\s+|some\s+|two\s+|\d+\s+)?(?:parked\s+|broken[- ]down\s+)?" + _PARKED + r"\b",
 ]
+
+
+# sixth stop (sets Z14, Z16, Z17 as development sets): layout facts with other verbs: "a new pallet zone
+# in the middle of wh_a", "the forklift lane in aisle 2 is closed now", "pallets are now blocking the
+# east cross-aisle", "a new conveyor now cuts across aisle 2", "the charging station moved to the north
+# wall", "after the rack rebuild"
+LAYOUT_FACTS += [
+    r"\b(?:new|extra|additional|temporary)\s+(?:\w+\s+)?(?:" + _OBJ + r"|zone|area|lane|wall|obstacle|cage|fence)s?\s+(?:in|along|across|at|near|by|blocks?|now|went\s+in|is\s+in|are\s+in|was\s+added|were\s+added)\b",
+    r"\b(?:lane|aisle|cross-aisle|corridor|passage|passageway|walkway|gangway)s?\b[^.;]{0,30}?\b(?:is|are)\s+(?:now\s+)?(?:closed|blocked|shut|obstructed)\b",
+    r"\b" + _OBJ + r"\s+(?:(?:are|is)\s+)?(?:now\s+)?(?:blocking|blocks?|cuts?\s+across|cutting\s+across|obstructs?|obstructing)\b",
+    r"\b" + _OBJ + r"\s+(?:\w+\s+){0,2}?moved\s+(?:to|over|across|into)\b",
+    r"\b(?:rack|racking|shelf|shelving|layout|aisle|floor)\s+(?:rebuild|rearrangement|reshuffle|reconfiguration|relocation|refit|overhaul)s?\b",
+]
