@@ -103,6 +103,10 @@ def _field(m: re.Match) -> str | None:
     before = m.string[max(0, m.start() - 20):m.start()]
     if rxc.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:cut|bring|set|take|drop|reduce|grow|raise|increase|shrink|scale|trim)\s+)(?:the\s+)?(?:robots?|fleet|robot\s+count|amrs?)\s*(?:(?:down\s+|up\s+|back\s+)?to|at|:|=|of)\s*$", before):  # round 34 (set Z8): "cut the fleet to 12, no wait, 13"  # round 32 (set Z6): "robots to 10"
         return "robots"
+    # sixth stop (set Z17): "fleet stays at 7 ... no, actually make the fleet 9": a bare value after a
+    # held or set fleet
+    if rxc.search(r"\b(?:fleet|robot\s+count|headcount)\s+(?:stays|remains|is|holds|held)\s+(?:at\s+)?$|\bmake\s+(?:the\s+)?(?:fleet|robot\s+count|headcount|count)\s+$", before):
+        return "robots"
     # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
     if rxc.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):
         return "rate"
