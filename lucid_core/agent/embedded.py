@@ -1003,7 +1003,9 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
               and not rxc.search(r"\b(?:able\s+to|can|could|will\s+it|would\s+it|does\s+it)\s*$", t[max(0, p - 12):p])]  # set V: "able to hold 20 robots"
     # set P: "see if they each hold 9 Mbit/s": the point asked about, not a hold of the rate
     keep_q = [(p, s) for p, s in _any(_KEEP_RATE, t)
-              if not rxc.search(r"\b(?:see|check|test|find\s+out|verify)\s+(?:if|whether)\b[^.;]{0,25}$", t[max(0, p - 40):p])]
+              if not rxc.search(r"\b(?:see|check|test|find\s+out|verify)\s+(?:if|whether)\b[^.;]{0,25}$", t[max(0, p - 40):p])
+              # sixth stop (set Z14): "whether a fleet of 15 could hold 12 Mbps each": a capability asked about
+              and not rxc.search(r"\b(?:whether|if)\b[^.;]{0,40}\b(?:could|can|would|will|might)\s*$", t[max(0, p - 60):p])]
     relax_q = _any(_RELAX_RATE, t)
     relax_r = _any(_RELAX_ROBOTS, t)
     # negation flips relax into keep ("don't lower the rate", "never drop robots")
