@@ -28,11 +28,29 @@ _RATE_GIVEN = re.compile(r"\d\s*(?:" + UNIT + r")")
 _COUNT_GIVEN = re.compile(r"(?<!most\s)(?<!max\s)(?<!than\s)(?<!over\s)(?<!cap\s)(?<!limit\s)\b\d+\s+(?:" + ROBOT + r")\b")
 
 
+# sixth stop (sets Z12-Z17 as development sets): how far the rate goes, asked with a verb ("what rate
+# can the network carry for 4 robots, tops?", "where does the radio side top out per robot?", "what's
+# the highest we can promise", "rate: whatever the max is", "push the rate to whatever they can
+# sustain"); read only where the request names the rate or a per-robot share
+_RATE_CEILING = re.compile(
+    r"\b(?:top|tops|topping|max|maxes|maxing)\s+out\b"
+    r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:can|could|will|would)\s+(?:the\s+|our\s+|we\s+|they\s+|it\s+)?(?:\w+\s+){0,3}?(?:carry|sustain|handle|support|deliver|give|take|manage|do|get)\b"
+    r"|\bwhat'?s\s+the\s+(?:max|maximum|highest|most|best|top)\s+(?:we|you|they|it)\s+(?:can|could)\b"
+    r"|\b(?:" + RATEW + r")\s*[:=-]\s*(?:whatever\s+(?:the\s+)?)?(?:max|maximum|highest|best)\b"
+    r"|\bto\s+whatever\s+(?:they|it|we|each|the\s+\w+)\s+(?:can|could)\s+(?:sustain|handle|take|carry|support|manage|do|get)\b")
+_RATE_NAMED = re.compile(r"\b(?:" + RATEW + r"|thruput|radio|per\s+(?:robot|amr|bot|unit)|each\s+of\s+the)\b")
+# "the max # of AMRs", "Ops wants the fleet maxed out": the count searched
+_COUNT_CEILING = re.compile(r"\b(?:max|maximum|most|largest|biggest)\s+#\s*(?:of\s+)?(?:" + ROBOT + r")\b|\bfleet\s+(?:maxed|maxxed)\s+out\b")
+
+
 def question_objectives(t: str) -> tuple[list[int], list[int]]:
     """(max-rate cue positions, max-count cue positions) of the question forms in ``t``."""
     mr, mc = [], []
     if not _COUNT_GIVEN.search(t):
         mc = [m.start() for m in _COUNT_Q.finditer(t)]
+    mc += [m.start() for m in _COUNT_CEILING.finditer(t)]
     if not _RATE_GIVEN.search(t):
         mr = [m.start() for rx in (_RATE_Q, _RATE_Q_ADJ) for m in rx.finditer(t)]
+        if _RATE_NAMED.search(t):
+            mr += [m.start() for m in _RATE_CEILING.finditer(t)]
     return mr, mc
