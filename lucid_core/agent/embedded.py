@@ -593,7 +593,7 @@ _MAX_RATE_RE = [
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
     re.compile(r"\bmaximi[sz](?:e|ing)\w*\s+(?:what\s+)?(?:each|every|per[- ]robot)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b" + RATEW + r"\b"),
-    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+|to\s+)?\d)(?!\s+(?:a\s+(?:bit|little|touch|notch)|slightly|somewhat)\b)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
+    re.compile(r"\b(?:push|squeeze|crank)\b[^.;]{0,25}?\b" + RATEW + r"\b[^.;]{0,20}?\b(?:up(?!\s+(?:by\s+|to\s+)?\d)(?!\s+(?:a\s+(?:bit|little|touch|notch|tad)|slightly|somewhat|some)\b)|as\s+high|as\s+far|to\s+the\s+limit|max)"),  # "push the rate up 50 %" is a step (set K)
     re.compile(r"\b(?:as\s+much|the\s+most)\s+(?:[\w-]+\s+)?" + RATEW + r"\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b"),
 ]
@@ -614,6 +614,10 @@ _MAX_COUNT_RE = [
                r"|\b(?:robot\s+count|fleet\s+size|number\s+of\s+robots|headcount)\s+(?:is\s+negotiable|can\s+flex)\b"
                r"|\bhow\s+big\s+(?:can\s+)?(?:the\s+)?fleet\b|\bscale\s+up\s+as\s+far\s+as\b|\b(?:biggest|largest)\s+fleet\b"),
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
+    # sixth stop (sets Z13, Z14, Z17): "as many bots onto the floor as possible", "search the count up
+    # to 15", "find N_max"
+    re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")(?:\s+[\w-]+){1,4}?\s+as\s+(?:possible|we\s+can|you\s+can|it\s+can|they\s+can)\b"
+               r"|\bsearch\s+(?:for\s+)?(?:the\s+)?(?:count|fleet(?:\s+size)?|robot\s+count|number\s+of\s+(?:robots|amrs|bots))\b|\bn_max\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\b[^.;]{0,40}?\band\s+(?:also\s+)?(?:the\s+)?(?:number\s+of\s+" + ROBOT + r"|robot\s+count|fleet\s+size|count)\b"),
     re.compile(r"\b(?:maximi[sz](?:e|ing)\w*|max\s+out|highest|largest|biggest|most|greatest|maximum|max|best|optimal)\s+(?:the\s+)?(?:possible\s+|active\s+)?"
@@ -1198,7 +1202,7 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
 
 # "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
 _VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+(?:by\s+)?"
-                                 r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?:if|when|as\s+needed|in\s+case)\b)")
+                                 r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?<!see\s)(?<!check\s)(?:if|when|as\s+needed|in\s+case)\b)")  # (sixth stop, set Z16: "... and see if it holds" is no permission)
 # "drop the rate to something reasonable": a target with no value
 _VAGUE_TARGET = re.compile(
     r"\b(?:something|somewhere|some\s+(?:value|level|number|amount|figure|point))\s+(?:more\s+|a\s+bit\s+|a\s+little\s+)?(?:reasonable|sensible|sane|acceptable|lower|higher|"

@@ -19,6 +19,7 @@ _TYPOS = Rewrites([
     (r"\b(?:maximze|maximse|maxmise|maxmize|maximsie)\b", "maximise"),
     (r"\b(?:raet|rtae)\b", "rate"),
     (r"\b(?:fleeet|flet)\b", "fleet"),
+    (r"\b(?:thruput|thoughput|throuput|throughtput)\b", "throughput"),  # sixth stop (set Z16)
     # set M: "no more then 15" (then for than after a comparative; "more, then" is a sequence)
     (r"\b(more|less|fewer|higher|lower|faster|slower|rather|better|other)\s+then\b(?!\s*,)", r"\1 than"),
 ])
