@@ -429,7 +429,7 @@ _RATE_HELD_PLAIN = re.compile(r"\b(?:keep|keeping|hold|holding|fix|fixing|lock|p
                               r"(?:fixed|frozen|locked|at\s+(?:the|its|their)\s+(?:minimum|lowest)|minimal)\b"
                               r"|\b(?:and\s+)?also\s+(?:cut|lower|drop|reduce|set|put|bring)\s+it\s+(?:down\s+)?to\s+\d+(?:\.\d+)?\s*(?:" + UNIT + r")")
 # "find the largest fleet ..., the fleet must stay at exactly 10": the count searched and held
-_COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:at\s+)?(?:exactly\s+)?\d+\b(?!\s*(?:or|and|%)\b)"
+_COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:must|has\s+to|needs\s+to|should|shall|will)\s+(?:stay|remain|be\s+kept|be\s+held)\s+(?:exactly\s+)?(?:at\s+)?(?:exactly\s+)?\d+\b(?!\s*(?:or|and|%)\b)"
                          r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+"
                          # round 30 (set Z4): "while keeping the fleet size unchanged", "but leave the fleet as it is"
                          r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:exactly\s+)?(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b"

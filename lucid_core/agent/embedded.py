@@ -123,7 +123,8 @@ def normalise(text: str) -> str:
 def _extract_rates(t: str, f: _Found) -> None:
     # percent changes of the rate: "raise the rate by 20%", "cut throughput 25 percent"
     # (the verb is the rate's own: no robot noun between them, "add 1 robot and cut the rate by 10%")
-    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r")\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
+    # (sixth stop, set Z10: "reduce fleet by 3 and raise rate by 50%": the fleet's verb is not the rate's)
+    for m in rxc.finditer(r"\b(" + _UP + "|" + _DOWN + r")\w*\b(?:(?!\b(?:" + ROBOT + r"|fleet|count|headcount)\b)[^.;]){0,30}?\b" + RATEW + r"\b[^.;]{0,12}?\b(?:by\s+)?"
                          + NUM + r"\s*(?:%|percent)", t):
         if f.is_used(m.start(2)):
             continue  # "bump the rate up 50 percent": read by relative_extra already (set K)
@@ -233,8 +234,9 @@ def _robots_range(t: str, f: _Found) -> None:
 
 
 def _robots_scaled(t: str, f: _Found) -> None:
-    """Rule: "double the fleet", "halve the robot count": a factor."""
-    for m in rxc.finditer(r"\b(double|halve|triple|half)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
+    """Rule: "double the fleet", "halve the robot count", "half the current fleet": a factor."""
+    # (sixth stop, set Z10: "half as many robots" is normalised to "half the current fleet")
+    for m in rxc.finditer(r"\b(double|halve|triple|half)\s+(?:the\s+)?(?:size\s+of\s+the\s+)?(?:current\s+|present\s+|whole\s+|entire\s+)?(?:" + COUNTW + r"|" + ROBOT + r")\b", t):
         if m.group(1) == "half" and not rxc.match(r"half\s+the\b", m.group(0)):
             continue  # "half the robots": a factor; "half robots" is not English for it
         if f.is_used(m.start()):
@@ -763,6 +765,7 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
                  # issue 17, set G: "New layout in wh_b" (a preposition after "layout" is no id)
                  "in", "on", "at", "for", "from", "into", "at", "by", "near", "over", "above", "here",
                  # sixth stop (set Z17): "the layout around aisle 2 changed"
+                 "find", "check", "run", "test", "try", "search", "give", "show", "tell", "get", "see", "compute", "what", "how", "can", "please", "max",
                  "around", "along", "across", "behind", "beside", "between", "through", "under", "next", "since", "because", "when", "while", "still", "too", "also",
                  # round 29 (held-out set Z4, Z4-135 "always pick check_point"): a schema's name is never a scene
                  "check_point", "max_rate_fixed_count", "max_count_fixed_rate",

@@ -21,7 +21,8 @@ _HOLD_RATE = re.compile(r"\b(?:keep|hold|leave)\w*\s+(?:the\s+)?(?:per[- ]robot\
                         + r"(?:\s+at\s+(?:the\s+current\s+)?(\d+(?:\.\d+)?)\s*" + UNIT + ")?")
 _CHANGE_IT = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop)\s+it\s+(?:by|to)\b")
 _SEQUENCE = re.compile(r"\b(?:then|after\s+that|afterwards|later)\b")
-_ESCALATE = re.compile(r"\bif\s+(?:even\s+)?that\s+(?:doesn'?t|does\s+not|won'?t|fails|isn'?t)|\bas\s+a\s+last\s+resort\b|\bonly\s+then\b|\bthen\b|\bafter\s+that\b")
+_ESCALATE = re.compile(r"\bif\s+(?:even\s+)?that\s+(?:doesn'?t|does\s+not|won'?t|fails|isn'?t)|\bas\s+a\s+last\s+resort\b|\bonly\s+then\b|\bthen\b|\bafter\s+that\b"
+                       r"|\bif\s+(?:it|push)\s+comes\s+to\s+(?:it|shove)\b|\bif\s+all\s+else\s+fails\b")  # (sixth stop, set Z14)
 
 
 # issue 17, set G: "keep 12 robots but add 3": a count held and, after "but", changed by a bare

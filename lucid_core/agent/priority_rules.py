@@ -35,7 +35,7 @@ RELAX_ROBOTS = [
 ]
 _LOWERV = r"(?:shave|trim|lower|reduce|cut|drop|sacrifice|give\s+up|lose|dial\s+down|bring\s+down|turn\s+down|nudge\s+down|knock\s+down|scale\s+back|throttle)"  # round 31 (set Z5): "throttle the rate"
 RELAX_RATE = [
-    r"\b(?:rather|better)\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|drop|fell|falls|fall|went\s+down|go(?:es)?\s+down|come\s+down|comes\s+down|suffered|took\s+a\s+hit)\b",
+    r"\b(?:rather|better)\b[^.;]{0,25}?\b(?:" + RATEW + r")\s+(?:dropped|drops|drop|fell|falls|fall|went\s+down|go(?:es)?\s+down|come\s+down|comes\s+down|suffered|took\s+a\s+hit|dips?|dipped|sags?|slips?|slides?)\b",  # (sixth stop, set Z14: "dip")
     # issue 17, set D: the rate given up as a permission ("fine to shave the rate", "trimming the
     # rate is acceptable", "the rate can slide / give a little / come down")
     r"\b(?:fine|ok|okay|alright|all\s+right|acceptable|happy|allowed|free)\s+(?:to|if\s+(?:we|you))\s+" + _LOWERV + r"\s+(?:the\s+|some\s+|a\s+bit\s+of\s+(?:the\s+)?)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
