@@ -640,7 +640,9 @@ _KEEP_ROBOTS = [
     # set O: "keep the count at 7" is a value; set T: "keep the count" (no "current"/"same") too
     # round 33 (set Z7): "keep the fleet" states the count, as "keep the count" (set T) and "keep the
     # robots" (round 32) do; "keep the current / same count" still holds it
-    r"\bkeep\s+(?:the\s+)?(?:current|same)\s+(?:" + COUNTW + r")\b(?!\s+at\s+\d)|\bkeep\s+(?:the\s+)?(?!count\b|fleet\b)(?:" + COUNTW + r")\b(?!\s+at\s+\d)",
+    # (sixth stop, sets Z12, Z17: "keep the same fleet", "keep the headcount" state the count, like "keep
+    # the fleet"; they are no ban on dropping robots, only "keep the current count" here stays one)
+    r"\bkeep\s+(?:the\s+)?current\s+(?:" + COUNTW + r")\b(?!\s+at\s+\d)|\bkeep\s+(?:the\s+)?(?!count\b|fleet\b|headcount\b)(?:" + COUNTW + r")\b(?!\s+at\s+\d)",
     r"\bkeep\s+(?:all\s+(?:\d+\s+)?(?:the\s+)?)" + ROBOT + r"\b(?!\s+at\b)",
     r"\b(?:don'?t|do\s+not|never)\s+(?:drop|remove|park|lose|cut|bench|sideline)\s+(?:anyone|anybody|any\s+of\s+them|a\s+single\s+(?:one|robot))\b",
     r"\b(?:don'?t|do\s+not|never)\s+change\s+(?:the\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots)\b",
