@@ -1032,11 +1032,13 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
                 hits.remove(h)
                 relax.append(h)
                 other_relax.append((h[0] + len(h[1]), h[1]))
-    # "... lower the rate first, then the robots": the elliptical next step relaxes that field
-    for m in rxc.finditer(r"\b(?:then|after\s+that|next|and\s+only\s+then)\s*,?\s+(?:the\s+)?(robots|fleet|robot\s+count|count|rate|bandwidth)\b(?!\s+(?:must|should|stays?|is|are))", t):
+    # "... lower the rate first, then the robots": the elliptical next step relaxes that field (sixth
+    # stop, set Z9: also "drop the rate first and robots after")
+    for m in rxc.finditer(r"\b(?:then|after\s+that|next|and\s+only\s+then)\s*,?\s+(?:the\s+)?(robots|fleet|robot\s+count|count|rate|bandwidth)\b(?!\s+(?:must|should|stays?|is|are))"
+                          r"|\b(?:first|1st)\b[^.;]{0,20}?\band\s+(?:the\s+)?(robots|fleet|rate|bandwidth)\s+(?:after(?:wards)?|second|next|later|last)\b", t):
         if not (relax_q or relax_r) or min(p for p, _ in relax_q + relax_r) > m.start():
             continue
-        (relax_q if m.group(1) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
+        (relax_q if (m.group(1) or m.group(2)) in ("rate", "bandwidth") else relax_r).append((m.start(), m.group(0)))
     priority_rules.order_cues(t, relax_q, relax_r, keep_r)
     # "keep ... at X Mbps" already counted; relative-change phrases are not relax cues
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs, t)]
