@@ -32,6 +32,12 @@ def consume_bases(t: str, f: _Found) -> None:
     for m in rxc.finditer(r"(?<=[(,])\s*" + NUM + r"\s+(?:now|currently|today|at\s+present|at\s+the\s+moment)\b(?!\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))", t):
         if not f.is_used(m.start(1)):  # "(fourteen now, 25 at most)": the current value restated
             f.used.append(m.span(1))
+    # sixth stop (set Z10): "fleet goes 10 -> 13": from the first to the second, the second is the count
+    for m in rxc.finditer(r"\b(?:fleet(?:\s+size)?|robots|robot\s+count|count|headcount|amrs)\s*(?::|goes|go|moves|from)?\s*" + NUM + r"\s*(?:->|=>|→|-+>)\s*" + NUM + r"\b(?!\.\d|\s*(?:%|" + UNIT + r"))", t):
+        if not f.is_used(m.start(1)) and not f.is_used(m.start(2)):
+            f.used.append(m.span(1))
+            f.robots_abs.append((m.start(2), int(float(m.group(2)))))
+            f.used.append(m.span(2))
     # sixth stop (set Z14): "override the earlier 20-robot plan": a withdrawn plan's size is no value
     for m in rxc.finditer(r"\b(?:earlier|previous|prior|old|original|last|former|yesterday'?s|first)\s+" + NUM
                           + r"\s*-?\s*(?:robot|bot|amr|unit|mbps|meg)s?\s+(?:plan|setup|set-up|config\w*|run|test|point|scenario|proposal|idea|target)\b", t):
