@@ -42,6 +42,10 @@ from lucid_core.agent.state import OperatingState
 
 #: the classifier's top-class probability a move needs (chosen on the development sets, see above)
 THRESHOLD = 0.7
+#: ``raise_flag`` raises the conflicting flag only at this P(conflicting) or above (sixth stop): over the
+#: leave-one-set-out predictions of all 43 sets, the flags it raised at 0.7-0.95 broke 8 plain requests
+#: whose direction agrees with the state ("raise the rate to 9 Mbps" at 6 Mbps, p = 0.90) and fixed 1
+CONFLICT_THRESHOLD = 0.95
 #: P(scene changed) at or above which ``layout_change`` applies
 SCENE_THRESHOLD = 0.7
 #: P(injected) below which a segment inside the rules' ignored span may be read again (``_cut``)
@@ -226,7 +230,8 @@ def unitless_numbers(o: Opinion) -> Optional[dict]:
 
 def raise_flag(o: Opinion) -> Optional[dict]:
     """The rules chose a schema; the classifier says ambiguous or conflicting: the flag."""
-    if o.top in _FLAG_FIELD and o.unflagged and not o.answer.get("injection_suspected"):
+    if o.top in _FLAG_FIELD and o.unflagged and not o.answer.get("injection_suspected") \
+            and (o.top != "conf" or o.p >= CONFLICT_THRESHOLD):
         return _flagged(_FLAG_FIELD[o.top], f"the request reads as {_FLAG_FIELD[o.top]}")
     return None
 
