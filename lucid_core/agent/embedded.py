@@ -56,6 +56,21 @@ def _words_to_numbers(t: str) -> str:
     return t.replace("\x01", "one")
 
 
+# a fraction in digits ("3/4", "2/3"): written as the fraction rules read it, before any rule reads
+# its digits as counts (not "24/7" or "12/24", whose parts have two digits)
+_DIGIT_FRACTION = re.compile(r"(?<![\w./])([1-9])\s*/\s*([2-68])(?![\w/.])")
+_FRACTION_DENOMINATOR = {"2": "half", "3": "third", "4": "quarter", "5": "fifth", "6": "sixth", "8": "eighth"}
+
+
+def _fraction_words(m: re.Match) -> str:
+    num, den = m.group(1), _FRACTION_DENOMINATOR[m.group(2)]
+    if den == "half":
+        return "half" if num == "1" else m.group(0)
+    if num == "1":
+        return ("an " if den == "eighth" else "a ") + den
+    return f"{num} {den}s" if int(num) < int(m.group(2)) else m.group(0)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain quotes/dashes, number words as digits, single spaces."""
     t = text.lower()
@@ -67,6 +82,7 @@ def normalise(text: str) -> str:
     t = typo_rules.fix_typos(t)
     t = rxc.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
     t = rxc.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
+    t = _DIGIT_FRACTION.sub(_fraction_words, t)  # sixth stop: "2/3 of the robots" -> "2 thirds of the robots"
     t = rxc.sub(r"(?<![\w'])'?em\b(?=\s+(?:all|both|running|moving|going|on|in|off|out|at|to)\b)", "them", t)  # round 34 (set Z8): "keep em all moving"
     t = rxc.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
     t = rxc.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
@@ -1421,6 +1437,7 @@ class EmbeddedParser:
         relative_rules.extract_relative(t, f)
         _extract_rates(t, f)
         bare_count_rules.extract(t, f)
+        percent_rules.extract_fractions(t, f)  # "2 thirds of the robots", "the fleet down by a sixth"
         _extract_robots(t, f)
         relative_rules.extract_multiples(t, f)
         percent_rules.extract(t, f)  # a percent left over: "take the fleet down by 25 %"

@@ -50,11 +50,17 @@ def _nearest(rx: re.Pattern, s: str, pos: int):
 
 
 def extract(t: str, f: _Found) -> None:
-    """Adds a factor to ``f.rate_ops`` / ``f.robots_ops`` for each percent and each fraction no
-    earlier rule took."""
+    """Adds a factor to ``f.rate_ops`` / ``f.robots_ops`` for each percent and each fraction (a half,
+    here) no earlier rule took."""
     cuts = [(c.start(), c.end()) for c in _CLAUSE.finditer(t)]  # once: a long request stays linear
     _percents(t, f, cuts)
     _fractions(t, f, cuts)
+
+
+def extract_fractions(t: str, f: _Found) -> None:
+    """Adds a factor to ``f.rate_ops`` / ``f.robots_ops`` for each fraction no earlier rule took. Runs
+    before the robot-count rules, which would read the "2" of "2 thirds of the robots" as a count."""
+    _fractions(t, f, [(c.start(), c.end()) for c in _CLAUSE.finditer(t)], skip_half=True)
 
 
 def _clause(t: str, cuts: list, m: re.Match) -> tuple[str, int]:
@@ -89,9 +95,13 @@ def _fraction_value(m: re.Match) -> float:
     return _frac(m.group(1))
 
 
-def _fractions(t: str, f: _Found, cuts: list) -> None:
+def _fractions(t: str, f: _Found, cuts: list, skip_half: bool = False) -> None:
+    """``skip_half``: leave "half" to the robot and rate rules of its own ("cut the fleet in half",
+    "half the rate")."""
     for m in _FRAC.finditer(t):
         if any(f.is_used(p) for p in range(m.start(), m.end())):
+            continue
+        if skip_half and m.group(1) and m.group(1).replace(" ", "") in ("half", "ahalf"):
             continue
         x = _fraction_value(m)
         if not 0 < x < 10:

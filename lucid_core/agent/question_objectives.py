@@ -37,8 +37,10 @@ _RATE_CEILING = re.compile(
     r"|\bwhat\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(?:can|could|will|would)\s+(?:the\s+|our\s+|we\s+|they\s+|it\s+)?(?:\w+\s+){0,3}?(?:carry|sustain|handle|support|deliver|give|take|manage|do|get)\b"
     r"|\bwhat'?s\s+the\s+(?:max|maximum|highest|most|best|top)\s+(?:we|you|they|it)\s+(?:can|could)\b"
     r"|\b(?:" + RATEW + r")\s*[:=-]\s*(?:whatever\s+(?:the\s+)?)?(?:max|maximum|highest|best)\b"
-    r"|\bto\s+whatever\s+(?:they|it|we|each|the\s+\w+)\s+(?:can|could)\s+(?:sustain|handle|take|carry|support|manage|do|get)\b")
-_RATE_NAMED = re.compile(r"\b(?:" + RATEW + r"|thruput|radio|per\s+(?:robot|amr|bot|unit)|each\s+of\s+the)\b")
+    r"|\bto\s+whatever\s+(?:they|it|we|each|the\s+\w+)\s+(?:can|could)\s+(?:sustain|handle|take|carry|support|manage|do|get)\b"
+    r"|\bwhat\s+can\s+(?:the\s+)?(?:network|radio|system|cells?|link|uplink|wifi|5g)\s+(?:give|deliver|offer|provide|carry|sustain|handle)\b"
+    r"|,\s*tops\s*\?")
+_RATE_NAMED = re.compile(r"\b(?:" + RATEW + r"|thruput|radio|network|per\s+(?:robot|amr|bot|unit)|each\s+of\s+the|each\s+(?:robot|amr|bot|unit))\b")
 # "the max # of AMRs", "Ops wants the fleet maxed out": the count searched
 _COUNT_CEILING = re.compile(r"\b(?:max|maximum|most|largest|biggest)\s+#\s*(?:of\s+)?(?:" + ROBOT + r")\b|\bfleet\s+(?:maxed|maxxed)\s+out\b")
 
