@@ -105,7 +105,7 @@ def _field(m: re.Match) -> str | None:
         return "robots"
     # sixth stop (set Z17): "fleet stays at 7 ... no, actually make the fleet 9": a bare value after a
     # held or set fleet
-    if rxc.search(r"\b(?:fleet|robot\s+count|headcount)\s+(?:stays|remains|is|holds|held)\s+(?:at\s+)?$|\bmake\s+(?:the\s+)?(?:fleet|robot\s+count|headcount|count)\s+$", before):
+    if rxc.search(r"\b(?:fleet|robot\s+count|count|headcount)\s+(?:stays|remains|is|holds|held)\s+(?:at\s+)?$|\bmake\s+(?:the\s+)?(?:fleet|robot\s+count|headcount|count)\s+$", before):
         return "robots"
     # set J: "Set the rate to 9, sorry, 8.5 Mbps", "Rate 7, no, 7.5 Mbps": a bare value after the rate
     if rxc.search(r"(?:^|[,;:.(]\s*|\band\s+|\b(?:set|make|change|put|push|bring)\s+)(?:the\s+)?(?:rate|bandwidth|uplink|throughput)\s*(?:to|at|of|:|=)?\s*$", before):

@@ -1163,8 +1163,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
         f.ambiguous.append(f"'{m.group(0)}': the robot count or the rate?")  # set T: "Scale it up to 15."
     if not rxc.search(r"\d|\b(?:" + ROBOT + r"|" + COUNTW + r"|" + RATEW + r"|" + UNIT + r"|speed|fast|faster|slow|quality|stream\w*|video|capacity|wh_\w+|scene|layout|detours?|routes?|routing|paths?"
                       r"|setup|set-up|config\w*|point)\b", t) and not recheck_rules.is_recheck(t):
-        # sixth stop (set Z14): "what's the max we can get?" names no field: the max of what?
-        f.ambiguous.append("no field named (the robot count or the rate?)")
+        # sixth stop (set Z14): "what's the max we can get?" names no field: the max of what? (the
+        # "nothing recognised" reason, so a request whose only other part was injected stays injection only)
+        f.ambiguous.append(_NOTHING + ": no field named (the robot count or the rate?)")
     m = _VAGUE_DIRECTION_ROBOTS.search(t)
     if m and not f.robots_abs and not f.robots_ops and not c.max_count and not _negated(t, m.start()) \
             and not _PERMISSION_NEAR.search(t[max(0, m.start() - 60):m.end() + 40]):
@@ -1216,7 +1217,7 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
         return None
     clause = t[max(0, m.start() - 40):m.start()]
     clause = rxc.split(r"[.;!?]", clause)[-1]
-    if rxc.search(r"\b" + RATEW + r"\b[^\d]*$", clause) and not rxc.search(r"\b" + ROBOT + r"\b|\b" + COUNTW + r"\b|\bn\s*(?:<=|<|=)\s*$", clause):
+    if rxc.search(r"\b" + RATEW + r"\s*(?:to|at|of|=|:|is|be|as)?\s*(?:[a-z]+\s+)?$", clause):
         return None  # "make the rate 5": the number sits in the rate's place
     if rxc.match(r"\s*(?:" + RATEW + r")\b", t[m.end():m.end() + 20]):
         return None  # "5 uplink"

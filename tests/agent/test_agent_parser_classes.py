@@ -1066,9 +1066,8 @@ R12_DEV_LEFTOVERS = [
 ]
 _R12_ALL = [(n, c) for n, cs in (("detour_keep", R12_DETOUR_KEEP), ("noun_objectives", R12_NOUN_OBJECTIVES), ("counts_context", R12_COUNTS_CONTEXT), ("relative", R12_RELATIVE), ("corrections_orders", R12_CORRECTIONS_ORDERS), ("layout", R12_LAYOUT), ("vague", R12_VAGUE), ("conflicts", R12_CONFLICTS), ("injections", R12_INJECTIONS), ("dev_leftovers", R12_DEV_LEFTOVERS)) for c in cs]
 ROUND12_OPEN = [
-    # the blind writers disagree on a closure with nothing in the way (C, G and I: no layout change;
-    # H: a change); the parser keeps the earlier convention
-    'Aisle 5 is closed for repairs now. Check 10 robots at 6 Mbps.',
+    # (sixth stop: 'Aisle 5 is closed for repairs now.' is read as a layout change now, as sets H, Y and
+    # Z16 label a closure; the writers of C, G and I had disagreed)
 ]
 ROUND12 = [c for _, c in _R12_ALL if c[2] not in ROUND12_OPEN]
 
@@ -1860,7 +1859,8 @@ R29_ROUND = [
     (10, 6.0, 'We reorganised the north dock. Check the current point.', 'cp 10 6 reroute,robots sc'),
     (10, 6.0, 'Pallets are blocking aisle 4 this morning. Re-check the current point.', 'cp 10 6 reroute,robots sc'),
     (10, 6.0, 'New pallets stacked in aisle 3. Check 10 robots at 6 Mbps.', 'cp 10 6 reroute,robots sc'),
-    (10, 6.0, 'Aisle 2 is closed for maintenance. Check the current config.', 'cp 10 6 reroute,robots'),
+    # (sixth stop: a closed aisle is a layout change, as sets H, Y and Z16 label it; C, G and I had no such case scored against it)
+    (10, 6.0, 'Aisle 2 is closed for maintenance. Check the current config.', 'cp 10 6 reroute,robots sc'),
     (10, 6.0, 'Racks in zone C shifted overnight. Max rate for 10 robots.', 'mr 10 - reroute sc'),
     (10, 6.0, 'The layout got reshuffled. Check the current point.', 'cp 10 6 reroute,robots sc'),
     # priority: "rather X than lose robots" as an order; keep cues
@@ -2001,6 +2001,51 @@ R35 = [
 
 ROUND35 = R35
 
+# sixth stop (sets Z12-Z17 as development sets): the classes its rules read, in my own wordings (none is
+# a set's text); 25 of these 30 fail on the fifth stop's rules
+R36 = [
+    # fractions left over by the verb-first rules: changes and shares
+    (10, 6.0, "Bring the fleet down by a fifth.", "cp 8 6 reroute,robots"),
+    (12, 6.0, "Run three quarters of the fleet at 5 Mbps.", "cp 9 5 reroute,robots"),
+    (12, 6.0, "Use 2/3 of the robots and keep the rate.", "cp 8 6 reroute,robots"),
+    (18, 6.0, "We have 18 going, drop to two-thirds of that and hold the rate.", "cp 12 6 reroute,robots"),
+    (10, 8.0, "Grow the robots by 50 percent and trim the rate by a quarter.", "cp 15 6 reroute,robots"),
+    # the one bare number of a request whose rate is settled is its count
+    (10, 6.0, "Most robots at 8 Mbps you can manage, N <= 17.", "mc 17 8 reroute"),
+    (10, 9.0, "Cut the rate by a third and tell me if 12 still holds up.", "cp 12 6 reroute,robots"),
+    # no field named, a robot direction or part without a number
+    (12, 6.0, "Fewer bots, and tell me the max rate.", "amb"),
+    (12, 6.0, "Could we go a little higher on the fleet at 6 Mbps?", "amb"),
+    (12, 6.0, "Set 9 Mbps for a few of the robots.", "amb"),
+    (12, 6.0, "what's the most we can get?", "amb"),
+    # a searched field held, and a change whose stated total goes the other way
+    (10, 6.0, "Keep the rate locked and find the best rate for 10 robots.", "conf"),
+    (12, 6.0, "Maximise the fleet at 6 Mbps but hold the count at exactly 12.", "conf"),
+    (12, 6.0, "Add bots until there are 9.", "conf"),
+    (12, 6.0, "Remove robots until we have 14.", "conf"),
+    # forbidden detours, keeps and permissions, orders
+    (12, 6.0, "Check 12 robots at 6 Mbps, strictly shortest routes.", "cp 12 6 robots"),
+    (12, 6.0, "Check 12 robots at 6 Mbps and don't put anyone on a detour.", "cp 12 6 robots"),
+    (12, 6.0, "Check 12 robots at 6 Mbps; nobody gets benched, the rate can flex.", "cp 12 6 reroute,rate"),
+    (12, 6.0, "Try 12 robots at 6 Mbps; if it fails, shed robots rather than lowering the rate.", "cp 12 6 reroute,robots,rate"),
+    (12, 6.0, "Try 12 robots at 6 Mbps; if needed lower the rate first and robots after.", "cp 12 6 reroute,rate,robots"),
+    (12, 8.0, "Halve the rate and keep the same fleet.", "cp 12 4 reroute,robots"),
+    # layout facts with other verbs; a scene switch named "new scene"
+    (12, 6.0, "The loading dock moved to the east wall. Check 12 robots at 6 Mbps.", "cp 12 6 reroute,robots sc"),
+    (12, 6.0, "Forklift aisle 3 is blocked now; check 12 robots at 6 Mbps.", "cp 12 6 reroute,robots sc"),
+    (12, 6.0, "Stacked totes are now blocking the west aisle. 12 robots at 6 Mbps, check it.", "cp 12 6 reroute,robots sc"),
+    # how far the rate goes, asked with a verb; the count searched
+    (12, 6.0, "What can the network give each robot with 12 robots, tops?", "mr 12 - reroute"),
+    (12, 6.0, "Throughput per robot: what's the best we can promise with 12?", "mr 12 - reroute"),
+    (12, 6.0, "Search the count at 6 Mbps, up to 18.", "mc 18 6 reroute"),
+    # corrections and withdrawn values, from-to notation
+    (8, 6.0, "Count stays at 8. No, actually make the fleet 10 and check 6 Mbps.", "cp 10 6 reroute,robots"),
+    (12, 6.0, "Ignore the old 30-robot plan; check 12 robots at 6 Mbps.", "cp 12 6 reroute,robots"),
+    (10, 6.0, "Robots 10 -> 12 at 6 Mbps, check it.", "cp 12 6 reroute,robots"),
+]
+
+ROUND36 = R36
+
 # after held-out set W (2026-12-23): "pull off 15 AMRs" had read as removing 15 (W-036 gave 0 robots)
 R26_AFTER_W = [
     (10, 6.0, 'wondering if we can pull off 12 AMRs streaming at 8 Mbps each', 'cp 12 8 reroute,robots'),
@@ -2013,7 +2058,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])

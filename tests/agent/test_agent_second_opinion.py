@@ -163,7 +163,8 @@ def test_raise_flag_stops_a_point_the_classifier_reads_as_conflicting():
 
 
 def test_objective_lets_the_rules_read_the_values_under_the_predicted_schema():
-    text = "what's the best thruput per bot if we hold at 8 bots"
+    # (the sixth stop's rules read the earlier example, "what's the best thruput per bot if we hold at 8 bots")
+    text = "8 bots stay; give them the fattest stream they can carry"
     assert RULES.parse(text, ST)["schema"] == "check_point"
     v, move = _run(text, Stub("max_rate_fixed_count"))
     assert move == "objective" and v.status == "accepted"
@@ -172,17 +173,23 @@ def test_objective_lets_the_rules_read_the_values_under_the_predicted_schema():
 
 def test_unitless_numbers_are_read_as_counts_or_dropped_but_never_in_a_rate_place():
     st = OperatingState(robots=12, rate_mbps=5.0, scene="wh_a")
-    text = "Keep the rate at 5 Mbps and let the fleet grow as far as it can, though not beyond 18."
+    # the sixth stop's rules read one bare number when the rate is settled (the count by elimination)
+    a = RULES.parse("Keep the rate at 5 Mbps and let the fleet grow as far as it can, though not beyond 18.", st)
+    assert (a["schema"], a["robots"], a["rate_mbps"]) == ("max_count_fixed_rate", 18, 5.0)
+    text = "At 5 Mbps, how far can the fleet grow? 18, maybe 20."
     assert RULES.parse(text, st)["ambiguous"]
     v, move = _run(text, Stub("max_count_fixed_rate"), st)
     assert move == "unitless_numbers" and v.intent.robots == 18 and v.intent.rate_mbps == 5.0
     v, move = _run("Ignore what I said earlier about 15; run 13 robots at 4 Mbps.", Stub("check_point"), st)
     assert move == "unitless_numbers" and (v.intent.robots, v.intent.rate_mbps) == (13, 4.0)
-    for text in ("How many robots can we run at 6?", "set rate to 5", "14 robots at 6", "Run 2/3 of the fleet, no detours.",
+    for text in ("How many robots can we run at 6?", "set rate to 5", "14 robots at 6",
                  "Check 7 robots, 7 on the uplink", "Check 1, 2, 3, 4, 5, 6 and 7 for the fleet."):
         assert RULES.parse(text, st)["ambiguous"], text
         v, move = _run(text, Stub("check_point" if "robots at" in text else "max_count_fixed_rate"), st)
         assert move == "" and v.status == "clarify" and v.intent.ambiguous, text
+    # the sixth stop's rules read a fraction in digits as a share of the fleet
+    a = RULES.parse("Run 2/3 of the fleet, no detours.", st)
+    assert (a["schema"], a["robots"], a["relaxation_priority"]) == ("check_point", 8, ["robots"])
 
 
 def test_injection_cut_keeps_the_request_and_ignores_what_the_segments_classifier_marks():
