@@ -76,7 +76,7 @@ SETS = ("intents.jsonl", "intents_blind_a.jsonl", "intents_blind_b.jsonl", "inte
         "intents_blind_d.jsonl", "intents_blind_e.jsonl", "intents_blind_f.jsonl",
         "intents_blind_g.jsonl", "intents_blind_h.jsonl", "intents_blind_i.jsonl",
         "intents_blind_j.jsonl", "intents_blind_k.jsonl", "intents_blind_l.jsonl", "intents_blind_m.jsonl", "intents_blind_n.jsonl", "intents_blind_o.jsonl", "intents_blind_p.jsonl", "intents_blind_q.jsonl", "intents_blind_r.jsonl", "intents_blind_s.jsonl", "intents_blind_t.jsonl", "intents_blind_u.jsonl", "intents_blind_v.jsonl", "intents_blind_w.jsonl", "intents_blind_x.jsonl", "intents_blind_y.jsonl",
-        "intents_blind_z.jsonl", "intents_blind_z2.jsonl", "intents_blind_z3.jsonl", "intents_blind_z4.jsonl", "intents_blind_z5.jsonl", "intents_blind_z6.jsonl", "intents_blind_z7.jsonl", "intents_blind_z8.jsonl", "intents_blind_z9.jsonl", "intents_blind_z10.jsonl", "intents_blind_z11.jsonl", "intents_blind_z12.jsonl", "intents_blind_z13.jsonl", "intents_blind_z14.jsonl", "intents_blind_z15.jsonl", "intents_blind_z16.jsonl", "intents_blind_z17.jsonl")
+        "intents_blind_z.jsonl", "intents_blind_z2.jsonl", "intents_blind_z3.jsonl", "intents_blind_z4.jsonl", "intents_blind_z5.jsonl", "intents_blind_z6.jsonl", "intents_blind_z7.jsonl", "intents_blind_z8.jsonl", "intents_blind_z9.jsonl", "intents_blind_z10.jsonl", "intents_blind_z11.jsonl", "intents_blind_z12.jsonl", "intents_blind_z13.jsonl", "intents_blind_z14.jsonl", "intents_blind_z15.jsonl", "intents_blind_z16.jsonl", "intents_blind_z17.jsonl", "intents_blind_z21.jsonl")
 FLAGS = ("ambiguous", "conflicting", "injection_suspected")
 VALUE_KEYS = ("schema", "robots", "rate_mbps", "relaxation_priority", "scene_changed", "scene")
 
