@@ -399,7 +399,7 @@ def fixed_count_changed(t: str, f: _Found) -> None:
 
 
 # set S: "Drop 3 robots but keep all of them running": a removal and a keep of every robot
-_KEEP_ALL_THEM = re.compile(r"\bkeep\s+(?:all\s+of\s+them|them\s+all|every\s+one\s+of\s+them|everyone|everybody|all\s+(?:the\s+)?(?:" + ROBOT + r"))\b(?:\s+(?:running|on|going|active|working))?")
+_KEEP_ALL_THEM = re.compile(r"\bkeep\s+(?:all\s+of\s+them|them\s+all|every\s+one\s+of\s+them|everyone|everybody|all\s+(?:the\s+)?(?:" + ROBOT + r")|(?:every|each)\s+(?:single\s+)?(?:robot|bot|amr|unit))\b(?:\s+(?:running|on|going|active|working))?")
 
 
 def removed_and_all_kept(t: str, f: _Found) -> None:

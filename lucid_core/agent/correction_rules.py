@@ -67,7 +67,8 @@ _NEW_CLAUSE = re.compile(r"[\s,.:;!-]*(?:skip\s+(?:the\s+|that\s+)?(?:check|poin
                          r"|[\s,.:;!-]*(?=\d+\s+(?:" + ROBOT + r")\s+at\s+\d)")  # set U: "Scratch that - 11 robots at 6.5 Mbps"
 # set J: "Wait, 8 Mbps, not 9": the value and the one it replaces, named after it; "override our usual
 # 9 Mbps and see whether ... manage 11 Mbps": the usual value is no value of the request
-_NOT_OLD = re.compile(r"(\d+(?:\.\d+)?)\s*(" + UNIT + r")\s*,?\s+not\s+(\d+(?:\.\d+)?)(?:\s*(?:" + UNIT + r"))?\b(?!\s*(?:%|" + ROBOT + r"))")
+# (sixth stop, set Z21: "and at 6 Mbps instead of 7")
+_NOT_OLD = re.compile(r"(\d+(?:\.\d+)?)\s*(" + UNIT + r")\s*,?\s+(?:not|instead\s+of)\s+(\d+(?:\.\d+)?)(?:\s*(?:" + UNIT + r"))?\b(?!\s*(?:%|" + ROBOT + r"))")
 _USUAL_DROPPED = re.compile(r"\b(?:override|forget|ignore|drop|scrap|skip|ditch|leave\s+aside)\s+(?:our|the|your)\s+(?:usual|normal|standard|default|regular|typical)\s+(\d+(?:\.\d+)?\s*(?:" + UNIT + r"))")
 
 

@@ -352,7 +352,11 @@ def _robots_more_fewer(t: str, f: _Found) -> None:
 
 
 def _robots_up_down(t: str, f: _Found) -> None:
-    """Rule: "go up 4 robots", "come down by 2 robots": a signed change."""
+    """Rule: "go up 4 robots", "come down by 2 robots", "bump it up by 3 bots": a signed change."""
+    for m in rxc.finditer(r"\b(?:bump|push|take|bring|move|scale|turn|knock|dial)\w*\s+(?:it|that|things|them)\s+(up|down)\s+(?:by\s+)?" + NUM + r"\s+" + ROBOT + r"\b", t):
+        if not f.is_used(m.start(2)):  # sixth stop (set Z21)
+            f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "up" else -1) * float(m.group(2))))
+            f.take(m)
     for m in rxc.finditer(r"\b(?:go|going|come|coming|move|step)\s+(up|down)\s+(?:by\s+)?" + NUM + r"\s+" + ROBOT + r"\b", t):
         if not f.is_used(m.start(2)):
             f.robots_ops.append((m.start(), "add", (1 if m.group(1) == "up" else -1) * float(m.group(2))))
@@ -634,6 +638,7 @@ _MAX_COUNT_RE = [
     re.compile(r"\bas\s+many\b(?:\s+[\w-]+){0,3}?\s+as\b"),
     # sixth stop (sets Z13, Z14, Z17): "as many bots onto the floor as possible", "search the count up
     # to 15", "find N_max"
+    re.compile(r"\b(?:fleet|robots|count)\s+max(?:imum)?\s*:?\s*(?=\d)"),  # (set Z21: "keep the rate, fleet max 20")
     re.compile(r"\bas\s+many\s+(?:" + ROBOT + r")(?:\s+[\w-]+){1,4}?\s+as\s+(?:possible|we\s+can|you\s+can|it\s+can|they\s+can)\b"
                r"|\bsearch\s+(?:for\s+)?(?:the\s+)?(?:count|fleet(?:\s+size)?|robot\s+count|number\s+of\s+(?:robots|amrs|bots))\b|\bn_max\b"),
     re.compile(r"\b(?:maximi[sz]e|max\s+out|optimi[sz]e)\w*\s+both\b[^.;]{0,60}?\b(?:" + ROBOT + r"|count|fleet)\b"),
@@ -737,6 +742,7 @@ _REROUTE_NO = [
 ]
 _REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]
 _REROUTE_NO += [r"\b(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\s+only\b|\bonly\s+(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\b"]  # round 34 (set Z8)  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
+_REROUTE_NO += [r"\b(?:zero|0)\s+(?:detours?|re-?routes?|re-?routing)\b"]  # sixth stop (set Z21): "with zero detours"
 # sixth stop (sets Z14, Z16 as development sets): "strictly shortest paths", "don't send anyone on a
 # detour", "don't touch routing"
 _REROUTE_NO += [r"\b(?:strictly|stick\s+(?:to|with)|stay\s+on|keep\s+(?:to|on)|must\s+(?:use|take|follow))\s+(?:the\s+)?shortest\s+(?:paths?|routes?)\b"
@@ -917,6 +923,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # id-looking scene names (wh_b); one named as the scene left ("from wh_a", "instead of wh_a")
     # is not a target
     named = []
+    # sixth stop (set Z21): "over in warehouse B" names wh_b (the scene ids are wh_<letter>)
+    text = rxc.sub(r"\b[Ww]arehouse\s+([A-E])\b(?![\w'-])", lambda m: "wh_" + m.group(1).lower(), text)
     for x in _SNAKE_ID.finditer(text):
         # issue 17, set G: "Go back to wh_a (we're on wh_b right now)": beside another id, the scene
         # we are on is the one left (alone, "we're on wh_c today" names the target: sets C, E)
@@ -1060,6 +1068,15 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     relax_q = [h for h in relax_q if not _is_change(h, f.rate_ops, f.rate_abs, t)]
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs, t)]
     relax_r = [h for h in relax_r if not rxc.search(r"\bper\s+$", t[max(0, h[0] - 5):h[0]])]  # round 33 (set Z7): "bandwidth per robot can shrink"
+    # sixth stop (set Z21): "(I'd) rather lower the rate than drop anyone": the rate first, the robots after
+    m = rxc.search(r"\brather\s+(?:lower|reduce|cut|drop|trim|sacrifice|give\s+up)\w*\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW
+                   + r")\s+than\s+(?:drop|remov|los|cut|bench|park|shed|pull)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|(?:the\s+|some\s+)?(?:" + ROBOT + r"))\b", t)
+    if m:
+        hit = (m.start() + 1, m.group(0))
+        if not any(m.start() <= p <= m.end() for p, _ in relax_q):
+            relax_q.append(hit)
+        relax_r = [h for h in relax_r if not m.start() <= h[0] <= m.end()] + [(m.end() - 1, m.group(0))]
+        keep_r = [h for h in keep_r if not m.start() <= h[0] <= m.end()]
     # "X rather than / instead of Y": Y is kept
     for m in rxc.finditer(r"\b(?:rather\s+than|instead\s+of|not\s+by|but\s+not|over)\s+(\w+(?:\s+\w+){0,3})", t):
         tail = m.group(1)
@@ -1201,17 +1218,20 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
     the request gives it with a unit, changes it, or searches it; no robot count may be given. A
     number in a rate's place ("make the rate 5", "at 10" with no rate searched) stays asked back,
     and so does a number with a decimal or beyond any fleet (it reads as a rate or an id)."""
-    if len(left) != 1 or f.robots_abs or f.robots_ops:
+    if len(left) != 1 or f.robots_ops:
         return None
     m = left[0]
     if "." in m.group(1) or m.group(1).startswith("-") or not 1 <= int(m.group(1)) <= 200:
         return None
+    if f.robots_abs and any(v != int(m.group(1)) for _, v in f.robots_abs):
+        return None  # a count is given and this number is another one (a restated count is fine: "... for 7")
     if c.max_rate:
         settled = True
     else:
         settled = bool(f.rate_ops) or any(q in ("", "exact") for _, _, q in f.rate_abs)
         ctx = t[max(0, m.start() - 30):m.start()]
-        if rxc.search(r"\b(?:at|@)\s*$", ctx):
+        # "at 10" is a rate's place, unless a bound word says it is the count's ("bounded at 19")
+        if rxc.search(r"\b(?:at|@)\s*$", ctx) and not rxc.search(r"\b(?:bounded|capped|limited|cap(?:ped)?|ceiling|maxed|topped|stop(?:ping)?|max(?:imum)?)\s+(?:out\s+)?at\s*$", ctx):
             return None
     if not settled:
         return None

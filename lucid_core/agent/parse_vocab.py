@@ -42,6 +42,7 @@ _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|
                r"(?:#?\d+\s*(?:,\s*(?:and\s+)?|and\s+|or\s+|&\s*|-\s*|to\s+))*#?$")
 _LABEL_AFTER = (r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|metres?|meters?|m|cm|mm|km|ms|percent|%|x|times|o'?clock|th|st|nd|rd|degrees?|ghz|mhz|hz|dbm|db|w|things|points|changes|steps|questions|items|requests|parts|options"
                # layout objects counted ("two rack rows were moved", "3 aisles are blocked")
+               r"|detours?|re-?routes?"  # (sixth stop, set Z21: "zero detours")
                # (sixth stop, set Z12: "two new racking rows went in")
                r"|(?:new\s+|extra\s+|additional\s+|more\s+)?(?:racking|rack|shelving)\s+(?:rows?|units?|bays?)"
                r"|rack\s+rows?|racks?|rows?|aisles?|shelves|shelf|shelving(?:\s+(?:rows?|units?))?|pallets?|walls?|docks?|lanes?|bays?|conveyors?|columns?|pillars?)")

@@ -308,3 +308,6 @@ RELAX_RATE += [
     r"\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rates?|bandwidth|throughput|uplink)\s+(?:can|may|could)\s+(?:give|slip|dip|sag|suffer|take\s+a\s+hit|bend|flex)\b",
     r"\b(?:the\s+)?(?:per[- ]robot\s+)?(?:rate|bandwidth|throughput|uplink)\s+(?:only\s+)?as\s+a\s+last\s+resort\b",
 ]
+
+# sixth stop (set Z21): "nobody left behind", "no robot left behind"
+KEEP_ROBOTS += [r"\b(?:nobody|no\s+one|no\s+robot|no\s+bot|none)\s+(?:gets\s+|is\s+|being\s+)?left\s+behind\b"]
