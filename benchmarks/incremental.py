@@ -93,6 +93,15 @@ def main() -> None:
     tot = lambda r, k: r[f"convert_{k}"] + r[f"radio_{k}"]  # noqa: E731
     print(f"incremental / full rebuild: wall {tot(inc, 'wall') / tot(full, 'wall'):.2f}, "
           f"CPU {tot(inc, 'cpu') / tot(full, 'cpu'):.2f} (target <= 0.30)")
+    # the floor of any update that traces every BS map again: Sionna's scene load + RadioMapSolver alone, from
+    # the full rebuild's cached map (sixth stop: the evidence that caching cannot reach the target on CPU)
+    from lucid_core.radio.radio_map import RadioMap
+    maps = sorted((out / "data").rglob("radio_cold/*.npz")) or sorted(out.rglob("radio_cold/*.npz"))
+    if maps:
+        meta = RadioMap.load(maps[0]).meta
+        trace = float(meta.get("load_s", 0.0)) + float(meta.get("solve_s", 0.0))
+        print(f"Sionna load + trace alone in the full rebuild: {meta.get('load_s', 0):.1f} + {meta.get('solve_s', 0):.1f} s "
+              f"= {trace / tot(full, 'wall'):.2f} of its wall time: the floor of an update that traces every BS map again")
     print(f"same twin hash (incremental == full rebuild): {inc['twin_id'] == full['twin_id']}; no-op edit reuses the "
           "ray-traced maps (radio-map cache keyed by twin hash + BS layout)")
     (out / "incremental.json").write_text(json.dumps(rows, indent=1, default=str))
