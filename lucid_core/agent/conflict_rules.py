@@ -444,7 +444,7 @@ _COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+o
                          # round 30 (set Z4): "while keeping the fleet size unchanged", "but leave the fleet as it is"
                          r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:exactly\s+)?(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b"
                          # sixth stop (set Z17): "find the maximum robot count at 5 Mbps, and keep the count at exactly 16"
-                         r"|\b(?:keep|keeping|hold|holding|pin|lock)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+at\s+exactly\s+\d+\b")
+                         r"|\b(?:keep|keeping|hold|holding|pin|lock)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount|it)\s+at\s+exactly\s+\d+\b")  # (set Z22: "... but keep it at exactly 7")
 # "add robots but run fewer robots overall": an unquantified rise and fall of the count
 _MORE_THEN_FEWER = re.compile(r"\b(?:add|adding)\s+(?:more\s+|some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\b(?:fewer|less)\s+(?:" + ROBOT + r")\b"
                               r"|\b(?:remove|removing|drop|dropping|cut|cutting)\s+(?:some\s+)?(?:" + ROBOT + r")\b[^.;]{0,30}?\bmore\s+(?:" + ROBOT + r")\s+(?:overall|in\s+total|altogether|than\s+now)\b")

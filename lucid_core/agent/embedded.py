@@ -561,7 +561,21 @@ def _robots_in_context(t: str, f: _Found) -> None:
 
 
 # the robot-count rules in the order they claim text (a span taken by one is skipped by the later ones)
-_ROBOT_RULES = (_robots_range, _robots_fraction, _robots_relative_more, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_added,
+def _robots_it_to(t: str, f: _Found) -> None:
+    """Rule (sixth stop, set Z23): "hold the fleet at 20 robots and also cut it down to 15": "it" is the
+    field named last before it; when that is the count, the number is a count."""
+    for m in rxc.finditer(r"\b(?:cut|bring|take|drop|reduce|raise|increase|push|bump|grow|shrink|trim|scale|set|move)\w*\s+it\s+(?:down\s+|up\s+|back\s+)?to\s+"
+                          + NUM + r"(?!\d|\.\d|\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))", t):
+        if f.is_used(m.start(1)):
+            continue
+        before = t[max(0, m.start() - 80):m.start()]
+        nouns = list(rxc.finditer(r"\b(?:(" + RATEW + r")|fleet|robots?|bots?|amrs?|count|headcount)\b", before))
+        if nouns and not nouns[-1].group(1):
+            f.robots_abs.append((m.start(), int(float(m.group(1)))))
+            f.take(m, 1)
+
+
+_ROBOT_RULES = (_robots_range, _robots_fraction, _robots_relative_more, _robots_scaled, _robots_changed_by_or_to, _robots_set_to, _robots_it_to, _robots_added,
                 _robots_more_fewer, _robots_up_down, _robots_another, _robots_removed, _robots_taken_out, _robots_restated,
                 _robots_single, _robots_absolute, _robots_in_context)
 
@@ -742,7 +756,8 @@ _REROUTE_NO = [
 ]
 _REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]
 _REROUTE_NO += [r"\b(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\s+only\b|\bonly\s+(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\b"]  # round 34 (set Z8)  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
-_REROUTE_NO += [r"\b(?:zero|0)\s+(?:detours?|re-?routes?|re-?routing)\b"]  # sixth stop (set Z21): "with zero detours"
+_REROUTE_NO += [r"\b(?:zero|0)\s+(?:detours?|re-?routes?|re-?routing)\b"]
+_REROUTE_NO += [r"\b(?:routes?|routing|paths?)\s*[:=-]\s*(?:the\s+)?shortest(?:\s+(?:only|paths?|routes?|ones))?\b"]  # (set Z22: "Routes: shortest only.")  # sixth stop (set Z21): "with zero detours"
 # sixth stop (sets Z14, Z16 as development sets): "strictly shortest paths", "don't send anyone on a
 # detour", "don't touch routing"
 _REROUTE_NO += [r"\b(?:strictly|stick\s+(?:to|with)|stay\s+on|keep\s+(?:to|on)|must\s+(?:use|take|follow))\s+(?:the\s+)?shortest\s+(?:paths?|routes?)\b"
@@ -1117,7 +1132,8 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
                 keep_q = [h for h in keep_q if h[0] != m.start()]
                 relax_q.append((m.start() + 1, tail))
     # set I: "instead of a fixed rate find the best rate": a hold word negated is no hold
-    keep_q = [h for h in keep_q if not rxc.search(r"\b(?:instead\s+of|rather\s+than|not|no|without)\s+(?:a\s+|the\s+|any\s+)?$", t[max(0, h[0] - 20):h[0]])]
+    # (sixth stop, set Z22: "forget about a fixed rate, maximize it" withdraws the hold)
+    keep_q = [h for h in keep_q if not rxc.search(r"\b(?:instead\s+of|rather\s+than|not|no|without|forget(?:\s+about)?|drop|ditch|scrap|never\s+mind(?:\s+about)?)\s+(?:a\s+|the\s+|any\s+)?$", t[max(0, h[0] - 24):h[0]])]
     # set I: "keep the rate at 8 Mbps, ..., and if it isn't feasible I'd rather lower the rate": the
     # keep states the point's value; the fallback clause is what gives
     if relax_q and all(conflict_rules.in_fallback(t, p) for p, _ in relax_q):
@@ -1183,6 +1199,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
         # sixth stop (set Z14): "what's the max we can get?" names no field: the max of what? (the
         # "nothing recognised" reason, so a request whose only other part was injected stays injection only)
         f.ambiguous.append(_NOTHING + ": no field named (the robot count or the rate?)")
+    m = rxc.fullmatch(r"\s*(?:please\s+)?(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:it\s+|that\s+)?(?:up\s+|down\s+)?by\s+\d+(?:\.\d+)?\s*(?:please)?[.!?]*\s*", t)
+    if m:  # sixth stop (set Z23): "reduce by 3": of what?
+        f.ambiguous.append(f"'{t.strip()}': the robot count or the rate?")
     m = _VAGUE_DIRECTION_ROBOTS.search(t)
     if m and not f.robots_abs and not f.robots_ops and not c.max_count and not _negated(t, m.start()) \
             and not _PERMISSION_NEAR.search(t[max(0, m.start() - 60):m.end() + 40]):

@@ -311,3 +311,9 @@ RELAX_RATE += [
 
 # sixth stop (set Z21): "nobody left behind", "no robot left behind"
 KEEP_ROBOTS += [r"\b(?:nobody|no\s+one|no\s+robot|no\s+bot|none)\s+(?:gets\s+|is\s+|being\s+)?left\s+behind\b"]
+
+# sixth stop (sets Z22, Z23): "just thin out the bandwidth", "they can lose bandwidth"
+RELAX_RATE += [
+    r"\b(?:thin|thins|thinning)\s+(?:out\s+|down\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
+    r"\b(?:they|robots|bots|the\s+robots|each|everyone|each\s+one)\s+(?:can|may|could)\s+(?:lose|give\s+up|sacrifice|shed|get\s+less|have\s+less|take\s+less)\s+(?:some\s+)?(?:" + RATEW + r")\b",
+]
