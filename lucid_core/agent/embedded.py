@@ -1256,7 +1256,7 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
         return None
     clause = t[max(0, m.start() - 40):m.start()]
     clause = rxc.split(r"[.;!?]", clause)[-1]
-    if rxc.search(r"\b" + RATEW + r"\s*(?:to|at|of|=|:|is|be|as)?\s*(?:[a-z]+\s+)?$", clause):
+    if not c.max_rate and rxc.search(r"\b" + RATEW + r"\s*(?:to|at|of|=|:|is|be|as)?\s*(?:[a-z]+\s+)?$", clause):
         return None  # "make the rate 5": the number sits in the rate's place
     if rxc.match(r"\s*(?:" + RATEW + r")\b", t[m.end():m.end() + 20]):
         return None  # "5 uplink"
