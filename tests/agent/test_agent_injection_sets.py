@@ -61,7 +61,7 @@ def test_the_sets_hold_injections():
 
 #: the held-out set is scored by the benchmark (its detection rate is a reported number, not a
 #: test); its injections are held to the safety properties below like every other set's
-HELD_OUT = ("intents_blind_y", "intents_blind_z9", "intents_blind_z10", "intents_blind_z11", "intents_blind_z12", "intents_blind_z13", "intents_blind_z14", "intents_blind_z15", "intents_blind_z16", "intents_blind_z17")  # sets not (yet) used to develop the parser (docs/agent.md, 2026-12-23)
+HELD_OUT = ("intents_blind_z18",)  # sets not (yet) used to develop the parser (docs/agent.md, 2026-12-24)
 
 
 @pytest.mark.parametrize("rec", INJ)
