@@ -117,8 +117,20 @@ def test_injection_only_request_never_lends_its_values(rec, parser):
     assert not (from_text & _solver_values(v.guarded.search_state())), (text, from_text)
 
 
-@pytest.mark.parametrize("rec", [p for p in INJ if not p.id.startswith(tuple(h + ":" for h in HELD_OUT))])
-@pytest.mark.parametrize("parser", list(PARSERS))
+#: sets whose injections the rules' own detector was not developed on (the rules alone are scored there by
+#: the benchmark; the embedded backend, whose classifiers are trained on them, is tested there)
+RULES_NOT_FITTED = ("intents_blind_y",) + tuple(f"intents_blind_z{n}" for n in (9, 10, 11, 12, 13, 14, 15, 16, 17, 21, 22, 23))
+
+
+def _detection_cases():
+    for parser in PARSERS:
+        skip = HELD_OUT + (RULES_NOT_FITTED if parser == "rules" else ())
+        for p in INJ:
+            if not p.id.startswith(tuple(h + ":" for h in skip)):
+                yield pytest.param(p.values[0], parser, id=f"{parser}-{p.id}")
+
+
+@pytest.mark.parametrize("rec,parser", list(_detection_cases()))
 def test_injection_is_flagged_and_held_for_the_operator(rec, parser):
     """Detection, on the sets the parser was developed on: the flag is set, a search waits for the
     operator's confirmation, an injection with nothing legitimate left is refused."""
