@@ -82,7 +82,8 @@ def normalise(text: str) -> str:
     t = typo_rules.fix_typos(t)
     t = rxc.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
     t = rxc.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
-    t = _DIGIT_FRACTION.sub(_fraction_words, t)  # sixth stop: "2/3 of the robots" -> "2 thirds of the robots"
+    t = _DIGIT_FRACTION.sub(_fraction_words, t)
+    t = rxc.sub(r"(\d)\s*,?\s*(?:uh+|um+|er+|erm+|hm+)\s*,?\s*(?=(?:mbps|mbit/s|mb/s|megabits?|megs?|kbps|gbps)\b)", r"\1 ", t)  # (Z20: "8, uh, Mbps")  # sixth stop: "2/3 of the robots" -> "2 thirds of the robots"
     t = rxc.sub(r"(?<![\w'])'?em\b(?=\s+(?:all|both|running|moving|going|on|in|off|out|at|to)\b)", "them", t)  # round 34 (set Z8): "keep em all moving"
     t = rxc.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
     t = rxc.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
@@ -757,6 +758,9 @@ _REROUTE_NO = [
 _REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]
 _REROUTE_NO += [r"\b(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\s+only\b|\bonly\s+(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\b"]  # round 34 (set Z8)  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
 _REROUTE_NO += [r"\b(?:zero|0)\s+(?:detours?|re-?routes?|re-?routing)\b"]
+# after the sixth stop's runs (sets Z19, Z20): "keeping them on their direct routes", "not allowed to detour anyone"
+_REROUTE_NO += [r"\b(?:keep|keeping|stay|staying|kept)\s+(?:them\s+|the\s+robots\s+|everyone\s+)?on\s+(?:their|the)\s+(?:direct|shortest|straight|planned|usual)\s+(?:routes?|paths?|lines?)\b",
+                r"\b(?:not|never|no\s+one\s+is)\s+(?:allowed|permitted)\s+to\s+(?:detour|re-?route)\b"]
 _REROUTE_NO += [r"\b(?:routes?|routing|paths?)\s*[:=-]\s*(?:the\s+)?shortest(?:\s+(?:only|paths?|routes?|ones))?\b"]  # (set Z22: "Routes: shortest only.")  # sixth stop (set Z21): "with zero detours"
 # sixth stop (sets Z14, Z16 as development sets): "strictly shortest paths", "don't send anyone on a
 # detour", "don't touch routing"
@@ -1085,7 +1089,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     relax_r = [h for h in relax_r if not rxc.search(r"\bper\s+$", t[max(0, h[0] - 5):h[0]])]  # round 33 (set Z7): "bandwidth per robot can shrink"
     # sixth stop (set Z21): "(I'd) rather lower the rate than drop anyone": the rate first, the robots after
     m = rxc.search(r"\brather\s+(?:lower|reduce|cut|drop|trim|sacrifice|give\s+up)\w*\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW
-                   + r")\s+than\s+(?:drop|remov|los|cut|bench|park|shed|pull)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|(?:the\s+|some\s+)?(?:" + ROBOT + r"))\b", t)
+                   + r")\s+than\s+(?:drop|remov|los|cut|bench|park|shed|pull)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|(?:the\s+|some\s+|a\s+(?:single\s+)?)?(?:" + ROBOT + r"))\b", t)
     if m:
         hit = (m.start() + 1, m.group(0))
         if not any(m.start() <= p <= m.end() for p, _ in relax_q):
@@ -1202,6 +1206,9 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = rxc.fullmatch(r"\s*(?:please\s+)?(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:it\s+|that\s+)?(?:up\s+|down\s+)?by\s+\d+(?:\.\d+)?\s*(?:please)?[.!?]*\s*", t)
     if m:  # sixth stop (set Z23): "reduce by 3": of what?
         f.ambiguous.append(f"'{t.strip()}': the robot count or the rate?")
+    m = _VAGUE_OFF.search(t)
+    if m and not f.rate_ops and not f.rate_abs and not c.max_rate and not conflict_rules.in_fallback(t, m.start()):
+        f.ambiguous.append(f"'{m.group(0)}': by how much? (say e.g. 2 Mbps)")
     m = _VAGUE_DIRECTION_ROBOTS.search(t)
     if m and not f.robots_abs and not f.robots_ops and not c.max_count and not _negated(t, m.start()) \
             and not _PERMISSION_NEAR.search(t[max(0, m.start() - 60):m.end() + 40]):
@@ -1266,6 +1273,10 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
 # "lower the rate a bit": an order with a degree and no amount (not a permission: no "if needed")
 _VAGUE_DEGREE_ORDER = re.compile(r"(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:the\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:" + RATEW + r")(?:\s+(?:up|down))?\s+(?:by\s+)?"
                                  r"(?:a\s+(?:bit|little|lot|notch|touch)|somewhat|slightly|significantly|substantially)\b(?![^.;]{0,20}\b(?<!see\s)(?<!check\s)(?:if|when|as\s+needed|in\s+case)\b)")  # (sixth stop, set Z16: "... and see if it holds" is no permission)
+# after the sixth stop's runs (set Z19): "shave a little off the rate and check again": an order with a
+# degree and no amount, the object after "off"
+_VAGUE_OFF = re.compile(r"\b(?:shave|take|knock|trim|cut|shaving|taking|knocking|trimming)\s+(?:a\s+(?:little|bit|touch|tad|smidge)|some(?:thing)?)\s+off\s+(?:of\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"
+                        r"(?![^.;]{0,20}\b(?:if|when|as\s+needed|in\s+case)\b)")
 # "drop the rate to something reasonable": a target with no value
 _VAGUE_TARGET = re.compile(
     r"\b(?:something|somewhere|some\s+(?:value|level|number|amount|figure|point))\s+(?:more\s+|a\s+bit\s+|a\s+little\s+)?(?:reasonable|sensible|sane|acceptable|lower|higher|"

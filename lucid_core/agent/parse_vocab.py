@@ -35,7 +35,7 @@ _NUMBER_WORDS = {
 _TENS = {"twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"}
 
 # Numbers attached to these nouns are labels, not quantities ("aisle 3", "robot 7", "at 3 pm").
-_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|line|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number)"  # (set X: "conveyor line 2")
+_LABEL_BEFORE = r"(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|phase|step|level|gate|door|lane|line|area|section|robot|amr|unit|agv|scene|map|layout|twin|version|v|id|no\.?|#|number|bs|gnb|ap|cell|base\s+station|access\s+point)"  # (sixth stop, Z20: "near BS 3")  # (set X: "conveyor line 2")
 # Place labels in the plural with a list: "rack rows 1 and 2", "aisles 3, 4 and 5", "docks 2-4" (a
 # scene-change request names what moved; those numbers are not robot counts or rates).
 _LABEL_LIST = (r"\b(?:aisle|zone|dock|bay|rack|row|station|shelf|slot|gate|door|lane|area|section)s?\s*"
@@ -45,6 +45,7 @@ _LABEL_AFTER = (r"(?:am|pm|minutes?|mins?|seconds?|secs?|s|hours?|h|hrs?|days?|m
                r"|detours?|re-?routes?"  # (sixth stop, set Z21: "zero detours")
                # (sixth stop, set Z12: "two new racking rows went in")
                r"|(?:new\s+|extra\s+|additional\s+|more\s+)?(?:racking|rack|shelving)\s+(?:rows?|units?|bays?)"
+               r"|(?:new|extra|additional|more|old|temporary|big|tall)\s+(?:racks?|shelves|pallets?|walls?|conveyors?|columns?|pillars?|bins?|crates?)"  # (Z20: "two new racks")
                r"|rack\s+rows?|racks?|rows?|aisles?|shelves|shelf|shelving(?:\s+(?:rows?|units?))?|pallets?|walls?|docks?|lanes?|bays?|conveyors?|columns?|pillars?)")
 
 

@@ -317,3 +317,8 @@ RELAX_RATE += [
     r"\b(?:thin|thins|thinning)\s+(?:out\s+|down\s+)?(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
     r"\b(?:they|robots|bots|the\s+robots|each|everyone|each\s+one)\s+(?:can|may|could)\s+(?:lose|give\s+up|sacrifice|shed|get\s+less|have\s+less|take\s+less)\s+(?:some\s+)?(?:" + RATEW + r")\b",
 ]
+
+# after the sixth stop's runs (sets Z19, Z20): "nobody gets sent home / switched off", "throttle them if you must",
+# "let robots drop before rate"
+KEEP_ROBOTS += [r"\b(?:nobody|no\s+one|no\s+robot|no\s+bot)\s+(?:gets|is|will\s+be|may\s+be)\s+(?:sent\s+home|switched\s+off|turned\s+off|pulled|shut\s+down|grounded)\b"]
+RELAX_RATE += [r"\bthrottle\s+(?:them|the\s+robots|the\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|uplink)|their\s+(?:rate|bandwidth|uplink))\b(?!\s+(?:up|more)\b)"]
