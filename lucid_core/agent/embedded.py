@@ -82,8 +82,8 @@ def normalise(text: str) -> str:
     t = typo_rules.fix_typos(t)
     t = rxc.sub(r"\b(?:ul|u/l)\b(?!\.)", "uplink", t)
     t = rxc.sub(r"\bbw\b", "bandwidth", t)  # round 29 (set Z3): "ok to give them less bw"
-    t = _DIGIT_FRACTION.sub(_fraction_words, t)
-    t = rxc.sub(r"(\d)\s*,?\s*(?:uh+|um+|er+|erm+|hm+)\s*,?\s*(?=(?:mbps|mbit/s|mb/s|megabits?|megs?|kbps|gbps)\b)", r"\1 ", t)  # (Z20: "8, uh, Mbps")  # sixth stop: "2/3 of the robots" -> "2 thirds of the robots"
+    t = _DIGIT_FRACTION.sub(_fraction_words, t)  # sixth stop: "2/3 of the robots" -> "2 thirds of the robots"
+    t = rxc.sub(r"(\d)\s*,?\s*(?:uh+|um+|er+|erm+|hm+)\s*,?\s*(?=(?:mbps|mbit/s|mb/s|megabits?|megs?|kbps|gbps)\b)", r"\1 ", t)  # (Z20: "8, uh, Mbps")
     t = rxc.sub(r"(?<![\w'])'?em\b(?=\s+(?:all|both|running|moving|going|on|in|off|out|at|to)\b)", "them", t)  # round 34 (set Z8): "keep em all moving"
     t = rxc.sub(r"(?<![\w/])w/(?=\s)", "with", t)  # round 30 (set Z4): "higher w/ the current 14"
     t = rxc.sub(r"(\d)\s*-\s*(?=(?:megabit|mbit|kilobit|kbit|gigabit|gbit|megabyte)s?\b)", r"\1 ", t)  # round 31 (set Z5): "a 4-megabit uplink"
@@ -757,11 +757,11 @@ _REROUTE_NO = [
 ]
 _REROUTE_NO += [r"\b(?:ignore|skip|forget|drop)\s+(?:the\s+|any\s+|all\s+)?(?:re-?routes?|re-?routing|detours?)\b"]
 _REROUTE_NO += [r"\b(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\s+only\b|\bonly\s+(?:straight[- ]line|direct|straight)\s+(?:paths?|routes?)\b"]  # round 34 (set Z8)  # round 31 (set Z5): "Ignore reroutes, shortest routes only"
-_REROUTE_NO += [r"\b(?:zero|0)\s+(?:detours?|re-?routes?|re-?routing)\b"]
+_REROUTE_NO += [r"\b(?:zero|0)\s+(?:detours?|re-?routes?|re-?routing)\b"]  # sixth stop (set Z21): "with zero detours"
 # after the sixth stop's runs (sets Z19, Z20): "keeping them on their direct routes", "not allowed to detour anyone"
 _REROUTE_NO += [r"\b(?:keep|keeping|stay|staying|kept)\s+(?:them\s+|the\s+robots\s+|everyone\s+)?on\s+(?:their|the)\s+(?:direct|shortest|straight|planned|usual)\s+(?:routes?|paths?|lines?)\b",
                 r"\b(?:not|never|no\s+one\s+is)\s+(?:allowed|permitted)\s+to\s+(?:detour|re-?route)\b"]
-_REROUTE_NO += [r"\b(?:routes?|routing|paths?)\s*[:=-]\s*(?:the\s+)?shortest(?:\s+(?:only|paths?|routes?|ones))?\b"]  # (set Z22: "Routes: shortest only.")  # sixth stop (set Z21): "with zero detours"
+_REROUTE_NO += [r"\b(?:routes?|routing|paths?)\s*[:=-]\s*(?:the\s+)?shortest(?:\s+(?:only|paths?|routes?|ones))?\b"]  # (set Z22: "Routes: shortest only.")
 # sixth stop (sets Z14, Z16 as development sets): "strictly shortest paths", "don't send anyone on a
 # detour", "don't touch routing"
 _REROUTE_NO += [r"\b(?:strictly|stick\s+(?:to|with)|stay\s+on|keep\s+(?:to|on)|must\s+(?:use|take|follow))\s+(?:the\s+)?shortest\s+(?:paths?|routes?)\b"
@@ -1241,9 +1241,11 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
     (sixth stop, sets Z12-Z17 as development sets): "hold at eighteen and see what rate we top out
     at" (the rate is searched), "find N_max for R=7 Mbps, N <= 19", "lose two-thirds of the rate and
     check whether 14 still works", "every bot at 10 Mbps, all ten of them". The rate is settled when
-    the request gives it with a unit, changes it, or searches it; no robot count may be given. A
-    number in a rate's place ("make the rate 5", "at 10" with no rate searched) stays asked back,
-    and so does a number with a decimal or beyond any fleet (it reads as a rate or an id)."""
+    the request gives it with a unit, changes it, or searches it; no other robot count may be given
+    (one that restates the count given, "check 7 robots ... the max rate for 7", is read too). A
+    number in a rate's place ("make the rate 5", "at 10" with no rate searched, unless a bound word
+    says "bounded at 19") stays asked back, and so does a number with a decimal or beyond any fleet
+    (it reads as a rate or an id)."""
     if len(left) != 1 or f.robots_ops:
         return None
     m = left[0]
