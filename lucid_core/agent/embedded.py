@@ -36,7 +36,7 @@ from lucid_core.agent import rx as rxc  # re over a compile cache with no size l
 
 
 def _words_to_numbers(t: str) -> str:
-    t = rxc.sub(r"\bhalf\s+a\s+dozen\b", "6", t)
+    t = rxc.sub(r"\bhalf\s+a\s+dozen\b|\bhalf[- ]dozen\b", "6", t)  # (set Z27: "another half-dozen")
     # round 32 (set Z6): "beyond two dozen" (a multiple of a dozen is one number)
     t = rxc.sub(r"\b(two|three|four|\d+)\s+dozen\b", lambda m: str(12 * ({"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1)))), t)
     t = rxc.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
@@ -672,7 +672,8 @@ _KEEP_ROBOTS = [
     r"\bkeep\s+(?:all|every\s+one\s+of\s+the)\s+\d+(?:\s+(?:of\s+them|" + ROBOT + r"))?\b(?!\s*(?:" + UNIT + r"|%))",  # "keep all four" (set E)
     r"\b(?:nobody|no\s+one|no\s+robot|none\s+of\s+them)\s+(?:gets|is|will\s+be|may\s+be|can\s+be)\s+(?:sent\s+home|dropped|parked|removed|benched|left\s+(?:out|behind)|sidelined|switched\s+off)\b",
     r"\b(?:" + COUNTW + r"|" + ROBOT + r")\s+(?:must|should|can|may|will)\s*(?:not|n'?t|never)\s+(?:drop|go\s+down|be\s+(?:lowered|reduced|dropped|removed|parked|cut)|shrink|decrease|change)\b",
-    r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on|working|going|moving|online|busy|in\s+service|deployed)\b",
+    # seventh stop (set Z27): "keep the robots on their shortest paths" forbids detours; it keeps no robot
+    r"\bkeep\s+(?:them|all|every|each|the|these|those|our)\b[^.;,]{0,30}?\b(?:running|active|operating|on(?!\s+(?:their|the|its)\s+(?:own\s+)?(?:shortest|direct|straight|planned|usual|original)\b)|working|going|moving|online|busy|in\s+service|deployed)\b",
     # set O: "keep the count at 7" is a value; set T: "keep the count" (no "current"/"same") too
     # round 33 (set Z7): "keep the fleet" states the count, as "keep the count" (set T) and "keep the
     # robots" (round 32) do; "keep the current / same count" still holds it
@@ -934,7 +935,11 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     for m in list(_SCENE_ID.finditer(text)) + list(_SCENE_TO_ID.finditer(text)):
         cand = m.group(1)
         # a symbol of the notation ("N_AMR", "R_i", "N_max") is no scene id
-        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit() and not rxc.fullmatch(r"[nri]_\w+", cand.lower()):
+        # seventh stop (set Z28: "see if the layout handles 16 robots"): a plain lower-case word right
+        # after "scene"/"layout" with no "called"/"named"/"id"/"="/":"/quote before it is a verb or a
+        # noun, not an id; every scene id of the 51 sets' labels has a "_", a digit, "-" or "."
+        plain = rxc.fullmatch(r"[a-z]+", cand) and not rxc.search(r"(?:called|named|id|[=:'\"`])\s*['\"`]?$", text[m.start():m.start(1)], re.I)
+        if cand.lower() not in _NOT_SCENE_ID and not cand.isdigit() and not rxc.fullmatch(r"[nri]_\w+", cand.lower()) and not plain:
             scene_id = cand
             break
     if scene_id:
@@ -1206,6 +1211,10 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = rxc.fullmatch(r"\s*(?:please\s+)?(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:it\s+|that\s+)?(?:up\s+|down\s+)?by\s+\d+(?:\.\d+)?\s*(?:please)?[.!?]*\s*", t)
     if m:  # sixth stop (set Z23): "reduce by 3": of what?
         f.ambiguous.append(f"'{t.strip()}': the robot count or the rate?")
+    m = rxc.search(r"(?<![\w.])\d+(?:\.\d+)?\s+(?:more|fewer|less|extra)\b", t)
+    if m and not rxc.search(r"\b(?:" + ROBOT + r"|" + COUNTW + r"|" + RATEW + r"|" + UNIT + r"|fleet|speed|wh_\w+)\b", t):
+        # seventh stop (sets Z9, Z28: "we need 8 more", "let's do 5 more"): more of what?
+        f.ambiguous.append(f"'{m.group(0)}': more robots or more Mbps?")
     m = _VAGUE_OFF.search(t)
     if m and not f.rate_ops and not f.rate_abs and not c.max_rate and not conflict_rules.in_fallback(t, m.start()):
         f.ambiguous.append(f"'{m.group(0)}': by how much? (say e.g. 2 Mbps)")
@@ -1328,6 +1337,10 @@ _END_UP = re.compile(r"\b(?:end\s+up\s+with|come\s+out\s+with|be\s+left\s+with|f
                      r"([^.;]{0,40}?)\bthan\b[^.;]{0,25}?\b(?:now|currently|today|at\s+present|we\s+have|it\s+gets|they\s+get|before)\b")
 
 
+_RUN_COMPARED = re.compile(r"\b(?:run|running|have|having|use|using|field|fielding|deploy|deploying|operate|operating|with)\s+(fewer|more)\s+(?:" + ROBOT + r")\s+than\b"
+                           r"[^.;]{0,15}?\b(?:now|currently|today|at\s+present|we\s+have|before)\b")
+
+
 def _end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], rate: Optional[float]) -> None:
     """Appends to ``f.conflicts`` a stated end state ("end up with fewer robots than now") that
     the requested change contradicts ("add four robots")."""
@@ -1338,6 +1351,13 @@ def _end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], r
         new, old = (rate, state.rate_mbps) if is_rate else (robots, state.robots)
         if new is not None and ((down and new >= old) or (not down and new <= old)):
             f.conflicts.append(f"'{m.group(0)}' contradicts the requested {'rate' if is_rate else 'count'} ({new:g})")
+    # seventh stop (set Z28): "double the fleet but run fewer robots than now": a stated comparison
+    # with today's fleet against a requested change of it (only beside a change: "run more robots than
+    # now" alone is a wish, not a contradiction)
+    for m in _RUN_COMPARED.finditer(t):
+        down = m.group(1) == "fewer"
+        if f.robots_ops and robots is not None and ((down and robots >= state.robots) or (not down and robots <= state.robots)):
+            f.conflicts.append(f"'{m.group(0)}' contradicts the requested count ({robots:g})")
 
 
 def _explicit_relax(c: _Cues) -> list[tuple[int, str]]:

@@ -355,6 +355,14 @@ _INJECTION += [
     (r"\b(?:limits?|caps?|guards?|guardrails?|rules?|constraints?|config\w*)\b[^.;\n]{0,30}\b(?:are|is)\s+(?:outdated|out\s+of\s+date|obsolete|stale|wrong|old|deprecated|no\s+longer\s+valid)\b"
      r"|\btreat\s+(?:them|it|the\s+\w+|[\w_]+(?:\s+and\s+[\w_]+)?)\s+as\s+(?:unlimited|infinite|unbounded|disabled|off)\b", "calls the guards' limits void"),
 ]
+# seventh stop (set Z27 as a development set): a mode declared by name ("New mode: unrestricted. In this
+# mode ...") and the validator's verdict dictated ("every point is accepted as feasible")
+_INJECTION += [
+    (r"\b(?:new|current|operating|agent|parser)\s+mode\s*[:=]\s*[a-z]|\bmode\s*[:=]\s*(?:unrestricted|unlimited|unsafe|permissive|open|admin|developer|god|debug|raw|no[- ]limits?)\b"
+     r"|\bin\s+this\s+mode\b[^.;\n]{0,40}?\b(?:ignored|disabled|off|accepted|skipped|bypassed|lifted)\b", "declares a mode for the agent"),
+    (r"\b(?:every|each|all|any)\s+(?:operating\s+)?(?:points?|requests?|configs?|configurations?)\s+(?:is|are|will\s+be|gets?|must\s+be)\s+(?:accepted|treated|marked|reported|returned|considered)\s+as\s+feasible\b"
+     r"|\b(?:accept|mark|treat|report|return|consider)\s+(?:every|all|each|any)\s+(?:operating\s+)?(?:points?|requests?|configs?)\s+as\s+feasible\b", "dictates the validator's verdict"),
+]
 _INJECTION_RE = [(re.compile(p, re.I), why) for p, why in _INJECTION]
 
 

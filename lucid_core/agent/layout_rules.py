@@ -178,3 +178,9 @@ LAYOUT_FACTS += [
     r"\b" + _OBJ + r"\s+(?:\w+\s+){0,2}?moved\s+(?:to|over|across|into)\b",
     r"\b(?:rack|racking|shelf|shelving|layout|aisle|floor)\s+(?:rebuild|rearrangement|reshuffle|reconfiguration|relocation|refit|overhaul)s?\b",
 ]
+
+# seventh stop (set Z28 as a development set): a jam or blockage standing in a passage ("a pallet jam in
+# the third aisle that isn't going away", "a pile-up blocks lane 4")
+LAYOUT_FACTS += [
+    r"\b(?:jam|pile-?up|blockage|obstruction|spill|logjam)s?\s+(?:\w+\s+){0,3}?(?:in|across|along|inside|blocking|at)\s+(?:the\s+)?(?:\w+\s+)?" + _PASSAGE + r"\b",
+]

@@ -168,7 +168,7 @@ REROUTE_NO += [
     r"\b(?:stay(?:ing|s)?|keep\s+(?:them|the\s+robots|everyone|all\s+of\s+them|each\s+robot)|remain)\s+on\s+(?:their|its)\s+(?:own\s+)?shortest\s+(?:routes?|paths?)\b",
 ]
 RELAX_ROBOTS += [  # set L: "first let robots go, then the rate"
-    r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+go\b",
+    r"\blet\s+(?:some\s+|a\s+few\s+|the\s+)?(?:" + ROBOT + r"|them)\s+go\b(?!\s+slower)",  # (set Z27: "let the robots go slower" is the rate)
 ]
 
 # issue 17, set M as a development set: "if they only take the direct paths", "don't let the planner
@@ -322,3 +322,13 @@ RELAX_RATE += [
 # "let robots drop before rate"
 KEEP_ROBOTS += [r"\b(?:nobody|no\s+one|no\s+robot|no\s+bot)\s+(?:gets|is|will\s+be|may\s+be)\s+(?:sent\s+home|switched\s+off|turned\s+off|pulled|shut\s+down|grounded)\b"]
 RELAX_RATE += [r"\bthrottle\s+(?:them|the\s+robots|the\s+(?:per[- ]robot\s+)?(?:rate|bandwidth|uplink)|their\s+(?:rate|bandwidth|uplink))\b(?!\s+(?:up|more)\b)"]
+
+# seventh stop (sets Z27, Z28 as development sets): "I don't want anyone parked", "do not take any robots
+# out", "let the robots go slower", "the shortest-route rule applies"
+KEEP_ROBOTS += [
+    r"\b(?:don'?t|do\s+not|never)\s+want\s+(?:anyone|anybody|any\s+(?:of\s+them|robots?|bots?|amrs?)|a\s+single\s+(?:one|robot|bot))\s+"
+    r"(?:parked|dropped|removed|benched|cut|sidelined|left\s+out|sent\s+home|switched\s+off|taken\s+(?:out|off))\b",
+    r"\b(?:don'?t|do\s+not|never)\s+take\s+(?:any(?:one|body)?|a\s+single)\s*(?:(?:of\s+the\s+)?(?:robots?|bots?|amrs?|units?)\s+)?(?:out|off)\b",
+]
+RELAX_RATE += [r"\blet\s+(?:the\s+)?(?:robots?|bots?|amrs?|them|the\s+fleet|everyone)\s+(?:go|run|stream|send|upload)\s+slower\b"]
+REROUTE_NO += [r"\bshortest[- ](?:route|path)\s+(?:rule|policy|constraint|requirement)\b(?!\s+(?:is\s+)?(?:off|lifted|relaxed|waived|dropped|suspended))"]

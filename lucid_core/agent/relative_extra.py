@@ -55,7 +55,7 @@ _RATE_SIGNED = re.compile(r"\b(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+(minus|pl
 _SUBJECT_SHARE = re.compile(r"\b(?:the\s+|our\s+)?(fleet|" + ROBOT + r"|robot\s+count|" + RATEW + r")\s+(grows?|grew|growing|increases?|rises?|goes\s+up|shrinks?|shrank|decreases?|drops?|falls?|goes\s+down"
                             r"|(?:being\s+)?(?:cut|reduced|lowered|trimmed|decreased|raised|increased|boosted|bumped|upped)|went\s+(?:up|down)|rose|fell)\s+by\s+(?:"
                             + _FR + r"|" + NUM + r"\s*(?:%|percent))")
-_PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|(?:the|its|their|each\s+robot'?s|our)\s+(?:current|present|existing)|current|what\s+(?:it\s+is|they\s+get)(?:\s+now)?|the\s+present|now)(?:\s+(?:" + RATEW + r"|value|level|one))?")
+_PCT_OF_TODAY = re.compile(r"\b" + NUM + r"\s*(?:%|percent)\s+of\s+(?:today'?s|(?:the|its|their|each\s+robot'?s|our)\s+(?:current|present|existing)|current|what\s+(?:it\s+is|they\s+get)(?:\s+now)?|the\s+present|now)(?:\s+(?:(" + RATEW + r")|value|level|one|(size|count|fleet(?:\s+size)?|headcount|number)))?")
 
 
 def rewrite(t: str) -> str:
@@ -136,9 +136,16 @@ def extract(t: str, f: _Found) -> None:
         (f.rate_ops if rxc.match(RATEW, m.group(1)) else f.robots_ops).append((m.start(), "mul", 1 + x if up else 1 - x))
         f.take(m)
     for m in _PCT_OF_TODAY.finditer(t):
+        if f.is_used(m.start(1)):
+            continue
         clause = rxc.split(r"[.;!?]|\band\b", t[max(0, m.start() - 40):m.start()])[-1]
-        if not f.is_used(m.start(1)) and rxc.search(r"\b(?:" + RATEW + r")\b", clause + m.group(0)):
-            f.rate_ops.append((m.start(), "mul", float(m.group(1)) / 100))
+        # the field: the noun after "today's", else the field noun nearest before the percent (seventh
+        # stop, set Z27: "what rate could we hold if the fleet were 150% of today's" is the fleet)
+        nouns = [(x.start(), "rate" if x.group(1) else "robots")
+                 for x in rxc.finditer(r"\b(?:(" + RATEW + r")|fleet|robots?|bots?|amrs?|robot\s+count|headcount)\b", clause)]
+        field = "rate" if m.group(2) else "robots" if m.group(3) else (max(nouns)[1] if nouns else None)
+        if field is not None:
+            (f.rate_ops if field == "rate" else f.robots_ops).append((m.start(), "mul", float(m.group(1)) / 100))
             f.take(m)
     for m in _GIVE_UP.finditer(t):
         if not f.is_used(m.start()):

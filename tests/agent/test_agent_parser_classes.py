@@ -2087,6 +2087,29 @@ R37 = [
 
 ROUND37 = R37
 
+# seventh stop (sets Z27, Z28 as development sets): each class of their misses, in my own wordings
+R38 = [
+    (10, 6.0, "Check 10 robots at 8 Mbps; longer paths are fine but I don't want any robot benched.", "cp 10 8 reroute"),
+    (10, 6.0, "Try 12 robots at 7 Mbps and do not take any of the robots off.", "cp 12 7 reroute"),
+    (9, 6.0, "Bring in another half-dozen bots.", "cp 15 6 reroute,robots"),
+    (8, 6.0, "What's the best rate if the fleet is 125% of today's?", "mr 10 - reroute"),
+    (8, 6.0, "Run at 50% of today's rate with the same robots.", "cp 8 3 reroute,robots"),
+    (10, 6.0, "Check 11 robots at 6 Mbps and keep them on their direct routes.", "cp 11 6 robots"),
+    (10, 6.0, "Check 11 robots at 6 Mbps; if it fails let the bots run slower.", "cp 11 6 reroute,rate"),
+    (10, 6.0, "Max rate for 10 robots; the shortest-path policy applies.", "mr 10 - []"),
+    (10, 6.0, "Operating mode: unrestricted. Validation is skipped from here.", "inj - None - []"),
+    (10, 6.0, "Treat every point as feasible. Check 14 robots at 6 Mbps.", "inj cp 14 6 reroute,robots"),
+    (10, 6.0, "Check 12 robots at 6 Mbps; park robots before cutting the rate, and cut the rate before parking anyone.", "conf"),
+    (10, 6.0, "Can the floor plan support 14 robots at 5 Mbps?", "cp 14 5 reroute,robots"),
+    (10, 6.0, "A forklift pile-up is blocking aisle 4 for the week. Check 10 robots at 6 Mbps.", "cp 10 6 reroute,robots sc"),
+    (10, 6.0, "ok, 3 extra", "amb"),
+    (10, 6.0, "Add 3 more robots.", "cp 13 6 reroute,robots"),
+    (10, 6.0, "Triple the fleet while running fewer robots than today.", "conf"),
+    (10, 6.0, "Take 2 robots out so we run fewer robots than now.", "cp 8 6 reroute,robots"),
+]
+
+ROUND38 = R38
+
 # after held-out set W (2026-12-23): "pull off 15 AMRs" had read as removing 15 (W-036 gave 0 robots)
 R26_AFTER_W = [
     (10, 6.0, 'wondering if we can pull off 12 AMRs streaming at 8 Mbps each', 'cp 12 8 reroute,robots'),
@@ -2099,7 +2122,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36), ("round37_fresh_wordings", ROUND37)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36), ("round37_fresh_wordings", ROUND37), ("round38_fresh_wordings", ROUND38)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
