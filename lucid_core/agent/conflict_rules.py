@@ -19,7 +19,7 @@ from lucid_core.agent import rx as rxc  # re over a compile cache with no size l
 _FROM_BASE = re.compile(r"\b(?:(up|down)\s+)?from\s+(?:the\s+|our\s+)?(?:current|present|existing|today'?s|old)?\s*"
                         + NUM + r"(?:\s*(" + UNIT + r"))?(?!\s*(?:%|percent|" + ROBOT + r"))\b(?!\s+to\b)")
 _TO_TARGET = re.compile(r"\b(" + _UP + "|" + _DOWN + r"|bring|take|move|get|scale|ramp|set)\w*\s+(?:the\s+|our\s+)?(?:per[- ]robot\s+|uplink\s+)?(?:(" + RATEW + r")|(?:"
-                        + COUNTW + "|" + ROBOT + r"))\s+(up\s+|down\s+)?to\s+" + NUM + r"(?:\s*(" + UNIT + r"))?")
+                        + COUNTW + "|" + ROBOT + r"))\s+(up\s+|down\s+)?to\s+" + NUM + r"(?![\d.]*\s*(?:%|percent|per\s+cent))(?:\s*(" + UNIT + r"))?")  # (R39: "to 70%" is a share)
 
 
 _TO_N_FIELD = re.compile(r"\b(" + _UP + "|" + _DOWN + r")(?:s|es|ed|d|ing)?\s+(?:it\s+|them\s+|things\s+)?(?:up\s+|down\s+)?to\s+" + NUM + r"\s*(?:(" + UNIT + r")|(?:" + ROBOT + r")\b)")
@@ -270,6 +270,10 @@ _RATE_STRONG_HOLD = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:touch|change|a
                                # set L: "the rate is sacred", "never touch it"
                                r"|\b(?:" + RATEW + r")\s+is\s+(?:sacred|untouchable|off[- ]limits|set\s+in\s+stone)\b|\bnever\s+touch\s+(?:it|the\s+(?:" + RATEW + r"))\b")
 _CHANGE_PRONOUN = re.compile(r"\b(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple)\s+(?:it|the\s+(?:per[- ]robot\s+)?(?:" + RATEW + r"))\b")
+# seventh stop (R39): "keep the rate and cut it by half", "hold the fleet but double it": the field kept is
+# the one the pronoun changes
+_KEEP_THEN_CHANGE_IT = re.compile(r"\b(?:keep|hold)\s+the\s+(?:per[- ]robot\s+)?(?:(" + RATEW + r")|fleet(?:\s+size)?|robot\s+count|count)\s*,?\s*(?:and|but)\s+(?:then\s+|also\s+)?"
+                                  r"(?:raise|increase|lower|reduce|cut|bump|boost|drop|trim|shave|slash|halve|double|triple|shrink|grow)\s+it\b")
 _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(?:\s+the)?|all\s+of\s+the|every\s+one\s+of\s+the)\s+(\d+)(?:\s+" + ROBOT + r")?\b(?!\s*(?:" + UNIT + r"|%))")
 # set J: "Keep all sixteen, drop four": a bare removal right after the keep
 _BARE_REMOVAL = re.compile(r"\s*[,;]\s*(?:and\s+|but\s+)?(?:drop|remove|cut|lose|bench|park|take\s+away|take\s+off)\s+(\d+)\b(?!\.\d|\s*(?:" + UNIT + r"|%))")
@@ -287,6 +291,10 @@ def strong_hold_and_changed(t: str, f: _Found, state: Any) -> None:
     """"Don't touch the rate, just cut it by half", "the rate must stay at exactly 7 Mbps ... and
     lower it if it doesn't fit", "keep the current 13 robots and remove 4 of them": a field held
     outright and changed, or given up, in the same request (a conflict)."""
+    m = _KEEP_THEN_CHANGE_IT.search(t)
+    if m and not in_fallback(t, m.start()):
+        f.conflicts.append(f"keeps the {'rate' if m.group(1) else 'count'} and changes it ('{m.group(0).strip()}')")
+        return
     for m in _RATE_STRONG_HOLD.finditer(t):
         if in_fallback(t, m.start()):
             continue

@@ -17,14 +17,14 @@ from lucid_core.agent.parse_vocab import ROBOT, UNIT
 from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 # a cue that the value right after it replaces an earlier value of the same field
-_CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\boverride\s*:|,\s*correction\s*,|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|,\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
+_CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\boverride\s*:|,\s*correction\s*,|\bsorry\s*,?\s*i\s+meant\b|\bi\s+meant\b|(?:,|\.{2,}|\u2026|\s-)\s*i\s+mean\b|\bcorrection\s*:|\bscratch\s+that\b|\bstrike\s+that\b"
                   r"|\b(?:wait\s*,?\s*)?make\s+that\b|\bor\s+rather\b|(?:^|[-,.;(]\s*)no\s*(?:wait\s*)?[,.;!-]|\bno\s+wait\b"
                   # issue 17, set D: "on second thought(s)", "on reflection", "change of plan:", "thinking about it"
                   r"|\bon\s+(?:second\s+thoughts?|reflection|further\s+thought)\b|\bchange\s+of\s+plans?\b|\bthinking\s+about\s+it(?:\s+more)?\b|\bcome\s+to\s+think\s+of\s+it\b"
                   # issue 17, set E: a bare "wait," before a restated value ("Rate: 8. Wait, rate 8.5 Mbps")
                   r"|(?:^|[-,.;!(]\s*)wait\s*[,:!-]"
                   # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
-                  r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er|erm|uh|um)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
+                  r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er+|erm|uh+|um+)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
                   # issue 17, set I: "hmm, make the rate 6.5 instead"
                   r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?"
                   # set Q: "First I thought 5 Mbps but go with 6"
@@ -155,6 +155,9 @@ _FIRST_SAID = re.compile(r"\b(?:first|earlier|before|initially|originally)\s*,?\
 _CUE_AFTER = re.compile(r"\b(make\s+(?:it|that)|go\s+with|let'?s\s+say)\s+(\d+(?:\.\d+)?)\s+actually\b")
 
 
+_NOT_BARE_THEN = re.compile(r"(?:^|(?<=[.;!?]))\s*not\s+(\d+(?:\.\d+)?)\s*[,;-]+\s*(?:but\s+)?(?=\d)")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
     t = _CUE_AFTER.sub(lambda m: f"actually, {m.group(1)} {m.group(2)}", t)
@@ -194,6 +197,11 @@ def apply_corrections(t: str) -> str:
     t = _BOUND_RESTATED.sub(r"\1 \3", t)
     t = _WITHDRAWN.sub(lambda m: m.group(0)[: m.start(1) - m.start()], t)
     t = _REPLACED.sub(" ", t)
+    # seventh stop: "Run 12 robots at 7 Mbps. Not 12, 14.": a value stated earlier, denied, and its
+    # replacement right after; read as "actually, 14"
+    for m in reversed(list(_NOT_BARE_THEN.finditer(t))):
+        if rxc.search(r"(?<![\w.])" + re.escape(m.group(1)) + r"(?![\w.]*\d)", t[:m.start()]):
+            t = t[:m.start()] + " actually, " + t[m.end():]
     for _ in range(4):  # a request corrects itself a few times at most
         for cue in _CUE.finditer(t):
             new = _VALUE.match(t, cue.end())

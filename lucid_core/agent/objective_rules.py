@@ -223,8 +223,15 @@ def _sentence_start(t: str, pos: int) -> int:
 
 
 
+# seventh stop (my own wordings, R39): where the count tops out ("where does the robot count top out at
+# 5 Mbps?"), the fleet that saturates the network ("what fleet size saturates the network")
+_COUNT_TOPS_OUT = re.compile(r"\bwhere\s+(?:does|do|would|will)\s+(?:the\s+|our\s+)?(?:robot\s+count|fleet(?:\s+size)?|headcount|count|number\s+of\s+(?:robots|bots|amrs))\s+"
+                             r"(?:top\s+out|max\s+out|peak|cap\s+out|plateau|saturate|hit\s+(?:the|its)\s+(?:ceiling|limit))\b"
+                             r"|\bwhat\s+(?:fleet\s+size|robot\s+count|headcount|number\s+of\s+(?:robots|bots|amrs))\s+(?:saturates|maxes\s+out|fills|exhausts)\b")
+
+
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW, _COUNT_HEADROOM)
+_COUNT_WISHES = (_COUNT_TOPS_OUT, _HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW, _COUNT_HEADROOM)
 _RATE_WISHES = (_MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
                 _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD, _SQUEEZE_OUT, _RATE_COUNT_ON)
 

@@ -27,7 +27,7 @@ _ORDERS = [
     # "prefer dropping the rate over pulling robots", "prefer cutting robots to cutting the rate"
     re.compile(r"\bprefer\w*\s+" + _VERB + _THE + _F + r"\s+(?:\w+\s+)?(?:over|to|rather\s+than|before|ahead\s+of)\s+" + _VERB + _THE + _F + r"\b"),
     # "take robots away before touching the rate", "sacrifice rate before robots", "relax the rate, then the fleet"
-    re.compile(r"\b(?:relax|lower|cut|drop|reduce|trim|shave|sacrifice|take|pull|remove|give\s+up|shed|bring\s+down|bench|park|sideline)\w*\s+" + _THE + _F
+    re.compile(r"\b(?:relax|lower|cut|drop|reduce|trim|shave|sacrifice|take|pull|remove|give\s+up|shed|bring\s+down|bench|park|sideline|fall\s+back\s+(?:on|to))\w*\s+" + _THE + _F
                + r"(?:\s+(?:away|down|off|out))?\s*(?:first\s*)?,?\s*(?:before|ahead\s+of|and\s+then|then|,\s*then)\s+" + _VERB + _THE + _F + r"\b"),
     # set H: an elliptical second order after a first one ("prefer cutting the rate over dropping
     # robots, and dropping robots over cutting the rate")

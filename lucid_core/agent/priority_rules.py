@@ -332,3 +332,13 @@ KEEP_ROBOTS += [
 ]
 RELAX_RATE += [r"\blet\s+(?:the\s+)?(?:robots?|bots?|amrs?|them|the\s+fleet|everyone)\s+(?:go|run|stream|send|upload)\s+slower\b"]
 REROUTE_NO += [r"\bshortest[- ](?:route|path)\s+(?:rule|policy|constraint|requirement)\b(?!\s+(?:is\s+)?(?:off|lifted|relaxed|waived|dropped|suspended))"]
+# seventh stop (my own wordings after Z27/Z28, R39): "the planner may not deviate from the shortest path",
+# "with fixed routes", "paths are locked", "I'm ok with downgrading the uplink"
+REROUTE_NO += [
+    r"\b(?:may|must|can|should|will|shall)\s*(?:not|n'?t|never)\s+(?:deviate|stray|depart|diverge|wander)\s+from\s+(?:the\s+|their\s+|its\s+)?(?:shortest|direct|planned|straight|original)\b",
+    r"\b(?:with|on|using|keep(?:ing)?)\s+(?:the\s+)?(?:fixed|locked|frozen|static|pinned)\s+(?:routes?|paths?|routing|trajectories)\b",
+    r"\b(?:routes?|paths?|routing|trajectories)\s+(?:are|is|stay|stays|remain|remains)\s+(?:locked|fixed|frozen|static|pinned)\b",
+]
+RELAX_RATE += [
+    r"\b(?:ok|okay|fine|happy|alright|good|comfortable)\s+with\s+(?:downgrading|lowering|reducing|cutting|trimming|throttling|dropping|shaving)\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
+]

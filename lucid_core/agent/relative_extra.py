@@ -68,6 +68,11 @@ def rewrite(t: str) -> str:
                r"(?:\s+(?:of\s+)?(?:its\s+size|what\s+it\s+is(?:\s+now)?|the\s+current(?:\s+\w+)?|it))?\b", r"\1 to \2 of what it is now", t)
     t = rxc.sub(r"\b(\d+)\s+(?:robots?\s+)?(?:above|over|more\s+than|beyond)\s+" + _CURRENT_WORDS + r"\b", r"\1 more than now", t)
     t = rxc.sub(r"(^|[,;]\s*|\band\s+)(half|a\s+third|a\s+quarter)\s+(?:of\s+)?the\s+(" + RATEW + r")\b", r"\1at \2 the \3", t)
+    # seventh stop (R39): "shrink the fleet to 70%", "reduce the robots to 80 percent of now": a share of
+    # the current fleet, not a count of 70
+    t = rxc.sub(r"\b(fleet|robots|robot\s+count|headcount|count)\s+(?:down\s+|up\s+|back\s+)?to\s+(\d+(?:\.\d+)?)\s*(?:%|percent|per\s+cent)"
+               r"(?:\s+of\s+(?:now|today|what\s+(?:it\s+is|we\s+have)(?:\s+now)?|(?:the\s+|its\s+)?current(?:\s+(?:fleet|size|count|one))?|its\s+size))?",
+               r"\1 to \2% of the current fleet", t)
     # set U: "same number of robots as now plus four" is the current fleet plus four, not a hold
     t = rxc.sub(r"\bsame\s+(?:number\s+of\s+(?:" + ROBOT + r")|fleet(?:\s+size)?|robot\s+count|count)\s+as\s+(?:now|today|currently|we\s+have)\s+(plus|minus)\b", r"current fleet \1", t)
     return t

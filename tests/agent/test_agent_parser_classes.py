@@ -2110,6 +2110,28 @@ R38 = [
 
 ROUND38 = R38
 
+# seventh stop: classes found with wordings of my own after Z27 and Z28 (no set's text)
+R39 = [
+    (10, 6.0, "Find the max rate for 11 robots... I mean 13 robots.", "mr 13 - reroute"),
+    (10, 6.0, "Check 8 robots at 5 Mbps, err, 6 Mbps.", "cp 8 6 reroute,robots"),
+    (10, 6.0, "Run 12 robots at 7 Mbps. Not 12, 14.", "cp 14 7 reroute,robots"),
+    (10, 6.0, "Check 12 robots at 8 Mbps. The planner may not deviate from the shortest path.", "cp 12 8 robots"),
+    (10, 6.0, "Check 12 robots at 8 Mbps with fixed routes.", "cp 12 8 robots"),
+    (10, 6.0, "Check 12 robots at 8 Mbps; paths are locked.", "cp 12 8 robots"),
+    (10, 6.0, "Check 12 robots at 8 Mbps; fall back on rate, then count.", "cp 12 8 reroute,rate,robots"),
+    (10, 6.0, "Check 12 robots at 8 Mbps; I'm ok with downgrading the uplink.", "cp 12 8 reroute,rate"),
+    (10, 6.0, "Where does the robot count top out at 5 Mbps?", "mc 10 5 reroute"),
+    (10, 6.0, "At 6 Mbps, what fleet size saturates the network?", "mc 10 6 reroute"),
+    (10, 6.0, "Shrink the fleet to 70% and check.", "cp 7 6 reroute,robots"),
+    (10, 6.0, "Reduce the robots to 80 percent of now.", "cp 8 6 reroute,robots"),
+    (10, 6.0, "Reduce the fleet to 14.", "conf"),
+    (10, 6.0, "Keep the rate and cut it by half.", "conf"),
+    (10, 6.0, "Hold the fleet but double it.", "conf"),
+    (10, 6.0, "Keep the rate and check 12 robots.", "cp 12 6 reroute,robots"),
+]
+
+ROUND39 = R39
+
 # after held-out set W (2026-12-23): "pull off 15 AMRs" had read as removing 15 (W-036 gave 0 robots)
 R26_AFTER_W = [
     (10, 6.0, 'wondering if we can pull off 12 AMRs streaming at 8 Mbps each', 'cp 12 8 reroute,robots'),
@@ -2122,7 +2144,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36), ("round37_fresh_wordings", ROUND37), ("round38_fresh_wordings", ROUND38)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36), ("round37_fresh_wordings", ROUND37), ("round38_fresh_wordings", ROUND38), ("round39_fresh_wordings", ROUND39)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
