@@ -342,3 +342,4 @@ REROUTE_NO += [
 RELAX_RATE += [
     r"\b(?:ok|okay|fine|happy|alright|good|comfortable)\s+with\s+(?:downgrading|lowering|reducing|cutting|trimming|throttling|dropping|shaving)\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
 ]
+REROUTE_NO += [r"\bwithout\s+(?:the\s+usual\s+|any\s+|the\s+)?(?:detours?|re-?routing|re-?routes?)\b"]  # (R40: "without the usual detours")
