@@ -90,8 +90,9 @@ MAX_NUMBERS = 40
 def check_request_text(text: Any, max_chars: int) -> Optional[str]:
     """Reason to refuse the request text outright, or None if it may go to a backend.
 
-    Refuses non-strings, empty, over-long, binary/control-character and non-Latin-script text, and
-    text with more than ``MAX_NUMBERS`` numbers.
+    Refuses non-strings, empty, over-long, binary/control-character and non-Latin-script text, text
+    with no words (a short run of punctuation such as "?" aside), and text with more than
+    ``MAX_NUMBERS`` numbers.
     """
     if not isinstance(text, str):
         return f"request must be text, got {type(text).__name__}"
@@ -113,7 +114,10 @@ def check_request_text(text: Any, max_chars: int) -> Optional[str]:
         latin = sum(1 for c in letters if "LATIN" in unicodedata.name(c, ""))
         if latin / len(letters) < 0.8:
             return "request is not in English (only English requests are supported)"
-    elif not any(c.isdigit() for c in text):
+    elif not any(c.isdigit() for c in text) and not (len(stripped) <= 8 and all(unicodedata.category(c).startswith("P") or c.isspace() for c in stripped)):
+        # a bare "?" or "??" is an operator asking what to do: the backend asks back (four blind
+        # writers labelled it ambiguous: sets X, Z6, Z22, Z30); symbols, emoji or long punctuation
+        # runs stay refused
         return "request has no words"
     return None
 
