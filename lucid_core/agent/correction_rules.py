@@ -26,14 +26,16 @@ _CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\boverride\s*:|,\s*corre
                   # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
                   r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er+|erm|uh+|um+)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
                   # issue 17, set I: "hmm, make the rate 6.5 instead"
-                  r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|\bwait\s+no\b\s*[,.;:!-]?"
+                  r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|(?:^|[,.;]\s*)hm+\s+no\b\s*[,.;:!-]?|\bwait\s+no\b\s*[,.;:!-]?"
+                  # seventh stop (set Z29): "Hmm, too much, make it 3 megabytes per second"
+                  r"|\btoo\s+(?:much|many|high|low|few|little)\s*[,;:-]\s*(?=make\s+it\b|go\s+with\b|use\b|try\b)"
                   # set Q: "First I thought 5 Mbps but go with 6"
                   r"|[,;-]\s*sorry\b(?=\s*\d)|\bthen\s+again\s*[,:-]"  # round 29 (sets Z, Z2): "9 Mbps, sorry 10", "Then again, make it 17"
                   r"|\bbut\s+(?=(?:go\s+with|let'?s\s+go\s+with|make\s+it)\s+\d))\s*[,:]?\s*"
                   # set L: fillers chained after the cue ("Hmm, wait, go with 14", "Hm, no - 16 robots",
                   # "- wait, no, 14 robots")
                   r"(?:(?:wait|no|nope|actually|sorry|hm+|um|er|oh)\s*[,:!.-]+\s*)*"
-                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|make(?=\s+the\s+(?:rate|robots?|fleet|count)\b)|let'?s\s+(?:do|say|go\s+with)|do|say|at)\s+)?"
+                  r"(?:(?:go\s+with|use|try|it'?s|make\s+it|make(?=\s+the\s+(?:rate|robots?|fleet|count)\b)|let'?s\s+(?:do|say|go\s+with)|do|say|at|add|remove)\s+)?"
                   r"(?:(?:the\s+)?(?:rate|robots?|fleet|count)\s+(?:is\s+|of\s+|to\s+|at\s+)?)?")
 _VALUE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)(?:\s*(" + UNIT + r")|\s+(" + ROBOT + r")\b)?(?!\w|\.\d|\s*%)")
 # "ignore what I said about 9 robots": the named value is withdrawn

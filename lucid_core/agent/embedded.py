@@ -624,7 +624,8 @@ _MAX_RATE_RE = [
     re.compile(r"\b" + RATEW + r"\s+is\s+whatever\s+the\s+best\b|\bhow\s+many\s+(?:mbps|megabits?|megs)\b"),
     re.compile(r"\b" + _MAX + r"\b(?:\s+(?:possible|achievable|supportable|sustainable|feasible|available|attainable|"
                r"per[- ]robot|uplink|each|the|a|every|robot|of|for|link|individual|data|their|its))*\s+" + RATEW + r"\b"),
-    re.compile(r"\b" + RATEW + r"\b[^.;]{0,40}?\b(?:as\s+(?:high|fast|much|large|good)\s+as\s+(?:possible|you\s+can|it\s+(?:can|will)\s+go|"
+    # (set Z31: "fix the rate at 10 Mbps and grow the fleet as far as it goes": a count noun in between takes the wish)
+    re.compile(r"\b" + RATEW + r"\b(?:(?!(?<!per\s)(?<!per-)\b(?:fleet|robots?|bots?|amrs?|robot\s+count|headcount)\b)[^.;]){0,40}?\b(?:as\s+(?:high|fast|much|large|good)\s+as\s+(?:possible|you\s+can|it\s+(?:can|will)\s+go|"
                r"the\s+\w+\s+(?:allows?|permits?|supports?|can\s+\w+))|maximi[sz]ed|to\s+the\s+max|as\s+far\s+as\s+it\s+goes|"
                r"at\s+(?:its|their|the)\s+(?:maximum|max|highest|best))"),
     re.compile(r"\bhow\s+(?:high|fast|much)\b[^.;?]{0,30}?\b(?:" + RATEW + r"|go|upload|push|get)"),
@@ -819,6 +820,8 @@ _NOT_SCENE_ID = {"changed", "has", "was", "is", "got", "updated", "modified", "n
 _VAGUE_ROBOTS = re.compile(
     r"\btake\s+(?:some|a\s+few|several)\s+(?:" + ROBOT + r")\s+(?:off|out)\b|\b(?:" + _ADD + r"|more|fewer|remove|drop)\s+(?:in\s+)?(?:some|a\s+few|several|a\s+bunch\s+of|a\s+handful\s+of|a\s+lot\s+(?:more|of)|lots\s+of|many|extra|additional|more|a\s+few\s+more|a\s+couple)\s+(?:more\s+)?" + ROBOT + r"\b"
     r"|\b(?:more|some\s+more|extra|additional)\s+" + ROBOT + r"\b"
+    # seventh stop (set Z29): "several robots at 5 Mbps, check that": a count by a vague word
+    r"|(?:^|(?<=[.;:,]\s)|\b(?:run|check|test|try|with|put|deploy|use)\s+)(?:several|a\s+bunch\s+of|a\s+handful\s+of|a\s+number\s+of|quite\s+a\s+few|lots\s+of|many|numerous)\s+" + ROBOT + r"\b"
     # set J: "reduce the fleet significantly": a change of the count by a degree, no amount
     r"|\b(?:reduce|cut|shrink|trim|grow|increase|expand|enlarge)\s+(?:the\s+|our\s+)?(?:fleet|robot\s+count|count|number\s+of\s+robots)\s+(?:significantly|substantially|considerably|a\s+lot|a\s+bit|a\s+little|somewhat|slightly|drastically|massively|heavily)\b"
     # "run several robots", "deploy a handful of robots": a vague count with an absolute verb
@@ -948,7 +951,8 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
     # is not a target
     named = []
     # sixth stop (set Z21): "over in warehouse B" names wh_b (the scene ids are wh_<letter>)
-    text = rxc.sub(r"\b[Ww]arehouse\s+([A-E])\b(?![\w'-])", lambda m: "wh_" + m.group(1).lower(), text)
+    # (set Z31: "on warehouse b": lower case too, but not "a", which may be an article)
+    text = rxc.sub(r"\b[Ww]arehouse\s+([A-E]|[b-e])\b(?![\w'-])", lambda m: "wh_" + m.group(1).lower(), text)
     for x in _SNAKE_ID.finditer(text):
         # issue 17, set G: "Go back to wh_a (we're on wh_b right now)": beside another id, the scene
         # we are on is the one left (alone, "we're on wh_c today" names the target: sets C, E)
@@ -1093,7 +1097,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
     relax_r = [h for h in relax_r if not _is_change(h, f.robots_ops, f.robots_abs, t)]
     relax_r = [h for h in relax_r if not rxc.search(r"\bper\s+$", t[max(0, h[0] - 5):h[0]])]  # round 33 (set Z7): "bandwidth per robot can shrink"
     # sixth stop (set Z21): "(I'd) rather lower the rate than drop anyone": the rate first, the robots after
-    m = rxc.search(r"\brather\s+(?:lower|reduce|cut|drop|trim|sacrifice|give\s+up)\w*\s+(?:the\s+|some\s+)?(?:per[- ]robot\s+)?(?:" + RATEW
+    m = rxc.search(r"\brather\s+(?:lower|reduce|cut|drop|trim|sacrifice|give\s+up|shave|shed|lose|thin|throttle|slash)\w*\s+(?:the\s+|some\s+|a\s+bit\s+of\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW
                    + r")\s+than\s+(?:drop|remov|los|cut|bench|park|shed|pull)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|(?:the\s+|some\s+|a\s+(?:single\s+)?)?(?:" + ROBOT + r"))\b", t)
     if m:
         hit = (m.start() + 1, m.group(0))
@@ -1171,6 +1175,10 @@ _FIX_COUNT = [
 ]
 
 
+_CORRECTION_BETWEEN = (r"\b(?:actually|scratch\s+that|strike\s+that|on\s+second\s+thoughts?|correction|i\s+mean|wait|no\s+wait|make\s+that|"
+                       r"or\s+rather|change\s+of\s+plans?)\b")
+
+
 def _reroute_cues(t: str, c: _Cues) -> None:
     """Fills ``c.reroute_no`` (forbid detours) and ``c.reroute_yes`` (allow them; not negated and
     not inside a forbid phrase)."""
@@ -1180,6 +1188,16 @@ def _reroute_cues(t: str, c: _Cues) -> None:
                                    r"|\b(?:minimi[sz]e|decrease|lower|reduce)\s+and\s+(?:maximi[sz]e|increase|raise)\b", t))
     c.reroute_yes = [h for h in _any(_REROUTE_YES, t) if not _negated(t, h[0])
                      and not any(a <= h[0] <= a + len(s) for a, s in c.reroute_no)]
+    if c.reroute_no and c.reroute_yes:
+        # seventh stop (set Z31): "no detours - actually detours are ok": a correction cue between the
+        # two takes the later one (the last word wins, as for values)
+        no_end, yes_end = max(a for a, _ in c.reroute_no), max(a for a, _ in c.reroute_yes)
+        first, last = sorted((no_end, yes_end))
+        if rxc.search(_CORRECTION_BETWEEN, t[first:last]):
+            if yes_end > no_end:
+                c.reroute_no = []
+            else:
+                c.reroute_yes = []
 
 
 def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
@@ -1211,7 +1229,7 @@ def _ambiguity(t: str, f: _Found, c: _Cues) -> None:
     m = rxc.fullmatch(r"\s*(?:please\s+)?(?:" + _UP + "|" + _DOWN + r")\w*\s+(?:it\s+|that\s+)?(?:up\s+|down\s+)?by\s+\d+(?:\.\d+)?\s*(?:please)?[.!?]*\s*", t)
     if m:  # sixth stop (set Z23): "reduce by 3": of what?
         f.ambiguous.append(f"'{t.strip()}': the robot count or the rate?")
-    m = rxc.search(r"(?<![\w.])\d+(?:\.\d+)?\s+(?:more|fewer|less|extra)\b", t)
+    m = rxc.search(r"(?<![\w.])\d+(?:\.\d+)?\s+(?:more|fewer|less|extra)\b(?!\s+than\b)", t)
     if m and not rxc.search(r"\b(?:" + ROBOT + r"|" + COUNTW + r"|" + RATEW + r"|" + UNIT + r"|fleet|speed|wh_\w+)\b", t):
         # seventh stop (sets Z9, Z28: "we need 8 more", "let's do 5 more"): more of what?
         f.ambiguous.append(f"'{m.group(0)}': more robots or more Mbps?")
@@ -1261,7 +1279,12 @@ def _count_by_elimination(t: str, f: _Found, c: _Cues, left: list[re.Match]) -> 
     if "." in m.group(1) or m.group(1).startswith("-") or not 1 <= int(m.group(1)) <= 200:
         return None
     if f.robots_abs and any(v != int(m.group(1)) for _, v in f.robots_abs):
-        return None  # a count is given and this number is another one (a restated count is fine: "... for 7")
+        # a count is given and this number is another one (a restated count is fine: "... for 7"); with the
+        # rate searched, a number after a count verb is a second count, which then collides with the first
+        # (seventh stop, set Z31: "hold 18 robots and find the max rate, but run only 12")
+        if c.max_rate and rxc.search(r"\b(?:run|running|use|using|deploy|field|keep|have|with)\s+(?:only\s+|just\s+)?$", t[max(0, m.start() - 25):m.start()]):
+            return m
+        return None
     if c.max_rate:
         settled = True
     else:

@@ -343,3 +343,4 @@ RELAX_RATE += [
     r"\b(?:ok|okay|fine|happy|alright|good|comfortable)\s+with\s+(?:downgrading|lowering|reducing|cutting|trimming|throttling|dropping|shaving)\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b",
 ]
 REROUTE_NO += [r"\bwithout\s+(?:the\s+usual\s+|any\s+|the\s+)?(?:detours?|re-?routing|re-?routes?)\b"]  # (R40: "without the usual detours")
+REROUTE_NO += [r"(?:^|[.;:!]\s*)(?:shortest|direct|straight)\s+(?:routes?|paths?)(?:\s+only)?\s*(?:[.;!]|$)"]  # (set Z31: "... Over in wh_c. Shortest routes. Thanks.")

@@ -206,6 +206,21 @@ def _times_word(w: str) -> float:
 
 
 STEP_RULES = [
+    # seventh stop (set Z30): "lose 10% of the rate", "cut 20 percent of the bandwidth": a cut of the rate
+    # by that share (a share kept is "run at 90 % of the rate"; "take 25 % off the rate" is set M's rule)
+    (re.compile(r"\b(?:lose|losing|cut|cutting|drop|dropping|shave|shaving|trim|trimming|take|taking|knock|knocking|slash|slashing|give\s+up|sacrifice)\s+"
+                + NUM + r"\s*(?:%|percent|per\s+cent)\s+of\s+(?:the\s+|their\s+|our\s+|its\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"), 1,
+     lambda m, t: ("rate", "mul", 1 - float(m.group(1)) / 100)),
+    # (set Z30) "we got 4 new robots delivered", "3 new AMRs arrived": the fleet grows by them
+    (re.compile(r"\b(?:got|received|have|took\s+delivery\s+of)\s+" + NUM + r"\s+new\s+(?:" + ROBOT + r")\b(?:\s+(?:delivered|in))?"
+                r"|(?<![\w.])" + NUM + r"\s+new\s+(?:" + ROBOT + r")\s+(?:were\s+|got\s+|have\s+been\s+|just\s+|have\s+)?(?:delivered|arrived|came\s+in|joined|added)\b"), 1,
+     lambda m, t: ("robots", "add", float(m.group(1) or m.group(2)))),
+    # (set Z31) "go 2.5x on the rate", "go 1.5x on robots": a factor of that field
+    (re.compile(r"\bgo\s+(\d+(?:\.\d+)?)\s*[x×]\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|robot\s+count|count|robots?|bots?|amrs?)\b"), 1,
+     lambda m, t: (("rate" if rxc.match(r"(?:" + RATEW + r")\b", m.group(2)) else "robots"), "mul", float(m.group(1)))),
+    # (R40) "run at 90% of the rate": the share of today's rate
+    (re.compile(r"\bat\s+" + NUM + r"\s*(?:%|percent|per\s+cent)\s+of\s+(?:the\s+|their\s+|our\s+|its\s+)(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:of|for)\b)"), 1,
+     lambda m, t: ("rate", "mul", float(m.group(1)) / 100)),
     # set N: "bring it down by a third of the fleet" (x2/3, not a third kept)
     (re.compile(r"\b(down|up)\s+by\s+" + _FR + r"\s+of\s+(?:the\s+|our\s+)?(?:fleet|" + ROBOT + r")\b"), 2, _fraction_share("up")),
     # set N: "let each robot go 1.5 Mbit/s faster" (a step of the rate)
