@@ -43,6 +43,8 @@ def _words_to_numbers(t: str) -> str:
     t = rxc.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
     t = rxc.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
     t = rxc.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
+    # (R41) "add a megabit", "one more meg per robot": one Mbit/s ("half a megabit" is set earlier's 0.5)
+    t = rxc.sub(r"(?<!half\s)\b(?:a|one)\s+(?:more\s+)?(?:megabit|meg|mbit)\b(?!\s*/)", lambda m: "1 " + ("more " if "more" in m.group(0) else "") + "mbps", t)
 
     def rep(m: re.Match) -> str:
         a, b = m.group(1), m.group(2)
