@@ -25,10 +25,16 @@ _TO_TARGET = re.compile(r"\b(" + _UP + "|" + _DOWN + r"|bring|take|move|get|scal
 _TO_N_FIELD = re.compile(r"\b(" + _UP + "|" + _DOWN + r")(?:s|es|ed|d|ing)?\s+(?:it\s+|them\s+|things\s+)?(?:up\s+|down\s+)?to\s+" + NUM + r"\s*(?:(" + UNIT + r")|(?:" + ROBOT + r")\b)")
 
 
-def consume_bases(t: str, f: _Found) -> None:
+def consume_bases(t: str, f: _Found, state: Any = None) -> None:
     """Marks the stated base of a change ("down from the current 10") used, so it is not read as
     a second value or a unit-less number, and records it in ``f.bases`` with the field of the
-    clause (the rate when a rate word or unit is near, else the robot count)."""
+    clause (the rate when a rate word or unit is near, else the robot count). With ``state``, a
+    sentence that only restates the current count ("Five robots now; ...") is a base too."""
+    if state is not None:
+        # seventh stop (set Z32): "Five robots now; fix 4.5 Mbps and find the largest fleet up to 9"
+        for m in rxc.finditer(r"(?:^|(?<=[.;:!?])\s*)" + NUM + r"\s+(?:" + ROBOT + r")\s+(?:now|currently|today|at\s+present|right\s+now|at\s+the\s+moment|running(?:\s+now)?)\s*(?=[.;,:]|$)", t):
+            if not f.is_used(m.start(1)) and float(m.group(1)) == state.robots:
+                f.used.append((m.start(1), m.end()))
     for m in rxc.finditer(r"(?<=[(,])\s*" + NUM + r"\s+(?:now|currently|today|at\s+present|at\s+the\s+moment)\b(?!\s*(?:%|percent|" + UNIT + "|" + ROBOT + r"))", t):
         if not f.is_used(m.start(1)):  # "(fourteen now, 25 at most)": the current value restated
             f.used.append(m.span(1))
@@ -173,7 +179,9 @@ _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bf
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
 _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b"
                              # set M: "Keep the current rate and set it to 10 Mbps"
-                             r"|\bkeep\s+the\s+(?:current|present|existing)\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:at|of)\s+\d)")
+                             r"|\bkeep\s+the\s+(?:current|present|existing)\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+(?:at|of)\s+\d)"
+                             # seventh stop (set Z34): "same rate as now, but at 9 Mbps" (at 6 Mbps)
+                             r"|\bsame\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\s+as\s+(?:now|today|currently|before|we\s+have|it\s+is)\b")
 # set L: "Same rate, but increase the rate", "keep the rate as it is, but raise the rate": a field
 # held and changed with no amount (the change alone would be vague; with the hold it contradicts it)
 _RATE_SAME = re.compile(r"\bsame\s+(?:per[- ]robot\s+)?(?:" + RATEW + r")\b(?!\s+as\s+(?:before|yesterday))|\bkeep\s+the\s+(?:" + RATEW + r")\s+(?:as\s+it\s+is|as\s+is|where\s+it\s+is|unchanged|the\s+same)\b")
@@ -451,6 +459,8 @@ _COUNT_HELD = re.compile(r"\b(?:fleet(?:\s+size)?|robot\s+count|count|number\s+o
                          r"|\b(?:fleet(?:\s+size)?|robot\s+count|count)\s+(?:fixed|locked|pinned|frozen)\s+at\s+exactly\s+\d+"
                          # round 30 (set Z4): "while keeping the fleet size unchanged", "but leave the fleet as it is"
                          r"|\b(?:keep|keeping|leave|leaving|hold|holding)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount)\s+(?:exactly\s+)?(?:unchanged|as\s+it\s+is|as\s+is|the\s+same|where\s+it\s+is|constant|untouched)\b"
+                         # seventh stop (set Z34): "maximise the robot count and keep it at the current size"
+                         r"|\b(?:keep|keeping|hold|holding|leave|leaving)\s+it\s+(?:at\s+(?:the\s+)?(?:current|present|same)\s+(?:size|level|count|number)|as\s+it\s+is|unchanged|the\s+same(?:\s+size)?)\b"
                          # sixth stop (set Z17): "find the maximum robot count at 5 Mbps, and keep the count at exactly 16"
                          r"|\b(?:keep|keeping|hold|holding|pin|lock)\s+(?:the\s+|our\s+)?(?:fleet(?:\s+size)?|robot\s+count|count|number\s+of\s+robots|headcount|it)\s+at\s+exactly\s+\d+\b")  # (set Z22: "... but keep it at exactly 7")
 # "add robots but run fewer robots overall": an unquantified rise and fall of the count

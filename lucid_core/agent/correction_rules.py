@@ -26,7 +26,7 @@ _CUE = re.compile(r"(?:\bactually\b|\boverride\s+that\b|\boverride\s*:|,\s*corre
                   # issue 17, set F: spoken slips ("sorry, 7", "oh wait, 13 robots", "oops,", "er,", "my bad,", "typo:")
                   r"|\boh\s+wait\s*[,:!-]|\bsorry\s*[,:-]|\boops\s*[,:!-]|(?:^|[,.;]\s*)(?:er+|erm|uh+|um+)\s*,|\bmy\s+bad\s*[,:!-]|\btypo\s*[:,-]"
                   # issue 17, set I: "hmm, make the rate 6.5 instead"
-                  r"|(?:^|[,.;]\s*)hm+\s*[,.!-]|(?:^|[,.;]\s*)hm+\s+no\b\s*[,.;:!-]?|\bwait\s+no\b\s*[,.;:!-]?"
+                  r"|(?:^|[,.;\u2014\u2013]\s*|\s-\s*)hm+\s*[,.!-]|(?:^|[,.;\u2014\u2013]\s*|\s-\s*)hm+\s+no\b\s*[,.;:!-]?|\bwait\s+no\b\s*[,.;:!-]?"
                   # seventh stop (set Z29): "Hmm, too much, make it 3 megabytes per second"
                   r"|\btoo\s+(?:much|many|high|low|few|little)\s*[,;:-]\s*(?=make\s+it\b|go\s+with\b|use\b|try\b)"
                   # set Q: "First I thought 5 Mbps but go with 6"
@@ -160,6 +160,9 @@ _CUE_AFTER = re.compile(r"\b(make\s+(?:it|that)|go\s+with|let'?s\s+say)\s+(\d+(?
 _NOT_BARE_THEN = re.compile(r"(?:^|(?<=[.;!?]))\s*not\s+(\d+(?:\.\d+)?)\s*[,;-]+\s*(?:but\s+)?(?=\d)")
 
 
+_STEP_AFTER = r"\s+(?:more|fewer|extra|less)\b"
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
     t = _CUE_AFTER.sub(lambda m: f"actually, {m.group(1)} {m.group(2)}", t)
@@ -214,6 +217,11 @@ def apply_corrections(t: str) -> str:
             if fld == "robots" and not new.group(3) and "." in new.group(1) and any(_field(o) == "rate" for o in olds):
                 fld = "rate"  # round 32 (set Z6): "9 robots. Rate 8 Mbps. Oh wait, 8.5": a fraction is no count
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
+            if fld is None and rxc.match(_STEP_AFTER, t[new.end():]):
+                # seventh stop (set Z32): "put two more robots out, no wait, make that four more": a
+                # step corrects the step before it, whatever noun follows the first
+                old = next((o for o in reversed(olds) if rxc.match(_STEP_AFTER, t[o.end():])), None)
+                fld = "step" if old is not None else None
             if old is None and olds and fld and not _field(olds[-1]) and rxc.fullmatch(r"[\s,;:-]*", t[olds[-1].end():cue.start()]):
                 old = olds[-1]  # set M: "at 12, I mean at 10 Mbps": the bare value right before the cue
             if fld is None or old is None:
@@ -227,7 +235,8 @@ def apply_corrections(t: str) -> str:
                 other = _VALUE.match(t, new.end() + nxt.end())
                 if other and _field(other) and _field(other) != fld:
                     t = t[:new.end() + nxt.end()] + "actually " + t[new.end() + nxt.end():]
-            t = t[:old.start()] + repl + t[old.end():new.start()] + t[new.end():]
+            end = new.end() + (rxc.match(_STEP_AFTER, t[new.end():]).end() if fld == "step" else 0)  # the step's word goes with it
+            t = t[:old.start()] + repl + t[old.end():new.start()] + t[end:]
             break
         else:
             break

@@ -1362,7 +1362,7 @@ _END_UP = re.compile(r"\b(?:end\s+up\s+with|come\s+out\s+with|be\s+left\s+with|f
                      r"([^.;]{0,40}?)\bthan\b[^.;]{0,25}?\b(?:now|currently|today|at\s+present|we\s+have|it\s+gets|they\s+get|before)\b")
 
 
-_RUN_COMPARED = re.compile(r"\b(?:run|running|have|having|use|using|field|fielding|deploy|deploying|operate|operating|with)\s+(fewer|more)\s+(?:" + ROBOT + r")\s+than\b"
+_RUN_COMPARED = re.compile(r"\b(?:run|running|have|having|use|using|field|fielding|deploy|deploying|operate|operating|with|(?:that|this|which|it)(?:'s|\s+is|\s+means))\s+(fewer|more)\s+(?:" + ROBOT + r")\s+than\b"
                            r"[^.;]{0,15}?\b(?:now|currently|today|at\s+present|we\s+have|before)\b")
 
 
@@ -1381,7 +1381,8 @@ def _end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], r
     # now" alone is a wish, not a contradiction)
     for m in _RUN_COMPARED.finditer(t):
         down = m.group(1) == "fewer"
-        if f.robots_ops and robots is not None and ((down and robots >= state.robots) or (not down and robots <= state.robots)):
+        # (set Z33: "check 16 robots ..., that's fewer robots than we have now" with 13 running: a stated count too)
+        if (f.robots_ops or f.robots_abs) and robots is not None and ((down and robots >= state.robots) or (not down and robots <= state.robots)):
             f.conflicts.append(f"'{m.group(0)}' contradicts the requested count ({robots:g})")
 
 
@@ -1528,7 +1529,7 @@ class EmbeddedParser:
         scene_id, scene_changed = _scene_cues(text, t, f)
         if scene_id and state.scene and scene_id.lower() == str(state.scene).lower():
             scene_id = None  # naming the scene already loaded is no switch (the sets' convention: null)
-        conflict_rules.consume_bases(t, f)
+        conflict_rules.consume_bases(t, f, state)
         relative_extra.extract(t, f)
         relative_extra.extract_updown(t, f)
         relative_extra.extract_steps(t, f)

@@ -235,12 +235,14 @@ _COUNT_TOPS_OUT = re.compile(r"\bwhere\s+(?:does|do|would|will)\s+(?:the\s+|our\
 # seventh stop (set Z30): "can the same nine robots go any faster? find the limit"; "double the rate, and
 # see what fleet size that supports"
 _ANY_FASTER = re.compile(r"\b(?:go|get|run|stream|push|upload)\s+(?:any|much|a\s+lot|a\s+bit)\s+faster\b(?=[^.;]{0,40}\b(?:limit|max|ceiling|top|highest|as\s+far)\b)")
+# (set Z32: "quadruple the bitrate; how many can we keep at that?"): "how many" with no noun, asked of the fleet
+_HOW_MANY_CAN_WE = re.compile(r"\bhow\s+many\s+(?:can|could|would|will)\s+(?:we|you|i|it|the\s+network|the\s+radio)\s+(?:keep|run|field|hold|fit|support|sustain|have|carry|handle|manage)\b(?!\s+(?:mbps|megabits?|megs))")
 _WHAT_FLEET_SUPPORTS = re.compile(r"\bwhat\s+(?:fleet\s+size|robot\s+count|headcount|number\s+of\s+(?:robots|bots|amrs)|size\s+of\s+fleet)\s+(?:that|it|this|the\s+network|the\s+radio)\s+"
                                   r"(?:supports|allows|carries|sustains|handles|can\s+(?:support|carry|take|handle|sustain))\b")
 
 
 # objective wishes without a verb, by the field they search (each pattern's start is a cue position)
-_COUNT_WISHES = (_WHAT_FLEET_SUPPORTS, _COUNT_TOPS_OUT, _HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW, _COUNT_HEADROOM)
+_COUNT_WISHES = (_HOW_MANY_CAN_WE, _WHAT_FLEET_SUPPORTS, _COUNT_TOPS_OUT, _HOW_MANY_FIT, _ROOM_FOR_MORE, _COUNT_DONT_MIND, _HOW_FAR_COUNT, _AS_MANY_AS_HOLDS, _NOUN_COUNT, _SCALE_OUT, _FLEET_ALLOWS, _COUNT_CEILING_AT, _NETWORK_CARRIES, _AS_MANY_ONTO, _DENSEST, _SEARCH_COUNT, _HOW_MANY_COULD, _MOST_WE_CAN_FIELD, _FLEET_CAN_GROW, _COUNT_HEADROOM)
 _RATE_WISHES = (_ANY_FASTER, _MORE_RATE_BETTER, _RATE_CEILING, _STREAM_BEST, _NETWORK_LIMIT, _HOW_FAR_RATE,
                 _HOW_FAR_PUSH_RATE, _RATE_ACHIEVABLE, _OPTIMISE_RATE, _NOUN_RATE, _RATE_PUSHED, _BEST_WE_CAN, _RATE_WHATEVER, _EACH_AT_MOST, _NETWORK_GIVES, _SEE_WHAT_RATE, _HOW_FAR_CAN_WE, _PUSH_TO_LIMIT, _WHATEVER_AFFORD, _SQUEEZE_OUT, _RATE_COUNT_ON)
 

@@ -44,10 +44,31 @@ def _field(s: str) -> str:
     return "rate" if rxc.match(_RATE, s) else "robots"
 
 
+# seventh stop (set Z34): "fewer robots is fine but rather cut their rate first": one field said first,
+# the other allowed elsewhere in the request ("... is fine / ok / acceptable")
+_ONE_FIRST = re.compile(r"\b(?:rather|but|preferably|ideally)\s+" + _VERB + r"(?:the\s+|their\s+|our\s+|some\s+)?" + _F + r"\s+first\b(?!\s*,?\s*(?:then|and\s+then|before))")
+_ALLOWED = r"\s+(?:is|are|would\s+be)\s+(?:fine|ok|okay|acceptable|allowed|alright)\b"
+
+
+def _one_first(t: str) -> list[str] | None:
+    m = _ONE_FIRST.search(t)
+    if not m:
+        return None
+    first = _field(m.group(1))
+    other = "robots" if first == "rate" else "rate"
+    words = _FLEET if other == "robots" else _RATE
+    if rxc.search(r"\b(?:fewer|less|lower|reduced|smaller)?\s*" + words + _ALLOWED, t):
+        return [first, other]
+    return None
+
+
 def stated_order(t: str) -> tuple[list[str] | None, bool]:
     """(the fields in the order the normalised ``t`` allows them to be relaxed, or None; whether
     two stated orders disagree)."""
     found = []
+    one = _one_first(t)
+    if one:
+        found.append((len(t), one))  # after any explicit two-field order
     for rx in _ORDERS:
         for m in rx.finditer(t):
             a, b = _field(m.group(1)), _field(m.group(2))

@@ -83,7 +83,7 @@ RELAX_RATE += [
     r"\bslow\s+(?:them|the\s+robots|everyone|the\s+fleet|it)\s+down\b",
 ]
 # "..., bandwidth too", "and robots second": the field named joins the order after the cues before it
-_NEXT_FIELD = re.compile(r"(?:,|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b"
+_NEXT_FIELD = re.compile(r"(?:[,;]|\band)\s*(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)\s+(?:too|as\s+well|second|next|last|after\s+that|afterwards)\b"
                          # set L: "first let robots go, then the rate."
                          r"|,?\s*\bthen\s+(?:the\s+)?(rate|bandwidth|throughput|robots|fleet|robot\s+count)(?=\s*(?:[.;!?]|$))"
                          # round 29 (set Z): "robots may go before rate."
@@ -344,3 +344,7 @@ RELAX_RATE += [
 ]
 REROUTE_NO += [r"\bwithout\s+(?:the\s+usual\s+|any\s+|the\s+)?(?:detours?|re-?routing|re-?routes?)\b"]  # (R40: "without the usual detours")
 REROUTE_NO += [r"(?:^|[.;:!]\s*)(?:shortest|direct|straight)\s+(?:routes?|paths?)(?:\s+only)?\s*(?:[.;!]|$)"]  # (set Z31: "... Over in wh_c. Shortest routes. Thanks.")
+
+# seventh stop (set Z34): "keep them all and just go lighter on bandwidth", "go easy on the rate"; "detours off"
+RELAX_RATE += [r"\bgo\s+(?:lighter|easier|easy|light)\s+on\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"]
+REROUTE_NO += [r"\b(?:detours?|re-?routing|re-?routes?)\s+(?:off|out|banned|forbidden|not\s+allowed|disallowed|prohibited)\b(?!\s+(?:the|to|a)\b)"]

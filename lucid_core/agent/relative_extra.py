@@ -229,7 +229,7 @@ STEP_RULES = [
     # set O: "go from the current fleet to 3 fewer" (a bare count step in a sentence about the fleet)
     (re.compile(r"\bto\s+" + NUM + r"\s+(fewer|more|less)\b(?!\s+(?:than|" + UNIT + r"|" + ROBOT + r")\b)"), 1, _bare_fleet_step),
     # set O: "take a third off the rate" (x2/3)
-    (re.compile(r"\b(?:trim|take|cut|knock|shave|chop)\s+" + _FR + r"\s+off\s+(?:of\s+)?(?:the\s+|our\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"), 0,
+    (re.compile(r"\b(?:trim|take|cut|knock|shave|chop)\s+" + _FR + r"\s+off\s+(?:of\s+)?(?:the\s+|our\s+|their\s+|(?:each|every)\s+(?:robot|bot|amr)'?s\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"), 0,
      lambda m, t: ("rate", "mul", 1 - _frac(m.group(1)))),
     # set P: "go down by a third on robots", "go up by 20 % on the rate"
     (re.compile(r"\bgo\s+(up|down)\s+by\s+(?:" + _FR + r"|" + NUM + r"\s*(?:%|percent))\s+on\s+(?:the\s+)?(?:per[- ]robot\s+)?(" + RATEW + r"|fleet|robot\s+count|count|" + ROBOT + r")\b"), 0, _go_by_on),
