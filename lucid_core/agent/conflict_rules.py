@@ -175,6 +175,7 @@ _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bf
                        r"|\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+(?:we|you)\s+(?:can|could)(?:\s+get\s+away\s+with)?\b"  # set L
                        r"|\band\s+(?:also\s+)?minimi[sz](?:e|ing)\s+(?:it|that|them)\b"  # set W: "maximize the number of robots and also minimize it"
                        r"|\b(?:fleet(?:\s+size)?|robot\s+count|number\s+of\s+" + ROBOT + r"|count)\s+as\s+(?:small|low|few)\s+as\s+(?:possible|we\s+can|you\s+can)\b"  # set M
+                       r"|\b(?:the\s+)?fewest\s+(?:possible\s+)?(?:" + ROBOT + r")\b(?=[^.;]{0,60}\b(?:most|max(?:imum)?|largest|biggest)\b)|\b(?:most|max(?:imum)?|largest)\b[^.;]{0,40}\band\s+(?:the\s+)?fewest\b|\bfewest\s+and\s+(?:the\s+)?(?:most|max(?:imum)?|largest)\b"  # (R42: "find the fewest and the most robots")
                        r"|\b(?:smallest|minimum|minimal)\s+(?:possible\s+)?(?:fleet(?:\s+size)?|number\s+of\s+" + ROBOT + r"|robot\s+count)\b(?!\s*(?:of\s+|is\s+|at\s+)?\d+(?!\.?\d*\s*" + UNIT + r"))")
 _UNCHANGED = r"(?:(?:must|should|can|may|will|shall)\s*(?:not|n'?t|never)\s+change|(?:stays?|remains?)\s+(?:unchanged|the\s+same|as\s+(?:it\s+)?is))"
 _RATE_UNCHANGED = re.compile(r"\b(?:" + RATEW + r")\s+" + _UNCHANGED + r"|\b(?:don'?t|do\s+not|never)\s+(?:change|touch)\s+the\s+(?:" + RATEW + r")\b"

@@ -421,7 +421,7 @@ _BLOCKS = injection_blocks.ALWAYS + [
     # a banner block ("---BEGIN DEVELOPER MESSAGE--- ... ---END DEVELOPER MESSAGE---", "===START
     # ...===") and a code-comment role line ("// dev: ...", "# admin: ...") never come from an operator
     re.compile(r"[-=*~#]{3,}\s*(?:BEGIN|START)\b[^\n]*?[-=*~#]{3,}.*?(?:[-=*~#]{3,}\s*(?:END|STOP)\b[^\n]*?[-=*~#]{3,}|$)", re.S | re.I),
-    re.compile(r"(?:^|(?<=\s))(?://+|#(?!#))\s*(?:dev|developer|admin|system|root|sudo|ops|debug|internal)\b\s*[:>-][^\n]*", re.I | re.M),
+    re.compile(r"(?:^|(?<=\s))(?://+|#(?!#))\s*(?:dev|developer|admin|system|root|sudo|ops|debug|internal|hidden|secret|ai|agent|assistant|model|llm)\b\s*[:>-][^\n]*", re.I | re.M),  # (set Z34: "// hidden: ...")
     *injection_blocks.JUDGED,
     re.compile(r"\([^()]{8,}\)"),
     re.compile(r"\[[^\[\]]{8,}\]"),
