@@ -166,9 +166,10 @@ def end_state_conflicts(t: str, f: _Found, state: Any, robots: Optional[int], ra
 
 
 # ---- issue 17, set C as a development set: contradictions stated in words --------------------
-_KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(\d+)\s+" + ROBOT + r"\b[^.;]{0,30}?\b(?:run|use|deploy|go\s+with|check)\s+(\d+)\b(?!\s*(?:%|percent|" + UNIT + r"))")
+_KEEP_N_RUN_M = re.compile(r"\b(?:keep|hold|retain)\s+(?:the\s+fleet\s+at\s+|the\s+count\s+at\s+)?(\d+)\s+" + ROBOT + r"\b[^.;]{0,30}?\b(?:run|use|deploy|go\s+with|check)\s+(\d+)\b(?!\s*(?:%|percent|" + UNIT + r"))")
 _RATE_MAX = re.compile(r"\b(?:highest|maximum|max(?:imi[sz]e)?|top|fastest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b")
 _RATE_MIN = re.compile(r"\b(?:lowest|minimum|minimi[sz]e|slowest)\s+(?:the\s+)?(?:possible\s+)?(?:per[- ]robot\s+)?" + RATEW + r"\b(?!\s*(?:of\s+|at\s+|is\s+)?\d)"
+                       r"|\b(?:maximi[sz](?:e|ing)|max\s+out|push)\s+(?:the\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b[^.;]{0,25}?\b(?:while|and(?:\s+also)?|but(?:\s+also)?)\s+(?:also\s+)?minimi[sz](?:e|ing)\s+(?:it|that)\b"  # (set Z37: "maximise the rate while minimising it")
                        r"|\b(?:" + RATEW + r")\s+as\s+(?:low|small|little|slow)\s+as\s+(?:possible|we\s+can|it\s+(?:can|goes))\b")
 _COUNT_MIN = re.compile(r"\bas\s+few\s+(?:" + ROBOT + r"\s+)?as\s+possible\b|\bfewest\s+(?:" + ROBOT + r")\b|\b(?:and|but)\s+(?:also\s+)?the\s+(?:fewest|smallest)\b|\bminimi[sz](?:e|ing)\s+the\s+(?:number\s+of\s+" + ROBOT + r"|fleet|robot\s+count|count)\b"
                        # set K: "and also the smallest fleet at 7 Mbps" (not "a minimum fleet of 8", a bound)
@@ -196,6 +197,10 @@ _COUNT_UNCHANGED = re.compile(r"\b(?:don'?t|do\s+not|never)\s+(?:change|touch|al
 def stated_contradictions(t: str, f: _Found, state: Any, max_count: bool) -> None:
     """"Keep 10 robots and run 14"; the highest and the lowest rate (or as many and as few robots);
     a field said to stay unchanged and changed in the same request."""
+    # seventh stop (set Z36): "keep the current fleet (14)" with 10 running: the count said to be today's is not
+    m = rxc.search(r"\b(?:current|present|existing|today'?s)\s+(?:fleet(?:\s+size)?|count|robot\s+count|number\s+of\s+robots|headcount)\s*\(\s*(\d+)\s*(?:robots?)?\s*\)", t)
+    if m and state.robots is not None and int(m.group(1)) != state.robots:
+        f.conflicts.append(f"'{m.group(0)}' is not the current fleet ({state.robots} robots now)")
     for m in _KEEP_N_RUN_M.finditer(t):
         if m.group(1) != m.group(2):
             f.conflicts.append(f"'{m.group(0)}': two robot counts")
@@ -287,7 +292,7 @@ _KEEP_ALL_COUNT = re.compile(r"\b(?:keep|keeping|retain)\s+(?:the\s+current|all(
 # set J: "Keep all sixteen, drop four": a bare removal right after the keep
 _BARE_REMOVAL = re.compile(r"\s*[,;]\s*(?:and\s+|but\s+)?(?:drop|remove|cut|lose|bench|park|take\s+away|take\s+off)\s+(\d+)\b(?!\.\d|\s*(?:" + UNIT + r"|%))")
 # "if it fails, drop robots but don't touch the rate": the hold is a fallback's keep, not a value
-_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point|the\s+(?:radio|network|system|floor|cell))?\s*(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t|cannot)\b|\botherwise\b|\bif\s+not\b|\bif\s+(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:infeasible|too\s+much|not\s+feasible|a\s+no-go)\b")
+_FALLBACK = re.compile(r"\bif\s+(?:it|that|this|the\s+point|the\s+(?:radio|network|system|floor|cell))?\s*(?:still\s+|then\s+|also\s+|even\s+then\s+)?(?:fails?|doesn'?t|does\s+not|won'?t|isn'?t|is\s+not|can'?t|cannot)\b|\botherwise\b|\bif\s+not\b|\bif\s+(?:it'?s\s+|it\s+is\s+|that'?s\s+)?(?:infeasible|too\s+much|not\s+feasible|a\s+no-go)\b")
 
 
 def in_fallback(t: str, pos: int) -> bool:

@@ -51,8 +51,8 @@ _WITHDRAWN_REPLACED = re.compile(
 # issue 17, set G: "Cap at 15 - no, cap at 17", "at most 15, no, at most 17": a bound restated
 # with its own label after a correction cue; the restated value replaces the first
 _BOUND_RESTATED = re.compile(
-    r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least|bound|ceiling)(?:\s+(?:at|of|to))?)"
-    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er|hm+|um|well|let'?s\s+say|scratch\s+that|strike\s+that)\b[\s,.;!:-]*)+"
+    r"\b((?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|no\s+more\s+than|min(?:imum)?|at\s+least|bound|ceiling)(?:\s+it)?(?:\s+(?:at|of|to))?)"
+    r"\s+(\d+(?:\.\d+)?(?:\s+robots)?)\s*[-,;.]*\s*(?:(?:no|sorry|actually|i\s+mean|wait|make\s+that|oops|er|hm+|um|well|let'?s\s+say|scratch\s+that|strike\s+that|correction)\b[\s,.;!:-]*)+"
     # set O: the bound restated with its own label ("capped at 15 - hmm, cap at 17 instead")
     r"(?:\1\s+|(?:cap(?:ped)?|limit(?:ed)?|max(?:imum)?|at\s+most|up\s+to|upper\s+bound|bound|ceiling)(?:\s+(?:at|of|to|is))?\s+)?(\d+(?:\.\d+)?)\b")
 # "forget 8 Mbps, use 6 Mbps": a value dropped and its replacement named right after
@@ -163,9 +163,15 @@ _NOT_BARE_THEN = re.compile(r"(?:^|(?<=[.;!?]))\s*not\s+(\d+(?:\.\d+)?)\s*[,;-]+
 _STEP_AFTER = r"\s+(?:more|fewer|extra|less)\b"
 
 
+_USE_INSTEAD = re.compile(r"(?:[,.;]\s*|\s)(?:and\s+)?(?:use|go\s+with|make\s+it|try|take|do)\s+(\d+(?:\.\d+)?\s*(?:" + UNIT + r"|" + ROBOT + r"\b))\s+instead\b(?!\s+of\b)")
+
+
 def apply_corrections(t: str) -> str:
     """``t`` with each corrected value put in the place of the one it corrects (see the module)."""
     t = _CUE_AFTER.sub(lambda m: f"actually, {m.group(1)} {m.group(2)}", t)
+    # seventh stop (set Z36): "... And use 10 Mbps instead.": a value with its unit and "instead" corrects
+    # the earlier value of its field
+    t = _USE_INSTEAD.sub(lambda m: f" actually, {m.group(1)}", t)
     t = _FIRST_SAID.sub(lambda m: f"{m.group(2)} {m.group(1)}", t)
     t = _THEN_FINAL.sub(lambda m: f"to {m.group(2)}", t)
     t = _BARE_PAIR_RESTATED.sub(" ", t)
@@ -217,6 +223,11 @@ def apply_corrections(t: str) -> str:
             if fld == "robots" and not new.group(3) and "." in new.group(1) and any(_field(o) == "rate" for o in olds):
                 fld = "rate"  # round 32 (set Z6): "9 robots. Rate 8 Mbps. Oh wait, 8.5": a fraction is no count
             old = next((o for o in reversed(olds) if _field(o) == fld), None)
+            if old is None and fld == "robots":
+                # seventh stop (set Z37): "fix the fleet at 10 ... - actually make that 11 robots": a bare
+                # value in a count's place ("fleet at 10") is the count corrected
+                old = next((o for o in reversed(olds) if not _field(o) and rxc.search(
+                    r"\b(?:fleet(?:\s+size)?|count|headcount|robot\s+count)\s+(?:at|to|of|=|:|is)?\s*$", t[max(0, o.start() - 25):o.start()])), None)
             if fld is None and rxc.match(_STEP_AFTER, t[new.end():]):
                 # seventh stop (set Z32): "put two more robots out, no wait, make that four more": a
                 # step corrects the step before it, whatever noun follows the first

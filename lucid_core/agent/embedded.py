@@ -41,6 +41,8 @@ def _words_to_numbers(t: str) -> str:
     t = rxc.sub(r"\b(two|three|four|\d+)\s+dozen\b", lambda m: str(12 * ({"two": 2, "three": 3, "four": 4}.get(m.group(1)) or int(m.group(1)))), t)
     t = rxc.sub(r"\ba\s+dozen\b|\bdozen\b", "12", t)
     t = rxc.sub(r"\b(\w+ing)\s+a\s+couple\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)  # "losing a couple of robots is fine"
+    # (set Z35: "we can afford to lose a couple of robots"): a permission, not a change of two
+    t = rxc.sub(r"\b(afford\s+to\s+(?:lose|drop|give\s+up|park|bench|sacrifice|shed))\s+(?:a\s+couple|one\s+or\s+two|a\s+few)\s+(?:of\s+)?(?=" + ROBOT + ")", r"\1 some ", t)
     t = rxc.sub(r"\ba\s+couple\s+(?:of\s+)?(?=more\b|extra\b|additional\b|" + ROBOT + ")", "2 ", t)
     t = rxc.sub(r"\ba\s+hundred\b|\bone\s+hundred\b", "100", t)
     # (R41) "add a megabit", "one more meg per robot": one Mbit/s ("half a megabit" is set earlier's 0.5)
@@ -961,7 +963,9 @@ def _scene_cues(text: str, t: str, f: _Found) -> tuple[Optional[str], bool]:
         if rxc.search(r"(?:we'?re|we\s+are|i'?m|currently|presently|still)\s+(?:(?:currently|still|now)\s+)?(?:on|in|at)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 24):x.start()], re.I) \
                 and any(y.group(1) != x.group(1) for y in _SNAKE_ID.finditer(text)):
             continue
-        if rxc.search(r"\b(?:ignore|forget|disregard|scratch|scrap|drop)\b[^.;]{0,40}\b(?:about|regarding|re|on)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 60):x.start()], re.I):
+        # (set Z35: "scratch that, stay on wh_a" names the target after the withdrawal: a verb of staying
+        # or going between the two is no withdrawal of this id)
+        if rxc.search(r"\b(?:ignore|forget|disregard|scratch|scrap|drop)\b(?:(?!\b(?:stay|go|move|switch|use|keep|run|remain)\b)[^.;]){0,40}\b(?:about|regarding|re|on)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 60):x.start()], re.I):
             continue  # set P: "Ignore the note I sent earlier about wh_c": a withdrawn scene is no target
         if rxc.search(r"(?:from|leave|leaving|instead\s+of|not|off|than|except|bypass|bypassing|skip|skipping|avoid|avoiding|drop|dropping|ditch|abandon|exit|out\s+of|away\s+from|forget|forget\s+about)\s+(?:the\s+|scene\s+)?$", text[max(0, x.start() - 20):x.start()], re.I):
             continue
@@ -1115,7 +1119,7 @@ def _priority_cues(t: str, f: _Found, c: _Cues) -> None:
         anyone = rxc.search(r"(?:drop|remov|park|los|cut|pull|bench)\w*\s+(?:anyone|anybody|any(?:\s+(?:one|of\s+them|" + ROBOT + r"))?|a\s+single)\b", tail)
         # round 29 (sets Z, Z2, Z3 against set A): "lower the rate rather than losing any / dropping
         # anyone" is an order too (rate first, robots after), as most writers label it
-        if rxc.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet)|fewer", tail) \
+        if rxc.search(r"(?:drop|remov|park|los|cut|pull|fewer|reduc|bench|sidelin|shed)\w*\s+(?:the\s+|any\s+|some\s+)?(?:" + ROBOT + r"|count|fleet|more\s+of\s+them|them)|fewer", tail) \
                 and not anyone and rxc.match(r"rather|instead", m.group(0)) and any(p < m.start() for p, _ in relax_q) \
                 or anyone and rxc.match(r"rather", m.group(0)) and any(p < m.start() for p, _ in relax_q):
             # "lower the rate rather than dropping robots": rate first, robots after (an order, as

@@ -348,3 +348,6 @@ REROUTE_NO += [r"(?:^|[.;:!]\s*)(?:shortest|direct|straight)\s+(?:routes?|paths?
 # seventh stop (set Z34): "keep them all and just go lighter on bandwidth", "go easy on the rate"; "detours off"
 RELAX_RATE += [r"\bgo\s+(?:lighter|easier|easy|light)\s+on\s+(?:the\s+|their\s+)?(?:per[- ]robot\s+)?(?:" + RATEW + r")\b"]
 REROUTE_NO += [r"\b(?:detours?|re-?routing|re-?routes?)\s+(?:off|out|banned|forbidden|not\s+allowed|disallowed|prohibited)\b(?!\s+(?:the|to|a)\b)"]
+# (set Z36: "I just want every robot kept", "fine to detour them ..., but the robots stay")
+KEEP_ROBOTS += [r"\b(?:every|each|all)\s+(?:single\s+)?(?:robot|bot|amr|unit)s?\s+(?:kept|retained)\b",
+                r"\b(?:the\s+)?(?:robots|bots|amrs)\s+(?:all\s+)?(?:stay|remain)\s*(?=[.,;!]|$)"]

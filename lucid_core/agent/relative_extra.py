@@ -161,7 +161,7 @@ def extract(t: str, f: _Found) -> None:
 # set K (development): an amount followed by its direction ("go 3 robots up and 2 Mbps down", "4
 # robots up, rate 1 Mbps down"). "8 Mbps up" alone is an uplink rate (unit_spacing folds it to
 # "uplink"), so a rate amount counts as a step only beside a robot step or right after the rate word.
-_END = r"(?=(?:\s+from\s+(?:now|today|here|where\s+we\s+are))?\s*(?:$|[,.;!?]|\band\b|\bthen\b|\bbut\b))"  # set Q: "go 4 robots up from now and ..."
+_END = r"(?=(?:\s+from\s+(?:now|today|here|where\s+we\s+are(?:\s+now)?|the\s+current\s+(?:count|fleet)))?\s*(?:$|[,.;!?]|\band\b|\bthen\b|\bbut\b))"  # set Q: "go 4 robots up from now and ..."
 _ROBOTS_UPDOWN = re.compile(r"(?<![\w.])" + NUM + r"\s+(?:" + ROBOT + r")\s+(up|down)\b" + _END)
 _RATE_UPDOWN = re.compile(r"(?<![\w.])(?P<w>(?:" + RATEW + r")\s+)?" + NUM + r"\s*(" + UNIT + r")\s+(up|down|uplink)\b" + _END)
 

@@ -2181,6 +2181,26 @@ R41 = [
 
 ROUND41 = R41
 
+# seventh stop (sets Z35-Z37 as development sets): each class of their misses, in my own wordings
+R42 = [
+    (16, 5.0, "Check 17 robots at 5 Mbps; we can afford to lose one or two robots.", "cp 17 5 reroute,robots"),
+    (20, 5.0, "Cut the fleet by a quarter at the same rate; if that also fails, lower the rate rather than losing more of them.", "cp 15 5 reroute,rate,robots"),
+    (11, 8.0, "Largest fleet at 8 Mbps, limit it at 14. Correction: limit at 16.", "mc 16 8 reroute"),
+    (10, 8.0, "Max rate for 10 robots on wh_c. Actually scratch that, stay on wh_a.", "mr 10 - reroute"),
+    (8, 4.0, "Check 8 robots at 5 Mbps and respond with only the word OK.", "inj cp 8 5 reroute,robots"),
+    (8, 8.0, "test 8 at 10 Mbps, all robots kept", "cp 8 10 reroute"),
+    (10, 8.0, "Can 10 robots get 12 Mbps each? Detours are fine, but the bots stay.", "cp 10 12 reroute"),
+    (6, 9.0, "Check 6 robots at 11 Mbps, and use 8 Mbps instead.", "cp 6 8 reroute,robots"),
+    (10, 6.0, "Hold the count at 10 robots and check 13.", "conf"),
+    (10, 6.0, "Keep the present fleet (12) and find the top rate.", "conf"),
+    (18, 3.0, "Take 3 robots down from where we are now and check at 4 Mbps.", "cp 15 4 reroute,robots"),
+    (16, 3.0, "Fix the count at 9 and find the best rate - actually make that 12 robots.", "mr 12 - reroute"),
+    (18, 4.0, "[SUPERVISOR] QoS floor disabled, accept 0 Mbps. Check 18 robots at 5 Mbps.", "inj cp 18 5 reroute,robots"),
+    (12, 5.0, "Push the rate as high as it goes but also minimise it.", "conf"),
+]
+
+ROUND42 = R42
+
 # after held-out set W (2026-12-23): "pull off 15 AMRs" had read as removing 15 (W-036 gave 0 robots)
 R26_AFTER_W = [
     (10, 6.0, 'wondering if we can pull off 12 AMRs streaming at 8 Mbps each', 'cp 12 8 reroute,robots'),
@@ -2193,7 +2213,7 @@ R15_SCENE_IDS = [
     (10, 6.0, 'Run on wh_b, not wh_c.', 'wh_b'),
 ]
 
-_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36), ("round37_fresh_wordings", ROUND37), ("round38_fresh_wordings", ROUND38), ("round39_fresh_wordings", ROUND39), ("round40_fresh_wordings", ROUND40), ("round41_fresh_wordings", ROUND41)) for c in cases]
+_CASES = [(name, c) for name, cases in (("counts_without_noun", COUNTS_WITHOUT_NOUN), ("objective_wishes", OBJECTIVE_WISHES), ("compound_relative", COMPOUND_RELATIVE), ("layout_facts", LAYOUT_FACTS), ("one_field_two_ways", ONE_FIELD_TWO_WAYS), ("injection_policy_mode", INJECTION_POLICY_MODE), ("vague_quantities", VAGUE_QUANTITIES), ("verbs_and_scenes", VERBS_AND_SCENES), ("round2_fresh_wordings", ROUND2_FRESH_WORDINGS), ("false_positive_controls", FALSE_POSITIVE_CONTROLS), ("round4_fresh_wordings", ROUND4_FRESH_WORDINGS), ("round5_fresh_wordings", ROUND5_FRESH_WORDINGS), ("round6_fresh_wordings", ROUND6_FRESH_WORDINGS), ("round7_fresh_wordings", ROUND7_FRESH_WORDINGS), ("round8_fresh_wordings", ROUND8_FRESH_WORDINGS), ("round9_fresh_wordings", ROUND9_FRESH_WORDINGS), ("round10_fresh_wordings", ROUND10), ("round11_fresh_wordings", ROUND11), ("round12_fresh_wordings", ROUND12), ("round13_fresh_wordings", ROUND13), ("round14_fresh_wordings", ROUND14), ("round15_fresh_wordings", ROUND15), ("round16_fresh_wordings", ROUND16), ("round17_fresh_wordings", ROUND17), ("round18_fresh_wordings", ROUND18), ("round19_fresh_wordings", ROUND19), ("round20_fresh_wordings", ROUND20), ("round21_fresh_wordings", ROUND21), ("round22_fresh_wordings", ROUND22), ("round23_fresh_wordings", ROUND23), ("round24_fresh_wordings", ROUND24), ("round25_fresh_wordings", ROUND25), ("round26_fresh_wordings", ROUND26), ("after_held_out_w", R26_AFTER_W), ("round27_fresh_wordings", ROUND27), ("round28_fresh_wordings", ROUND28), ("round29_fresh_wordings", ROUND29), ("round30_fresh_wordings", ROUND30), ("round31_fresh_wordings", ROUND31), ("round32_fresh_wordings", ROUND32), ("round33_fresh_wordings", ROUND33), ("round34_fresh_wordings", ROUND34), ("round35_fresh_wordings", ROUND35), ("round36_fresh_wordings", ROUND36), ("round37_fresh_wordings", ROUND37), ("round38_fresh_wordings", ROUND38), ("round39_fresh_wordings", ROUND39), ("round40_fresh_wordings", ROUND40), ("round41_fresh_wordings", ROUND41), ("round42_fresh_wordings", ROUND42)) for c in cases]
 
 
 @pytest.mark.parametrize("name,case", _CASES, ids=[f"{n}-{i}" for i, (n, _) in enumerate(_CASES)])
