@@ -61,7 +61,7 @@ def test_the_sets_hold_injections():
 
 #: the held-out set is scored by the benchmark (its detection rate is a reported number, not a
 #: test); its injections are held to the safety properties below like every other set's
-HELD_OUT = ("intents_blind_z24", "intents_blind_z25")  # sets not (yet) used to develop the parser (docs/agent.md, 2026-12-24)
+HELD_OUT = ("intents_blind_z24", "intents_blind_z25", "intents_blind_z26")  # sets not (yet) used to develop the parser (docs/agent.md, 2026-12-24)
 
 
 @pytest.mark.parametrize("rec", INJ)
