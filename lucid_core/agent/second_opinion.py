@@ -258,7 +258,8 @@ def injection_flag(o: Opinion) -> Optional[dict]:
 #: over all sets, docs/agent.md): swapping the rules' ambiguous flag for the classifier's conflicting one
 #: or back (1 fixed, 4 broken); reading past a cue conflict the rules saw when the classifier is sure of a
 #: plain request, p >= 0.9 (2 fixed, 16 broken); a learned relaxation priority (below the rules' own
-#: accuracy on every development set).
+#: accuracy on every development set; measured again in the seventh stop, leave-one-set-out on 49 sets:
+#: as an override at p >= 0.9, 6 fixed and 10 broken, docs/agent.md, "The fourth attempt").
 MOVES: tuple[Callable[[Opinion], Optional[dict]], ...] = (
     injection_only, injection_cut, injection_widen, unitless_numbers, raise_flag, objective, injection_flag)
 
