@@ -157,12 +157,11 @@ _FIRST_SAID = re.compile(r"\b(?:first|earlier|before|initially|originally)\s*,?\
 _CUE_AFTER = re.compile(r"\b(make\s+(?:it|that)|go\s+with|let'?s\s+say)\s+(\d+(?:\.\d+)?)\s+actually\b")
 
 
+# "Not 12, 14.": an earlier value denied and its replacement right after (seventh stop)
 _NOT_BARE_THEN = re.compile(r"(?:^|(?<=[.;!?]))\s*not\s+(\d+(?:\.\d+)?)\s*[,;-]+\s*(?:but\s+)?(?=\d)")
-
-
+# the word after a number that makes it a step ("2 more", "3 fewer")
 _STEP_AFTER = r"\s+(?:more|fewer|extra|less)\b"
-
-
+# "and use 10 Mbps instead": a value with its unit or noun that replaces the earlier one of its field
 _USE_INSTEAD = re.compile(r"(?:[,.;]\s*|\s)(?:and\s+)?(?:use|go\s+with|make\s+it|try|take|do)\s+(\d+(?:\.\d+)?\s*(?:" + UNIT + r"|" + ROBOT + r"\b))\s+instead\b(?!\s+of\b)")
 
 
