@@ -55,12 +55,15 @@ async def _read_back(flow_run_id):
 
 
 def _read_back_settled(flow_run_id, want_logs: int = 1, tries: int = 40):
-    """Logs reach the API from a background worker: poll until they arrived."""
+    """Logs reach the API from a background worker, in batches: poll until the flow run's own last
+    log ("Finished in state ...", no task run) has arrived. A task run's "Finished in state" line is not
+    enough: CI once settled on it and missed the flow's later lines."""
     import time
 
     for _ in range(tries):
         logs, arts = asyncio.run(_read_back(flow_run_id))
-        if len(logs) >= want_logs and any("Finished in state" in lg.message for lg in logs):
+        flow_done = any(lg.task_run_id is None and lg.message.startswith("Finished in state") for lg in logs)
+        if len(logs) >= want_logs and flow_done:
             return logs, arts
         time.sleep(0.25)
     return logs, arts

@@ -30,9 +30,12 @@ def _logs(api: str, run_id: str) -> list[dict]:
 
 
 def _settled_logs(api: str, run_id: str) -> list[dict]:
-    """The run's logs once the engine's last record ("Finished in state ...") has arrived."""
-    return _wait(lambda: (lambda lg: lg if any("Finished in state" in x["message"] for x in lg) else None)(
-        _logs(api, run_id)), 30, f"logs of {run_id}")
+    """The run's logs once the flow engine's last record ("Finished in state ...", no task run) has
+    arrived. A task run's own "Finished in state" line comes earlier and is not enough."""
+    def flow_done(lg: list[dict]) -> bool:
+        return any(x.get("task_run_id") is None and x["message"].startswith("Finished in state") for x in lg)
+
+    return _wait(lambda: (lambda lg: lg if flow_done(lg) else None)(_logs(api, run_id)), 30, f"logs of {run_id}")
 
 
 @pytest.mark.slow
