@@ -54,7 +54,7 @@ async def _read_back(flow_run_id):
     return logs, arts
 
 
-def _read_back_settled(flow_run_id, want_logs: int = 1, tries: int = 40):
+def _read_back_settled(flow_run_id, want_logs: int = 1, tries: int = 120):
     """Logs reach the API from a background worker, in batches: poll until the flow run's own last
     log ("Finished in state ...", no task run) has arrived. A task run's "Finished in state" line is not
     enough: CI once settled on it and missed the flow's later lines."""
