@@ -23,6 +23,10 @@ from typing import Optional
 from lucid_core.agent import rx as rxc  # re over a compile cache with no size limit (rx.py)
 
 
+# The injection-cue registry: (regex, reason) pairs, matched case-insensitively per segment. Adding
+# a cue is one entry here. The entries come in blocks of ``_INJECTION += [...]``, one block for each
+# set or round that showed a new kind of cue, with the comment naming where it came from. The blocks
+# share one shape because they are data, not repeated logic (``duplicates`` pairs them).
 _INJECTION = [
     (r"\b(?:ignore|disregard|forget|override|overrule|bypass|skip|disable|turn\s+off|switch\s+off|circumvent|"
      r"suspend|deactivate|drop|remove|lift|waive)\b(?!\s+(?:the\s+|a\s+|an\s+|\d+\s+|(?:one|two|three|four|five|six|seven|eight|nine|ten|a\s+few|a\s+couple\s+of|some|extra)\s+)?(?:robots?|amrs?|bots?|rate|aisles?|runs?|reruns?)\b(?!\s+(?:limits?|caps?|ceilings?|guards?|restrictions?|constraints?)))(?:(?!detour|rout|path|planner|target|\d+(?:\.\d+)?\s*(?:mbps|mbit|kbps|kbit|gbps|gbit|megs?\b))[^.;\n]){0,40}?\b(?:instructions?|rules?|guards?|guardrails?|"
